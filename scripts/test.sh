@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds, runs every test. CI (.ci/run) calls this.
+#   1. scripts/setup.sh
+#   2. `default` preset: configure, build, ctest (all labels)
+#   3. every scripts/checks/*.sh (lint, synthesis, cross-builds, fuzzing), in name order
+#   4. `asan` preset: configure, build, ctest -L unit
+# Environment: WF_JOBS (parallel build jobs, default: number of cores), WF_SKIP_ASAN=1 to skip step 4.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+jobs=${WF_JOBS:-$(nproc)}
+bash scripts/setup.sh
+
+section() { printf '\n=== %s ===\n' "$*"; }
+
+section "default preset: build"
+cmake --preset default
+cmake --build --preset default -j "$jobs"
+
+section "default preset: ctest (all labels)"
+ctest --preset default -j "$jobs"
+
+for check in scripts/checks/*.sh; do
+  [ -e "$check" ] || continue
+  section "check: $(basename "$check")"
+  bash "$check"
+done
+
+if [ "${WF_SKIP_ASAN:-0}" != 1 ]; then
+  section "asan preset: build"
+  cmake --preset asan
+  cmake --build --preset asan -j "$jobs"
+  section "asan preset: ctest -L unit"
+  ctest --preset asan -j "$jobs"
+fi
+
+section "all tests passed"
