@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace wf::golden {
@@ -57,6 +59,35 @@ struct BeltSample {
   double t_s = 0.0;                   ///< sample time, s
   std::vector<Vec3> b_T;              ///< field per magnetometer, sensor axes, T
   std::vector<CameraReport> cameras;  ///< latest capsule camera counts as merged by the belt
+};
+
+
+/// Scale of the MPU-9250's raw codes at its configured full scales (SI per LSB).
+struct ImuScale {
+  double accel_mps2_per_lsb = 9.80665 / 16384.0;  ///< +-2 g full scale
+  double gyro_radps_per_lsb = 0.017453292519943295 / 131.0;  ///< +-250 deg/s full scale
+  double mag_T_per_lsb = 0.15e-6;  ///< AK8963 16-bit mode, 0.15 uT/LSB
+};
+
+/// One sample of an estimated track (output of `wcefuse localize`), in the frame its method reports.
+struct TrackSample {
+  double t_s = 0.0;                    ///< sample time, s
+  Vec3 p_m = Vec3::Zero();             ///< estimated position, m
+  Vec3 heading = Vec3::UnitX();        ///< estimated heading / moment direction, unit
+  double alpha = std::numeric_limits<double>::quiet_NaN();  ///< fusion coefficient (magnetofuse only)
+};
+
+/// Everything one simulation produces: what a run directory holds (DESIGN §4).
+struct RunData {
+  std::vector<TruthSample> truth;
+  std::vector<BeltSample> belt;
+  std::vector<CapsuleSample> capsule;
+  ImuScale imu_scale;
+  std::string scenario_toml;    ///< the scenario file's text, copied verbatim into the run
+  std::string scenario_name;
+  std::uint64_t seed = 0;
+  double sample_period_s = 0.02;
+  double capsule_timer_hz = 1000.0;  ///< capsule timer tick rate (timer column A,B)
 };
 
 }  // namespace wf::golden
