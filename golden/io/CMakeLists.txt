@@ -1,0 +1,9 @@
+# golden/io: readers and writers of every file of a run directory (docs/files.md).
+add_library(wf_golden_io STATIC
+  stub.cpp)
+add_library(wf::golden_io ALIAS wf_golden_io)
+wf_warnings(wf_golden_io)
+target_include_directories(wf_golden_io PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wf_golden_io PUBLIC wf::golden_core PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+target_compile_definitions(wf_golden_io PRIVATE WF_IO_VERSION="${PROJECT_VERSION}")
+wf_cli_uses(wf_golden_io)
