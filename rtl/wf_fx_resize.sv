@@ -1,0 +1,83 @@
+// wf_fx_resize: the one fixed-point cast of the datapath (DESIGN §6). Converts a two's-complement value
+// with InF fraction bits and InW total bits into OutW bits with OutF fraction bits, with sc_fixed's
+// quantization (Quant) and overflow (Ovf) semantics. Combinational; ovf_o is high exactly when the value
+// did not fit and was saturated (or wrapped, for Ovf = OvfWrap).
+//
+// Quant codes: 0 TRN (floor), 1 RND (half toward +inf), 2 RND_CONV (half to even), 3 TRN_ZERO,
+//              4 RND_ZERO (half toward 0), 5 RND_MIN_INF (half toward -inf), 6 RND_INF (half away from 0).
+// Ovf codes:   0 WRAP, 1 SAT, 2 SAT_SYM (range +-max, the most negative code also clips).
+module wf_fx_resize #(
+  parameter int InW   = 32,
+  parameter int InF   = 16,
+  parameter int OutW  = 16,
+  parameter int OutF  = 8,
+  parameter int Quant = 0,
+  parameter int Ovf   = 1
+) (
+  input  logic signed [InW-1:0]  in_i,
+  output logic signed [OutW-1:0] out_o,
+  output logic                   ovf_o
+);
+  // Right shift when the input has more fraction bits than the output, left shift otherwise.
+  localparam int Shift  = InF - OutF;
+  localparam int ShiftR = (Shift > 0) ? Shift : 0;
+  localparam int ShiftL = (Shift < 0) ? -Shift : 0;
+  // Wide enough for the aligned value plus one rounding carry bit and the full output range.
+  localparam int WideW  = InW + ShiftL + OutW + 2;
+
+  logic signed [WideW-1:0] aligned;  // value with OutF fraction bits, before rounding
+  logic                    round_up; // add one LSB after the shift
+
+  if (ShiftR > 0) begin : g_right
+    logic signed [WideW+ShiftR-1:0] ext;
+    logic [ShiftR-1:0]              rem;
+    logic [ShiftR-1:0]              half;
+    logic                           neg;
+    logic                           rem_nz;
+    logic                           rem_gt;
+    logic                           rem_eq;
+
+    assign ext    = (WideW + ShiftR)'(in_i);
+    assign aligned = ext[WideW+ShiftR-1:ShiftR];
+    assign rem    = ext[ShiftR-1:0];
+    assign half   = ShiftR'(1) << (ShiftR - 1);
+    assign neg    = in_i[InW-1];
+    assign rem_nz = (rem != '0);
+    assign rem_gt = rem[ShiftR-1] & ~rem_eq;  // above half: top bit set, not exactly half
+    assign rem_eq = (rem == half);
+
+    // One rounding decision per quantization mode; Quant is a parameter, so this folds to one term.
+    assign round_up = (Quant == 1) ? (rem_gt | rem_eq) :
+                      (Quant == 2) ? (rem_gt | (rem_eq & aligned[0])) :
+                      (Quant == 3) ? (neg & rem_nz) :
+                      (Quant == 4) ? (rem_gt | (rem_eq & neg)) :
+                      (Quant == 5) ? rem_gt :
+                      (Quant == 6) ? (rem_gt | (rem_eq & ~neg)) :
+                      1'b0;
+  end else begin : g_left
+    assign aligned  = WideW'(in_i) <<< ShiftL;
+    assign round_up = 1'b0;
+  end
+
+  logic signed [WideW-1:0] rounded;
+  assign rounded = aligned + WideW'(round_up);
+
+  // Output range and the saturation limits of each overflow mode.
+  localparam logic signed [WideW-1:0] Max    = WideW'({1'b0, {(OutW-1){1'b1}}});
+  localparam logic signed [WideW-1:0] MinSat = -Max - WideW'(1);
+  localparam logic signed [WideW-1:0] MinSym = -Max;
+
+  logic signed [WideW-1:0] lo;
+  logic                    too_big;
+  logic                    too_small;
+
+  assign lo        = (Ovf == 2) ? MinSym : MinSat;
+  assign too_big   = (rounded > Max);
+  assign too_small = (rounded < lo);
+
+  assign ovf_o = too_big | too_small;
+  assign out_o = (Ovf == 0) ? rounded[OutW-1:0] :
+                 too_big    ? Max[OutW-1:0] :
+                 too_small  ? lo[OutW-1:0] :
+                 rounded[OutW-1:0];
+endmodule

@@ -1,0 +1,43 @@
+# wf_verilate_library(NAME lib TOP module SOURCES f.sv ... [TRACE_FST] [SYSTEMC] [ARGS ...])
+# A static library holding one verilated model. Verilator's generated C++ is third-party code: it is
+# compiled without wf_warnings (it would not pass -Wold-style-cast/-Wshadow), and its headers reach the
+# project's own targets as SYSTEM includes so they do not trip our -Werror either.
+# Verilator 5.006's verilate() knows TRACE and TRACE_FST only (TRACE_VCD is silently ignored).
+include_guard(GLOBAL)
+
+# The RTL file list in dependency order, shared with scripts/checks/30-rtl.sh and scripts/syn/.
+function(wf_rtl_sources out_var)
+  file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/wf_rtl.f lines REGEX "^[^#].*\\.sv$")
+  set(files "")
+  foreach(line IN LISTS lines)
+    string(STRIP "${line}" line)
+    list(APPEND files ${PROJECT_SOURCE_DIR}/${line})
+  endforeach()
+  set(${out_var} ${files} PARENT_SCOPE)
+endfunction()
+
+function(wf_verilate_library)
+  cmake_parse_arguments(V "TRACE_FST;SYSTEMC" "NAME;TOP" "SOURCES;ARGS" ${ARGN})
+  add_library(${V_NAME} STATIC)
+  set(flags "")
+  if(V_TRACE_FST)
+    list(APPEND flags TRACE_FST)
+  endif()
+  if(V_SYSTEMC)
+    list(APPEND flags SYSTEMC)
+    target_link_libraries(${V_NAME} PUBLIC wf::systemc)
+  endif()
+  verilate(${V_NAME} ${flags}
+    TOP_MODULE ${V_TOP}
+    PREFIX V${V_TOP}
+    SOURCES ${PROJECT_SOURCE_DIR}/rtl/lint.vlt ${V_SOURCES}
+    VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal ${V_ARGS})
+  set_target_properties(${V_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  get_target_property(dirs ${V_NAME} INCLUDE_DIRECTORIES)
+  set_target_properties(${V_NAME} PROPERTIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${dirs}")
+  # The VM_* switches must be visible to every TU that includes the verilated headers.
+  get_target_property(trace ${V_NAME} VERILATOR_TRACE)
+  get_target_property(fst ${V_NAME} VERILATOR_TRACE_FST)
+  target_compile_definitions(${V_NAME} INTERFACE
+    VM_TRACE=$<BOOL:${trace}> VM_TRACE_FST=$<BOOL:${fst}> VM_SC=$<BOOL:${V_SYSTEMC}>)
+endfunction()
