@@ -1,6 +1,14 @@
 # golden/io: readers and writers of every file of a run directory (docs/files.md).
 add_library(wf_golden_io STATIC
-  stub.cpp)
+  belt_csv.cpp
+  capsule_csv.cpp
+  detail/csv_reader.cpp
+  detail/csv_writer.cpp
+  format_error.cpp
+  run_dir.cpp
+  sha256.cpp
+  track_csv.cpp
+  truth_csv.cpp)
 add_library(wf::golden_io ALIAS wf_golden_io)
 wf_warnings(wf_golden_io)
 target_include_directories(wf_golden_io PUBLIC ${PROJECT_SOURCE_DIR})

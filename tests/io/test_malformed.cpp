@@ -1,0 +1,161 @@
+// Readers fed truncated, garbled, non-numeric, NaN, out-of-range and oversized input fail cleanly with
+// a FormatError that names the line and the column; random mutations never crash them.
+#include "golden/io/belt_csv.hpp"
+#include "golden/io/capsule_csv.hpp"
+#include "golden/io/format_error.hpp"
+#include "golden/io/track_csv.hpp"
+#include "golden/io/truth_csv.hpp"
+#include "tests/io/temp_dir.hpp"
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+namespace wf::golden::io {
+namespace {
+
+const std::string kBeltHead = "mag_0_x,mag_0_y,mag_0_z,optic_0_dx,optic_0_dy\n";
+const std::string kBeltRow = "1.5,-2,3,4,5\n";
+const std::string kCapsuleHead =
+    "timer_hi,timer_lo,optic_0_dy,optic_0_dx,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,mag_y,mag_z\n";
+const std::string kCapsuleRow = "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n";
+
+struct Case {
+  std::string name;
+  std::string text;
+  std::size_t line;    // expected FormatError line
+  std::string column;  // expected column ("" = whole row or file)
+};
+
+using Reader = std::function<void(const std::filesystem::path&, const ReadOptions&)>;
+
+void expect_error(const Reader& read, const Case& c, const ReadOptions& opt = {}) {
+  wf::test::TempDir dir;
+  wf::test::spit(dir / "f.csv", c.text);
+  try {
+    read(dir / "f.csv", opt);
+    ADD_FAILURE() << c.name << ": accepted";
+  } catch (const FormatError& e) {
+    EXPECT_EQ(e.line(), c.line) << c.name << ": " << e.what();
+    EXPECT_EQ(e.column(), c.column) << c.name << ": " << e.what();
+    EXPECT_NE(std::string(e.what()).find("f.csv"), std::string::npos) << c.name;
+  }
+}
+
+const Reader kBelt = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_belt_csv(p, o); };
+const Reader kCapsule = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_capsule_csv(p, o); };
+const Reader kTruth = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_truth_csv(p, o); };
+const Reader kTrack = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_track_csv(p, o); };
+
+TEST(Malformed, BeltCases) {
+  const std::vector<Case> cases = {
+      {"empty file", "", 0, ""},
+      {"header only is fine but wrong name", "mag_0_x,mag_0_y,mag_0_q,optic_0_dx,optic_0_dy\n", 1, "mag_0_z"},
+      {"odd optic columns", "mag_0_x,mag_0_y,mag_0_z,optic_0_dx\n", 1, ""},
+      {"truncated last line", kBeltHead + kBeltRow + "1.5,-2,3", 3, ""},
+      {"missing field", kBeltHead + kBeltRow + "1.5,-2,3,4\n", 3, "optic_0_dy"},
+      {"extra field", kBeltHead + "1.5,-2,3,4,5,6\n", 2, ""},
+      {"non-numeric", kBeltHead + "1.5,abc,3,4,5\n", 2, "mag_0_y"},
+      {"trailing garbage", kBeltHead + "1.5,2x,3,4,5\n", 2, "mag_0_y"},
+      {"NaN", kBeltHead + "nan,2,3,4,5\n", 2, "mag_0_x"},
+      {"inf", kBeltHead + "1,-inf,3,4,5\n", 2, "mag_0_y"},
+      {"huge exponent", kBeltHead + "1,2,1e999,4,5\n", 2, "mag_0_z"},
+      {"empty field", kBeltHead + "1,,3,4,5\n", 2, "mag_0_y"},
+      {"int8 overflow", kBeltHead + "1,2,3,128,5\n", 2, "optic_0_dx"},
+      {"int8 underflow", kBeltHead + "1,2,3,4,-129\n", 2, "optic_0_dy"},
+      {"fractional count", kBeltHead + "1,2,3,4.5,5\n", 2, "optic_0_dx"},
+      {"empty line", kBeltHead + kBeltRow + "\n" + kBeltRow, 3, ""},
+      {"binary garbage", kBeltHead + std::string("1,2,\x00\xff\x01,4,5\n", 13), 2, "mag_0_z"},
+      {"plus sign", kBeltHead + "+1,2,3,4,5\n", 2, "mag_0_x"},
+      {"space", kBeltHead + "1, 2,3,4,5\n", 2, "mag_0_y"},
+      {"semicolons", "mag_0_x;mag_0_y;mag_0_z;optic_0_dx;optic_0_dy\n", 1, "mag_0_x"},
+  };
+  for (const auto& c : cases) expect_error(kBelt, c);
+}
+
+TEST(Malformed, CapsuleCases) {
+  const std::vector<Case> cases = {
+      {"too few columns", "timer_hi,timer_lo\n", 0, ""},
+      {"wrong header", "timer_lo,timer_hi,optic_0_dy,optic_0_dx,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,"
+                       "mag_y,mag_z\n", 1, "timer_hi"},
+      {"timer byte > 255", kCapsuleHead + "256,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "timer_hi"},
+      {"negative timer byte", kCapsuleHead + "1,-2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "timer_lo"},
+      {"camera > int8", kCapsuleHead + "1,2,0,200,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "optic_0_dx"},
+      {"accel beyond int16", kCapsuleHead + "1,2,0,7,20,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "accel_x"},
+      {"gyro beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,-4.5,-0.01,20,0,-40\n", 2, "gyro_y"},
+      {"mag beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-4916\n", 2, "mag_z"},
+      {"NaN", kCapsuleHead + kCapsuleRow + "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,NaN,0,-40\n", 3, "mag_x"},
+      {"truncated", kCapsuleHead + kCapsuleRow.substr(0, 20), 2, ""},
+  };
+  for (const auto& c : cases) expect_error(kCapsule, c);
+}
+
+TEST(Malformed, TruthAndTrackCases) {
+  expect_error(kTruth, {"wrong header", "t_s,x\n", 1, "arc_length_mm"});
+  expect_error(kTrack, {"wrong header", "t_s,x_mm,y_mm,z_mm,hx,hy\n", 1, "hz"});
+  expect_error(kTrack, {"NaN", "t_s,x_mm,y_mm,z_mm,hx,hy,hz\n0,1,2,nan,1,0,0\n", 2, "z_mm"});
+  expect_error(kTrack, {"bad alpha", "t_s,x_mm,y_mm,z_mm,hx,hy,hz,alpha\n0,1,2,3,1,0,0,x\n", 2, "alpha"});
+  std::string truth = "t_s,arc_length_mm,path_length_mm,lumen_x_mm,lumen_y_mm,lumen_z_mm,body_x_mm,body_y_mm,"
+                      "body_z_mm,belt_x_mm,belt_y_mm,belt_z_mm,qw,qx,qy,qz,hx,hy,hz,mx_Am2,my_Am2,mz_Am2,"
+                      "gut_moving,belt_moving\n";
+  expect_error(kTruth, {"flag 2", truth + "0,0,0,0,0,0,0,0,0,0,0,0,1,0,0,0,1,0,0,1,0,0,2,0\n", 2, "gut_moving"});
+}
+
+TEST(Malformed, OversizedLinesAndFiles) {
+  ReadOptions opt;
+  opt.max_line_bytes = 100;
+  expect_error(kBelt, {"long line", kBeltHead + kBeltRow + std::string(5000, '1') + "\n", 3, ""}, opt);
+  expect_error(kBelt, {"long line without newline", kBeltHead + std::string(3'000'000, '1'), 2, ""}, opt);
+  expect_error(kBelt, {"long header", std::string(200, 'm') + "\n", 1, ""}, opt);
+  ReadOptions small;
+  small.max_file_bytes = 1000;
+  std::string big = kBeltHead;
+  while (big.size() < 2000) big += kBeltRow;
+  expect_error(kBelt, {"big file", big, 0, ""}, small);
+}
+
+TEST(Malformed, MissingFileIsAnIoError) {
+  EXPECT_THROW(read_belt_csv("/nonexistent/belt.csv"), IoError);
+  EXPECT_THROW(read_capsule_csv("/"), IoError);
+}
+
+// Random byte mutations of valid files: every outcome is either a parse or a FormatError.
+TEST(Malformed, RandomMutationsNeverCrash) {
+  wf::test::TempDir dir;
+  std::mt19937 rng(20221213);
+  const std::vector<std::pair<std::string, Reader>> seeds = {
+      {kBeltHead + kBeltRow + kBeltRow, kBelt},
+      {kCapsuleHead + kCapsuleRow + kCapsuleRow, kCapsule},
+      {"t_s,x_mm,y_mm,z_mm,hx,hy,hz,alpha\n0,1,2,3,1,0,0,0.5\n0.02,1,2,3,1,0,0,\n", kTrack},
+  };
+  const std::string alphabet = "0123456789.,-+eE\n\r naif\x00\xff";
+  int accepted = 0;
+  int rejected = 0;
+  for (int iter = 0; iter < 3000; ++iter) {
+    const auto& [seed, read] = seeds[static_cast<std::size_t>(iter) % seeds.size()];
+    std::string text = seed;
+    const int edits = 1 + static_cast<int>(rng() % 4);
+    for (int e = 0; e < edits && !text.empty(); ++e) {
+      const std::size_t at = rng() % text.size();
+      const char ch = alphabet[rng() % alphabet.size()];
+      switch (rng() % 3) {
+        case 0: text[at] = ch; break;
+        case 1: text.insert(text.begin() + static_cast<long>(at), ch); break;
+        default: text.erase(at, 1 + rng() % 8); break;
+      }
+    }
+    wf::test::spit(dir / "m.csv", text);
+    try {
+      read(dir / "m.csv", ReadOptions{});
+      ++accepted;
+    } catch (const FormatError&) {
+      ++rejected;
+    }
+  }
+  EXPECT_GT(rejected, 0);
+  EXPECT_GT(accepted, 0);
+}
+
+}  // namespace
+}  // namespace wf::golden::io
