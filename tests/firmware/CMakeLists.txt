@@ -1,2 +1,4 @@
 # tests/firmware: protocol, firmware over fake HALs, host stream decoding, capture/replay over a pty.
 wf_add_gtest(NAME test_fw_protocol SOURCES test_fw_protocol.cpp LIBS wf_fw_protocol LABELS unit)
+wf_add_gtest(NAME test_fw_firmware SOURCES test_fw_firmware.cpp
+             LIBS wf_fw_capsule wf_fw_belt wf_fw_sim wf_fw_host LABELS unit)
