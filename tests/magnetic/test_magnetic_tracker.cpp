@@ -1,0 +1,153 @@
+// The fix policy (PSO / LM / fallback, averaging, interval) and broken-magnetometer handling.
+#include "golden/magnetic/health.hpp"
+#include "golden/magnetic/settings.hpp"
+#include "golden/magnetic/tracker.hpp"
+#include "tests/magnetic/synthetic.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace wf::golden::magnetic {
+namespace {
+
+using testing::angle_deg;
+using testing::synth_fields;
+
+constexpr double kDt = 0.02;
+
+// The magnet moving along a line over the belt at `speed` m/s, h along the motion.
+MagnetPose line_pose(double t, double speed) {
+  return MagnetPose{Vec3(0.01 + speed * t, 0.04, 0.06), Vec3(1, 0.2, 0.05).normalized(), dipole_constant_Tm3(1.0)};
+}
+
+std::vector<BeltSample> line_run(double seconds, double speed, double noise_T = 0.0) {
+  const auto sensors = thesis_sensor_positions_m();
+  SplitMix64 rng(4);
+  std::vector<BeltSample> belt;
+  for (int k = 0; k * kDt < seconds; ++k) {
+    BeltSample b;
+    b.t_s = k * kDt;
+    b.b_T = synth_fields(sensors, line_pose(b.t_s, speed));
+    for (auto& v : b.b_T) v += noise_T * Vec3(rng.uniform() - 0.5, rng.uniform() - 0.5, rng.uniform() - 0.5);
+    belt.push_back(b);
+  }
+  return belt;
+}
+
+TEST(Tracker, PolicyScheduleAndNoiseFreeAccuracy) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  const auto belt = line_run(12.0, 0.0);  // stationary: every window averages to the exact field
+  TrackerStats st;
+  std::vector<std::string> warnings;
+  const auto fixes = localize_magnetic(belt, s, &warnings, &st);
+  // First fix after 5 samples, then one every 100 ms (5 samples): 600 samples -> 120 fixes.
+  ASSERT_EQ(fixes.size(), 120u);
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(fixes[0].source, FixSource::kPso);
+  EXPECT_NEAR(fixes[1].t_s - fixes[0].t_s, 0.1, 1e-9);
+  EXPECT_NEAR(fixes[0].t_s, 2 * kDt, 1e-12);  // mean time of samples 0..4
+  // PSO, then max_opt_cycle (50) LM fixes, then PSO again: fixes 0, 51, 102 are PSO.
+  EXPECT_EQ(st.pso_runs, 3);
+  EXPECT_EQ(fixes[51].source, FixSource::kPso);
+  EXPECT_EQ(fixes[50].source, FixSource::kLm);
+  EXPECT_EQ(st.lm_failures, 0);
+  for (const auto& f : fixes) {
+    EXPECT_LT((f.pose.p_m - line_pose(0, 0).p_m).norm(), 1e-4);
+    EXPECT_LT(angle_deg(f.pose.h, line_pose(0, 0).h), 0.1);
+  }
+}
+
+TEST(Tracker, MovingMagnetIsTrackedWithLm) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  const double speed = 0.02;  // 2 cm/s
+  const auto belt = line_run(4.0, speed, 0.2e-6);
+  TrackerStats st;
+  const auto fixes = localize_magnetic(belt, s, nullptr, &st);
+  EXPECT_EQ(st.lm_failures, 0);
+  for (const auto& f : fixes) {
+    // The average of 5 samples of a linear motion is the pose at their mean time (up to the field's curvature).
+    EXPECT_LT((f.pose.p_m - line_pose(f.t_s, speed).p_m).norm(), 0.5e-3) << f.t_s;
+  }
+}
+
+TEST(Tracker, FailedLmFallsBackToPso) {
+  MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(2.0, 0.0);
+  // The magnet jumps 6 cm at t = 1 s: LM from the old fix fails the jump check and PSO takes over.
+  const auto sensors = thesis_sensor_positions_m();
+  MagnetPose moved = line_pose(0, 0);
+  moved.p_m += Vec3(0.06, 0.02, 0.0);
+  for (auto& b : belt)
+    if (b.t_s >= 1.0) b.b_T = synth_fields(sensors, moved);
+  TrackerStats st;
+  const auto fixes = localize_magnetic(belt, s, nullptr, &st);
+  EXPECT_GE(st.lm_failures, 1);
+  bool saw_fallback = false;
+  for (const auto& f : fixes) saw_fallback = saw_fallback || f.source == FixSource::kPsoFallback;
+  EXPECT_TRUE(saw_fallback);
+  EXPECT_LT((fixes.back().pose.p_m - moved.p_m).norm(), 1e-4);
+}
+
+TEST(Health, StuckSaturatedAndMissingSensorsAreExcludedWithAWarning) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(3.0, 0.01, 0.3e-6);
+  for (std::size_t k = 0; k < belt.size(); ++k) {
+    belt[k].b_T[2] = belt[0].b_T[2];                            // sensor 2 stuck from the start
+    if (k >= 50) belt[k].b_T[6] = Vec3(1.6e-3, -2e-5, 3e-5);    // sensor 6 saturated from t = 1 s
+    if (k >= 100) belt[k].b_T[8] = Vec3::Zero();                // sensor 8 dead from t = 2 s
+  }
+  std::vector<std::string> warnings;
+  const auto fixes = localize_magnetic(belt, s, &warnings, nullptr);
+  auto has = [&](const std::string& what) {
+    for (const auto& w : warnings)
+      if (w.find(what) != std::string::npos) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("magnetometer 2: stuck, excluded"));
+  EXPECT_TRUE(has("magnetometer 6: saturated, excluded"));
+  EXPECT_TRUE(has("magnetometer 8: missing, excluded"));
+  ASSERT_FALSE(fixes.empty());
+  EXPECT_EQ(fixes.back().active_sensors, 6);
+  for (const auto& f : fixes)
+    if (f.t_s > 1.0) {
+      EXPECT_LT((f.pose.p_m - line_pose(f.t_s, 0.01).p_m).norm(), 1e-3) << f.t_s;
+    }
+}
+
+TEST(Health, AStaticSceneIsNotStuck) {
+  SensorHealth h(9, 1.6e-3, HealthSettings{});
+  BeltSample b;
+  b.b_T = synth_fields(thesis_sensor_positions_m(), line_pose(0, 0));
+  std::vector<std::string> w;
+  for (std::size_t k = 0; k < 100; ++k) h.update(b, k, &w);
+  EXPECT_TRUE(w.empty());
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(h.fault(i), SensorFault::kNone);
+}
+
+TEST(Health, TooFewSensorsSkipsTheFix) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(0.5, 0.0);
+  for (auto& b : belt) b.b_T.resize(3);  // only 3 magnetometers in the file
+  std::vector<std::string> warnings;
+  TrackerStats st;
+  EXPECT_TRUE(localize_magnetic(belt, s, &warnings, &st).empty());
+  EXPECT_GT(st.skipped, 0);
+  EXPECT_FALSE(warnings.empty());
+}
+
+TEST(Health, NonFiniteInputIsRejectedWithItsLine) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(1.0, 0.0);
+  belt[7].b_T[4].y() = std::nan("");
+  try {
+    localize_magnetic(belt, s, nullptr, nullptr);
+    FAIL() << "expected NonFiniteInput";
+  } catch (const NonFiniteInput& e) {
+    EXPECT_NE(std::string(e.what()).find("belt sample 7 (belt.csv line 9): mag_4_y is not finite"), std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace wf::golden::magnetic
