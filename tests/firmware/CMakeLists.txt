@@ -2,3 +2,6 @@
 wf_add_gtest(NAME test_fw_protocol SOURCES test_fw_protocol.cpp LIBS wf_fw_protocol LABELS unit)
 wf_add_gtest(NAME test_fw_firmware SOURCES test_fw_firmware.cpp
              LIBS wf_fw_capsule wf_fw_belt wf_fw_sim wf_fw_host LABELS unit)
+if(TARGET wf_fw_simavr)
+  wf_add_gtest(NAME test_fw_simavr SOURCES test_fw_simavr.cpp LIBS wf_fw_simavr LABELS unit)
+endif()
