@@ -1,0 +1,80 @@
+// `wcefuse simulate SCENARIO.toml -o RUN_DIR [--seed N]`: runs the simulated testbed and writes a run
+// directory (truth.csv, belt.csv, capsule.csv, scenario.toml, meta.json).
+#include "cli/command.hpp"
+#include "golden/io/run_dir.hpp"
+#include "golden/world/scenario.hpp"
+#include "golden/world/simulator.hpp"
+
+#include <fmt/core.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace {
+
+constexpr double kLongRunSamples = 100000.0;  // runs this long show progress even without a TTY
+constexpr int kBarWidth = 40;                 // characters of the progress bar
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string output;
+  std::optional<std::uint64_t> seed;
+  bool quiet = false;
+};
+
+/// A progress bar on stderr: redrawn in place on a TTY, one line per 10 % otherwise.
+wf::golden::ProgressFn make_progress(bool tty) {
+  auto last = std::make_shared<int>(-1);
+  return [tty, last](double f) {
+    const int percent = static_cast<int>(std::floor(f * 100.0));
+    if (tty) {
+      if (percent == *last) return;
+      const int filled = static_cast<int>(f * kBarWidth);
+      fmt::print(stderr, "\rsimulate [{:<{}}] {:3d}%", std::string(static_cast<std::size_t>(filled), '#'), kBarWidth,
+                 percent);
+      if (f >= 1.0) fmt::print(stderr, "\n");
+    } else {
+      if (percent / 10 == *last / 10) return;
+      fmt::print(stderr, "simulate: {:3d}%\n", percent / 10 * 10);
+    }
+    *last = percent;
+  };
+}
+
+void run_simulate(const SimulateOptions& o) {
+  wf::golden::Scenario sc;
+  try {
+    sc = wf::golden::load_scenario(o.scenario);
+  } catch (const wf::golden::ScenarioError& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  const std::uint64_t seed = o.seed.value_or(sc.info.seed);
+  const double samples = sc.info.duration_s * sc.info.sample_rate_hz;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  wf::golden::ProgressFn progress;
+  if (!o.quiet && (tty || samples >= kLongRunSamples)) progress = make_progress(tty);
+  const wf::golden::RunData run = wf::golden::simulate(sc, seed, progress);
+  wf::golden::io::write_run_directory(o.output, run);
+  if (!o.quiet) {
+    fmt::print("simulated '{}' (seed {}): {} samples -> {}\n", sc.info.name, seed, run.truth.size(), o.output);
+  }
+}
+
+void setup_simulate(CLI::App& app) {
+  auto opts = std::make_shared<SimulateOptions>();
+  auto* sub = app.add_subcommand("simulate", "Simulate a scenario on the virtual testbed and write a run directory");
+  sub->add_option("SCENARIO", opts->scenario, "scenario TOML file (see docs/testbed.md)")->required();
+  sub->add_option("-o,--output", opts->output, "run directory to write (created if needed)")->required();
+  sub->add_option("--seed", opts->seed, "random seed (default: [scenario] seed)");
+  sub->add_flag("-q,--quiet", opts->quiet, "no progress bar and no summary line");
+  sub->callback([opts] { run_simulate(*opts); });
+}
+
+}  // namespace
+
+WF_CLI_COMMAND("simulate", setup_simulate);
