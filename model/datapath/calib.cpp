@@ -1,0 +1,40 @@
+// Calibration; operation sequence: docs/model.md, "calib".
+#include "model/datapath/calib.hpp"
+
+#include "model/formats/cast.hpp"
+
+namespace wf::model {
+
+CalibSettings CalibSettings::from(const RegisterFile& r) {
+  CalibSettings s;
+  for (int i = 0; i < 3; ++i) {
+    s.acc_off[i] = r.get(static_cast<Reg>(static_cast<int>(Reg::AccOffX) + i));
+    s.gyro_off[i] = r.get(static_cast<Reg>(static_cast<int>(Reg::GyroOffX) + i));
+    s.mag_b[i] = r.get(static_cast<Reg>(static_cast<int>(Reg::MagOffX) + i));
+  }
+  for (int k = 0; k < 9; ++k) s.mag_s[k] = r.get(static_cast<Reg>(static_cast<int>(Reg::MagS00) + k));
+  return s;
+}
+
+CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::array<std::int64_t, 3>& gyro,
+                          const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status) {
+  constexpr int kOffF = fmts::ImuOffset::F;
+  static_assert(fmts::ImuCal::F == kOffF && fmts::ImuRaw::F == 0);
+  CalibOut out;
+  for (int i = 0; i < 3; ++i) {
+    // raw - offset is exact in ImuCal (one more integer bit than either operand): never clips.
+    out.acc[i] = cast<fmts::ImuCal, kOffF>(i128{acc[i]} * (i128{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
+    out.gyro[i] = cast<fmts::ImuCal, kOffF>(i128{gyro[i]} * (i128{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
+  }
+  constexpr int kSF = fmts::MagScale::F;
+  constexpr int kBShift = kSF - fmts::MagOffset::F;
+  static_assert(kBShift >= 0);
+  for (int i = 0; i < 3; ++i) {
+    i128 sum = i128{s.mag_b[i]} * (i128{1} << kBShift);
+    for (int j = 0; j < 3; ++j) sum += i128{s.mag_s[3 * i + j]} * mag[j];
+    out.mag[i] = cast<fmts::MagCal, kSF>(sum, status, sticky::SatCalib);  // eq 3.3
+  }
+  return out;
+}
+
+}  // namespace wf::model

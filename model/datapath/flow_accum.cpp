@@ -1,0 +1,36 @@
+// Flow accumulation; operation sequence: docs/model.md, "flow_accum".
+#include "model/datapath/flow_accum.hpp"
+
+#include "model/formats/cast.hpp"
+
+namespace wf::model {
+
+FlowSettings FlowSettings::from(const RegisterFile& r) {
+  return {r.get(Reg::SqualMin), r.get(Reg::CamMask), r.get(Reg::DxCoefR)};
+}
+
+FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSettings& s, std::uint32_t& status) {
+  FlowOut out;
+  std::int64_t sum = 0;  // CountSum: |sum| <= 4 * 128, exact
+  for (int c = 0; c < kCameras; ++c) {
+    if (((s.cam_mask >> c) & 1) != 0 && cams[c].squal >= s.squal_min) {
+      sum += cams[c].dx;
+      ++out.n_contact;
+    }
+  }
+  if (out.n_contact > 0) {
+    // D_mx = (sum * (1/n)) * dx_coef: the mean in CountMean (never clips: |mean| <= 128), then metres.
+    const std::int64_t mean =
+        cast<fmts::CountMean, fmts::Recip::F>(i128{sum} * kRecip[out.n_contact], status, sticky::SatFlow);
+    out.d_mx = cast<fmts::Dmx, fmts::CountMean::F + fmts::DxCoef::F>(i128{mean} * s.dx_coef, status,
+                                                                       sticky::SatFlow);
+  }
+  const std::int64_t mag = out.d_mx < 0 ? -out.d_mx : out.d_mx;
+  constexpr int kAlign = fmts::Dmx::F - fmts::Dist::F;  // Dmx has the finer LSB
+  static_assert(kAlign >= 0);
+  dist_ = cast<fmts::Dist, fmts::Dmx::F>(i128{dist_} * (i128{1} << kAlign) + mag, status, sticky::SatFlow);
+  out.dist = dist_;
+  return out;
+}
+
+}  // namespace wf::model

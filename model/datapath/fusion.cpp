@@ -1,0 +1,81 @@
+// Complementary fusion; operation sequence: docs/model.md, "fusion".
+#include "model/datapath/fusion.hpp"
+
+#include "model/datapath/normalize.hpp"
+#include "model/formats/cast.hpp"
+
+namespace wf::model {
+
+namespace {
+constexpr int kPosF = fmts::Pos::F;
+constexpr int kFixShift = kPosF - fmts::FixPos::F;  // FixPos -> Pos is an exact left shift
+static_assert(kFixShift >= 0);
+}  // namespace
+
+FusionSettings FusionSettings::from(const RegisterFile& r) {
+  return {r.get(Reg::DirSource),   r.get(Reg::FuseEnable), r.get(Reg::AlphaMin),
+          r.get(Reg::AlphaMax),    r.get(Reg::AlphaSlopeR),
+          {r.get(Reg::StartX), r.get(Reg::StartY), r.get(Reg::StartZ)}};
+}
+
+void FusionBlock::reset(const FusionSettings& s) {
+  for (int i = 0; i < 3; ++i) pos_[i] = s.start[i] * (std::int64_t{1} << kFixShift);
+  dir_ = {};
+  have_dir_ = false;
+  have_fix_ = false;
+}
+
+FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>& heading, const ChipInput& in,
+                            const FusionSettings& s, std::uint32_t& status) {
+  FusionOut out;
+  const bool fix = in.fix_valid != 0;
+  // 1. Latch the host moment direction.
+  if (fix) {
+    const auto n = normalize<3>(in.fix_moment);
+    if (n.zero) {
+      status |= sticky::ZeroNorm;
+    } else {
+      dir_ = n.v;
+      have_dir_ = true;
+    }
+  }
+  // 2. Direction of travel and step D = D_mx * dir (eq 3.5 / 5.11).
+  const std::array<std::int64_t, 3> zero{};
+  const std::array<std::int64_t, 3>& dir = s.dir_source == 0 ? heading : (have_dir_ ? dir_ : zero);
+  std::array<std::int64_t, 3> pred{};
+  for (int i = 0; i < 3; ++i) {
+    const std::int64_t d =
+        cast<fmts::Pos, fmts::Dmx::F + fmts::Unit::F>(i128{d_mx} * dir[i], status, sticky::SatFusion);
+    pred[i] = cast<fmts::Pos, kPosF>(i128{pos_[i]} + d, status, sticky::SatFusion);  // P_prev + D (eq 3.6)
+  }
+  // 3. alpha = min(alpha_min + slope * |D_mx|, alpha_max).
+  const std::int64_t mag = d_mx < 0 ? -d_mx : d_mx;
+  const std::int64_t ramp =
+      cast<fmts::Alpha, fmts::AlphaSlope::F + fmts::Dmx::F>(i128{s.alpha_slope} * mag, status, sticky::SatFusion);
+  std::int64_t alpha = cast<fmts::Alpha, fmts::Alpha::F>(i128{s.alpha_min} + ramp, status, sticky::SatFusion);
+  if (alpha > s.alpha_max) alpha = s.alpha_max;
+  out.alpha = alpha;
+  // 4. Fuse: P = pred + alpha * (P_mag - pred); the first fix is taken as the position.
+  if (s.fuse_enable != 0 && fix) {
+    out.fix_used = true;
+    for (int i = 0; i < 3; ++i) {
+      const i128 p_mag = i128{in.fix_pos[i]} * (i128{1} << kFixShift);
+      if (!have_fix_) {
+        pos_[i] = static_cast<std::int64_t>(p_mag);
+        continue;
+      }
+      const std::int64_t innov = cast<fmts::Innov, kPosF>(p_mag - pred[i], status, sticky::SatFusion);
+      constexpr int kProdF = fmts::Alpha::F + fmts::Innov::F;
+      const i128 sum = i128{pred[i]} * (i128{1} << (kProdF - kPosF)) + i128{alpha} * innov;
+      pos_[i] = cast<fmts::Pos, kProdF>(sum, status, sticky::SatFusion);
+    }
+    have_fix_ = true;
+  } else {
+    pos_ = pred;
+  }
+  out.pos = pos_;
+  out.have_direction = have_dir_;
+  return out;
+}
+
+}  // namespace wf::model

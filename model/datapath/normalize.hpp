@@ -1,0 +1,51 @@
+#pragma once
+// Bit-level inverse square root and vector normalization (DESIGN §6 "nonlinear operations").
+// Algorithm (docs/model.md, "Normalization"): argument scaled by an even power of two into [1/4, 1)
+// (IsqrtMant, 26 bits, rounded half up, saturated below 1), 24-entry seed table on its top 5 bits, three Newton steps
+// y <- y * (3 - m*y^2) / 2 in IsqrtY with half-up rounding after every product.
+// Error bound, proven exhaustively over every IsqrtMant value (tests/model/test_normalize.cpp):
+//   |y * sqrt(m) - 1| <= kIsqrtRelErrorBound.
+#include "model/formats/cast.hpp"
+
+#include <array>
+#include <cstdint>
+
+namespace wf::model {
+
+/// Seed table, entry k for m in [(k+8)/32, (k+9)/32): round(2^14 * 2 / (sqrt(lo) + sqrt(hi))), IsqrtSeed.
+inline constexpr std::array<std::uint16_t, 24> kIsqrtSeeds = {
+    31803, 30080, 28610, 27337, 26220, 25229, 24343, 23544, 22819, 22157, 21550, 20990,
+    20472, 19990, 19540, 19120, 18726, 18355, 18005, 17674, 17362, 17065, 16783, 16514};
+/// Number of seed-table index bits taken from the top of IsqrtMant.
+inline constexpr int kIsqrtSeedBits = 5;
+/// Table index = top kIsqrtSeedBits of the mantissa minus this (the mantissa is >= 1/4).
+inline constexpr unsigned kIsqrtSeedFirst = 8;
+/// Newton iterations after the seed.
+inline constexpr int kIsqrtNewtonSteps = 3;
+/// Proven bound on the relative error of isqrt_mant (exhaustive test).
+inline constexpr double kIsqrtRelErrorBound = 4.0e-9;
+/// Bound on | |normalize(v)| - 1 |: argument rounding to IsqrtMant (2^-25 relative at m = 1/4, halved
+/// by the square root: 1.5e-8) plus kIsqrtRelErrorBound plus the Unit roundings.
+inline constexpr double kNormalizeMagnitudeBound = 2.0e-8;
+/// Bound on each component's error against v/|v| (magnitude bound plus half-LSB roundings of Unit).
+inline constexpr double kNormalizeErrorBound = 2.2e-8;
+
+/// Inverse square root of a mantissa m = mant * 2^-24 in [1/4, 1): returns y ~ 1/sqrt(m), IsqrtY raw.
+std::int64_t isqrt_mant(std::uint32_t mant);
+
+/// Result of normalize(): unit vector (Unit raw) and whether the input was the zero vector.
+template <int N>
+struct Normalized {
+  std::array<std::int64_t, N> v{};  ///< v / |v| in Unit (all zero when `zero`)
+  bool zero = false;                ///< the input was the zero vector
+};
+
+/// Normalizes an integer vector (any common scale; every |v_i| < 2^31): returns v/|v| in Unit.
+/// The zero vector returns zeros with `zero` set; the caller decides what that means.
+template <int N>
+Normalized<N> normalize(const std::array<std::int64_t, N>& v);
+
+extern template Normalized<3> normalize<3>(const std::array<std::int64_t, 3>& v);
+extern template Normalized<4> normalize<4>(const std::array<std::int64_t, 4>& v);
+
+}  // namespace wf::model

@@ -1,0 +1,117 @@
+#pragma once
+// Every fixed-point format, register and status bit of the capsule datapath, generated from the single
+// definitions in formats.def, registers.def and status.def (DESIGN §6). Standard library only.
+#include <cstdint>
+
+namespace wf::model {
+
+/// Quantization mode of a cast (SystemC names): TRN floors, RND rounds half up, RND_CONV half to even.
+enum class Quant : std::uint8_t { TRN, RND, RND_CONV };
+/// Overflow mode of a cast (SystemC names). SAT clips to [min, max]; SAT_SYM to [-max, max].
+enum class Ovf : std::uint8_t { SAT, SAT_SYM, WRAP };
+
+/// One fixed-point format, sc_fixed<W, I, Q, O> (or sc_ufixed when not signed).
+struct FormatInfo {
+  const char* name;   ///< name used in the model, the SV package and the docs
+  int w;              ///< total bits
+  int i;              ///< integer bits, sign included (may be negative or exceed w)
+  bool is_signed;     ///< two's complement when true
+  Quant quant;        ///< rounding applied when bits are dropped
+  Ovf ovf;            ///< behaviour when the value does not fit
+  const char* unit;   ///< physical unit of the real value
+  const char* what;   ///< which quantity it carries
+  /// Fraction bits: real value = raw * 2^-f.
+  constexpr int f() const { return w - i; }
+  /// Largest raw value.
+  constexpr std::int64_t max_raw() const {
+    return is_signed ? (std::int64_t{1} << (w - 1)) - 1 : (std::int64_t{1} << w) - 1;
+  }
+  /// Smallest raw value (SAT; SAT_SYM uses -max_raw()).
+  constexpr std::int64_t min_raw() const {
+    if (!is_signed) return 0;
+    return ovf == Ovf::SAT_SYM ? -max_raw() : -(std::int64_t{1} << (w - 1));
+  }
+};
+
+/// One type per format, carrying its FormatInfo at compile time: fmts::Quat::info, fmts::Quat::F ...
+namespace fmts {
+#define WF_FORMAT(N, W, I, S, Q, O, U, D)                                               \
+  struct N {                                                                            \
+    static constexpr FormatInfo info{#N, W, I, S != 0, Quant::Q, Ovf::O, U, D};         \
+    static constexpr int F = (W) - (I);                                                 \
+  };
+#include "model/formats/formats.def"
+#undef WF_FORMAT
+}  // namespace fmts
+
+/// All formats, in definition order (for the SV generator, the docs and the record).
+inline constexpr FormatInfo kFormats[] = {
+#define WF_FORMAT(N, W, I, S, Q, O, U, D) fmts::N::info,
+#include "model/formats/formats.def"
+#undef WF_FORMAT
+};
+
+/// Register addresses of the datapath (registers.def order).
+enum class Reg : std::uint8_t {
+#define WF_REG(N, FMT, RST, LO, HI, D) N,
+#include "model/formats/registers.def"
+#undef WF_REG
+  Count
+};
+
+/// Number of registers.
+inline constexpr int kRegCount = static_cast<int>(Reg::Count);
+
+/// One register's description: format, reset value and legal range in real units.
+struct RegInfo {
+  const char* name;          ///< register name (SV: RegAddr<name>)
+  const FormatInfo* format;  ///< its fixed-point format
+  double reset;              ///< reset value, real units
+  double lo;                 ///< smallest legal value (-1e30: the format's minimum)
+  double hi;                 ///< largest legal value (1e30: the format's maximum)
+  const char* what;          ///< meaning and unit
+};
+
+/// All registers, indexed by Reg.
+inline constexpr RegInfo kRegs[] = {
+#define WF_REG(N, FMT, RST, LO, HI, D) {#N, &fmts::FMT::info, RST, LO, HI, D},
+#include "model/formats/registers.def"
+#undef WF_REG
+};
+
+/// Sticky status bits (status.def).
+namespace sticky {
+#define WF_STICKY(N, B, D) inline constexpr std::uint32_t N = 1u << (B);
+#define WF_LIVE(N, B, D)
+#include "model/formats/status.def"
+#undef WF_STICKY
+#undef WF_LIVE
+}  // namespace sticky
+
+/// Live (per-sample) flag bits (status.def).
+namespace live {
+#define WF_STICKY(N, B, D)
+#define WF_LIVE(N, B, D) inline constexpr std::uint32_t N = 1u << (B);
+#include "model/formats/status.def"
+#undef WF_STICKY
+#undef WF_LIVE
+}  // namespace live
+
+/// One status bit's description (for the SV generator and the docs).
+struct BitInfo {
+  const char* name;  ///< bit name
+  int bit;           ///< bit position
+  bool sticky;       ///< sticky status (true) or live flag (false)
+  const char* what;  ///< meaning
+};
+
+/// All status bits.
+inline constexpr BitInfo kBits[] = {
+#define WF_STICKY(N, B, D) {#N, B, true, D},
+#define WF_LIVE(N, B, D) {#N, B, false, D},
+#include "model/formats/status.def"
+#undef WF_STICKY
+#undef WF_LIVE
+};
+
+}  // namespace wf::model

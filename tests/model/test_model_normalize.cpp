@@ -1,0 +1,45 @@
+// Normalization of random vectors against v/|v|; the zero vector.
+#include "model/datapath/normalize.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace wf::model {
+namespace {
+
+TEST(ModelNormalize, RandomVectorsWithinBound) {
+  std::mt19937_64 rng(11);
+  double worst = 0.0;
+  for (int k = 0; k < 300000; ++k) {
+    const int bits = 1 + static_cast<int>(rng() % 31);
+    std::uniform_int_distribution<std::int64_t> d(-(std::int64_t{1} << bits) + 1, (std::int64_t{1} << bits) - 1);
+    const std::array<std::int64_t, 3> v = {d(rng), d(rng), d(rng)};
+    const auto n = normalize<3>(v);
+    const double len = std::sqrt(double(v[0]) * v[0] + double(v[1]) * v[1] + double(v[2]) * v[2]);
+    if (len == 0.0) {
+      ASSERT_TRUE(n.zero);
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      const double e = std::fabs(std::ldexp(double(n.v[i]), -fmts::Unit::F) - v[i] / len);
+      worst = std::max(worst, e);
+    }
+  }
+  std::printf("normalize worst component error %.3e (bound %.1e)\n", worst, kNormalizeErrorBound);
+  EXPECT_LE(worst, kNormalizeErrorBound);
+}
+
+TEST(ModelNormalize, ExtremeAndZeroVectors) {
+  const auto z = normalize<4>({0, 0, 0, 0});
+  EXPECT_TRUE(z.zero);
+  const std::int64_t m = -(std::int64_t{1} << 31);
+  const auto big = normalize<4>({m, m, m, m});
+  for (const std::int64_t c : big.v) EXPECT_NEAR(std::ldexp(double(c), -30), -0.5, 1e-8);
+  const auto one = normalize<3>({1, 0, 0});
+  EXPECT_NEAR(std::ldexp(double(one.v[0]), -30), 1.0, 1e-8);
+}
+
+}  // namespace
+}  // namespace wf::model
