@@ -14,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <memory>
 
 namespace wf::golden::io {
@@ -101,17 +102,24 @@ std::string io_version() { return WF_IO_VERSION; }
 
 void write_run_directory(const fs::path& dir, const RunData& run) {
   fs::create_directories(dir);
+  // The three big files are independent: format and hash them on parallel threads (output is the same).
+  using Digests = std::vector<std::pair<const char*, std::string>>;
+  auto truth = std::async(std::launch::async, [&] { return Digests{{kTruth, write_truth_csv(dir / kTruth, run.truth)}}; });
+  auto belt = std::async(std::launch::async, [&] {
+    if (run.belt.empty()) return Digests{};
+    return Digests{{kBelt, write_belt_csv(dir / kBelt, run.belt)}, {kBeltExt, write_belt_ext_csv(dir / kBeltExt, run.belt)}};
+  });
+  Digests capsule;
+  if (!run.capsule.empty()) {
+    capsule = {{kCapsule, write_capsule_csv(dir / kCapsule, run.capsule, run.imu_scale)},
+               {kCapsuleExt, write_capsule_ext_csv(dir / kCapsuleExt, run.capsule)}};
+  }
   json files = json::object();
   const auto add = [&](const char* name, const std::string& sha) { files[name] = file_entry(dir, name, sha); };
-  add(kTruth, write_truth_csv(dir / kTruth, run.truth));
-  if (!run.belt.empty()) {
-    add(kBelt, write_belt_csv(dir / kBelt, run.belt));
-    add(kBeltExt, write_belt_ext_csv(dir / kBeltExt, run.belt));
+  for (auto* part : {&truth, &belt}) {
+    for (const auto& [name, sha] : part->get()) add(name, sha);
   }
-  if (!run.capsule.empty()) {
-    add(kCapsule, write_capsule_csv(dir / kCapsule, run.capsule, run.imu_scale));
-    add(kCapsuleExt, write_capsule_ext_csv(dir / kCapsuleExt, run.capsule));
-  }
+  for (const auto& [name, sha] : capsule) add(name, sha);
   add(kScenario, write_text(dir / kScenario, run.scenario_toml));
 
   const auto delivered = std::count_if(run.capsule.begin(), run.capsule.end(),

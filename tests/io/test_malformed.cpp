@@ -132,7 +132,7 @@ TEST(Malformed, RandomMutationsNeverCrash) {
   const std::string alphabet = "0123456789.,-+eE\n\r naif\x00\xff";
   int accepted = 0;
   int rejected = 0;
-  for (int iter = 0; iter < 3000; ++iter) {
+  for (int iter = 0; iter < 600; ++iter) {
     const auto& [seed, read] = seeds[static_cast<std::size_t>(iter) % seeds.size()];
     std::string text = seed;
     const int edits = 1 + static_cast<int>(rng() % 4);

@@ -1,6 +1,7 @@
 // SHA-256 against the FIPS 180-4 / NIST example vectors.
 #include "golden/io/sha256.hpp"
 
+#include "golden/io/detail/sha256_compress.hpp"
 #include "golden/io/format_error.hpp"
 
 #include "tests/io/temp_dir.hpp"
@@ -35,6 +36,17 @@ TEST(Sha256, File) {
   wf::test::spit(dir / "f", "abc");
   EXPECT_EQ(sha256_file(dir / "f"), sha256_hex("abc"));
   EXPECT_THROW(sha256_file(dir / "missing"), IoError);
+}
+
+TEST(Sha256, HardwareRoundsEqualPortable) {
+  if (!detail::sha256_hw_available()) GTEST_SKIP() << "no x86 SHA extensions on this CPU";
+  std::vector<std::uint8_t> data(64 * 37);
+  for (std::size_t i = 0; i < data.size(); ++i) data[i] = static_cast<std::uint8_t>(i * 131 + (i >> 7));
+  detail::Sha256State a = {1, 2, 3, 4, 5, 6, 7, 0xffffffffu};
+  detail::Sha256State b = a;
+  detail::sha256_compress_portable(a, data.data(), 37);
+  detail::sha256_compress_hw(b, data.data(), 37);
+  EXPECT_EQ(a, b);
 }
 
 }  // namespace
