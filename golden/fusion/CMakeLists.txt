@@ -6,3 +6,9 @@ wf_warnings(wf_golden_fusion)
 target_include_directories(wf_golden_fusion PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(wf_golden_fusion PUBLIC wf_golden_magnetic wf_golden_core Eigen3::Eigen)
 wf_cli_uses(wf_golden_fusion)
+
+# The localizer registration needs golden/config and golden/localize (added after this folder).
+if(EXISTS ${PROJECT_SOURCE_DIR}/golden/localize/CMakeLists.txt AND EXISTS ${PROJECT_SOURCE_DIR}/golden/config/CMakeLists.txt)
+  target_sources(wf_golden_fusion PRIVATE register.cpp)
+  target_link_libraries(wf_golden_fusion PUBLIC wf_golden_localize wf_golden_config)
+endif()
