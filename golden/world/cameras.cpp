@@ -14,6 +14,8 @@ Cameras::Cameras(const CameraSettings& s, Rng& rng)
     : s_(s),
       acc_x_(static_cast<std::size_t>(s.count), 0.0),
       acc_y_(static_cast<std::size_t>(s.count), 0.0),
+      last_noise_x_(static_cast<std::size_t>(s.count), 0.0),
+      last_noise_y_(static_cast<std::size_t>(s.count), 0.0),
       contact_(static_cast<std::size_t>(s.count), false) {
   for (int i = 0; i < s.count; ++i) scale_.push_back(1.0 + s.scale_bias + rng.normal(s.scale_error_rms));
 }
@@ -48,9 +50,14 @@ void Cameras::sample(const CameraInput& in, Rng& noise, std::vector<CameraReport
     CameraReport rep;
     if (tracking) {
       // The wall moves by -axial relative to the camera; the chip reports the capsule's motion (+x).
-      acc_x_[i] += in.axial_m * scale_[i] * (1.0 - slip) / s_.count_m + noise.normal(s_.noise_counts_rms);
+      // Position noise is white: the increment carries its difference, so it does not drift.
+      const double nx = noise.normal(s_.noise_counts_rms);
+      const double ny = noise.normal(s_.noise_counts_rms);
+      acc_x_[i] += in.axial_m * scale_[i] * (1.0 - slip) / s_.count_m + nx - last_noise_x_[i];
       // Rolling by +roll moves the wall by -r*roll along the camera's y (x cross outward normal).
-      acc_y_[i] += -r * in.roll_rad * scale_[i] * (1.0 - slip) / s_.count_m + noise.normal(s_.noise_counts_rms);
+      acc_y_[i] += -r * in.roll_rad * scale_[i] * (1.0 - slip) / s_.count_m + ny - last_noise_y_[i];
+      last_noise_x_[i] = nx;
+      last_noise_y_[i] = ny;
       const double squal = std::round(s_.squal_contact + noise.normal(s_.squal_rms));
       rep.squal = static_cast<std::uint8_t>(std::clamp(squal, 1.0, 255.0));
     } else {

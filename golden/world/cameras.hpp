@@ -22,7 +22,7 @@ struct CameraSettings {
   double clip_counts = 127.0;        ///< int8 report limit; the rest of the motion is lost
   double max_speed_mps = 0.30;       ///< above this the image correlation fails and counts are lost
   double focus_gap_m = 1.0e-3;       ///< the wall must be closer than this to be tracked (soft tissue closes small gaps)
-  double noise_counts_rms = 0.2;     ///< count noise while tracking
+  double noise_counts_rms = 0.2;     ///< position noise while tracking, counts (white, does not drift)
   double out_of_contact_noise_counts_rms = 0.7;  ///< spurious counts from an out-of-focus view
   double squal_contact = 80.0;       ///< mean surface quality in contact (0..255)
   double squal_rms = 10.0;           ///< its variation
@@ -56,6 +56,8 @@ class Cameras {
   std::vector<double> scale_;
   std::vector<double> acc_x_;
   std::vector<double> acc_y_;
+  std::vector<double> last_noise_x_;
+  std::vector<double> last_noise_y_;
   std::vector<bool> contact_;
 };
 

@@ -1,5 +1,5 @@
 // Arc-length parametrized centre lines. Lines, fillet arcs and helices are exact; splines use a
-// per-segment arc-length table (chord sums over kSplineTableSteps sub-steps).
+// Gauss-Legendre arc-length table per segment, inverted by Newton steps.
 #include "golden/world/path.hpp"
 
 #include <algorithm>
@@ -10,7 +10,8 @@
 namespace wf::golden {
 namespace {
 
-constexpr int kSplineTableSteps = 256;   // sub-steps per spline segment for the arc-length table
+constexpr int kSplineTableSteps = 64;    // sub-steps per spline segment for the arc-length table
+constexpr int kNewtonSteps = 2;          // Newton steps inverting the arc length (quadratic convergence)
 constexpr double kMinLength = 1e-9;      // m; shorter legs are degenerate
 
 /// One piece of a piecewise path, starting at arc length s0.
@@ -41,6 +42,19 @@ Vec3 catmull_rom_derivative(const Piece& c, double x) {
                 3.0 * (-c.a + 3.0 * c.u - 3.0 * c.v + c.w) * x2);
 }
 
+/// Arc length of a spline piece between parameters x0 and x1 (5-point Gauss-Legendre).
+double spline_arc(const Piece& c, double x0, double x1) {
+  static constexpr double kNodes[5] = {-0.9061798459386640, -0.5384693101056831, 0.0, 0.5384693101056831,
+                                       0.9061798459386640};
+  static constexpr double kWeights[5] = {0.2369268850561891, 0.4786286704993665, 0.5688888888888889,
+                                         0.4786286704993665, 0.2369268850561891};
+  const double half = 0.5 * (x1 - x0);
+  const double mid = 0.5 * (x1 + x0);
+  double sum = 0.0;
+  for (int i = 0; i < 5; ++i) sum += kWeights[i] * catmull_rom_derivative(c, mid + half * kNodes[i]).norm();
+  return sum * half;
+}
+
 PathPoint eval_piece(const Piece& c, double ds) {
   PathPoint out;
   switch (c.kind) {
@@ -63,8 +77,15 @@ PathPoint eval_piece(const Piece& c, double ds) {
                                                    c.table.size() - 1);
       const double l0 = c.table[j - 1];
       const double l1 = c.table[j];
+      const double x0 = static_cast<double>(j - 1) / kSplineTableSteps;
       const double frac = l1 > l0 ? std::clamp((ds - l0) / (l1 - l0), 0.0, 1.0) : 0.0;
-      const double x = (static_cast<double>(j - 1) + frac) / kSplineTableSteps;
+      double x = x0 + frac / kSplineTableSteps;
+      // Newton on arc(x0, x) = ds - l0: exact arc-length parametrization, not a piecewise-linear one.
+      for (int k = 0; k < kNewtonSteps; ++k) {
+        const double speed = catmull_rom_derivative(c, x).norm();
+        if (speed <= 0.0) break;
+        x -= (spline_arc(c, x0, x) - (ds - l0)) / speed;
+      }
       out.p = catmull_rom(c, x);
       out.t = catmull_rom_derivative(c, x).normalized();
       break;
@@ -164,11 +185,10 @@ std::vector<Piece> spline_pieces(const std::vector<Vec3>& pts) {
     c.w = q[i + 2];
     c.table.resize(kSplineTableSteps + 1);
     c.table[0] = 0.0;
-    Vec3 prev = catmull_rom(c, 0.0);
     for (int j = 1; j <= kSplineTableSteps; ++j) {
-      const Vec3 cur = catmull_rom(c, static_cast<double>(j) / kSplineTableSteps);
-      c.table[static_cast<std::size_t>(j)] = c.table[static_cast<std::size_t>(j - 1)] + (cur - prev).norm();
-      prev = cur;
+      const double x0 = static_cast<double>(j - 1) / kSplineTableSteps;
+      const double x1 = static_cast<double>(j) / kSplineTableSteps;
+      c.table[static_cast<std::size_t>(j)] = c.table[static_cast<std::size_t>(j - 1)] + spline_arc(c, x0, x1);
     }
     c.len = c.table.back();
     if (c.len < kMinLength) throw std::invalid_argument("spline has repeated points");
