@@ -1,11 +1,16 @@
 // The simulator: deterministic per seed, truth consistent with the path, disturbances in the right frames.
+#include "golden/io/run_dir.hpp"
 #include "golden/world/scenario.hpp"
 #include "golden/world/simulator.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 namespace wf::golden {
 namespace {
@@ -65,6 +70,30 @@ TEST(Simulator, SameSeedIdenticalDifferentSeedDiffers) {
   EXPECT_EQ(a.seed, 11U);
   EXPECT_EQ(a.scenario_name, "l_shape");
   EXPECT_EQ(a.scenario_toml, sc.source_text);
+}
+
+std::string file_bytes(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Simulator, SameSeedGivesByteIdenticalRunDirectories) {
+  const Scenario sc = load("peristalsis_150mm");
+  const auto dir = std::filesystem::temp_directory_path() / ("wf_world_test_identical_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  io::write_run_directory(dir / "a", simulate(sc, 5));
+  io::write_run_directory(dir / "b", simulate(sc, 5));
+  io::write_run_directory(dir / "c", simulate(sc, 6));
+  for (const char* f : {"truth.csv", "belt.csv", "capsule.csv", "scenario.toml", "meta.json"}) {
+    const std::string a = file_bytes(dir / "a" / f);
+    EXPECT_FALSE(a.empty()) << f;
+    EXPECT_EQ(a, file_bytes(dir / "b" / f)) << f;
+  }
+  EXPECT_NE(file_bytes(dir / "a" / "belt.csv"), file_bytes(dir / "c" / "belt.csv"));
+  EXPECT_EQ(file_bytes(dir / "a" / "scenario.toml"), sc.source_text);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Simulator, TruthIsConsistentWithPathArcLength) {
