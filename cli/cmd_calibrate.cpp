@@ -1,0 +1,85 @@
+// `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and
+// the belt's offset equalizer from a calibration run (scenario calib_rotation).
+#include "cli/command.hpp"
+#include "golden/config/load.hpp"
+#include "golden/io/run_dir.hpp"
+#include "golden/method1/calibration.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <memory>
+
+namespace {
+
+struct CalibrateArgs {
+  std::string run_dir;
+  std::string output = "calibration.toml";
+  std::string config;
+  double field_uT = 0.0;
+  std::size_t belt_samples = 50;
+};
+
+void run_calibrate(const CalibrateArgs& a) {
+  wf::golden::Config config;
+  try {
+    config = wf::golden::load_config(a.config, "");
+  } catch (const wf::golden::ConfigError& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  wf::golden::io::ReadOptions read;
+  read.sample_period_s = config.belt.sample_period_s;
+  read.capsule_timer_hz = config.capsule.timer_hz;
+  wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+  if (run.capsule.empty() && run.belt.empty())
+    throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv to calibrate from");
+  if (a.belt_samples == 0) run.belt.clear();
+  wf::golden::method1::EllipsoidFit fit;
+  wf::golden::CalibrationSettings cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
+  if (a.belt_samples > 0) cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(run.belt, a.belt_samples);
+
+  std::ofstream out(a.output, std::ios::binary);
+  if (!out) throw wf::cli::UserError("cannot write " + a.output);
+  out << wf::golden::calibration_to_toml(cal);
+  if (!out) throw wf::cli::UserError("error writing " + a.output);
+
+  if (!run.capsule.empty()) {
+    if (fit.ok) {
+      fmt::print("IMU magnetometer (eq 3.3), {} samples: |corrected| = {:.3f} uT, RMS residual {:.3f} uT\n",
+                 run.capsule.size(), fit.radius, fit.rms_residual);
+      for (int r = 0; r < 3; ++r)
+        fmt::print("  S[{}] = [{:9.6f} {:9.6f} {:9.6f}]   b[{}] = {:9.3f} uT\n", r, fit.S(r, 0), fit.S(r, 1),
+                   fit.S(r, 2), r, fit.b(r));
+    } else {
+      fmt::print("IMU magnetometer: the samples do not span an ellipsoid (is it a rotation sweep?); "
+                 "S = identity, b = 0 written\n");
+    }
+    fmt::print("gyro bias [{:.4f}, {:.4f}, {:.4f}] deg/s\n", cal.imu_gyro_bias_dps[0], cal.imu_gyro_bias_dps[1],
+               cal.imu_gyro_bias_dps[2]);
+  }
+  if (!cal.belt_offsets_uT.empty())
+    fmt::print("belt offset equalizer: {} sensors from {} samples\n", cal.belt_offsets_uT.size(),
+               std::min(a.belt_samples, run.belt.size()));
+  fmt::print("wrote {}\n", a.output);
+}
+
+void setup_calibrate(CLI::App& app) {
+  auto args = std::make_shared<CalibrateArgs>();
+  auto* sub = app.add_subcommand("calibrate", "Fit magnetometer S and b (eq 3.3), gyro bias and belt offsets");
+  sub->add_option("run_dir", args->run_dir, "Run directory of a calibration run (calib_rotation)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("-o,--output", args->output, "Calibration file to write (TOML, [calibration])");
+  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml")->check(CLI::ExistingFile);
+  sub->add_option("--field-uT", args->field_uT,
+                  "Local geomagnetic magnitude, uT: scales S so |corrected| equals it (default: det S = 1)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--belt-samples", args->belt_samples,
+                  "Belt samples (no magnet near) for the offset equalizer; 0 = none")
+      ->check(CLI::NonNegativeNumber);
+  sub->callback([args] { run_calibrate(*args); });
+}
+
+}  // namespace
+
+WF_CLI_COMMAND("calibrate", setup_calibrate);

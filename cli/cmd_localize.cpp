@@ -1,0 +1,115 @@
+// `wcefuse localize RUN_DIR --method M [--arith A] [--config FILE] [--calibration FILE] [-o FILE]`:
+// runs a registered localization method on a run directory and writes its track.
+#include "cli/command.hpp"
+#include "cli/localizers.hpp"
+#include "golden/config/load.hpp"
+#include "golden/io/run_dir.hpp"
+#include "golden/io/track_csv.hpp"
+#include "golden/localize/registry.hpp"
+
+#include <fmt/core.h>
+
+#include <filesystem>
+#include <memory>
+
+// The list of methods lives in cli/localizers.cpp; the CLI build compiles only cmd_*.cpp, so it is
+// compiled here (see the note in that file).
+#include "cli/localizers.cpp"  // NOLINT(bugprone-suspicious-include)
+
+namespace {
+
+struct LocalizeArgs {
+  std::string run_dir;
+  std::string method;
+  std::string arith = "float";
+  std::string config;
+  std::string calibration;
+  std::string output;
+  bool quiet = false;
+};
+
+/// "odometry-imu/float, magnetic/float, ..." for error messages.
+std::string available_methods() {
+  std::string out;
+  for (const auto& e : wf::golden::registered_localizers()) {
+    if (!out.empty()) out += ", ";
+    out += e.method + " (" + e.arith + ")";
+  }
+  return out.empty() ? "none" : out;
+}
+
+/// Length of the polyline through the track, m.
+double track_length_m(const std::vector<wf::golden::TrackSample>& track) {
+  double len = 0.0;
+  for (std::size_t i = 1; i < track.size(); ++i) len += (track[i].p_m - track[i - 1].p_m).norm();
+  return len;
+}
+
+void run_localize(const LocalizeArgs& a) {
+  wf::cli::register_all_localizers();
+  const auto* entry = wf::golden::find_localizer(a.method, a.arith);
+  if (!entry)
+    throw wf::cli::UserError("no method '" + a.method + "' with --arith " + a.arith + "; available: " +
+                             available_methods());
+  wf::golden::Config config;
+  try {
+    config = wf::golden::load_config(a.config, a.calibration);
+  } catch (const wf::golden::ConfigError& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  wf::golden::io::ReadOptions read;
+  read.sample_period_s = config.belt.sample_period_s;
+  read.capsule_timer_hz = config.capsule.timer_hz;
+  const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+
+  wf::golden::LocalizeOptions options;
+  options.method = a.method;
+  options.arith = a.arith;
+  options.run_dir = a.run_dir;
+  options.quiet = a.quiet;
+  const auto track = entry->fn(run, config, options);
+
+  const std::filesystem::path out =
+      a.output.empty() ? std::filesystem::path(a.run_dir) / wf::golden::io::track_file_name(a.method, a.arith)
+                       : std::filesystem::path(a.output);
+  wf::golden::io::write_track_csv(out, track);
+  if (track.empty()) {
+    fmt::print("{} {}: no samples; wrote {}\n", a.method, a.arith, out.string());
+    return;
+  }
+  const auto& first = track.front();
+  const auto& last = track.back();
+  constexpr double kMmPerM = 1000.0;
+  fmt::print("{} ({}): {} samples, {:.2f} s\n", a.method, a.arith, track.size(), last.t_s - first.t_s);
+  fmt::print("  start  [{:.2f}, {:.2f}, {:.2f}] mm\n", first.p_m.x() * kMmPerM, first.p_m.y() * kMmPerM,
+             first.p_m.z() * kMmPerM);
+  fmt::print("  end    [{:.2f}, {:.2f}, {:.2f}] mm\n", last.p_m.x() * kMmPerM, last.p_m.y() * kMmPerM,
+             last.p_m.z() * kMmPerM);
+  fmt::print("  path length {:.2f} mm, net displacement {:.2f} mm\n", track_length_m(track) * kMmPerM,
+             (last.p_m - first.p_m).norm() * kMmPerM);
+  fmt::print("  wrote {}\n", out.string());
+}
+
+void setup_localize(CLI::App& app) {
+  auto args = std::make_shared<LocalizeArgs>();
+  auto* sub = app.add_subcommand("localize", "Localize the capsule in a run directory with one method");
+  sub->add_option("run_dir", args->run_dir, "Run directory (from `wcefuse simulate`, or a thesis-layout "
+                                            "capsule.csv / belt.csv alone)")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--method,-m", args->method, "Method: odometry-imu, magnetic, magnetofuse, odometry-mag, ...")
+      ->required();
+  sub->add_option("--arith", args->arith, "Arithmetic: float (golden), fixed (bit-accurate model), rtl")
+      ->check(CLI::IsMember({"float", "fixed", "rtl"}));
+  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml (docs/config.md)")
+      ->check(CLI::ExistingFile);
+  sub->add_option("--calibration", args->calibration, "Calibration file from `wcefuse calibrate`")
+      ->check(CLI::ExistingFile);
+  sub->add_option("-o,--output", args->output, "Track file (default RUN_DIR/track_<method>_<arith>.csv)");
+  sub->add_flag("--quiet,-q", args->quiet, "No progress output");
+  sub->callback([args] { run_localize(*args); });
+}
+
+}  // namespace
+
+WF_CLI_COMMAND("localize", setup_localize);

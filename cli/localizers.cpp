@@ -1,0 +1,25 @@
+// The one list of localization methods known to `wcefuse localize`. To add a method: give your library a
+// function `void wf::golden::register_<name>_localizers()` that calls wf::golden::register_localizer(...)
+// (golden/localize/registry.hpp), link the library into the CLI (wf_cli_uses), and add one include and
+// one call below. Explicit calls, not static initializers: the linker drops unreferenced objects of
+// static libraries, and with them their initializers.
+//
+// Build note: cli/CMakeLists.txt compiles only cli/cmd_*.cpp, so cmd_localize.cpp includes this file
+// (once). If cli/CMakeLists.txt ever lists localizers.cpp itself, drop that include.
+#include "cli/localizers.hpp"
+
+#include "golden/fusion/register.hpp"
+#include "golden/method1/register.hpp"
+
+namespace wf::cli {
+
+void register_all_localizers() {
+  static const bool done = [] {
+    wf::golden::register_method1_localizers();
+    wf::golden::register_method2_localizers();
+    return true;
+  }();
+  (void)done;
+}
+
+}  // namespace wf::cli

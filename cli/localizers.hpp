@@ -1,0 +1,9 @@
+#pragma once
+// Registration of every localization method with golden/localize (cli/localizers.cpp).
+
+namespace wf::cli {
+
+/// Calls each method library's registration function once (idempotent).
+void register_all_localizers();
+
+}  // namespace wf::cli

@@ -1,0 +1,163 @@
+// Configuration: thesis.toml equals the struct defaults, has every key of both methods, and a wrong
+// key, type or value is an error naming file, line and key.
+#include "golden/config/load.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+namespace wf::golden {
+namespace {
+
+/// The message of the ConfigError that `fn` throws ("" if none).
+template <class F>
+std::string error_of(F fn) {
+  try {
+    fn();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, ThesisTomlEqualsStructDefaults) {
+  const Config file = default_config();
+  const Config code;
+  EXPECT_EQ(file.fusion.alpha_min, code.fusion.alpha_min);
+  EXPECT_EQ(file.fusion.alpha_max, code.fusion.alpha_max);
+  EXPECT_EQ(file.fusion.disp_alpha_max, code.fusion.disp_alpha_max);
+  EXPECT_EQ(file.fusion.dx_coef, code.fusion.dx_coef);
+  EXPECT_EQ(file.belt.sensor_positions_cm, code.belt.sensor_positions_cm);
+  EXPECT_EQ(file.belt.sample_period_s, code.belt.sample_period_s);
+  EXPECT_EQ(file.magnet.moment_Am2, code.magnet.moment_Am2);
+  EXPECT_EQ(file.optimizer.pso_c1, code.optimizer.pso_c1);
+  EXPECT_EQ(file.optimizer.pso_c2, code.optimizer.pso_c2);
+  EXPECT_EQ(file.optimizer.pso_w, code.optimizer.pso_w);
+  EXPECT_EQ(file.optimizer.pso_particles, code.optimizer.pso_particles);
+  EXPECT_EQ(file.optimizer.pso_iterations, code.optimizer.pso_iterations);
+  EXPECT_EQ(file.optimizer.bounds_lower, code.optimizer.bounds_lower);
+  EXPECT_EQ(file.optimizer.bounds_upper, code.optimizer.bounds_upper);
+  EXPECT_EQ(file.optimizer.max_opt_cycle, code.optimizer.max_opt_cycle);
+  EXPECT_EQ(file.optimizer.opt_avg_sample_num, code.optimizer.opt_avg_sample_num);
+  EXPECT_EQ(file.optimizer.update_loc_interval_ms, code.optimizer.update_loc_interval_ms);
+  EXPECT_EQ(file.capsule.optic_sensor_num, code.capsule.optic_sensor_num);
+  EXPECT_EQ(file.capsule.timer_hz, code.capsule.timer_hz);
+  EXPECT_EQ(file.capsule.sample_period_s, code.capsule.sample_period_s);
+  EXPECT_EQ(file.capsule.imu_long_axis, code.capsule.imu_long_axis);
+  EXPECT_EQ(file.ahrs.algorithm, code.ahrs.algorithm);
+  EXPECT_EQ(file.ahrs.gain, code.ahrs.gain);
+  EXPECT_EQ(file.ahrs.initial_gain, code.ahrs.initial_gain);
+  EXPECT_EQ(file.ahrs.initialisation_period_s, code.ahrs.initialisation_period_s);
+  EXPECT_EQ(file.ahrs.gyroscope_range_dps, code.ahrs.gyroscope_range_dps);
+  EXPECT_EQ(file.ahrs.acceleration_rejection_deg, code.ahrs.acceleration_rejection_deg);
+  EXPECT_EQ(file.ahrs.magnetic_rejection_deg, code.ahrs.magnetic_rejection_deg);
+  EXPECT_EQ(file.ahrs.recovery_trigger_period_s, code.ahrs.recovery_trigger_period_s);
+  EXPECT_EQ(file.ahrs.madgwick_beta, code.ahrs.madgwick_beta);
+  EXPECT_EQ(file.odometry.min_squal, code.odometry.min_squal);
+  EXPECT_EQ(file.odometry.combine, code.odometry.combine);
+  EXPECT_EQ(file.odometry.start_position_mm, code.odometry.start_position_mm);
+  EXPECT_EQ(file.odometry.frame_yaw_deg, code.odometry.frame_yaw_deg);
+  EXPECT_EQ(file.calibration.imu_mag_s, code.calibration.imu_mag_s);
+  EXPECT_EQ(file.calibration.imu_mag_b_uT, code.calibration.imu_mag_b_uT);
+  EXPECT_EQ(file.calibration.imu_gyro_bias_dps, code.calibration.imu_gyro_bias_dps);
+  EXPECT_EQ(file.calibration.belt_offsets_uT, code.calibration.belt_offsets_uT);
+}
+
+TEST(Config, ThesisValuesOfFig512) {
+  const Config c = default_config();
+  EXPECT_EQ(c.fusion.alpha_min, 0.01);
+  EXPECT_EQ(c.fusion.alpha_max, 0.1);
+  EXPECT_EQ(c.fusion.disp_alpha_max, 70);
+  EXPECT_EQ(c.fusion.dx_coef, 0.0035);
+  ASSERT_EQ(c.belt.sensor_positions_cm.size(), 9u);
+  EXPECT_EQ(c.belt.sensor_positions_cm[0], (Triple{10, 10, 0}));
+  EXPECT_EQ(c.belt.sensor_positions_cm[8], (Triple{0, 0, 0}));
+  EXPECT_EQ(c.optimizer.pso_particles, 150);
+  EXPECT_EQ(c.optimizer.bounds_lower[0], -3);
+  EXPECT_EQ(c.optimizer.bounds_upper[5], 1);
+  EXPECT_EQ(c.optimizer.update_loc_interval_ms, 100);
+}
+
+TEST(Config, CheckedInFileMatchesCompiledText) {
+  std::ifstream in("golden/config/thesis.toml");
+  ASSERT_TRUE(in) << "tests run from the repository root";
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(text, std::string(thesis_toml_text()));
+}
+
+TEST(Config, PartialOverride) {
+  Config c = default_config();
+  apply_config_text(c, "[ahrs]\ngain = 0.25\nalgorithm = \"madgwick\"\n[fusion]\ndx_coef = 0.004\n", "o.toml");
+  EXPECT_EQ(c.ahrs.gain, 0.25);
+  EXPECT_EQ(c.ahrs.algorithm, "madgwick");
+  EXPECT_EQ(c.fusion.dx_coef, 0.004);
+  EXPECT_EQ(c.fusion.alpha_max, 0.1);  // untouched
+}
+
+TEST(Config, UnknownKeyNamesFileLineAndKey) {
+  Config c;
+  const std::string e = error_of([&] { apply_config_text(c, "[fusion]\nalpha_min = 0.1\nalpha_mni = 2\n", "x.toml"); });
+  EXPECT_NE(e.find("x.toml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("alpha_mni"), std::string::npos) << e;
+  EXPECT_EQ(c.fusion.alpha_min, Config{}.fusion.alpha_min);  // nothing applied on error
+}
+
+TEST(Config, UnknownSection) {
+  Config c;
+  const std::string e = error_of([&] { apply_config_text(c, "\n[fuson]\nalpha_min = 0.1\n", "y.toml"); });
+  EXPECT_NE(e.find("y.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("fuson"), std::string::npos) << e;
+}
+
+TEST(Config, WrongTypeNamesFileLineAndKey) {
+  Config c;
+  std::string e = error_of([&] { apply_config_text(c, "[optimizer]\n\npso_particles = 1.5\n", "z.toml"); });
+  EXPECT_NE(e.find("z.toml:3"), std::string::npos) << e;
+  EXPECT_NE(e.find("pso_particles"), std::string::npos) << e;
+  e = error_of([&] { apply_config_text(c, "[belt]\nsensor_positions_cm = [[1, 2], [3, 4, 5]]\n", "z.toml"); });
+  EXPECT_NE(e.find("sensor_positions_cm[0]"), std::string::npos) << e;
+  e = error_of([&] { apply_config_text(c, "[ahrs]\ngain = \"high\"\n", "z.toml"); });
+  EXPECT_NE(e.find("z.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("gain"), std::string::npos) << e;
+}
+
+TEST(Config, BadValueNamesKey) {
+  Config c;
+  std::string e = error_of([&] { apply_config_text(c, "[fusion]\ndx_coef = -1\n", "v.toml"); });
+  EXPECT_NE(e.find("v.toml:2"), std::string::npos) << e;
+  EXPECT_NE(e.find("dx_coef"), std::string::npos) << e;
+  e = error_of([&] { apply_config_text(c, "[ahrs]\nalgorithm = \"kalman\"\n", "v.toml"); });
+  EXPECT_NE(e.find("algorithm"), std::string::npos) << e;
+  e = error_of([&] { apply_config_text(c, "[capsule]\ntimer_hz = nan\n", "v.toml"); });
+  EXPECT_NE(e.find("timer_hz"), std::string::npos) << e;
+}
+
+TEST(Config, SyntaxErrorNamesLine) {
+  Config c;
+  const std::string e = error_of([&] { apply_config_text(c, "[fusion]\nalpha_min = = 1\n", "s.toml"); });
+  EXPECT_NE(e.find("s.toml:2"), std::string::npos) << e;
+}
+
+TEST(Config, MissingFile) {
+  Config c;
+  const std::string e = error_of([&] { apply_config_file(c, "/nonexistent/cfg.toml"); });
+  EXPECT_NE(e.find("/nonexistent/cfg.toml"), std::string::npos) << e;
+}
+
+TEST(Config, CalibrationRoundTrip) {
+  CalibrationSettings cal;
+  cal.imu_mag_s = {{{1.1, 0.01, -0.02}, {0.01, 0.95, 0.003}, {-0.02, 0.003, 1.0 / 3.0}}};
+  cal.imu_mag_b_uT = {12.5, -3.25, 40.125};
+  cal.imu_gyro_bias_dps = {0.1, -0.2, 0.3};
+  cal.belt_offsets_uT = {{1, 2, 3}, {4, 5, 6}};
+  Config c;
+  apply_config_text(c, calibration_to_toml(cal), "cal.toml");
+  EXPECT_EQ(c.calibration.imu_mag_s, cal.imu_mag_s);
+  EXPECT_EQ(c.calibration.imu_mag_b_uT, cal.imu_mag_b_uT);
+  EXPECT_EQ(c.calibration.imu_gyro_bias_dps, cal.imu_gyro_bias_dps);
+  EXPECT_EQ(c.calibration.belt_offsets_uT, cal.belt_offsets_uT);
+}
+
+}  // namespace
+}  // namespace wf::golden

@@ -1,0 +1,102 @@
+// Calibration: the ellipsoid fit recovers the distortion (S, b of eq 3.3) from a rotation sweep; the
+// belt offset equalizer and the gyro bias.
+#include "golden/method1/calibration.hpp"
+#include "golden/method1/heading.hpp"
+#include "tests/method1/synthetic_imu.hpp"
+
+#include <gtest/gtest.h>
+
+namespace wf::golden {
+namespace {
+
+/// A rotation sweep: the sensor tumbles about a slowly changing axis for 60 s.
+RunData sweep(const test::SyntheticWorld& w) {
+  return test::synthesize(w, 3000, [](std::size_t i) {
+    test::MotionSample m;
+    const double t = static_cast<double>(i) * 0.02;
+    const Vec3 axis = Vec3(std::sin(0.31 * t), std::cos(0.17 * t), std::sin(0.05 * t + 1)).normalized();
+    m.q = method1::normalised(method1::multiply(method1::axis_angle(Vec3::UnitZ(), 0.9 * t),
+                                                method1::axis_angle(axis, 1.3 * t)));
+    return m;
+  });
+}
+
+TEST(Calibration, EllipsoidFitRecoversSoftAndHardIron) {
+  test::SyntheticWorld w;
+  w.mag_noise_uT = 0.3;
+  w.mag_distortion << 1.10, 0.05, -0.02, 0.05, 0.92, 0.04, -0.02, 0.04, 1.03;  // symmetric soft iron
+  w.mag_offset_uT = Vec3(25, -12, 40);                                         // hard iron
+  const RunData run = sweep(w);
+  method1::EllipsoidFit fit;
+  const CalibrationSettings cal = method1::calibrate_run(run, w.field_uT, &fit);
+  ASSERT_TRUE(fit.ok);
+  // Truth: corrected = D^-1 (raw - o)  =>  S = D^-1, b = -D^-1 o.
+  const Eigen::Matrix3d S_true = w.mag_distortion.inverse();
+  const Vec3 b_true = -S_true * w.mag_offset_uT;
+  EXPECT_LT((fit.S - S_true).cwiseAbs().maxCoeff(), 0.005);  // tolerance: 0.5 % per element
+  EXPECT_LT((fit.b - b_true).norm(), 0.3);                   // tolerance: 0.3 uT
+  EXPECT_LT((fit.centre - w.mag_offset_uT).norm(), 0.3);
+  EXPECT_LT(fit.rms_residual, 0.5);
+  EXPECT_NEAR(cal.imu_mag_b_uT[0], fit.b.x(), 1e-12);
+  EXPECT_NEAR(cal.imu_mag_s[1][2], fit.S(1, 2), 1e-12);
+}
+
+TEST(Calibration, NonSymmetricDistortionRecoveredUpToRotation) {
+  // A general distortion D = R * P (rotation times symmetric): only P^-1 is observable from magnitudes;
+  // the fit must give corrected vectors of constant length and S^T S = (D D^T)^-1.
+  test::SyntheticWorld w;
+  const Eigen::Matrix3d P = (Eigen::Matrix3d() << 1.2, 0.1, 0, 0.1, 0.85, 0.05, 0, 0.05, 1.0).finished();
+  const Eigen::Matrix3d R = method1::to_eigen(method1::axis_angle(Vec3(1, 1, 0).normalized(), 0.2)).toRotationMatrix();
+  w.mag_distortion = R * P;
+  w.mag_offset_uT = Vec3(-30, 5, 10);
+  const RunData run = sweep(w);
+  method1::EllipsoidFit fit;
+  method1::calibrate_run(run, w.field_uT, &fit);
+  ASSERT_TRUE(fit.ok);
+  const Eigen::Matrix3d expected = (w.mag_distortion * w.mag_distortion.transpose()).inverse();
+  EXPECT_LT((fit.S.transpose() * fit.S - expected).cwiseAbs().maxCoeff(), 0.005);
+  EXPECT_LT((fit.centre - w.mag_offset_uT).norm(), 0.2);  // quantisation only (0.15 uT LSB)
+}
+
+TEST(Calibration, DegenerateInputIsNotOk) {
+  EXPECT_FALSE(method1::fit_ellipsoid({}).ok);
+  std::vector<Vec3> flat(100, Vec3(1, 2, 3));
+  EXPECT_FALSE(method1::fit_ellipsoid(flat).ok);
+}
+
+TEST(Calibration, UnitDeterminantWithoutFieldMagnitude) {
+  test::SyntheticWorld w;
+  w.mag_distortion = Eigen::Vector3d(1.2, 0.9, 1.0).asDiagonal();
+  const RunData run = sweep(w);
+  std::vector<Vec3> mag;
+  for (const auto& s : run.capsule) mag.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * 0.15);
+  const auto fit = method1::fit_ellipsoid(mag);
+  ASSERT_TRUE(fit.ok);
+  EXPECT_NEAR(fit.S.determinant(), 1.0, 1e-9);
+}
+
+TEST(Calibration, BeltOffsetEqualizerZeroesTheFirstSamples) {
+  std::vector<BeltSample> belt(80);
+  for (std::size_t i = 0; i < belt.size(); ++i)
+    for (int k = 0; k < 9; ++k)
+      belt[i].b_T.push_back(Vec3(10 + k, -20, 45 + (i % 2 ? 0.5 : -0.5)) * 1e-6);
+  const auto off = method1::belt_offset_equalizer(belt, 50);
+  ASSERT_EQ(off.size(), 9u);
+  EXPECT_NEAR(off[3][0], -13.0, 1e-9);
+  EXPECT_NEAR(off[3][1], 20.0, 1e-9);
+  EXPECT_NEAR(off[3][2], -45.0, 1e-9);
+}
+
+TEST(Calibration, GyroBiasFromStillStart) {
+  test::SyntheticWorld w;
+  w.gyro_bias_dps = Vec3(0.5, -1.0, 0.25);
+  w.gyro_noise_dps = 0.05;
+  const RunData run = test::synthesize(w, 200, [](std::size_t) { return test::MotionSample{}; });
+  const Triple b = method1::gyro_bias_from_still_start(run.capsule, run.imu_scale);
+  EXPECT_NEAR(b[0], 0.5, 0.02);
+  EXPECT_NEAR(b[1], -1.0, 0.02);
+  EXPECT_NEAR(b[2], 0.25, 0.02);
+}
+
+}  // namespace
+}  // namespace wf::golden
