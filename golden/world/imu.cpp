@@ -14,6 +14,14 @@ std::int16_t to_int16_code(double value, double lsb) {
   return static_cast<std::int16_t>(std::clamp(code, lo, hi));
 }
 
+Eigen::Matrix3d thesis_imu_mounting() {
+  Eigen::Matrix3d m;
+  m << 0.0, -1.0, 0.0,  //
+      0.0, 0.0, -1.0,   //
+      1.0, 0.0, 0.0;
+  return m;
+}
+
 namespace {
 Vec3 normal3(Rng& rng, double sigma) { return Vec3(rng.normal(sigma), rng.normal(sigma), rng.normal(sigma)); }
 constexpr double kInt16Span = 32768.0;  // codes per full scale
@@ -38,16 +46,19 @@ Imu::Imu(const ImuSettings& s, const Vec3& magnet_field_T, double sample_period_
     }
   }
   soft_iron_ = soft;
-  hard_iron_ = normal3(rng, s.mag_hard_iron_rms_T) + magnet_field_T;
+  hard_iron_ = normal3(rng, s.mag_hard_iron_rms_T) + s.mounting * magnet_field_T;
 }
 
 void Imu::sample(const ImuInput& in, Rng& noise, std::array<std::int16_t, 3>& accel,
                  std::array<std::int16_t, 3>& gyro, std::array<std::int16_t, 3>& mag) {
   const double bw = std::sqrt(s_.bandwidth_hz);
-  const Vec3 w = gyro_scale_.cwiseProduct(in.rate_rad_s) + gyro_bias_ + normal3(noise, s_.gyro_noise_density * bw);
-  const Vec3 a = accel_scale_.cwiseProduct(in.specific_force_mps2) + accel_bias_ +
+  const Vec3 rate = s_.mounting * in.rate_rad_s;
+  const Vec3 force = s_.mounting * in.specific_force_mps2;
+  const Vec3 field = s_.mounting * in.field_T;
+  const Vec3 w = gyro_scale_.cwiseProduct(rate) + gyro_bias_ + normal3(noise, s_.gyro_noise_density * bw);
+  const Vec3 a = accel_scale_.cwiseProduct(force) + accel_bias_ +
                  normal3(noise, s_.accel_noise_density * bw);
-  Vec3 m = soft_iron_ * in.field_T + hard_iron_ + normal3(noise, s_.mag_noise_rms_T);
+  Vec3 m = soft_iron_ * field + hard_iron_ + normal3(noise, s_.mag_noise_rms_T);
   for (int k = 0; k < 3; ++k) {
     const auto i = static_cast<std::size_t>(k);
     accel[i] = to_int16_code(a[k], scale_.accel_mps2_per_lsb);

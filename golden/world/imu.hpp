@@ -10,8 +10,14 @@
 
 namespace wf::golden {
 
+/// Rotation capsule frame -> IMU axes as mounted in the thesis capsule (Fig 3.13: at rest the
+/// accelerometer reads -g on y; eq 3.4 takes the heading as R(q)*z): IMU x = -capsule y,
+/// IMU y = -capsule z (down), IMU z = capsule x (the long axis).
+Eigen::Matrix3d thesis_imu_mounting();
+
 /// Settings of the IMU ([sensors.imu]). SI units.
 struct ImuSettings {
+  Eigen::Matrix3d mounting = thesis_imu_mounting();  ///< capsule frame -> IMU axes (v_imu = mounting * v_capsule)
   double accel_full_scale_g = 2.0;            ///< +-2, 4, 8 or 16 g
   double gyro_full_scale_dps = 250.0;         ///< +-250, 500, 1000 or 2000 deg/s
   double bandwidth_hz = 20.0;                 ///< DLPF noise bandwidth (DLPF_CFG = 4 at 50 Hz sampling)
@@ -30,7 +36,7 @@ struct ImuSettings {
   double gravity_mps2 = 9.80665;              ///< standard gravity; body frame gravity is -z
 };
 
-/// What the IMU sees at one instant, in the capsule frame.
+/// What the IMU sees at one instant, in the capsule frame (the IMU applies its mounting).
 struct ImuInput {
   Vec3 specific_force_mps2 = Vec3::Zero();  ///< acceleration minus gravity
   Vec3 rate_rad_s = Vec3::Zero();           ///< angular rate
@@ -48,7 +54,7 @@ class Imu {
               std::array<std::int16_t, 3>& mag);
   /// The scale of the raw codes at the configured full scales.
   const ImuScale& scale() const { return scale_; }
-  /// The total hard iron (board + magnet) in the capsule frame, T.
+  /// The total hard iron (board + magnet) in IMU axes, T.
   const Vec3& hard_iron() const { return hard_iron_; }
 
  private:

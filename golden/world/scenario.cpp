@@ -186,6 +186,8 @@ void read_imu(TomlReader r, ImuSettings& s) {
     }
     r.fail(key, "not a full scale the MPU-9250 offers");
   };
+  const std::string mounting = r.choice("mounting", "thesis", {"thesis", "aligned"});
+  s.mounting = mounting == "thesis" ? thesis_imu_mounting() : Eigen::Matrix3d::Identity();
   s.accel_full_scale_g = pick("accel_full_scale_g", s.accel_full_scale_g, {2.0, 4.0, 8.0, 16.0});
   s.gyro_full_scale_dps = pick("gyro_full_scale_dps", s.gyro_full_scale_dps, {250.0, 500.0, 1000.0, 2000.0});
   s.bandwidth_hz = r.number("bandwidth_hz", s.bandwidth_hz, 0.1, 4000.0);

@@ -81,6 +81,7 @@ TEST(BeltMagnetometers, QuantizesToLsbAndSaturates) {
 
 TEST(Imu, GyroAndAccelNoiseRmsAreTheConfiguredOnes) {
   ImuSettings s;
+  s.mounting = Eigen::Matrix3d::Identity();
   s.gyro_bias_walk = 0.0;
   s.gyro_full_scale_dps = 250.0;
   Rng rng(3);
@@ -111,6 +112,13 @@ TEST(Imu, GyroAndAccelNoiseRmsAreTheConfiguredOnes) {
                                   imu.scale().accel_mps2_per_lsb / std::sqrt(12.0));
   EXPECT_NEAR(g_rms, g_exp, 0.05 * g_exp);
   EXPECT_NEAR(a_rms, a_exp, 0.05 * a_exp);
+}
+
+TEST(Imu, ThesisMountingPutsTheLongAxisOnZ) {
+  const Eigen::Matrix3d m = thesis_imu_mounting();
+  EXPECT_TRUE((m * Vec3::UnitX()).isApprox(Vec3::UnitZ()));   // capsule long axis -> IMU z (eq 3.4)
+  EXPECT_TRUE((m * Vec3::UnitZ()).isApprox(-Vec3::UnitY()));  // capsule up -> IMU -y (Fig 3.13)
+  EXPECT_NEAR(m.determinant(), 1.0, 1e-15);
 }
 
 TEST(Imu, Int16CodesSaturate) {

@@ -125,8 +125,9 @@ TEST(Simulator, CapsuleAtRestSeesGravityAndTheCamerasCount) {
   const Scenario sc = load("line_150mm");
   const RunData run = simulate(sc);
   const auto& first = run.capsule.front();
-  const double az = first.accel[2] * run.imu_scale.accel_mps2_per_lsb;
-  EXPECT_NEAR(az, 9.81, 0.5);  // z up at rest: specific force +g (plus bias)
+  // Thesis mounting (Fig 3.13): at rest the accelerometer's y axis points down and reads -g.
+  EXPECT_NEAR(first.accel[1] * run.imu_scale.accel_mps2_per_lsb, -9.81, 0.5);
+  EXPECT_NEAR(first.accel[2] * run.imu_scale.accel_mps2_per_lsb, 0.0, 0.5);
   long dx = 0;
   for (const auto& c : run.capsule) dx += c.cameras[0].dx;
   // Camera 0 faces down onto the wall: it counts 150 mm within its scale error and slip.
