@@ -27,7 +27,7 @@ function(wf_avr_image name)
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_include_directories(${name} PRIVATE ${WF_REPO_ROOT})
   target_compile_definitions(${name} PRIVATE F_CPU=${WF_AVR_F_CPU})
-  target_compile_options(${name} PRIVATE -mmcu=${WF_AVR_MCU} -Os -g -ffunction-sections -fdata-sections
+  target_compile_options(${name} PRIVATE -mmcu=${WF_AVR_MCU} -Os -g -fstack-usage -ffunction-sections -fdata-sections
     -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Werror)
   target_link_options(${name} PRIVATE -mmcu=${WF_AVR_MCU} -Wl,--gc-sections
     -Wl,-Map=${CMAKE_BINARY_DIR}/bin/${name}.map)

@@ -5,3 +5,4 @@ wf_add_gtest(NAME test_fw_firmware SOURCES test_fw_firmware.cpp
 if(TARGET wf_fw_simavr)
   wf_add_gtest(NAME test_fw_simavr SOURCES test_fw_simavr.cpp LIBS wf_fw_simavr LABELS unit)
 endif()
+wf_add_gtest(NAME test_fw_capture SOURCES test_fw_capture.cpp LIBS wf_fw_host wf_golden_io util LABELS unit)
