@@ -69,8 +69,17 @@ double positive(const fs::path& file, const json& j, const char* key) {
   return v;
 }
 
-// Applies meta.json to the run and the reader options.
-void read_meta(const fs::path& file, RunData& run, ReadOptions& opt) {
+}  // namespace
+
+std::string io_version() { return WF_IO_VERSION; }
+
+RunMeta read_run_meta(const fs::path& dir, const ReadOptions& options) {
+  RunMeta m;
+  m.sample_period_s = options.sample_period_s;
+  m.capsule_timer_hz = options.capsule_timer_hz;
+  m.imu_scale = options.imu_scale;
+  const fs::path file = dir / kMeta;
+  if (!fs::exists(file)) return m;
   json j;
   try {
     j = json::parse(read_text(file, kMaxMetaBytes));
@@ -78,27 +87,30 @@ void read_meta(const fs::path& file, RunData& run, ReadOptions& opt) {
     throw FormatError(file, 0, {}, e.what());
   }
   if (!j.is_object()) throw FormatError(file, 0, {}, "not a JSON object");
-  if (j.value("format", std::string()) != kFormat) {
+  const auto format = j.find("format");
+  if (format == j.end() || !format->is_string() || format->get<std::string>() != kFormat) {
     throw FormatError(file, 0, "format", fmt::format("expected \"{}\"", kFormat));
   }
-  try {
-    run.seed = j.at("seed").get<std::uint64_t>();
-    run.scenario_name = j.at("scenario").get<std::string>();
-  } catch (const json::exception& e) {
-    throw FormatError(file, 0, "seed/scenario", e.what());
-  }
-  opt.sample_period_s = positive(file, j, "sample_period_s");
-  opt.capsule_timer_hz = positive(file, j, "capsule_timer_hz");
+  const auto text = [&](const char* key) {
+    const auto it = j.find(key);
+    if (it == j.end() || !it->is_string()) throw FormatError(file, 0, key, "missing or not a string");
+    return it->get<std::string>();
+  };
+  m.present = true;
+  m.version = text("version");
+  m.scenario = text("scenario");
+  const auto seed = j.find("seed");
+  if (seed == j.end() || !seed->is_number_unsigned()) throw FormatError(file, 0, "seed", "missing or not an unsigned integer");
+  m.seed = seed->get<std::uint64_t>();
+  m.sample_period_s = positive(file, j, "sample_period_s");
+  m.capsule_timer_hz = positive(file, j, "capsule_timer_hz");
   const auto s = j.find("imu_scale");
   if (s == j.end() || !s->is_object()) throw FormatError(file, 0, "imu_scale", "missing or not an object");
-  opt.imu_scale.accel_mps2_per_lsb = positive(file, *s, "accel_mps2_per_lsb");
-  opt.imu_scale.gyro_radps_per_lsb = positive(file, *s, "gyro_radps_per_lsb");
-  opt.imu_scale.mag_T_per_lsb = positive(file, *s, "mag_T_per_lsb");
+  m.imu_scale.accel_mps2_per_lsb = positive(file, *s, "accel_mps2_per_lsb");
+  m.imu_scale.gyro_radps_per_lsb = positive(file, *s, "gyro_radps_per_lsb");
+  m.imu_scale.mag_T_per_lsb = positive(file, *s, "mag_T_per_lsb");
+  return m;
 }
-
-}  // namespace
-
-std::string io_version() { return WF_IO_VERSION; }
 
 void write_run_directory(const fs::path& dir, const RunData& run) {
   fs::create_directories(dir);
@@ -154,7 +166,12 @@ RunData read_run_directory(const fs::path& dir, const ReadOptions& options) {
   }
   RunData run;
   ReadOptions opt = options;
-  if (fs::exists(dir / kMeta)) read_meta(dir / kMeta, run, opt);
+  const RunMeta meta = read_run_meta(dir, options);
+  run.seed = meta.seed;
+  run.scenario_name = meta.scenario;
+  opt.sample_period_s = meta.sample_period_s;
+  opt.capsule_timer_hz = meta.capsule_timer_hz;
+  opt.imu_scale = meta.imu_scale;
   run.sample_period_s = opt.sample_period_s;
   run.capsule_timer_hz = opt.capsule_timer_hz;
   run.imu_scale = opt.imu_scale;

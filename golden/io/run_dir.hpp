@@ -4,6 +4,7 @@
 #include "golden/core/samples.hpp"
 #include "golden/io/read_options.hpp"
 
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -18,6 +19,20 @@ void write_run_directory(const std::filesystem::path& dir, const RunData& run);
 /// thesis-layout belt.csv or capsule.csv works. meta.json, when present, overrides options' sample period,
 /// timer rate and IMU scale. Throws FormatError on a malformed file, IoError when a file cannot be read.
 RunData read_run_directory(const std::filesystem::path& dir, const ReadOptions& options = {});
+
+/// What meta.json says about a run (the scalar part only; no sample is read).
+struct RunMeta {
+  bool present = false;            ///< false: no meta.json, the other fields are the given defaults
+  std::string version;             ///< wcefuse version that wrote the run
+  std::string scenario;            ///< scenario name
+  std::uint64_t seed = 0;          ///< simulation seed
+  double sample_period_s = 0.02;   ///< s
+  double capsule_timer_hz = 1000;  ///< Hz
+  ImuScale imu_scale{};            ///< SI per LSB
+};
+
+/// Reads dir/meta.json (defaults from options when it is absent); throws FormatError when it is malformed.
+RunMeta read_run_meta(const std::filesystem::path& dir, const ReadOptions& options = {});
 
 /// Checks every checksum listed in dir/meta.json; returns one message per missing or mismatching file.
 std::vector<std::string> verify_run_directory(const std::filesystem::path& dir);

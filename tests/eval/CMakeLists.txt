@@ -1,0 +1,12 @@
+# tests/eval: track evaluation (golden/eval) and the `wcefuse evaluate` command on a hand-made run.
+wf_add_gtest(NAME test_eval
+  SOURCES test_evaluate.cpp
+  LIBS wf::golden_eval wf::golden_io nlohmann_json::nlohmann_json
+  LABELS unit)
+
+# The command line on the hand-made run; the report goes to the build tree, not the source tree.
+add_test(NAME test_cli_evaluate
+  COMMAND wcefuse evaluate tests/eval/data/handmade --report ${CMAKE_CURRENT_BINARY_DIR}/handmade_report.json
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(test_cli_evaluate PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "odometry-imu/float +lumen +5 +\\| +0\\.600 ")
