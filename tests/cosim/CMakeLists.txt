@@ -8,3 +8,11 @@ endif()
 wf_add_gtest(NAME test_rtl_fx_resize MAIN none LABELS cosim
   SOURCES test_rtl_fx_resize.cpp sc_gtest_main.cpp
   LIBS wf_vfx_resize_bank wf::systemc)
+
+if(TARGET wf_tb_cosim)
+  # wf_top against the fixed model: corner cases and 100 000 random samples (label cosim) ...
+  wf_add_gtest(NAME test_cosim_top LABELS cosim SOURCES test_cosim_top.cpp LIBS wf_tb_cosim)
+  # ... and 1 000 000 random samples (label slow).
+  wf_add_gtest(NAME test_cosim_top_slow LABELS slow TIMEOUT 3600 SOURCES test_cosim_top.cpp LIBS wf_tb_cosim)
+  target_compile_definitions(test_cosim_top_slow PRIVATE WF_COSIM_RANDOM_SAMPLES=1000000)
+endif()

@@ -1,0 +1,631 @@
+// wf_ahrs: the hardware AHRS (DESIGN §5): quaternion complementary filter with cross-product feedback of
+// the gravity and magnetic-west residuals (x-io Fusion's revised Madgwick filter), start-up gain ramp,
+// acceleration / magnetic rejection with recovery, restart on gyroscope over-range. Operation sequence
+// of model/datapath/ahrs.cpp (docs/model.md, "ahrs"), product for product:
+//   start cycle : over-range restart, gain ramp (GainDt cast)
+//   micro-program (ROM below, one product per cycle on the shared multiplier, exact accumulation, one
+//   cast per result): half gravity; accelerometer feedback (normalize, cross, dot, optional normalize,
+//   |fb|^2, rejection); half west, gravity x mag, normalize, feedback, rejection; half angle; q + q (x) th;
+//   normalize q.
+// Normalizations use one wf_normalize (N = 4; a 3-vector has a zero fourth component, which gives the
+// model's normalize<3> result exactly). The micro-program is generated (see docs/rtl.md).
+module wf_ahrs #(
+  parameter int CalW        = 25,   // ImuCal
+  parameter int CalF        = 8,
+  parameter int MagW        = 32,   // MagCal
+  parameter int MagF        = 14,
+  parameter int UnitW       = 32,
+  parameter int UnitF       = 30,
+  parameter int UnitQuant   = 1,
+  parameter int UnitOvf     = 1,
+  parameter int GmW         = 32,   // CrossGM
+  parameter int GmF         = 14,
+  parameter int GmQuant     = 1,
+  parameter int GmOvf       = 1,
+  parameter int ThW         = 32,   // HalfAngle
+  parameter int ThF         = 31,
+  parameter int ThQuant     = 1,
+  parameter int ThOvf       = 1,
+  parameter int QuatW       = 32,
+  parameter int QuatF       = 30,
+  parameter int QuatQuant   = 1,
+  parameter int QuatOvf     = 1,
+  parameter int GainW       = 32,   // GainDt
+  parameter int GainF       = 30,
+  parameter int GainQuant   = 1,
+  parameter int GainOvf     = 1,
+  parameter int ThrW        = 32,   // Threshold
+  parameter int ThrF        = 30,
+  parameter int GScaleW     = 32,   // GyroScale
+  parameter int GScaleF     = 40,
+  parameter int PeriodW     = 16,   // Count16
+  // wf_normalize formats
+  parameter int MantW       = 24,
+  parameter int SeedBits    = 5,
+  parameter int SeedW       = 16,
+  parameter int SeedF       = 14,
+  parameter int SeedFirst   = 8,
+  parameter int SeedCount   = 24,
+  parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,
+  parameter int YW          = 32,
+  parameter int YF          = 29,
+  parameter int YQuant      = 1,
+  parameter int NewtonSteps = 3,
+  parameter int MulW        = 34
+) (
+  input  logic                        clk_i,
+  input  logic                        rst_ni,
+  input  logic                        init_i,      // state reset: identity, start-up ramp (x-io reset)
+  input  logic                        start_i,     // inputs held until done_o
+  input  logic        [3*CalW-1:0]   gyro_i,      // x, y, z; element k at [W*k +: W]
+  input  logic        [3*CalW-1:0]   acc_i,
+  input  logic        [3*MagW-1:0]   mag_i,
+  input  logic signed [GScaleW-1:0]   gyro_scale_i,
+  input  logic signed [CalW-1:0]      gyro_range_i,
+  input  logic signed [GainW-1:0]     gain_i,
+  input  logic signed [GainW-1:0]     gain_init_i,
+  input  logic signed [GainW-1:0]     gain_step_i,
+  input  logic signed [ThrW-1:0]      acc_reject_i,
+  input  logic signed [ThrW-1:0]      mag_reject_i,
+  input  logic        [PeriodW-1:0]   period_i,
+  output logic        [4*QuatW-1:0]  q_o,         // w, x, y, z, valid the cycle after done_o
+  output logic        [5:0]           flags_o,     // live flags, status.def bits 0..5
+  output logic                        sat_o,       // a cast clipped during the last pass
+  output logic                        zero_o,      // a zero vector met a normalization
+  output logic                        restart_o,   // gyroscope over-range restart this pass
+  output logic                        done_o,
+  output logic signed [MulW-1:0]      mul_a_o,
+  output logic signed [MulW-1:0]      mul_b_o,
+  input  logic signed [2*MulW-1:0]    mul_p_i
+);
+  localparam int RW      = MulW;                   // operand register width
+  localparam int AccW    = 2 * MulW + 8;           // exact sum of four products and the shifted gyro term
+  localparam int PF      = 2 * UnitF;              // products of two Unit / Quat values
+  localparam int ShlAmt  = PF - (CalF + GScaleF);  // gyro * scale aligned to PF
+  localparam int QuF     = QuatF + ThF;            // q (x) theta
+  localparam int GmSrcF  = UnitF + MagF;           // half gravity x magnetometer
+  localparam int ThrShift = PF - ThrF;
+  localparam int TrigW   = PeriodW + 3;            // trigger counter, may dip to -9 before the clamp
+  localparam int PcW     = 7;
+
+  // Live flag bits (status.def order).
+  localparam int FlInit = 0, FlAccIgn = 1, FlMagIgn = 2, FlAccRec = 3, FlMagRec = 4, FlRateRec = 5;
+
+  // Operands: 0..31 are registers, the rest are inputs, settings and constants.
+  localparam logic [5:0] OQ0     = 6'd0;
+  localparam logic [5:0] OQ1     = 6'd1;
+  localparam logic [5:0] OQ2     = 6'd2;
+  localparam logic [5:0] OQ3     = 6'd3;
+  localparam logic [5:0] OHG0    = 6'd4;
+  localparam logic [5:0] OHG1    = 6'd5;
+  localparam logic [5:0] OHG2    = 6'd6;
+  localparam logic [5:0] OHM0    = 6'd7;
+  localparam logic [5:0] OHM1    = 6'd8;
+  localparam logic [5:0] OHM2    = 6'd9;
+  localparam logic [5:0] OV0     = 6'd10;
+  localparam logic [5:0] OV1     = 6'd11;
+  localparam logic [5:0] OV2     = 6'd12;
+  localparam logic [5:0] OC0     = 6'd13;
+  localparam logic [5:0] OC1     = 6'd14;
+  localparam logic [5:0] OC2     = 6'd15;
+  localparam logic [5:0] OFA0    = 6'd16;
+  localparam logic [5:0] OFA1    = 6'd17;
+  localparam logic [5:0] OFA2    = 6'd18;
+  localparam logic [5:0] OFM0    = 6'd19;
+  localparam logic [5:0] OFM1    = 6'd20;
+  localparam logic [5:0] OFM2    = 6'd21;
+  localparam logic [5:0] OGM0    = 6'd22;
+  localparam logic [5:0] OGM1    = 6'd23;
+  localparam logic [5:0] OGM2    = 6'd24;
+  localparam logic [5:0] OTH0    = 6'd25;
+  localparam logic [5:0] OTH1    = 6'd26;
+  localparam logic [5:0] OTH2    = 6'd27;
+  localparam logic [5:0] OQU0    = 6'd28;
+  localparam logic [5:0] OQU1    = 6'd29;
+  localparam logic [5:0] OQU2    = 6'd30;
+  localparam logic [5:0] OQU3    = 6'd31;
+  localparam logic [5:0] OGYRO0  = 6'd32;
+  localparam logic [5:0] OGYRO1  = 6'd33;
+  localparam logic [5:0] OGYRO2  = 6'd34;
+  localparam logic [5:0] OMAG0   = 6'd35;
+  localparam logic [5:0] OMAG1   = 6'd36;
+  localparam logic [5:0] OMAG2   = 6'd37;
+  localparam logic [5:0] OGSCALE = 6'd38;
+  localparam logic [5:0] OGAIN   = 6'd39;
+  localparam logic [5:0] OFSUM0  = 6'd40;
+  localparam logic [5:0] OFSUM1  = 6'd41;
+  localparam logic [5:0] OFSUM2  = 6'd42;
+  localparam logic [5:0] OK2P31  = 6'd43;
+
+  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpSaveSign, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
+  typedef enum logic [1:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero} cond_e;
+  typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
+  typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
+  typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
+  typedef enum logic [2:0] {StIdle, StStart, StRun, StNormWait, StNormWr} state_e;
+
+  // ---- micro-program ROM ---------------------------------------------------------------------
+  logic [PcW-1:0] pc_q, pc_d;
+  op_e            op;
+  logic [5:0]     a_sel, b_sel;
+  logic [4:0]     a_dst;           // destinations are registers 0..31
+  logic           neg, first, init_half, shl, wr;
+  ct_e            ct;
+  cond_e          cond;
+  src_e           src;
+  dst_e           dst;
+  logic [PcW-1:0] target;
+
+  always_comb begin
+    op        = OpEnd;
+    a_sel     = OQ0;
+    b_sel     = OQ0;
+    a_dst     = 5'(OQ0);
+    neg       = 1'b0;
+    first     = 1'b0;
+    init_half = 1'b0;
+    shl       = 1'b0;
+    wr        = 1'b0;
+    ct        = CtRaw;
+    cond      = CondAccZero;
+    src       = SrcAcc;
+    dst       = DstV;
+    target    = '0;
+    case (pc_q)
+      PcW'(0): begin op = OpMac; a_sel = OQ1; b_sel = OQ3; first = 1'b1; end
+      PcW'(1): begin op = OpMac; a_sel = OQ0; b_sel = OQ2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHG0); ct = CtUnit; end
+      PcW'(2): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
+      PcW'(3): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; wr = 1'b1; a_dst = 5'(OHG1); ct = CtUnit; end
+      PcW'(4): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
+      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; end
+      PcW'(6): begin op = OpJmpIf; cond = CondAccZero; target = PcW'(24); end
+      PcW'(7): begin op = OpNorm; src = SrcAcc; dst = DstV; end
+      PcW'(8): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
+      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(10): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; end
+      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(12): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; end
+      PcW'(13): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(14): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
+      PcW'(15): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
+      PcW'(16): begin op = OpMac; a_sel = OV2; b_sel = OHG2; end
+      PcW'(17): begin op = OpSaveSign; end
+      PcW'(18): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(20); end
+      PcW'(19): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(20): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(21): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(22): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(23): begin op = OpAcceptAcc; end
+      PcW'(24): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(55); end
+      PcW'(25): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
+      PcW'(26): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
+      PcW'(27): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
+      PcW'(28): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
+      PcW'(29): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
+      PcW'(30): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
+      PcW'(31): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
+      PcW'(32): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
+      PcW'(33): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
+      PcW'(34): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
+      PcW'(35): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
+      PcW'(36): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; end
+      PcW'(37): begin op = OpNorm; src = SrcGm; dst = DstV; end
+      PcW'(38): begin op = OpJmpIf; cond = CondNormZero; target = PcW'(55); end
+      PcW'(39): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
+      PcW'(40): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(41): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
+      PcW'(42): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(43): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
+      PcW'(44): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(45): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
+      PcW'(46): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
+      PcW'(47): begin op = OpMac; a_sel = OV2; b_sel = OHM2; end
+      PcW'(48): begin op = OpSaveSign; end
+      PcW'(49): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(51); end
+      PcW'(50): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(51): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(52): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(53): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(54): begin op = OpAcceptMag; end
+      PcW'(55): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(56): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
+      PcW'(57): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(58): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
+      PcW'(59): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(60): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
+      PcW'(61): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
+      PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
+      PcW'(63): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
+      PcW'(64): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
+      PcW'(65): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
+      PcW'(66): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
+      PcW'(67): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
+      PcW'(68): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
+      PcW'(69): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
+      PcW'(70): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
+      PcW'(71): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
+      PcW'(72): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
+      PcW'(73): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
+      PcW'(74): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
+      PcW'(75): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
+      PcW'(76): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; end
+      PcW'(77): begin op = OpNorm; src = SrcQu; dst = DstQ; end
+      PcW'(78): begin op = OpEnd; end
+
+      default: begin op = OpEnd; end
+    endcase
+  end
+
+  // ---- state ---------------------------------------------------------------------------------
+  state_e                    state_q, state_d;
+  logic        [32*RW-1:0]   r_q, r_d;          // operand registers, register k at [RW*k +: RW]
+  logic signed [AccW-1:0]    acc_q, acc_d;
+  logic signed [GainW-1:0]   gain_q, gain_d;
+  logic                      init_q, init_d, rate_rec_q, rate_rec_d;
+  logic signed [TrigW-1:0]   acc_trig_q, acc_trig_d, mag_trig_q, mag_trig_d;
+  logic signed [TrigW-1:0]   acc_tout_q, acc_tout_d, mag_tout_q, mag_tout_d;
+  logic        [5:0]         fl_q, fl_d;
+  logic                      sat_q, sat_d, zero_q, zero_d, restart_q, restart_d;
+  logic                      dot_nonneg_q, dot_nonneg_d, norm_zero_q, norm_zero_d;
+  logic                      reject_off_q, reject_off_d;
+  logic                      done;
+
+  // ---- operand fetch -------------------------------------------------------------------------
+  function automatic logic signed [RW-1:0] operand(input logic [5:0] sel,
+                                                   input logic [32*RW-1:0] r,
+                                                   input logic [3*CalW-1:0] gyro,
+                                                   input logic [3*MagW-1:0] mag,
+                                                   input logic signed [GScaleW-1:0] gscale,
+                                                   input logic signed [GainW-1:0] gain);
+    logic signed [RW-1:0] v;
+    v = '0;
+    if (sel < 6'd32) begin
+      v = $signed(r[RW*sel[4:0] +: RW]);
+    end else begin
+      case (sel)
+        OGYRO0:  v = RW'($signed(gyro[0 +: CalW]));
+        OGYRO1:  v = RW'($signed(gyro[CalW +: CalW]));
+        OGYRO2:  v = RW'($signed(gyro[2*CalW +: CalW]));
+        OMAG0:   v = RW'($signed(mag[0 +: MagW]));
+        OMAG1:   v = RW'($signed(mag[MagW +: MagW]));
+        OMAG2:   v = RW'($signed(mag[2*MagW +: MagW]));
+        OGSCALE: v = RW'(gscale);
+        OGAIN:   v = RW'(gain);
+        OFSUM0:  v = $signed(r[RW*OFA0[4:0] +: RW]) + $signed(r[RW*OFM0[4:0] +: RW]);
+        OFSUM1:  v = $signed(r[RW*OFA1[4:0] +: RW]) + $signed(r[RW*OFM1[4:0] +: RW]);
+        OFSUM2:  v = $signed(r[RW*OFA2[4:0] +: RW]) + $signed(r[RW*OFM2[4:0] +: RW]);
+        OK2P31:  v = RW'(1) <<< (QuF - QuatF);   // q * 2^(QuF - QuatF): q aligned to q (x) theta
+        default: v = '0;
+      endcase
+    end
+    operand = v;
+  endfunction
+
+  // Register k as a 32-bit normalization input (C, GM and QU hold 32-bit formats).
+  function automatic logic [31:0] reg32(input logic [32*RW-1:0] r, input logic [31:0] k);
+    reg32 = r[RW*k +: 32];
+  endfunction
+
+  // ---- normalization unit --------------------------------------------------------------------
+  logic                         norm_start, norm_done, norm_zero;
+  logic        [4*32-1:0]       norm_v;
+  logic        [4*UnitW-1:0]    norm_u;
+  logic signed [MulW-1:0]       norm_a, norm_b;
+  always_comb begin
+    norm_v = '0;
+    case (src)
+      SrcAcc: for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
+      SrcC:   for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
+      SrcGm:  for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
+      default: for (int i = 0; i < 4; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
+    endcase
+  end
+  wf_normalize #(
+    .N(4), .VW(32), .MantW(MantW), .SeedBits(SeedBits), .SeedW(SeedW), .SeedF(SeedF),
+    .SeedFirst(SeedFirst), .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW), .YF(YF), .YQuant(YQuant), .UnitW(UnitW), .UnitF(UnitF),
+    .UnitQuant(UnitQuant), .NewtonSteps(NewtonSteps), .MulW(MulW)
+  ) u_norm (
+    .clk_i, .rst_ni,
+    .start_i (norm_start),
+    .v_i     (norm_v),
+    .u_o     (norm_u),
+    .zero_o  (norm_zero),
+    .done_o  (norm_done),
+    .mul_a_o (norm_a),
+    .mul_b_o (norm_b),
+    .mul_p_i
+  );
+
+  // ---- multiply-accumulate and the casts -------------------------------------------------------
+  logic signed [RW-1:0]   opa, opb;
+  assign opa = operand(a_sel, r_q, gyro_i, mag_i, gyro_scale_i, gain_q);
+  assign opb = operand(b_sel, r_q, gyro_i, mag_i, gyro_scale_i, gain_q);
+  assign mul_a_o = (state_q == StNormWait) ? norm_a : opa;
+  assign mul_b_o = (state_q == StNormWait) ? norm_b : opb;
+
+  logic signed [AccW-1:0] prod, base, mac;
+  assign prod = shl ? (AccW'(mul_p_i) <<< ShlAmt) : AccW'(mul_p_i);
+  assign base = first ? (init_half ? -(AccW'(1) <<< (PF - 1)) : '0) : acc_q;
+  assign mac  = neg ? (base - prod) : (base + prod);
+
+  logic signed [UnitW-1:0] c_unit;
+  logic signed [GmW-1:0]   c_gm;
+  logic signed [ThW-1:0]   c_th;
+  logic signed [QuatW-1:0] c_quat;
+  logic                    o_unit, o_gm, o_th, o_quat;
+  wf_fx_resize #(.InW(AccW), .InF(PF), .OutW(UnitW), .OutF(UnitF), .Quant(UnitQuant), .Ovf(UnitOvf))
+    u_cast_unit (.in_i (mac), .out_o (c_unit), .ovf_o (o_unit));
+  wf_fx_resize #(.InW(AccW), .InF(GmSrcF), .OutW(GmW), .OutF(GmF), .Quant(GmQuant), .Ovf(GmOvf))
+    u_cast_gm (.in_i (mac), .out_o (c_gm), .ovf_o (o_gm));
+  wf_fx_resize #(.InW(AccW), .InF(PF), .OutW(ThW), .OutF(ThF), .Quant(ThQuant), .Ovf(ThOvf))
+    u_cast_th (.in_i (mac), .out_o (c_th), .ovf_o (o_th));
+  wf_fx_resize #(.InW(AccW), .InF(QuF), .OutW(QuatW), .OutF(QuatF), .Quant(QuatQuant), .Ovf(QuatOvf))
+    u_cast_quat (.in_i (mac), .out_o (c_quat), .ovf_o (o_quat));
+
+  // ---- start cycle: over-range restart and gain ramp --------------------------------------------
+  logic                    over;
+  logic signed [GainW+1:0] ramp_wide;
+  logic signed [GainW-1:0] ramp;
+  logic                    ramp_ovf;
+  always_comb begin
+    over = 1'b0;
+    for (int i = 0; i < 3; i++) begin
+      if ((CalW + 2)'($signed(gyro_i[CalW*i +: CalW])) > (CalW + 2)'(gyro_range_i) ||
+          -((CalW + 2)'($signed(gyro_i[CalW*i +: CalW]))) > (CalW + 2)'(gyro_range_i)) begin
+        over = 1'b1;
+      end
+    end
+  end
+  assign ramp_wide = (over ? (GainW + 2)'(gain_init_i) : (GainW + 2)'(gain_q)) - (GainW + 2)'(gain_step_i);
+  wf_fx_resize #(.InW(GainW + 2), .InF(GainF), .OutW(GainW), .OutF(GainF), .Quant(GainQuant), .Ovf(GainOvf))
+    u_cast_gain (.in_i (ramp_wide), .out_o (ramp), .ovf_o (ramp_ovf));
+
+  // ---- rejection and recovery (x-io FusionAhrsUpdate) -----------------------------------------
+  logic signed [TrigW-1:0] period_s;
+  assign period_s = TrigW'($signed({1'b0, period_i}));
+
+  logic                    acc_sel_mag;   // accept step of the magnetometer (else accelerometer)
+  logic signed [TrigW-1:0] trig_in, tout_in, trig_out, tout_out, trig_step;
+  logic                    used0, used, recovered;
+  logic signed [ThrW-1:0]  thr;
+  logic [4:0] fb_base;  // FA or FM: where an accepted feedback goes
+  assign acc_sel_mag = (op == OpAcceptMag);
+  assign fb_base     = acc_sel_mag ? OFM0[4:0] : OFA0[4:0];
+  assign trig_in = acc_sel_mag ? mag_trig_q : acc_trig_q;
+  assign tout_in = acc_sel_mag ? mag_tout_q : acc_tout_q;
+  assign thr     = acc_sel_mag ? mag_reject_i : acc_reject_i;
+  always_comb begin
+    used0     = init_q | reject_off_q | (acc_q <= (AccW'(thr) <<< ThrShift));
+    trig_step = used0 ? (trig_in - TrigW'(9)) : (trig_in + TrigW'(1));
+    recovered = 1'b0;
+    used      = used0;
+    if (trig_step > tout_in) begin
+      tout_out  = '0;
+      recovered = ~used0;
+      used      = 1'b1;
+    end else begin
+      tout_out = period_s;
+    end
+    trig_out = trig_step;
+    if (trig_out < 0) trig_out = '0;
+    if (trig_out > period_s) trig_out = period_s;
+  end
+
+  // ---- sequencer -------------------------------------------------------------------------------
+  logic cond_true;
+  always_comb begin
+    case (cond)
+      CondAccZero:   cond_true = (acc_i == '0);
+      CondMagZero:   cond_true = (mag_i == '0);
+      CondDotNonNeg: cond_true = dot_nonneg_q;
+      default:       cond_true = norm_zero_q;
+    endcase
+  end
+
+  always_comb begin
+    state_d      = state_q;
+    pc_d         = pc_q;
+    r_d          = r_q;
+    acc_d        = acc_q;
+    gain_d       = gain_q;
+    init_d       = init_q;
+    rate_rec_d   = rate_rec_q;
+    acc_trig_d   = acc_trig_q;
+    mag_trig_d   = mag_trig_q;
+    acc_tout_d   = acc_tout_q;
+    mag_tout_d   = mag_tout_q;
+    fl_d         = fl_q;
+    sat_d        = sat_q;
+    zero_d       = zero_q;
+    restart_d    = restart_q;
+    dot_nonneg_d = dot_nonneg_q;
+    norm_zero_d  = norm_zero_q;
+    reject_off_d = reject_off_q;
+    norm_start   = 1'b0;
+    done         = 1'b0;
+    case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          state_d = StStart;
+        end
+      end
+      StStart: begin
+        sat_d     = 1'b0;
+        zero_d    = 1'b0;
+        restart_d = over;
+        init_d    = init_q;
+        if (over) begin
+          gain_d     = gain_init_i;
+          init_d     = 1'b1;
+          rate_rec_d = 1'b1;
+          acc_trig_d = '0;
+          mag_trig_d = '0;
+          acc_tout_d = period_s;
+          mag_tout_d = period_s;
+        end
+        if (over || init_q) begin
+          gain_d = ramp;
+          sat_d  = ramp_ovf;
+          if (ramp < gain_i || gain_i == '0) begin
+            gain_d     = gain_i;
+            init_d     = 1'b0;
+            rate_rec_d = 1'b0;
+          end
+        end
+        reject_off_d = (gain_i == '0) || (period_i == '0);
+        for (int i = 0; i < 3; i++) begin
+          r_d[RW*(32'(OFA0) + i) +: RW] = '0;
+          r_d[RW*(32'(OFM0) + i) +: RW] = '0;
+        end
+        fl_d    = '0;
+        fl_d[FlAccIgn] = 1'b1;
+        fl_d[FlMagIgn] = 1'b1;
+        pc_d    = '0;
+        state_d = StRun;
+      end
+      StRun: begin
+        pc_d = pc_q + PcW'(1);
+        case (op)
+          OpMac: begin
+            acc_d = mac;
+            if (wr) begin
+              case (ct)
+                CtUnit: begin r_d[RW*a_dst +: RW] = RW'(c_unit); sat_d = sat_q | o_unit; end
+                CtGm:   begin r_d[RW*a_dst +: RW] = RW'(c_gm);   sat_d = sat_q | o_gm;   end
+                CtTh:   begin r_d[RW*a_dst +: RW] = RW'(c_th);   sat_d = sat_q | o_th;   end
+                CtQuat: begin r_d[RW*a_dst +: RW] = RW'(c_quat); sat_d = sat_q | o_quat; end
+                default: r_d[RW*a_dst +: RW] = RW'(mac);
+              endcase
+            end
+          end
+          OpJmpIf: begin
+            if (cond_true) begin
+              pc_d = target;
+            end
+          end
+          OpNorm: begin
+            norm_start = 1'b1;
+            pc_d       = pc_q;
+            state_d    = StNormWait;
+          end
+          OpSaveSign: begin
+            dot_nonneg_d = (acc_q >= 0);
+          end
+          OpAcceptAcc, OpAcceptMag: begin
+            if (acc_sel_mag) begin
+              mag_trig_d = trig_out;
+              mag_tout_d = tout_out;
+            end else begin
+              acc_trig_d = trig_out;
+              acc_tout_d = tout_out;
+            end
+            if (used) begin
+              for (int i = 0; i < 3; i++) begin
+                r_d[RW*(32'(fb_base) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+              end
+              fl_d[acc_sel_mag ? FlMagIgn : FlAccIgn] = 1'b0;
+            end
+            if (recovered) begin
+              fl_d[acc_sel_mag ? FlMagRec : FlAccRec] = 1'b1;
+            end
+          end
+          default: begin  // OpEnd
+            fl_d[FlInit]    = init_q;
+            fl_d[FlRateRec] = rate_rec_q;
+            pc_d    = '0;
+            done    = 1'b1;
+            state_d = StIdle;
+          end
+        endcase
+      end
+      StNormWait: begin
+        if (norm_done) begin
+          state_d = StNormWr;
+        end
+      end
+      StNormWr: begin
+        norm_zero_d = norm_zero;
+        if (norm_zero) begin
+          zero_d = 1'b1;
+        end
+        case (dst)
+          DstV: for (int i = 0; i < 3; i++) r_d[RW*(32'(OV0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+          DstC: for (int i = 0; i < 3; i++) r_d[RW*(32'(OC0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+          default: begin
+            if (!norm_zero) begin
+              for (int i = 0; i < 4; i++) r_d[RW*(32'(OQ0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+            end
+          end
+        endcase
+        pc_d    = pc_q + PcW'(1);
+        state_d = StRun;
+      end
+      default: state_d = StIdle;
+    endcase
+    if (init_i) begin
+      r_d[RW*OQ0[4:0] +: RW] = RW'(1) <<< QuatF;
+      r_d[RW*OQ1[4:0] +: RW] = '0;
+      r_d[RW*OQ2[4:0] +: RW] = '0;
+      r_d[RW*OQ3[4:0] +: RW] = '0;
+      gain_d     = gain_init_i;
+      init_d     = 1'b1;
+      rate_rec_d = 1'b0;
+      acc_trig_d = '0;
+      mag_trig_d = '0;
+      acc_tout_d = period_s;
+      mag_tout_d = period_s;
+      fl_d       = '0;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q      <= StIdle;
+      pc_q         <= '0;
+      r_q          <= '0;
+      acc_q        <= '0;
+      gain_q       <= '0;
+      init_q       <= 1'b1;
+      rate_rec_q   <= 1'b0;
+      acc_trig_q   <= '0;
+      mag_trig_q   <= '0;
+      acc_tout_q   <= '0;
+      mag_tout_q   <= '0;
+      fl_q         <= '0;
+      sat_q        <= 1'b0;
+      zero_q       <= 1'b0;
+      restart_q    <= 1'b0;
+      dot_nonneg_q <= 1'b0;
+      norm_zero_q  <= 1'b0;
+      reject_off_q <= 1'b0;
+    end else begin
+      state_q      <= state_d;
+      pc_q         <= pc_d;
+      r_q          <= r_d;
+      acc_q        <= acc_d;
+      gain_q       <= gain_d;
+      init_q       <= init_d;
+      rate_rec_q   <= rate_rec_d;
+      acc_trig_q   <= acc_trig_d;
+      mag_trig_q   <= mag_trig_d;
+      acc_tout_q   <= acc_tout_d;
+      mag_tout_q   <= mag_tout_d;
+      fl_q         <= fl_d;
+      sat_q        <= sat_d;
+      zero_q       <= zero_d;
+      restart_q    <= restart_d;
+      dot_nonneg_q <= dot_nonneg_d;
+      norm_zero_q  <= norm_zero_d;
+      reject_off_q <= reject_off_d;
+    end
+  end
+
+  for (genvar i = 0; i < 4; i++) begin : g_q
+    assign q_o[QuatW*i +: QuatW] = QuatW'(r_q[RW*(32'(OQ0) + i) +: RW]);
+  end
+  assign flags_o   = fl_q;
+  assign sat_o     = sat_q;
+  assign zero_o    = zero_q;
+  assign restart_o = restart_q;
+  assign done_o    = done;
+endmodule

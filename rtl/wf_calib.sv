@@ -1,0 +1,160 @@
+// wf_calib: IMU calibration (DESIGN §5, eq 3.3). Operation sequence of model/datapath/calib.cpp
+// (docs/model.md, "calib"):
+//   acc_i  = ImuCal(raw_i * 2^OffF - acc_off_i)        gyro_i = ImuCal(raw_i * 2^OffF - gyro_off_i)
+//   mag_i  = MagCal(b_i * 2^(SF - BF) + sum_j S_ij * raw_j)                    (in F(SF), one cast)
+// Iterative: the nine S_ij * raw_j products on the shared multiplier, 9 cycles; acc/gyro in the first.
+module wf_calib #(
+  parameter int RawW     = 16,
+  parameter int OffW     = 24,
+  parameter int OffF     = 8,
+  parameter int CalW     = 25,
+  parameter int CalF     = 8,
+  parameter int CalQuant = 1,
+  parameter int CalOvf   = 1,
+  parameter int SW       = 24,
+  parameter int SF       = 21,
+  parameter int BW       = 32,
+  parameter int BF       = 14,
+  parameter int MagW     = 32,
+  parameter int MagF     = 14,
+  parameter int MagQuant = 1,
+  parameter int MagOvf   = 1,
+  parameter int MulW     = 34
+) (
+  input  logic                         clk_i,
+  input  logic                         rst_ni,
+  input  logic                         start_i,   // inputs held until done_o
+  input  logic        [3*RawW-1:0]     acc_i,     // x, y, z; element k at [RawW*k +: RawW]
+  input  logic        [3*RawW-1:0]     gyro_i,
+  input  logic        [3*RawW-1:0]     mag_i,
+  input  logic        [3*OffW-1:0]     acc_off_i,
+  input  logic        [3*OffW-1:0]     gyro_off_i,
+  input  logic        [9*SW-1:0]       mag_s_i,   // row-major S
+  input  logic        [3*BW-1:0]       mag_b_i,
+  output logic        [3*CalW-1:0]     acc_o,     // valid the cycle after done_o
+  output logic        [3*CalW-1:0]     gyro_o,
+  output logic        [3*MagW-1:0]     mag_o,
+  output logic                         sat_o,     // a cast clipped during the last pass
+  output logic                         done_o,
+  output logic signed [MulW-1:0]       mul_a_o,
+  output logic signed [MulW-1:0]       mul_b_o,
+  input  logic signed [2*MulW-1:0]     mul_p_i
+);
+  localparam int Steps  = 9;
+  localparam int BShift = SF - BF;                // b aligned to the products' F(SF)
+  localparam int AccW   = 2 * MulW + 3;           // b plus three products
+  localparam int DiffW  = RawW + OffF + 2 + OffW; // raw * 2^OffF - offset, with margin
+
+  logic [3:0] step;
+  logic       busy;
+  logic       last;
+  wf_seq #(.Steps(Steps)) u_seq (
+    .clk_i, .rst_ni, .start_i,
+    .busy_o (busy),
+    .step_o (step),
+    .done_o (last)
+  );
+
+  // Step k = 3*i + j: row i, column j.
+  logic [1:0] row, col;
+  always_comb begin
+    row = 2'd0;
+    col = 2'd0;
+    case (step)
+      4'd0: begin row = 2'd0; col = 2'd0; end
+      4'd1: begin row = 2'd0; col = 2'd1; end
+      4'd2: begin row = 2'd0; col = 2'd2; end
+      4'd3: begin row = 2'd1; col = 2'd0; end
+      4'd4: begin row = 2'd1; col = 2'd1; end
+      4'd5: begin row = 2'd1; col = 2'd2; end
+      4'd6: begin row = 2'd2; col = 2'd0; end
+      4'd7: begin row = 2'd2; col = 2'd1; end
+      4'd8: begin row = 2'd2; col = 2'd2; end
+      default: begin row = 2'd0; col = 2'd0; end
+    endcase
+  end
+
+  assign mul_a_o = MulW'($signed(mag_s_i[SW*step +: SW]));  // step = 3 * row + col
+  assign mul_b_o = MulW'($signed(mag_i[RawW*col +: RawW]));
+
+  logic signed [AccW-1:0] mac_q, mac_d, base, sum;
+  assign base = (col == 2'd0) ? (AccW'($signed(mag_b_i[BW*row +: BW])) <<< BShift) : mac_q;
+  assign sum  = base + AccW'(mul_p_i);
+
+  logic signed [MagW-1:0] mag_cast;
+  logic                   mag_ovf;
+  wf_fx_resize #(
+    .InW(AccW), .InF(SF), .OutW(MagW), .OutF(MagF), .Quant(MagQuant), .Ovf(MagOvf)
+  ) u_cast_mag (
+    .in_i (sum), .out_o (mag_cast), .ovf_o (mag_ovf)
+  );
+
+  // raw - offset for accelerometer and gyroscope: six exact differences, cast to ImuCal.
+  logic        [3*CalW-1:0]    acc_cast, gyro_cast;
+  logic        [5:0]           off_ovf;
+  for (genvar i = 0; i < 3; i++) begin : g_off
+    logic signed [DiffW-1:0] acc_diff, gyro_diff;
+    assign acc_diff  = (DiffW'($signed(acc_i[RawW*i +: RawW])) <<< OffF) - DiffW'($signed(acc_off_i[OffW*i +: OffW]));
+    assign gyro_diff = (DiffW'($signed(gyro_i[RawW*i +: RawW])) <<< OffF) - DiffW'($signed(gyro_off_i[OffW*i +: OffW]));
+    wf_fx_resize #(
+      .InW(DiffW), .InF(OffF), .OutW(CalW), .OutF(CalF), .Quant(CalQuant), .Ovf(CalOvf)
+    ) u_cast_acc (
+      .in_i (acc_diff), .out_o (acc_cast[CalW*i +: CalW]), .ovf_o (off_ovf[i])
+    );
+    wf_fx_resize #(
+      .InW(DiffW), .InF(OffF), .OutW(CalW), .OutF(CalF), .Quant(CalQuant), .Ovf(CalOvf)
+    ) u_cast_gyro (
+      .in_i (gyro_diff), .out_o (gyro_cast[CalW*i +: CalW]), .ovf_o (off_ovf[3+i])
+    );
+  end
+
+  logic [3*CalW-1:0] acc_q, acc_d, gyro_q, gyro_d;
+  logic [3*MagW-1:0] mag_q, mag_d;
+  logic                        sat_q, sat_d;
+
+  always_comb begin
+    mac_d  = mac_q;
+    acc_d  = acc_q;
+    gyro_d = gyro_q;
+    mag_d  = mag_q;
+    sat_d  = sat_q;
+    if (start_i && !busy) begin
+      sat_d = 1'b0;
+    end
+    if (busy) begin
+      if (step == 4'd0) begin
+        acc_d  = acc_cast;
+        gyro_d = gyro_cast;
+        sat_d  = sat_d | (|off_ovf);
+      end
+      if (col == 2'd2) begin
+        mag_d[MagW*row +: MagW] = mag_cast;
+        sat_d      = sat_d | mag_ovf;
+      end else begin
+        mac_d = sum;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      mac_q  <= '0;
+      acc_q  <= '0;
+      gyro_q <= '0;
+      mag_q  <= '0;
+      sat_q  <= 1'b0;
+    end else begin
+      mac_q  <= mac_d;
+      acc_q  <= acc_d;
+      gyro_q <= gyro_d;
+      mag_q  <= mag_d;
+      sat_q  <= sat_d;
+    end
+  end
+
+  assign acc_o  = acc_q;
+  assign gyro_o = gyro_q;
+  assign mag_o  = mag_q;
+  assign sat_o  = sat_q;
+  assign done_o = last;
+endmodule

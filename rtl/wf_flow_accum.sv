@@ -1,0 +1,185 @@
+// wf_flow_accum: optical-flow accumulation (DESIGN §5, eq 3.5). Operation sequence of
+// model/datapath/flow_accum.cpp (docs/model.md, "flow_accum"):
+//   contact c  = CamMask[c] & (squal_c >= SqualMin);  sum = sum of contact dx (CountSum, exact);  n = #contact
+//   n > 0:  mean = CountMean(sum * Recip(1/n));  D_mx = Dmx(mean * DxCoef)   (else D_mx = 0, no cast)
+//   dist   = Dist(dist + |D_mx|)                       (the sum aligned to Dmx's finer LSB, then one cast)
+// Iterative: step 0 and 1 use the shared multiplier, step 2 the distance adder; 3 cycles.
+module wf_flow_accum #(
+  parameter int NumCams   = 4,
+  parameter int CountW    = 8,
+  parameter int SqualW    = 8,
+  parameter int SumW      = 11,
+  parameter int CoefW     = 32,
+  parameter int CoefF     = 40,
+  parameter int RecipW    = 32,
+  parameter int RecipF    = 30,
+  parameter int MeanW     = 32,
+  parameter int MeanF     = 23,
+  parameter int MeanQuant = 1,
+  parameter int MeanOvf   = 1,
+  parameter int DmxW      = 32,
+  parameter int DmxF      = 36,
+  parameter int DmxQuant  = 1,
+  parameter int DmxOvf    = 1,
+  parameter int DistW     = 48,
+  parameter int DistF     = 34,
+  parameter int DistQuant = 1,
+  parameter int DistOvf   = 1,
+  parameter int MulW      = 34
+) (
+  input  logic                              clk_i,
+  input  logic                              rst_ni,
+  input  logic                              init_i,     // state reset: total distance to zero
+  input  logic                              start_i,    // inputs held until done_o
+  input  logic [NumCams*CountW-1:0]         dx_i,        // CamCount raw, camera c at [CountW*c +: CountW]
+  input  logic [NumCams*SqualW-1:0]         squal_i,     // Squal raw
+  input  logic        [SqualW-1:0]          squal_min_i,
+  input  logic        [NumCams-1:0]         cam_mask_i,
+  input  logic signed [CoefW-1:0]           dx_coef_i,   // DxCoef raw
+  output logic signed [DmxW-1:0]            d_mx_o,      // valid the cycle after done_o
+  output logic signed [DistW-1:0]           dist_o,
+  output logic                              sat_o,       // a cast clipped during the last pass
+  output logic                              done_o,
+  output logic signed [MulW-1:0]            mul_a_o,
+  output logic signed [MulW-1:0]            mul_b_o,
+  input  logic signed [2*MulW-1:0]          mul_p_i
+);
+  localparam int Steps = 3;
+  localparam int NW    = $clog2(NumCams + 1);
+  localparam int MagW  = DmxW + 1;                  // |D_mx| of the most negative code
+  localparam int Align = DmxF - DistF;              // Dmx has the finer LSB (model static_assert)
+  localparam int SumDW = DistW + Align + 2;         // aligned distance plus |D_mx|, one carry
+
+  // 1/n in Recip for a constant n >= 1: round(2^RecipF / n) (model kRecip). Only ever called with
+  // loop constants, so it folds to a table; no divider is built.
+  function automatic logic signed [RecipW-1:0] recip_const(input int n);
+    logic [63:0] num, den;
+    num = 64'd1 << RecipF;
+    den = 64'(n);
+    recip_const = RecipW'((num + (den >> 1)) / den);
+  endfunction
+
+  // Contact and the exact count sum (combinational on the held inputs).
+  logic signed [SumW-1:0] sum;
+  logic        [NW-1:0]   n_contact;
+  always_comb begin
+    sum       = '0;
+    n_contact = '0;
+    for (int c = 0; c < NumCams; c++) begin
+      if (cam_mask_i[c] && (squal_i[SqualW*c +: SqualW] >= squal_min_i)) begin
+        sum       = sum + SumW'($signed(dx_i[CountW*c +: CountW]));
+        n_contact = n_contact + NW'(1);
+      end
+    end
+  end
+
+  logic [1:0] step;
+  logic       busy;
+  logic       last;
+  wf_seq #(.Steps(Steps)) u_seq (
+    .clk_i, .rst_ni, .start_i,
+    .busy_o (busy),
+    .step_o (step),
+    .done_o (last)
+  );
+
+  logic signed [MeanW-1:0] mean_q, mean_d;
+  logic signed [DmxW-1:0]  d_mx_q, d_mx_d;
+  logic signed [DistW-1:0] dist_q, dist_d;
+  logic                    sat_q, sat_d;
+
+  assign mul_a_o = (step == 2'd0) ? MulW'(sum) : MulW'(mean_q);
+  logic signed [RecipW-1:0] recip;
+  always_comb begin
+    recip = '0;
+    for (int k = 1; k <= NumCams; k++) begin
+      if (n_contact == NW'(k)) begin
+        recip = recip_const(k);
+      end
+    end
+  end
+
+  assign mul_b_o = (step == 2'd0) ? MulW'(recip) : MulW'(dx_coef_i);
+
+  // Step 0: the mean in CountMean (from F(RecipF)); step 1: metres in Dmx (from F(MeanF + CoefF)).
+  logic signed [MeanW-1:0] p0_cast;
+  logic signed [DmxW-1:0]  p1_cast;
+  logic                    p0_ovf, p1_ovf;
+  wf_fx_resize #(
+    .InW(2 * MulW), .InF(RecipF), .OutW(MeanW), .OutF(MeanF), .Quant(MeanQuant), .Ovf(MeanOvf)
+  ) u_cast_mean (
+    .in_i (mul_p_i), .out_o (p0_cast), .ovf_o (p0_ovf)
+  );
+  wf_fx_resize #(
+    .InW(2 * MulW), .InF(MeanF + CoefF), .OutW(DmxW), .OutF(DmxF), .Quant(DmxQuant), .Ovf(DmxOvf)
+  ) u_cast_dmx (
+    .in_i (mul_p_i), .out_o (p1_cast), .ovf_o (p1_ovf)
+  );
+
+  // dist + |D_mx| in F(DmxF), cast to Dist.
+  logic signed [MagW-1:0]  mag;
+  logic signed [SumDW-1:0] dist_sum;
+  logic signed [DistW-1:0] dist_cast;
+  logic                    dist_ovf;
+  assign mag      = d_mx_q[DmxW-1] ? -(MagW'(d_mx_q)) : MagW'(d_mx_q);
+  assign dist_sum = (SumDW'(dist_q) <<< Align) + SumDW'(mag);
+  wf_fx_resize #(
+    .InW(SumDW), .InF(DmxF), .OutW(DistW), .OutF(DistF), .Quant(DistQuant), .Ovf(DistOvf)
+  ) u_cast_dist (
+    .in_i (dist_sum), .out_o (dist_cast), .ovf_o (dist_ovf)
+  );
+
+  logic have_contact;
+  assign have_contact = (n_contact != '0);
+
+  always_comb begin
+    mean_d   = mean_q;
+    d_mx_d   = d_mx_q;
+    dist_d   = dist_q;
+    sat_d    = sat_q;
+    if (start_i && !busy) begin
+      sat_d = 1'b0;
+    end
+    if (busy) begin
+      case (step)
+        2'd0: begin
+          mean_d   = p0_cast;
+          sat_d    = sat_q | (p0_ovf & have_contact);
+        end
+        2'd1: begin
+          d_mx_d = have_contact ? p1_cast : '0;
+          sat_d  = sat_q | (p1_ovf & have_contact);
+        end
+        2'd2: begin
+          dist_d = dist_cast;
+          sat_d  = sat_q | dist_ovf;
+        end
+        default: begin
+          dist_d = dist_q;
+        end
+      endcase
+    end
+    if (init_i) begin
+      dist_d = '0;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      mean_q   <= '0;
+      d_mx_q   <= '0;
+      dist_q   <= '0;
+      sat_q    <= 1'b0;
+    end else begin
+      mean_q   <= mean_d;
+      d_mx_q   <= d_mx_d;
+      dist_q   <= dist_d;
+      sat_q    <= sat_d;
+    end
+  end
+
+  assign d_mx_o = d_mx_q;
+  assign dist_o = dist_q;
+  assign sat_o  = sat_q;
+  assign done_o = last;
+endmodule

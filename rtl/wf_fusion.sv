@@ -1,0 +1,298 @@
+// wf_fusion: complementary fusion (DESIGN §5, MagnetOFuse). Operation sequence of
+// model/datapath/fusion.cpp (docs/model.md, "fusion"):
+//   1. fix valid: dir = normalize(fix_moment) (zero moment: ZeroNorm, direction kept)
+//   2. D_i = Pos(D_mx * dir_i);  pred_i = Pos(P_i + D_i)          dir = heading or the latched direction
+//   3. alpha = min(Alpha(alpha_min + Alpha(slope * |D_mx|)), alpha_max)
+//   4. fuse and fix: first fix: P = P_mag; else innov_i = Innov(P_mag_i - pred_i),
+//      P_i = Pos(pred_i * 2^(ProdF - PosF) + alpha * innov_i); otherwise P = pred
+// Iterative on the shared multiplier: normalization (16 cycles, only with a fix), one latch cycle, then 7 cycles.
+module wf_fusion #(
+  parameter int DmxW       = 32,
+  parameter int DmxF       = 36,
+  parameter int UnitW      = 32,
+  parameter int UnitF      = 30,
+  parameter int PosW       = 48,
+  parameter int PosF       = 34,
+  parameter int PosQuant   = 1,
+  parameter int PosOvf     = 1,
+  parameter int FixW       = 32,
+  parameter int FixF       = 29,
+  parameter int MomW       = 32,
+  parameter int AlphaW     = 32,
+  parameter int AlphaF     = 30,
+  parameter int AlphaQuant = 1,
+  parameter int AlphaOvf   = 1,
+  parameter int SlopeW     = 32,
+  parameter int SlopeF     = 20,
+  parameter int InnovW     = 32,
+  parameter int InnovF     = 28,
+  parameter int InnovQuant = 1,
+  parameter int InnovOvf   = 1,
+  // wf_normalize formats
+  parameter int MantW      = 24,
+  parameter int SeedBits   = 5,
+  parameter int SeedW      = 16,
+  parameter int SeedF      = 14,
+  parameter int SeedFirst  = 8,
+  parameter int SeedCount  = 24,
+  parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,
+  parameter int YW         = 32,
+  parameter int YF         = 29,
+  parameter int YQuant     = 1,
+  parameter int UnitQuant  = 1,
+  parameter int NewtonSteps = 3,
+  parameter int MulW       = 34
+) (
+  input  logic                          clk_i,
+  input  logic                          rst_ni,
+  input  logic                          init_i,        // state reset: P = start, no direction, no fix
+  input  logic                          start_i,       // inputs held until done_o
+  input  logic signed [DmxW-1:0]        d_mx_i,
+  input  logic        [3*UnitW-1:0]     heading_i,     // x, y, z; element k at [W*k +: W]
+  input  logic                          fix_valid_i,
+  input  logic        [3*FixW-1:0]      fix_pos_i,
+  input  logic        [3*MomW-1:0]      fix_mom_i,
+  input  logic                          dir_source_i,  // 0 AHRS heading, 1 host moment
+  input  logic                          fuse_enable_i,
+  input  logic signed [AlphaW-1:0]      alpha_min_i,
+  input  logic signed [AlphaW-1:0]      alpha_max_i,
+  input  logic signed [SlopeW-1:0]      alpha_slope_i,
+  input  logic        [3*FixW-1:0]      start_pos_i,
+  output logic        [3*PosW-1:0]      pos_o,         // valid the cycle after done_o
+  output logic signed [AlphaW-1:0]      alpha_o,
+  output logic                          fix_used_o,
+  output logic                          have_dir_o,
+  output logic                          sat_o,         // a cast clipped during the last pass
+  output logic                          zero_o,        // the last pass saw a zero host moment
+  output logic                          done_o,
+  output logic signed [MulW-1:0]        mul_a_o,
+  output logic signed [MulW-1:0]        mul_b_o,
+  input  logic signed [2*MulW-1:0]      mul_p_i
+);
+  localparam int Steps    = 7;
+  localparam int FixShift = PosF - FixF;        // FixPos -> Pos is an exact left shift
+  localparam int ProdF    = AlphaF + InnovF;
+  localparam int PredShift = ProdF - PosF;
+  localparam int AccW     = 2 * MulW + 4;
+  localparam int MagW     = DmxW + 1;
+
+  typedef enum logic [1:0] {StIdle, StNorm, StLatch, StSeq} state_e;
+  state_e state_q, state_d;
+
+  // Normalization of the host moment on the shared multiplier.
+  logic                          norm_start, norm_done, norm_zero;
+  logic        [3*UnitW-1:0]     norm_u;
+  logic signed [MulW-1:0]        norm_a, norm_b;
+  wf_normalize #(
+    .N(3), .VW(MomW), .MantW(MantW), .SeedBits(SeedBits), .SeedW(SeedW), .SeedF(SeedF), .SeedFirst(SeedFirst),
+    .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW),
+    .YF(YF), .YQuant(YQuant), .UnitW(UnitW), .UnitF(UnitF), .UnitQuant(UnitQuant),
+    .NewtonSteps(NewtonSteps), .MulW(MulW)
+  ) u_norm (
+    .clk_i, .rst_ni,
+    .start_i (norm_start),
+    .v_i     (fix_mom_i),
+    .u_o     (norm_u),
+    .zero_o  (norm_zero),
+    .done_o  (norm_done),
+    .mul_a_o (norm_a),
+    .mul_b_o (norm_b),
+    .mul_p_i
+  );
+
+  logic       seq_start, seq_busy, seq_last;
+  logic [2:0] step;
+  wf_seq #(.Steps(Steps)) u_seq (
+    .clk_i, .rst_ni,
+    .start_i (seq_start),
+    .busy_o  (seq_busy),
+    .step_o  (step),
+    .done_o  (seq_last)
+  );
+
+  logic        [3*PosW-1:0]     pos_q, pos_d, pred_q, pred_d;
+  logic        [3*UnitW-1:0]    dir_q, dir_d;
+  logic                         have_dir_q, have_dir_d, have_fix_q, have_fix_d;
+  logic signed [AlphaW-1:0]     alpha_q, alpha_d;
+  logic                         sat_q, sat_d, zero_q, zero_d, used_q, used_d;
+
+  // Direction of travel and the component of this step.
+  logic [1:0] comp;
+  assign comp = (step < 3'd3) ? 2'(step) : 2'(step - 3'd4);
+  logic signed [UnitW-1:0] dir_sel;
+  assign dir_sel = !dir_source_i ? $signed(heading_i[UnitW*comp +: UnitW]) :
+                   (have_dir_q ? $signed(dir_q[UnitW*comp +: UnitW]) : '0);
+
+  logic signed [MagW-1:0] mag;
+  assign mag = d_mx_i[DmxW-1] ? -(MagW'(d_mx_i)) : MagW'(d_mx_i);
+
+  // Innovation of the current component against the fix.
+  logic signed [PosW+1:0]   p_mag, innov_wide;
+  logic signed [InnovW-1:0] innov;
+  logic                     innov_ovf;
+  assign p_mag      = (PosW + 2)'($signed(fix_pos_i[FixW*comp +: FixW])) <<< FixShift;
+  assign innov_wide = p_mag - (PosW + 2)'($signed(pred_q[PosW*comp +: PosW]));
+  wf_fx_resize #(.InW(PosW + 2), .InF(PosF), .OutW(InnovW), .OutF(InnovF), .Quant(InnovQuant), .Ovf(InnovOvf))
+    u_cast_innov (.in_i (innov_wide), .out_o (innov), .ovf_o (innov_ovf));
+
+  always_comb begin
+    mul_a_o = MulW'(d_mx_i);
+    mul_b_o = MulW'(dir_sel);
+    if (state_q == StNorm) begin
+      mul_a_o = norm_a;
+      mul_b_o = norm_b;
+    end else if (step == 3'd3) begin
+      mul_a_o = MulW'(alpha_slope_i);
+      mul_b_o = MulW'(mag);
+    end else if (step >= 3'd4) begin
+      mul_a_o = MulW'(alpha_q);
+      mul_b_o = MulW'(innov);
+    end
+  end
+
+  // Step 0..2: D_i and pred_i.
+  logic signed [PosW-1:0] d_cast, pred_cast;
+  logic                   d_ovf, pred_ovf;
+  logic signed [PosW+1:0] pred_wide;
+  wf_fx_resize #(.InW(2*MulW), .InF(DmxF + UnitF), .OutW(PosW), .OutF(PosF), .Quant(PosQuant), .Ovf(PosOvf))
+    u_cast_d (.in_i (mul_p_i), .out_o (d_cast), .ovf_o (d_ovf));
+  assign pred_wide = (PosW + 2)'($signed(pos_q[PosW*comp +: PosW])) + (PosW + 2)'(d_cast);
+  wf_fx_resize #(.InW(PosW + 2), .InF(PosF), .OutW(PosW), .OutF(PosF), .Quant(PosQuant), .Ovf(PosOvf))
+    u_cast_pred (.in_i (pred_wide), .out_o (pred_cast), .ovf_o (pred_ovf));
+
+  // Step 3: alpha.
+  logic signed [AlphaW-1:0] ramp, alpha_sum;
+  logic                     ramp_ovf, alpha_ovf;
+  logic signed [AlphaW+1:0] alpha_wide;
+  wf_fx_resize #(.InW(2*MulW), .InF(SlopeF + DmxF), .OutW(AlphaW), .OutF(AlphaF), .Quant(AlphaQuant), .Ovf(AlphaOvf))
+    u_cast_ramp (.in_i (mul_p_i), .out_o (ramp), .ovf_o (ramp_ovf));
+  assign alpha_wide = (AlphaW + 2)'(alpha_min_i) + (AlphaW + 2)'(ramp);
+  wf_fx_resize #(.InW(AlphaW + 2), .InF(AlphaF), .OutW(AlphaW), .OutF(AlphaF), .Quant(AlphaQuant), .Ovf(AlphaOvf))
+    u_cast_alpha (.in_i (alpha_wide), .out_o (alpha_sum), .ovf_o (alpha_ovf));
+
+  // Step 4..6: fused position.
+  logic signed [AccW-1:0] fuse_wide;
+  logic signed [PosW-1:0] fuse_cast;
+  logic                   fuse_ovf;
+  assign fuse_wide = (AccW'($signed(pred_q[PosW*comp +: PosW])) <<< PredShift) + AccW'(mul_p_i);
+  wf_fx_resize #(.InW(AccW), .InF(ProdF), .OutW(PosW), .OutF(PosF), .Quant(PosQuant), .Ovf(PosOvf))
+    u_cast_fuse (.in_i (fuse_wide), .out_o (fuse_cast), .ovf_o (fuse_ovf));
+
+  logic fusing;
+  assign fusing = fuse_enable_i & fix_valid_i;
+
+  always_comb begin
+    state_d       = state_q;
+    pos_d         = pos_q;
+    pred_d        = pred_q;
+    dir_d         = dir_q;
+    have_dir_d    = have_dir_q;
+    have_fix_d    = have_fix_q;
+    alpha_d       = alpha_q;
+    sat_d         = sat_q;
+    zero_d        = zero_q;
+    used_d        = used_q;
+    norm_start    = 1'b0;
+    seq_start     = 1'b0;
+    case (state_q)
+      StIdle: begin
+        if (start_i) begin
+          sat_d  = 1'b0;
+          zero_d = 1'b0;
+          used_d = 1'b0;
+          if (fix_valid_i) begin
+            norm_start = 1'b1;
+            state_d    = StNorm;
+          end else begin
+            seq_start = 1'b1;
+            state_d   = StSeq;
+          end
+        end
+      end
+      StNorm: begin
+        if (norm_done) begin
+          state_d = StLatch;
+        end
+      end
+      StLatch: begin
+        // The normalization result is registered: latch it, then run the sequence.
+        if (norm_zero) begin
+          zero_d = 1'b1;
+        end else begin
+          dir_d      = norm_u;
+          have_dir_d = 1'b1;
+        end
+        seq_start = 1'b1;
+        state_d   = StSeq;
+      end
+      StSeq: begin
+        if (seq_busy) begin
+          if (step < 3'd3) begin
+            pred_d[PosW*comp +: PosW] = pred_cast;
+            sat_d        = sat_d | d_ovf | pred_ovf;
+          end else if (step == 3'd3) begin
+            alpha_d = (alpha_sum > alpha_max_i) ? alpha_max_i : alpha_sum;
+            sat_d   = sat_d | ramp_ovf | alpha_ovf;
+          end else if (fusing && !have_fix_q) begin
+            pos_d[PosW*comp +: PosW] = PosW'(p_mag);
+          end else if (fusing) begin
+            pos_d[PosW*comp +: PosW] = fuse_cast;
+            sat_d       = sat_d | innov_ovf | fuse_ovf;
+          end else begin
+            pos_d[PosW*comp +: PosW] = pred_q[PosW*comp +: PosW];
+          end
+        end
+        if (seq_last) begin
+          used_d = fusing;
+          if (fusing) begin
+            have_fix_d = 1'b1;
+          end
+          state_d = StIdle;
+        end
+      end
+      default: state_d = StIdle;
+    endcase
+    if (init_i) begin
+      for (int i = 0; i < 3; i++) begin
+        pos_d[PosW*i +: PosW] = PosW'($signed(start_pos_i[FixW*i +: FixW])) <<< FixShift;
+      end
+      dir_d      = '0;
+      have_dir_d = 1'b0;
+      have_fix_d = 1'b0;
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      state_q       <= StIdle;
+      pos_q         <= '0;
+      pred_q        <= '0;
+      dir_q         <= '0;
+      have_dir_q    <= 1'b0;
+      have_fix_q    <= 1'b0;
+      alpha_q       <= '0;
+      sat_q         <= 1'b0;
+      zero_q        <= 1'b0;
+      used_q        <= 1'b0;
+    end else begin
+      state_q       <= state_d;
+      pos_q         <= pos_d;
+      pred_q        <= pred_d;
+      dir_q         <= dir_d;
+      have_dir_q    <= have_dir_d;
+      have_fix_q    <= have_fix_d;
+      alpha_q       <= alpha_d;
+      sat_q         <= sat_d;
+      zero_q        <= zero_d;
+      used_q        <= used_d;
+    end
+  end
+
+  assign pos_o      = pos_q;
+  assign alpha_o    = alpha_q;
+  assign fix_used_o = used_q;
+  assign have_dir_o = have_dir_q;
+  assign sat_o      = sat_q;
+  assign zero_o     = zero_q;
+  assign done_o     = seq_last;
+endmodule

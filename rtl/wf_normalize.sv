@@ -1,0 +1,205 @@
+// wf_normalize: v / |v| with the bit-level inverse square root of model/datapath/normalize.cpp
+// (docs/model.md, "Normalization"); reused by the fusion (host moment) and, later, the AHRS.
+//   x = sum v_i^2 (exact);  s = ceil(bitlen(x) / 2);  mant = RND(x / 4^s), saturated to IsqrtMant;
+//   y = seed[top SeedBits of mant] * 2^(YF - SeedF);  NewtonSteps times:
+//     s' = Y(m*y);  u = Y(s'*y);  h = Y((3 - u) / 2);  y = Y(y*h)
+//   u_i = Unit(Unit(RND(v_i * 2^UnitF / 2^s)) * y)
+// Casts here can never clip (model discards their status), so there is no saturation output.
+// Iterative on the shared multiplier: N squares, one shift cycle, 3 * NewtonSteps Newton products,
+// N output products; 2N + 1 + 3 * NewtonSteps cycles.
+module wf_normalize #(
+  parameter int N           = 3,
+  parameter int VW          = 32,
+  parameter int MantW       = 24,
+  parameter int SeedBits    = 5,
+  parameter int SeedW       = 16,
+  parameter int SeedF       = 14,
+  parameter int SeedFirst   = 8,     // table index = top SeedBits of mant - SeedFirst
+  parameter int SeedCount   = 24,
+  parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,  // entry k at [SeedW*k +: SeedW]
+  parameter int YW          = 32,
+  parameter int YF          = 29,
+  parameter int YQuant      = 1,
+  parameter int UnitW       = 32,
+  parameter int UnitF       = 30,
+  parameter int UnitQuant   = 1,
+  parameter int NewtonSteps = 3,
+  parameter int MulW        = 34
+) (
+  input  logic                      clk_i,
+  input  logic                      rst_ni,
+  input  logic                      start_i,   // v_i held until done_o
+  input  logic [N*VW-1:0]         v_i,       // element k at [VW*k +: VW]
+  output logic [N*UnitW-1:0]      u_o,       // Unit raw, valid the cycle after done_o (zero if zero_o)
+  output logic                      zero_o,    // the input was the zero vector
+  output logic                      done_o,
+  output logic signed [MulW-1:0]    mul_a_o,
+  output logic signed [MulW-1:0]    mul_b_o,
+  input  logic signed [2*MulW-1:0]  mul_p_i
+);
+  localparam int Steps   = 2 * N + 1 + 3 * NewtonSteps;
+  localparam int StepW   = $clog2(Steps);
+  localparam int CompW   = (N > 1) ? $clog2(N) : 1;
+  localparam int XW      = 2 * VW + 2;           // sum of up to four squares
+  localparam int PW      = $clog2(XW + 1);       // bit length of x
+  localparam int SW      = PW;                   // s = ceil(p / 2) <= XW / 2 + 1
+  localparam int NewtonFirst = N + 1;
+  localparam int OutFirst    = N + 1 + 3 * NewtonSteps;
+  localparam int ScW     = VW + UnitF + 2;       // v_i * 2^UnitF plus the rounding half
+
+  logic [StepW-1:0] step;
+  logic             busy;
+  logic             last;
+  wf_seq #(.Steps(Steps)) u_seq (
+    .clk_i, .rst_ni, .start_i,
+    .busy_o (busy),
+    .step_o (step),
+    .done_o (last)
+  );
+
+  logic        [XW-1:0]    x_q, x_d;
+  logic        [SW-1:0]    s_q, s_d;
+  logic        [MantW-1:0] mant_q, mant_d;
+  logic signed [YW-1:0]    y_q, y_d, t_q, t_d;   // t: s' then h of the current Newton step
+  logic        [N*UnitW-1:0] u_q, u_d;
+  logic                    zero_q, zero_d;
+
+  // Phase decode.
+  logic               in_sq, in_shift, in_newton, in_out;
+  logic [StepW-1:0]   nstep;     // step within the Newton phase
+  logic [1:0]         nsub;      // 0: s' = m*y, 1: u = s'*y (and h), 2: y = y*h
+  logic [StepW-1:0]   comp;      // component in the square / output phase
+  assign in_sq     = (step < StepW'(N));
+  assign in_shift  = (step == StepW'(N));
+  assign in_newton = (step >= StepW'(NewtonFirst)) && (step < StepW'(OutFirst));
+  assign in_out    = (step >= StepW'(OutFirst));
+  assign nstep     = step - StepW'(NewtonFirst);
+  assign nsub      = 2'(nstep % StepW'(3));
+  assign comp      = in_out ? (step - StepW'(OutFirst)) : step;
+
+  // Output-phase operand: v_comp / 2^s rounded half up, in Unit (never clips: |v_i| < 2^s).
+  logic signed [VW-1:0]    v_sel;
+  logic signed [ScW-1:0]   sc_wide, sc_shift;
+  logic signed [UnitW-1:0] scaled;
+  assign v_sel    = $signed(v_i[VW*comp[CompW-1:0] +: VW]);
+  assign sc_wide  = (ScW'(v_sel) <<< UnitF) + ((ScW'(1) <<< s_q) >>> 1);
+  assign sc_shift = sc_wide >>> s_q;
+  assign scaled   = UnitW'(sc_shift);
+
+  always_comb begin
+    mul_a_o = MulW'(v_sel);
+    mul_b_o = MulW'(v_sel);
+    if (in_newton) begin
+      case (nsub)
+        2'd0:    begin mul_a_o = MulW'($signed({1'b0, mant_q})); mul_b_o = MulW'(y_q); end
+        2'd1:    begin mul_a_o = MulW'(t_q); mul_b_o = MulW'(y_q); end
+        default: begin mul_a_o = MulW'(y_q); mul_b_o = MulW'(t_q); end
+      endcase
+    end else if (in_out) begin
+      mul_a_o = MulW'(scaled);
+      mul_b_o = MulW'(y_q);
+    end
+  end
+
+  // The Newton casts (IsqrtY) and the output cast (Unit).
+  logic signed [YW-1:0] c_my, c_sy, c_yh, c_h;
+  logic signed [UnitW-1:0] c_u;
+  logic                 unused_ovf0, unused_ovf1, unused_ovf2, unused_ovf3, unused_ovf4;
+  logic signed [YW+1:0] three_minus_u;
+  wf_fx_resize #(.InW(2*MulW), .InF(MantW + YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+    u_cast_my (.in_i (mul_p_i), .out_o (c_my), .ovf_o (unused_ovf0));
+  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+    u_cast_sy (.in_i (mul_p_i), .out_o (c_sy), .ovf_o (unused_ovf1));
+  assign three_minus_u = ((YW + 2)'(3) <<< YF) - (YW + 2)'(c_sy);
+  wf_fx_resize #(.InW(YW + 2), .InF(YF + 1), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+    u_cast_h (.in_i (three_minus_u), .out_o (c_h), .ovf_o (unused_ovf2));
+  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+    u_cast_yh (.in_i (mul_p_i), .out_o (c_yh), .ovf_o (unused_ovf3));
+  wf_fx_resize #(.InW(2*MulW), .InF(UnitF + YF), .OutW(UnitW), .OutF(UnitF), .Quant(UnitQuant), .Ovf(1))
+    u_cast_u (.in_i (mul_p_i), .out_o (c_u), .ovf_o (unused_ovf4));
+
+  // Bit length of x, s = ceil(p / 2), the mantissa x / 4^s truncated to MantW bits, the seed.
+  logic [PW-1:0]      p_len;
+  logic [SW-1:0]      s_new;
+  logic [XW+MantW-1:0] x_ext, x_al;
+  logic [MantW-1:0]   mant_new;
+  logic [SeedBits-1:0] top;
+  logic [SeedBits-1:0] idx;
+  always_comb begin
+    p_len = '0;
+    for (int b = 0; b < XW; b++) begin
+      if (x_q[b]) begin
+        p_len = PW'(b + 1);
+      end
+    end
+    s_new    = SW'((p_len + PW'(1)) >> 1);
+    // x / 4^s in IsqrtMant, rounded half up (exact when 2s <= MantW), saturated below 1.
+    x_ext    = {x_q, MantW'(0)} + ((s_new == '0) ? '0 : ((XW + MantW)'(1) << (2 * s_new - 1)));
+    x_al     = x_ext >> (2 * s_new);
+    mant_new = (x_al[XW+MantW-1:MantW] != '0) ? '1 : x_al[MantW-1:0];
+    top      = mant_new[MantW-1 -: SeedBits];
+    idx      = top - SeedBits'(SeedFirst);
+  end
+
+  logic [SeedW-1:0] seed;
+  assign seed = (32'(idx) < SeedCount) ? SeedTable[SeedW * idx +: SeedW] : '0;  // zero input only
+
+  always_comb begin
+    x_d    = x_q;
+    s_d    = s_q;
+    mant_d = mant_q;
+    y_d    = y_q;
+    t_d    = t_q;
+    u_d    = u_q;
+    zero_d = zero_q;
+    if (start_i && !busy) begin
+      x_d = '0;
+    end
+    if (busy) begin
+      if (in_sq) begin
+        x_d = x_q + XW'(unsigned'(mul_p_i));
+      end else if (in_shift) begin
+        s_d    = s_new;
+        mant_d = mant_new;
+        y_d    = YW'(seed) <<< (YF - SeedF);
+        zero_d = (x_q == '0);
+      end else if (in_newton) begin
+        case (nsub)
+          2'd0:    t_d = c_my;
+          2'd1:    t_d = c_h;
+          default: y_d = c_yh;
+        endcase
+      end else if (in_out) begin
+        u_d[UnitW*comp[CompW-1:0] +: UnitW] = zero_q ? '0 : c_u;
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      x_q    <= '0;
+      s_q    <= '0;
+      mant_q <= '0;
+      y_q    <= '0;
+      t_q    <= '0;
+      u_q    <= '0;
+      zero_q <= 1'b0;
+    end else begin
+      x_q    <= x_d;
+      s_q    <= s_d;
+      mant_q <= mant_d;
+      y_q    <= y_d;
+      t_q    <= t_d;
+      u_q    <= u_d;
+      zero_q <= zero_d;
+    end
+  end
+
+  // Bits that are provably sign copies (|v_i| / 2^s <= 1) or zero (comp < N).
+  logic unused_bits;
+  assign unused_bits = ^{sc_shift[ScW-1:UnitW], comp};
+
+  assign u_o    = u_q;
+  assign zero_o = zero_q;
+  assign done_o = last;
+endmodule

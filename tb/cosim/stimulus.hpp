@@ -1,0 +1,42 @@
+#pragma once
+// Stimuli for the lock-step co-simulation (DESIGN §8): constrained-random record streams with register
+// writes mid-stream, directed corner cases, and the model as the reference side.
+#include "model/datapath/datapath.hpp"
+#include "model/record/chip_record.hpp"
+#include "model/record/trace_io.hpp"
+#include "tb/cosim/lockstep.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace wf::tb {
+
+/// Inputs plus the register writes that go with them.
+struct Stimulus {
+  std::vector<model::ChipInput> inputs;  ///< one per sample
+  std::vector<RegWrite> writes;          ///< applied before their sample (sorted)
+};
+
+/// Register address of the status register: a write clears the sticky bits.
+inline constexpr int kStatusAddr = model::kRegCount;
+/// Register address of the control register: a write resets the block states.
+inline constexpr int kCtrlAddr = model::kRegCount + 1;
+
+/// Constrained-random stream: IMU codes around a slowly turning capsule (occasionally full scale or
+/// zero), camera counts over the whole int8 range with random contact, host fixes on some samples
+/// (some with a zero moment), register writes every few hundred samples (some out of range, status
+/// clears and state resets).
+Stimulus random_stimulus(std::uint64_t seed, std::size_t samples);
+
+/// Directed corner cases: full-scale counts every sample, zero accelerometer / magnetometer, full-scale
+/// and over-range gyroscope, zero host moment, saturating position and distance accumulators,
+/// register writes mid-stream (out of range, status clear, state reset).
+Stimulus corner_stimulus();
+
+/// The register writes that load a trace's register values (before sample 0).
+std::vector<RegWrite> trace_writes(const model::Trace& trace);
+
+/// The fixed model as the reference side of the lock-step; `dp` must outlive the returned object.
+Reference model_reference(model::Datapath& dp);
+
+}  // namespace wf::tb

@@ -1,0 +1,112 @@
+// Lock-step co-simulation of wf_top against the fixed model (DESIGN §8): every output field of every
+// sample must be equal. Default run: directed corner cases plus 100 000 constrained-random samples;
+// the slow binary (test_cosim_top_slow) runs 1 000 000.
+#include <gtest/gtest.h>
+
+#include "tb/cosim/lockstep.hpp"
+#include "tb/cosim/rtl_chip.hpp"
+#include "tb/cosim/stimulus.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <cstdlib>
+
+namespace {
+
+using wf::tb::LockstepReport;
+
+#ifndef WF_COSIM_RANDOM_SAMPLES
+#define WF_COSIM_RANDOM_SAMPLES 100000
+#endif
+
+/// Runs one stimulus against the model and prints the figures the issue asks for.
+LockstepReport run(const wf::tb::Stimulus& s, const char* name) {
+  wf::model::Datapath dp;
+  wf::tb::LockstepOptions opt;
+  // The waveform of a mismatch goes to the temporary directory (tests run in the source tree).
+  opt.fst_path = (std::filesystem::temp_directory_path() / (std::string("wf_cosim_mismatch_") + name + ".fst")).string();
+  const LockstepReport r = wf::tb::run_lockstep(s.inputs, s.writes, wf::tb::model_reference(dp), opt);
+  std::printf("[%s] samples %zu, mismatches %zu, cycles/sample %.1f (max %llu), %.0f samples/s\n", name,
+              r.samples, r.mismatches, r.cycles_per_sample(),
+              static_cast<unsigned long long>(r.max_sample_cycles), r.samples_per_second());
+  if (r.first) std::printf("[%s] first mismatch: %s\n", name, r.first->describe().c_str());
+  return r;
+}
+
+TEST(CosimTop, ResetValuesMatchTheModel) {
+  wf::tb::RtlChip chip;
+  const wf::model::RegisterFile regs;
+  for (int k = 0; k < wf::model::kRegCount; ++k) {
+    EXPECT_EQ(chip.read_reg(k), regs.get(static_cast<wf::model::Reg>(k)))
+        << wf::model::kRegs[k].name;
+  }
+  EXPECT_EQ(chip.read_reg(wf::tb::kStatusAddr), 0);
+}
+
+TEST(CosimTop, OutOfRangeWritesClampAndFlag) {
+  wf::tb::RtlChip chip;
+  wf::model::Datapath dp;
+  for (int k = 0; k < wf::model::kRegCount; ++k) {
+    for (const std::int64_t raw : {std::int64_t{INT32_MIN}, std::int64_t{-1}, std::int64_t{INT32_MAX}}) {
+      chip.write_reg(k, raw);
+      dp.write_reg(static_cast<wf::model::Reg>(k), raw);
+      ASSERT_EQ(chip.read_reg(k), dp.regs().get(static_cast<wf::model::Reg>(k)))
+          << wf::model::kRegs[k].name << " <- " << raw;
+    }
+  }
+  const wf::model::ChipOutput want = dp.step({});
+  EXPECT_EQ(chip.step({}).status, want.status);
+  EXPECT_NE(want.status & wf::model::sticky::RegClamp, 0u);
+  EXPECT_TRUE(chip.write_reg(wf::tb::kCtrlAddr + 1, 0)) << "an unmapped address must raise reg_err_o";
+}
+
+/// A stream of `n` copies of one input after `lead` samples at rest.
+wf::tb::Stimulus hold(const wf::model::ChipInput& in, std::size_t lead, std::size_t n) {
+  wf::tb::Stimulus s;
+  wf::model::ChipInput rest;
+  rest.accel = {0, 0, 16384};
+  rest.mag = {300, 0, 200};
+  s.inputs.assign(lead, rest);
+  s.inputs.insert(s.inputs.end(), n, in);
+  return s;
+}
+
+TEST(CosimTop, SmallGyroRate) {
+  wf::model::ChipInput in;
+  in.accel = {0, 0, 16384};
+  in.mag = {300, 0, 200};
+  in.gyro = {100, -50, 25};
+  const LockstepReport r = run(hold(in, 3, 20), "gyro");
+  EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
+}
+
+TEST(CosimTop, GyroOverRange) {
+  wf::model::ChipInput in;
+  in.accel = {0, 0, 16384};
+  in.mag = {300, 0, 200};
+  in.gyro = {32767, -32768, 32767};
+  const LockstepReport r = run(hold(in, 3, 20), "overrange");
+  EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
+}
+
+TEST(CosimTop, CornerCases) {
+  const LockstepReport r = run(wf::tb::corner_stimulus(), "corner");
+  EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
+  EXPECT_GT(r.samples, 0u);
+}
+
+TEST(CosimTop, ConstrainedRandom) {
+  const std::size_t n = WF_COSIM_RANDOM_SAMPLES;
+  const std::size_t chunk = 25000;  // several seeds: several independent streams
+  std::size_t done = 0;
+  for (std::uint64_t seed = 1; done < n; ++seed) {
+    const std::size_t len = std::min(chunk, n - done);
+    const LockstepReport r = run(wf::tb::random_stimulus(seed, len), "random");
+    ASSERT_EQ(r.mismatches, 0u) << "seed " << seed << ": " << r.first->describe();
+    ASSERT_EQ(r.samples, len);
+    done += len;
+  }
+}
+
+}  // namespace
