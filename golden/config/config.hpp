@@ -52,7 +52,7 @@ struct CapsuleSettings {
   int optic_sensor_num = 4;        ///< side-wall cameras on the capsule (OPTIC_SENSOR_NUM; 4 for Method 1)
   double timer_hz = 1000.0;        ///< capsule timer tick rate (capsule.csv columns A, B), ticks per s
   double sample_period_s = 0.02;   ///< nominal IMU sample period T_s (eq 3.2), s
-  Triple imu_long_axis = {1, 0, 0};  ///< capsule long axis (direction of travel) in IMU axes, unit
+  Triple imu_long_axis = {0, 0, 1};  ///< capsule long axis (direction of travel) in IMU axes (thesis: z)
 };
 
 /// [ahrs]: attitude filters (DESIGN §5). Hardware filter after x-io Fusion; Madgwick for comparison.
@@ -66,6 +66,8 @@ struct AhrsConfig {
   double magnetic_rejection_deg = 10.0;      ///< west residual above which mag is ignored, deg
   double recovery_trigger_period_s = 5.0;    ///< rejection time after which a sensor is forced back, s
   double madgwick_beta = 0.1;           ///< Madgwick gradient-descent gain, rad/s
+  double gyro_bias_still_s = 1.5;       ///< start-up window whose mean gyro is taken as residual bias, s (0 = off)
+  double gyro_bias_still_max_std_dps = 0.3;  ///< the window counts as still only below this gyro std, deg/s
 };
 
 /// [odometry]: side-wall camera odometry (eq 3.5, 3.6).
@@ -81,6 +83,8 @@ struct CalibrationSettings {
   Matrix3 imu_mag_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< soft-iron matrix S (eq 3.3), unitless
   Triple imu_mag_b_uT = {0, 0, 0};   ///< hard-iron bias B (eq 3.3), uT
   Triple imu_gyro_bias_dps = {0, 0, 0};  ///< subtracted from the gyroscope, deg/s
+  Matrix3 imu_accel_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< accelerometer scale/misalignment, unitless
+  Triple imu_accel_b_mps2 = {0, 0, 0};   ///< accelerometer bias: corrected = S * raw + b, m/s^2
   std::vector<Triple> belt_offsets_uT;   ///< offset equalizer: added to each belt sensor, uT (empty: none)
 };
 

@@ -181,6 +181,8 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("magnetic_rejection_deg", c.ahrs.magnetic_rejection_deg, non_negative);
     s.get("recovery_trigger_period_s", c.ahrs.recovery_trigger_period_s, non_negative);
     s.get("madgwick_beta", c.ahrs.madgwick_beta, non_negative);
+    s.get("gyro_bias_still_s", c.ahrs.gyro_bias_still_s, non_negative);
+    s.get("gyro_bias_still_max_std_dps", c.ahrs.gyro_bias_still_max_std_dps, non_negative);
     s.finish();
   }
   {
@@ -200,6 +202,8 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("imu_mag_s", c.calibration.imu_mag_s);
     s.get("imu_mag_b_uT", c.calibration.imu_mag_b_uT);
     s.get("imu_gyro_bias_dps", c.calibration.imu_gyro_bias_dps);
+    s.get("imu_accel_s", c.calibration.imu_accel_s);
+    s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2);
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT);
     s.finish();
   }
@@ -257,6 +261,13 @@ std::string calibration_to_toml(const CalibrationSettings& cal) {
   triple(cal.imu_mag_b_uT);
   o << "\nimu_gyro_bias_dps = ";
   triple(cal.imu_gyro_bias_dps);
+  o << "\nimu_accel_s = [";
+  for (int r = 0; r < 3; ++r) {
+    if (r) o << ", ";
+    triple(cal.imu_accel_s[static_cast<std::size_t>(r)]);
+  }
+  o << "]\nimu_accel_b_mps2 = ";
+  triple(cal.imu_accel_b_mps2);
   o << "\nbelt_offsets_uT = [";
   for (std::size_t i = 0; i < cal.belt_offsets_uT.size(); ++i) {
     if (i) o << ", ";

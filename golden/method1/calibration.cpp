@@ -7,6 +7,10 @@
 #include <numbers>
 
 namespace wf::golden::method1 {
+namespace {
+/// Fewer delivered frames than this and calibrate_run() uses every frame of the run.
+constexpr std::size_t kMinDeliveredForCalibration = 100;
+}  // namespace
 
 EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnitude) {
   EllipsoidFit fit;
@@ -112,13 +116,19 @@ Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, con
   return {mean.x(), mean.y(), mean.z()};
 }
 
-CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out) {
+CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out, double still_s,
+                                  double gravity_mps2) {
   CalibrationSettings cal;
   constexpr double kUtPerT = 1e6;
+  // A calibration needs only the shape of the data cloud, so frames marked lost are used too when
+  // the link delivered too few (the samples are what the capsule measured either way).
+  std::size_t delivered = 0;
+  for (const auto& s : run.capsule) delivered += s.delivered ? 1 : 0;
+  const bool use_all = delivered < kMinDeliveredForCalibration;
   std::vector<Vec3> mag_uT;
   mag_uT.reserve(run.capsule.size());
   for (const auto& s : run.capsule) {
-    if (!s.delivered) continue;
+    if (!s.delivered && !use_all) continue;
     mag_uT.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * (run.imu_scale.mag_T_per_lsb * kUtPerT));
   }
   const EllipsoidFit fit = fit_ellipsoid(mag_uT, field_uT);
@@ -128,7 +138,19 @@ CalibrationSettings calibrate_run(const RunData& run, double field_uT, Ellipsoid
         cal.imu_mag_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = fit.S(r, c);
     cal.imu_mag_b_uT = {fit.b.x(), fit.b.y(), fit.b.z()};
   }
-  cal.imu_gyro_bias_dps = gyro_bias_from_still_start(run.capsule, run.imu_scale);
+  // Accelerometer: the same fit on the specific force of the sweep (|f| = g while the rotation is slow).
+  std::vector<Vec3> accel;
+  accel.reserve(run.capsule.size());
+  for (const auto& s : run.capsule)
+    if (s.delivered || use_all) accel.push_back(Vec3(s.accel[0], s.accel[1], s.accel[2]) * run.imu_scale.accel_mps2_per_lsb);
+  const EllipsoidFit afit = fit_ellipsoid(accel, gravity_mps2);
+  if (afit.ok) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = afit.S(r, c);
+    cal.imu_accel_b_mps2 = {afit.b.x(), afit.b.y(), afit.b.z()};
+  }
+  cal.imu_gyro_bias_dps = gyro_bias_from_still_start(run.capsule, run.imu_scale, still_s);
   cal.belt_offsets_uT = belt_offset_equalizer(run.belt);
   if (fit_out) *fit_out = fit;
   return cal;

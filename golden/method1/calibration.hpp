@@ -36,8 +36,11 @@ std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, s
 Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, const ImuScale& scale,
                                   double seconds = 1.0, double max_std_dps = 0.5);
 
-/// Runs the three calibrations on a run (the calib_rotation scenario) and returns the [calibration]
-/// section. `field_uT` > 0 fixes the corrected magnetometer magnitude (see fit_ellipsoid).
-CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out = nullptr);
+/// Runs the calibrations on a run (the calib_rotation scenario: still first, then tumbling) and returns
+/// the [calibration] section: magnetometer and accelerometer ellipsoid fits, gyro bias from the first
+/// `still_s` seconds, belt offsets from the first 50 belt samples. `field_uT` > 0 fixes the corrected
+/// magnetometer magnitude (see fit_ellipsoid); the accelerometer is scaled to `gravity_mps2`.
+CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out = nullptr,
+                                  double still_s = 5.0, double gravity_mps2 = 9.80665);
 
 }  // namespace wf::golden::method1

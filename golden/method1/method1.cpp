@@ -18,6 +18,12 @@ constexpr double kUtPerT = 1e6;
 constexpr double kMPerCm = 0.01;
 constexpr double kMPerMm = 0.001;
 
+/// Still-start test: accel std below this, m/s^2 (MPU-9250 noise at 20 Hz bandwidth is about 0.013).
+constexpr double kStillAccelStd_mps2 = 0.1;
+/// Still-start test: mag std below this, uT (AK8963 noise about 0.6; a 0.1 rad/s turn moves a 25 uT
+/// horizontal field by several uT in 1.5 s).
+constexpr double kStillMagStd_uT = 1.5;
+
 Vec3 to_vec(const Triple& t) { return {t[0], t[1], t[2]}; }
 
 HardwareAhrsSettings hardware_settings(const Config& c) {
@@ -63,6 +69,11 @@ std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& co
     for (int c = 0; c < 3; ++c) S(r, c) = cal.imu_mag_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
   const Vec3 b_uT = to_vec(cal.imu_mag_b_uT);
   const Vec3 gyro_bias_radps = to_vec(cal.imu_gyro_bias_dps) * kDegToRad;
+  Eigen::Matrix3d Sa;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      Sa(r, c) = cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+  const Vec3 accel_b = to_vec(cal.imu_accel_b_mps2);
 
   // The host sees only delivered frames; time runs on the capsule timer.
   std::vector<CapsuleSample> delivered;
@@ -82,15 +93,51 @@ std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& co
     r.dt_s = i == 0 ? config.capsule.sample_period_s : t[i] - t[i - 1];
     if (!(r.dt_s > 0.0)) r.dt_s = config.capsule.sample_period_s;  // repeated timer value
     r.gyro_radps = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * scale.gyro_radps_per_lsb - gyro_bias_radps;
-    r.accel_mps2 = Vec3(s.accel[0], s.accel[1], s.accel[2]) * scale.accel_mps2_per_lsb;
+    r.accel_mps2 = Sa * (Vec3(s.accel[0], s.accel[1], s.accel[2]) * scale.accel_mps2_per_lsb) + accel_b;
     const Vec3 raw_uT = Vec3(s.mag[0], s.mag[1], s.mag[2]) * (scale.mag_T_per_lsb * kUtPerT);
     r.mag_uT = S * raw_uT + b_uT;  // eq 3.3
   }
   return out;
 }
 
+Vec3 still_start_gyro_bias(const std::vector<ImuReading>& readings, double window_s, double max_std_radps) {
+  constexpr std::size_t kMinSamples = 10;
+  if (readings.empty() || !(window_s > 0.0)) return Vec3::Zero();
+  const double t0 = readings.front().t_s;
+  Vec3 sum = Vec3::Zero(), sum_sq = Vec3::Zero();
+  Vec3 a_sum = Vec3::Zero(), a_sq = Vec3::Zero(), m_sum = Vec3::Zero(), m_sq = Vec3::Zero();
+  std::size_t n = 0;
+  for (const auto& r : readings) {
+    if (r.t_s - t0 > window_s) break;
+    sum += r.gyro_radps;
+    sum_sq += r.gyro_radps.cwiseProduct(r.gyro_radps);
+    a_sum += r.accel_mps2;
+    a_sq += r.accel_mps2.cwiseProduct(r.accel_mps2);
+    m_sum += r.mag_uT;
+    m_sq += r.mag_uT.cwiseProduct(r.mag_uT);
+    ++n;
+  }
+  if (n < kMinSamples) return Vec3::Zero();
+  const double inv_n = 1.0 / static_cast<double>(n);
+  auto max_var = [inv_n](const Vec3& s, const Vec3& sq) {
+    const Vec3 mean = s * inv_n;
+    return (sq * inv_n - mean.cwiseProduct(mean)).cwiseMax(0.0).maxCoeff();
+  };
+  // A steady rotation has a steady gyro too: the attitude must also be still (accel and mag steady).
+  if (max_var(sum, sum_sq) > max_std_radps * max_std_radps) return Vec3::Zero();
+  if (max_var(a_sum, a_sq) > kStillAccelStd_mps2 * kStillAccelStd_mps2) return Vec3::Zero();
+  if (max_var(m_sum, m_sq) > kStillMagStd_uT * kStillMagStd_uT) return Vec3::Zero();
+  return sum * inv_n;
+}
+
 std::vector<Method1Sample> run_method1(const RunData& run, const Config& config, AhrsKind kind) {
-  const std::vector<ImuReading> readings = calibrated_readings(run, config);
+  std::vector<ImuReading> readings = calibrated_readings(run, config);
+  // Host pre-step: a still start reveals what is left of the gyro bias after calibration (the
+  // MPU-9250's zero-rate offset is up to +-5 deg/s; the AHRS feedback alone would leave bias/gain rad
+  // of attitude error). The whole record is corrected; a causal chip would hold the filter that long.
+  const Vec3 bias = still_start_gyro_bias(readings, config.ahrs.gyro_bias_still_s,
+                                          config.ahrs.gyro_bias_still_max_std_dps * kDegToRad);
+  for (auto& r : readings) r.gyro_radps -= bias;
   std::vector<const CapsuleSample*> delivered;
   delivered.reserve(readings.size());
   for (const auto& s : run.capsule)

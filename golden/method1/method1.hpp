@@ -33,6 +33,11 @@ std::vector<double> times_from_timer(const std::vector<CapsuleSample>& capsule, 
 /// Raw codes -> calibrated SI readings for the delivered samples (the host never sees lost frames).
 std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& config);
 
+/// Residual gyro bias from a still start: the mean gyro of the readings in the first `window_s`
+/// seconds when every gyro axis' standard deviation there is below `max_std_radps` and accel and mag
+/// are steady too; zero otherwise (and with fewer than 10 readings). rad/s.
+Vec3 still_start_gyro_bias(const std::vector<ImuReading>& readings, double window_s, double max_std_radps);
+
 /// One output sample of Method 1, with the internals useful for evaluation and the fixed model.
 struct Method1Sample {
   double t_s = 0.0;             ///< s (timer time)

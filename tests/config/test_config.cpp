@@ -54,6 +54,8 @@ TEST(Config, ThesisTomlEqualsStructDefaults) {
   EXPECT_EQ(file.ahrs.magnetic_rejection_deg, code.ahrs.magnetic_rejection_deg);
   EXPECT_EQ(file.ahrs.recovery_trigger_period_s, code.ahrs.recovery_trigger_period_s);
   EXPECT_EQ(file.ahrs.madgwick_beta, code.ahrs.madgwick_beta);
+  EXPECT_EQ(file.ahrs.gyro_bias_still_s, code.ahrs.gyro_bias_still_s);
+  EXPECT_EQ(file.ahrs.gyro_bias_still_max_std_dps, code.ahrs.gyro_bias_still_max_std_dps);
   EXPECT_EQ(file.odometry.min_squal, code.odometry.min_squal);
   EXPECT_EQ(file.odometry.combine, code.odometry.combine);
   EXPECT_EQ(file.odometry.start_position_mm, code.odometry.start_position_mm);
@@ -62,6 +64,8 @@ TEST(Config, ThesisTomlEqualsStructDefaults) {
   EXPECT_EQ(file.calibration.imu_mag_b_uT, code.calibration.imu_mag_b_uT);
   EXPECT_EQ(file.calibration.imu_gyro_bias_dps, code.calibration.imu_gyro_bias_dps);
   EXPECT_EQ(file.calibration.belt_offsets_uT, code.calibration.belt_offsets_uT);
+  EXPECT_EQ(file.calibration.imu_accel_s, code.calibration.imu_accel_s);
+  EXPECT_EQ(file.calibration.imu_accel_b_mps2, code.calibration.imu_accel_b_mps2);
 }
 
 TEST(Config, ThesisValuesOfFig512) {
@@ -151,12 +155,16 @@ TEST(Config, CalibrationRoundTrip) {
   cal.imu_mag_b_uT = {12.5, -3.25, 40.125};
   cal.imu_gyro_bias_dps = {0.1, -0.2, 0.3};
   cal.belt_offsets_uT = {{1, 2, 3}, {4, 5, 6}};
+  cal.imu_accel_s = {{{1.01, 0, 0}, {0, 0.99, 0.002}, {0, 0.002, 1}}};
+  cal.imu_accel_b_mps2 = {0.1, -0.2, 0.05};
   Config c;
   apply_config_text(c, calibration_to_toml(cal), "cal.toml");
   EXPECT_EQ(c.calibration.imu_mag_s, cal.imu_mag_s);
   EXPECT_EQ(c.calibration.imu_mag_b_uT, cal.imu_mag_b_uT);
   EXPECT_EQ(c.calibration.imu_gyro_bias_dps, cal.imu_gyro_bias_dps);
   EXPECT_EQ(c.calibration.belt_offsets_uT, cal.belt_offsets_uT);
+  EXPECT_EQ(c.calibration.imu_accel_s, cal.imu_accel_s);
+  EXPECT_EQ(c.calibration.imu_accel_b_mps2, cal.imu_accel_b_mps2);
 }
 
 }  // namespace

@@ -123,6 +123,7 @@ double rotating_heading_rms_deg(method1::AhrsKind kind) {
     return s;
   });
   Config config;
+  config.capsule.imu_long_axis = {1, 0, 0};  // the truth below uses the IMU x axis
   auto out = method1::run_method1(run, config, kind);
   double sq = 0;
   std::size_t cnt = 0;

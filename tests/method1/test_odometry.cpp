@@ -52,14 +52,14 @@ RunData line_run(const Vec3& dir, double length_m, double speed_mps, double scal
   w.accel_noise_mps2 = 0.01;
   w.mag_noise_uT = 0.2;
   const double m_per_count = 0.0035 * 0.01;
-  // Attitude: x axis along dir, z as close to up as possible.
-  const Vec3 x = dir.normalized();
-  const Vec3 y = Vec3::UnitZ().cross(x).normalized();
-  const Vec3 z = x.cross(y);
+  // Attitude: IMU z axis (the long axis, thesis mounting) along dir, IMU x horizontal.
+  const Vec3 a = dir.normalized();
+  const Vec3 b = Vec3::UnitZ().cross(a).normalized();
+  const Vec3 c = a.cross(b);
   Eigen::Matrix3d R;
-  R.col(0) = x;
-  R.col(1) = y;
-  R.col(2) = z;
+  R.col(0) = b;
+  R.col(1) = c;
+  R.col(2) = a;
   const auto q = method1::from_eigen(Quat(R));
   const std::size_t still = static_cast<std::size_t>(still_s / w.sample_period_s);
   const std::size_t moving = static_cast<std::size_t>(length_m / speed_mps / w.sample_period_s);
@@ -73,8 +73,8 @@ RunData line_run(const Vec3& dir, double length_m, double speed_mps, double scal
       counts = std::round(residual);
       residual -= counts;
     }
-    const int c = static_cast<int>(counts);
-    m.cameras = {cam(c, 60), cam(0, 0), cam(c, 40), cam(0, 0)};
+    const int k = static_cast<int>(counts);
+    m.cameras = {cam(k, 60), cam(0, 0), cam(k, 40), cam(0, 0)};
     return m;
   });
 }
@@ -155,6 +155,24 @@ TEST(Method1, LostFramesSkippedAndTimedByTimer) {
   }
   ASSERT_EQ(out.size(), delivered);
   EXPECT_NEAR(out.back().t_s, last_delivered_t, 1e-9);
+}
+
+}  // namespace
+}  // namespace wf::golden
+
+namespace wf::golden {
+namespace {
+
+TEST(Method1, StillStartGyroBias) {
+  std::vector<method1::ImuReading> r(200);
+  for (std::size_t i = 0; i < r.size(); ++i) {
+    r[i].t_s = 0.02 * static_cast<double>(i);
+    r[i].gyro_radps = Vec3(0.03, -0.01, 0.002) + Vec3::Constant(i % 2 ? 1e-4 : -1e-4);
+  }
+  EXPECT_LT((method1::still_start_gyro_bias(r, 1.5, 0.005) - Vec3(0.03, -0.01, 0.002)).norm(), 1e-5);
+  r[10].gyro_radps.x() = 1.0;  // motion inside the window: no estimate
+  EXPECT_EQ(method1::still_start_gyro_bias(r, 1.5, 0.005), Vec3::Zero());
+  EXPECT_EQ(method1::still_start_gyro_bias(r, 0.0, 0.005), Vec3::Zero());
 }
 
 }  // namespace

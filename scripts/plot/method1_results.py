@@ -1,0 +1,257 @@
+#!/usr/bin/python3
+"""Regenerates docs/results-method1.md and docs/results-method1/*.png (Method 1 on the simulated testbed).
+
+Usage: /usr/bin/python3 scripts/plot/method1_results.py [--bin build/bin] [--out /tmp/wf-method1-results]
+
+For each scenario: `wcefuse simulate`, then `wcefuse localize --method odometry-imu` with the hardware AHRS
+and with Madgwick, both with the calibration that `wcefuse calibrate` fits on the calib_rotation run (same
+seed, so the same simulated IMU). Start point and frame are aligned with the truth through --config
+(start_position_mm = first lumen truth sample, frame_yaw_deg = the scenario's magnetic declination).
+"""
+import argparse
+import csv
+import math
+import os
+import subprocess
+import sys
+import tomllib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+STARTUP_S = 3.0  # heading RMS is taken after the AHRS start-up ramp ([ahrs] initialisation_period_s)
+
+# scenario, kind, thesis value (text), thesis number for the comparison column
+SCENARIOS = [
+    ("line_150mm", "line", "3 % distance error (Fig 4.4)", 3.0),
+    ("line_300mm", "line", "3.1 % (Fig 4.4)", 3.1),
+    ("line_600mm", "line", "3.71 % (Fig 4.4)", 3.71),
+    ("peristalsis_150mm", "line", "≈ 7.4 % (Fig 4.7)", 7.4),
+    ("speed_5mm_s", "speed", "tracked (Fig 4.5)", None),
+    ("speed_10mm_s", "speed", "tracked", None),
+    ("speed_20mm_s", "speed", "tracked", None),
+    ("speed_30mm_s", "speed", "tracked", None),
+    ("speed_40mm_s", "speed", "tracked", None),
+    ("speed_50mm_s", "speed", "tracked", None),
+    ("speed_60mm_s", "speed", "tracked", None),
+    ("speed_70mm_s", "speed", "tracked up to 7 cm/s (Fig 4.5)", None),
+    ("relative_motion_m1", "still", "a single point, no false motion (Fig 4.8)", None),
+    ("l_shape", "track", "curved corner, drift (Fig 4.10)", None),
+    ("tracks_3d_1", "track", "odometry mean 8.2 mm (Fig 6.6)", 8.2),
+    ("tracks_3d_2", "track", "odometry mean 8.2 mm (Fig 6.6)", 8.2),
+    ("tracks_3d_3", "track", "odometry mean 8.2 mm (Fig 6.6)", 8.2),
+    ("tracks_3d_4", "track", "odometry mean 8.2 mm (Fig 6.6)", 8.2),
+]
+
+
+def run(cmd):
+    """Runs a command, failing loudly with its output."""
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout}\n{r.stderr}")
+    return r.stdout
+
+
+def read_csv(path):
+    """CSV -> dict of column name -> numpy array."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head = rows[0]
+    data = np.array([[float(v) for v in r] for r in rows[1:]]) if len(rows) > 1 else np.zeros((0, len(head)))
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+
+def interp(t, tt, v):
+    return np.interp(t, tt, v)
+
+
+def unit(v):
+    n = np.linalg.norm(v, axis=1, keepdims=True)
+    return v / np.where(n > 0, n, 1)
+
+
+def metrics(truth, track):
+    """Errors of one track against the lumen-frame truth."""
+    t = track["t_s"]
+    tt = truth["t_s"]
+    p_true = np.stack([interp(t, tt, truth[f"lumen_{a}_mm"]) for a in "xyz"], axis=1)
+    p_est = np.stack([track[f"{a}_mm"] for a in "xyz"], axis=1)
+    h_true = unit(np.stack([interp(t, tt, truth[f"h{a}"]) for a in "xyz"], axis=1))
+    h_est = unit(np.stack([track[f"h{a}"] for a in "xyz"], axis=1))
+    err = np.linalg.norm(p_est - p_true, axis=1)
+    ang = np.degrees(np.arccos(np.clip(np.sum(h_true * h_est, axis=1), -1, 1)))
+    after = t - t[0] >= STARTUP_S
+    true_net = np.linalg.norm(p_true[-1] - p_true[0])
+    est_net = np.linalg.norm(p_est[-1] - p_est[0])
+    true_path = truth["path_length_mm"][-1] - truth["path_length_mm"][0]
+    est_path = float(np.sum(np.linalg.norm(np.diff(p_est, axis=0), axis=1)))
+    return {
+        "mean_mm": float(np.mean(err)),
+        "max_mm": float(np.max(err)),
+        "final_mm": float(err[-1]),
+        "heading_rms_deg": float(np.sqrt(np.mean(ang[after] ** 2))) if after.any() else float("nan"),
+        "true_net_mm": float(true_net),
+        "est_net_mm": float(est_net),
+        "true_path_mm": float(true_path),
+        "est_path_mm": est_path,
+        "max_excursion_mm": float(np.max(np.linalg.norm(p_est - p_est[0], axis=1))),
+        "p_true": p_true,
+        "p_est": p_est,
+        "t": t,
+        "err": err,
+    }
+
+
+def plot(name, truth_m, madg_m, path):
+    """Estimate vs truth in 3D plus the error over time (like Fig 4.11)."""
+    fig = plt.figure(figsize=(10, 4.2))
+    ax = fig.add_subplot(1, 2, 1, projection="3d")
+    pt, pe, pm = truth_m["p_true"], truth_m["p_est"], madg_m["p_est"]
+    ax.plot(pt[:, 0], pt[:, 1], pt[:, 2], "k--", label="truth (lumen frame)")
+    ax.plot(pe[:, 0], pe[:, 1], pe[:, 2], "b-", label="Method 1, hardware AHRS")
+    ax.plot(pm[:, 0], pm[:, 1], pm[:, 2], "r:", label="Method 1, Madgwick")
+    ax.set_xlabel("x mm")
+    ax.set_ylabel("y mm")
+    ax.set_zlabel("z mm")
+    ax.set_title(name)
+    ax.legend(fontsize=7, loc="upper left")
+    # equal-ish axes so a straight line looks straight
+    span = max(np.ptp(pt, axis=0).max(), np.ptp(pe, axis=0).max(), 1.0) / 2
+    c = (pt.max(axis=0) + pt.min(axis=0)) / 2
+    ax.set_xlim(c[0] - span, c[0] + span)
+    ax.set_ylim(c[1] - span, c[1] + span)
+    ax.set_zlim(c[2] - span, c[2] + span)
+    ax2 = fig.add_subplot(1, 2, 2)
+    ax2.plot(truth_m["t"], truth_m["err"], "b-", label="hardware AHRS")
+    ax2.plot(madg_m["t"], madg_m["err"], "r:", label="Madgwick")
+    ax2.set_xlabel("t s")
+    ax2.set_ylabel("position error mm")
+    ax2.grid(True, alpha=0.3)
+    ax2.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def declination_deg(scenario_path):
+    with open(scenario_path, "rb") as f:
+        sc = tomllib.load(f)
+    amb = sc.get("sensors", {}).get("ambient", {})
+    return math.degrees(amb.get("declination_rad", 0.0))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--bin", default=os.path.join(REPO, "build", "bin"))
+    ap.add_argument("--out", default="/tmp/wf-method1-results")
+    a = ap.parse_args()
+    exe = os.path.join(a.bin, "wcefuse")
+    os.makedirs(a.out, exist_ok=True)
+    figdir = os.path.join(REPO, "docs", "results-method1")
+    os.makedirs(figdir, exist_ok=True)
+
+    calib_run = os.path.join(a.out, "calib_rotation")
+    run([exe, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run])
+    cal = os.path.join(a.out, "calibration.toml")
+    cal_text = run([exe, "calibrate", calib_run, "-o", cal, "--belt-samples", "0"])
+
+    results = []
+    for name, kind, thesis_text, thesis_num in SCENARIOS:
+        scen = os.path.join(REPO, "golden", "scenarios", name + ".toml")
+        rd = os.path.join(a.out, name)
+        run([exe, "simulate", scen, "-o", rd])
+        truth = read_csv(os.path.join(rd, "truth.csv"))
+        start = [truth[f"lumen_{c}_mm"][0] for c in "xyz"]
+        tracks = {}
+        for algo in ("hardware", "madgwick"):
+            cfg = os.path.join(rd, f"m1_{algo}.toml")
+            with open(cfg, "w") as f:
+                f.write(f'[ahrs]\nalgorithm = "{algo}"\n[odometry]\n')
+                f.write(f"start_position_mm = [{start[0]!r}, {start[1]!r}, {start[2]!r}]\n")
+                f.write(f"frame_yaw_deg = {declination_deg(scen)!r}\n")
+            out = os.path.join(rd, f"track_odometry-imu-{algo}_float.csv")
+            run([exe, "localize", rd, "--method", "odometry-imu", "--config", cfg, "--calibration", cal, "-o", out, "-q"])
+            tracks[algo] = metrics(truth, read_csv(out))
+        plot(name, tracks["hardware"], tracks["madgwick"], os.path.join(figdir, name + ".png"))
+        results.append((name, kind, thesis_text, thesis_num, tracks))
+        print(f"{name}: mean {tracks['hardware']['mean_mm']:.2f} mm, heading RMS "
+              f"{tracks['hardware']['heading_rms_deg']:.3f} / {tracks['madgwick']['heading_rms_deg']:.3f} deg")
+
+    write_md(results, cal_text)
+
+
+def write_md(results, cal_text):
+    lines = []
+    w = lines.append
+    w("# Method 1 results (IMU heading × side-wall camera odometry)")
+    w("")
+    w("Generated by `/usr/bin/python3 scripts/plot/method1_results.py` (needs `build/bin/wcefuse`); do not edit.")
+    w("Each scenario is simulated (`wcefuse simulate`, scenario seed), then localized with")
+    w("`wcefuse localize --method odometry-imu` using the hardware AHRS and, for comparison, Madgwick, both with")
+    w("the calibration fitted by `wcefuse calibrate` on the `calib_rotation` run. The estimate starts at the")
+    w("first lumen-frame truth point; errors are against the lumen-frame truth at the same time.")
+    w("")
+    w("Camera error budget of the simulator (golden/world/cameras.hpp): per-camera scale error 3 % RMS drawn")
+    w("once, slip 1 % ± 1 %, count noise 0.2 RMS, int8 clipping. The effective camera scale error of each run")
+    w("is the column *path scale* = estimated path length / true path length − 1.")
+    w("")
+    w("## Distance error on straight lines, peristalsis and speeds")
+    w("")
+    w("| scenario | thesis | distance error (ours) | true / estimated net distance mm | path scale | heading RMS hw / Madgwick ° |")
+    w("|---|---|---|---|---|---|")
+    for name, kind, thesis_text, _, tr in results:
+        if kind not in ("line", "speed"):
+            continue
+        h, m = tr["hardware"], tr["madgwick"]
+        derr = 100 * abs(h["est_net_mm"] - h["true_net_mm"]) / max(h["true_net_mm"], 1e-9)
+        scale = 100 * (h["est_path_mm"] / max(h["true_path_mm"], 1e-9) - 1)
+        w(f"| {name} | {thesis_text} | {derr:.2f} % | {h['true_net_mm']:.1f} / {h['est_net_mm']:.1f} | "
+          f"{scale:+.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+    w("")
+    w("## Relative (gut) motion")
+    w("")
+    w("| scenario | thesis | largest excursion of the estimate (ours) | heading RMS hw / Madgwick ° |")
+    w("|---|---|---|---|")
+    for name, kind, thesis_text, _, tr in results:
+        if kind != "still":
+            continue
+        h, m = tr["hardware"], tr["madgwick"]
+        w(f"| {name} | {thesis_text} | {h['max_excursion_mm']:.3f} mm (Madgwick {m['max_excursion_mm']:.3f} mm) | "
+          f"{h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+    w("")
+    w("## Tracks")
+    w("")
+    w("| scenario | thesis | mean / max / final error mm (hw) | mean error mm (Madgwick) | final error % of path | heading RMS hw / Madgwick ° |")
+    w("|---|---|---|---|---|---|")
+    for name, kind, thesis_text, _, tr in results:
+        if kind != "track":
+            continue
+        h, m = tr["hardware"], tr["madgwick"]
+        fpct = 100 * h["final_mm"] / max(h["true_path_mm"], 1e-9)
+        w(f"| {name} | {thesis_text} | {h['mean_mm']:.2f} / {h['max_mm']:.2f} / {h['final_mm']:.2f} | "
+          f"{m['mean_mm']:.2f} | {fpct:.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+    w("")
+    w(f"Heading RMS is the angle between estimated and true long axis after the first {STARTUP_S:g} s (AHRS")
+    w("start-up ramp). The thesis does not report a heading error.")
+    w("")
+    w("## Calibration used (`wcefuse calibrate` on calib_rotation)")
+    w("")
+    w("```")
+    w(cal_text.rstrip())
+    w("```")
+    w("")
+    w("## Plots")
+    w("")
+    for name, *_ in results:
+        w(f"![{name}](results-method1/{name}.png)")
+    w("")
+    with open(os.path.join(REPO, "docs", "results-method1.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+if __name__ == "__main__":
+    main()
