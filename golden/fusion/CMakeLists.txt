@@ -12,3 +12,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/golden/localize/CMakeLists.txt AND EXISTS ${PROJ
   target_sources(wf_golden_fusion PRIVATE register.cpp)
   target_link_libraries(wf_golden_fusion PUBLIC wf_golden_localize wf_golden_config)
 endif()
+
+# The thesis's Method 2 experiments on the simulated testbed (`wcefuse bench thesis`).
+add_library(wf_golden_thesis_bench thesis_bench.cpp)
+wf_warnings(wf_golden_thesis_bench)
+target_include_directories(wf_golden_thesis_bench PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wf_golden_thesis_bench PUBLIC wf_golden_fusion wf_golden_world)
+wf_cli_uses(wf_golden_thesis_bench)

@@ -58,6 +58,10 @@ MagneticFix MagneticTracker::solve(const std::vector<Vec3>& mean_T, const std::v
     MagneticFix f = finish(lm, src);
     f.suspect = !acceptable(f, false);
     lm_since_pso_ = 0;
+    // A global search that cannot satisfy the checks either means the data, not the start, is the
+    // problem (magnet outside the box, strong interference): until the next scheduled PSO, LM fixes
+    // are kept (flagged) instead of repeating a futile PSO every 100 ms.
+    no_fallback_ = f.suspect;
     return f;
   };
   if (!last_ || lm_since_pso_ >= s_.policy.max_opt_cycle) {
@@ -68,9 +72,12 @@ MagneticFix MagneticTracker::solve(const std::vector<Vec3>& mean_T, const std::v
   if (!estimate) start.bt_Tm3 = bt_known_;
   const LmResult lm = run_lm(problem, start, s_.lm, estimate);
   MagneticFix f = finish(lm, FixSource::kLm);
-  if (lm.status == LmStatus::kConverged && acceptable(f, true)) {
+  const bool ok = lm.status == LmStatus::kConverged && acceptable(f, true);
+  if (ok || no_fallback_) {
+    f.suspect = !ok;
     ++lm_since_pso_;
     ++stats_.lm_fixes;
+    stats_.suspect += f.suspect ? 1 : 0;
     return f;
   }
   ++stats_.lm_failures;

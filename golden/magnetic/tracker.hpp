@@ -4,7 +4,8 @@
 //  - the first fix, and the fix after every `max_opt_cycle` LM fixes, is a global PSO search (polished
 //    by LM); the others are LM warm-started from the previous fix;
 //  - an LM fix that fails (no convergence, residual too large for the model, outside OPT_BOUNDS, or a
-//    jump larger than LmSettings::max_jump_m) is redone by PSO.
+//    jump larger than LmSettings::max_jump_m) is redone by PSO. If that PSO fails the checks too, the
+//    following LM fixes are kept (flagged suspect) until the next scheduled PSO.
 // Broken sensors are excluded per window (health.hpp).
 #include "golden/core/samples.hpp"
 #include "golden/magnetic/dipole.hpp"
@@ -44,6 +45,7 @@ struct TrackerStats {
   int lm_fixes = 0;        ///< accepted LM fixes
   int lm_failures = 0;     ///< LM fixes redone by PSO
   int skipped = 0;         ///< windows with too few healthy sensors
+  int suspect = 0;         ///< LM fixes kept although they failed the checks (after a suspect PSO)
 };
 
 /// Streaming magnetic localizer.
@@ -71,6 +73,7 @@ class MagneticTracker {
   std::optional<MagneticFix> last_;
   std::optional<double> last_fix_t_;
   int lm_since_pso_ = 0;
+  bool no_fallback_ = false;  // the last PSO failed the checks too: no fallback until the next PSO
   std::uint64_t pso_count_ = 0;
   TrackerStats stats_;
   std::vector<std::string> warnings_;

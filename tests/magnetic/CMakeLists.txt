@@ -6,4 +6,5 @@ if(TARGET bench_magnetic)
   # The benchmark runs scripts/baseline_scipy_lm.py from the source tree for its ratio.
   target_compile_definitions(bench_magnetic PRIVATE WF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+wf_add_gtest(NAME test_magnetic_pso_rate SOURCES test_magnetic_pso_rate.cpp LIBS wf_golden_magnetic LABELS slow)
 wf_add_gtest(NAME test_magnetic_tracker SOURCES test_magnetic_tracker.cpp LIBS wf_golden_magnetic LABELS unit)
