@@ -1,0 +1,217 @@
+// Benchmark of the fx fixed-point type: the magnetometer calibration step y = M x + b (3x3 matrix times
+// vector plus bias), cast after every operation, in double, fx::fixed and SystemC sc_fixed with the same
+// formats. Prints fx's speed relative to sc_fixed and to double measured in the same run (stderr, and
+// as counters on the sc_fixed entry).
+#include <benchmark/benchmark.h>
+#include <systemc.h>
+
+#include <array>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "model/fx/fx.hpp"
+
+namespace {
+
+namespace fx = wf::fx;
+
+/// Samples processed per benchmark iteration.
+constexpr int n_samples = 256;
+
+// Formats of the kernel (the same in fx and sc_fixed).
+using In = fx::sfixed<18, 4, fx::RND, fx::SAT>;        ///< magnetometer reading
+using Coef = fx::sfixed<18, 2, fx::RND, fx::SAT>;      ///< calibration matrix entry
+using Bias = fx::sfixed<18, 4, fx::RND, fx::SAT>;      ///< hard-iron bias
+using Prod = fx::sfixed<24, 6, fx::RND, fx::SAT>;      ///< one product M_ij x_j
+using Acc = fx::sfixed<26, 8, fx::RND, fx::SAT>;       ///< running sum
+using Out = fx::sfixed<20, 6, fx::RND_CONV, fx::SAT>;  ///< calibrated output
+
+using ScIn = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
+using ScCoef = sc_dt::sc_fixed<18, 2, sc_dt::SC_RND, sc_dt::SC_SAT>;
+using ScBias = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
+using ScProd = sc_dt::sc_fixed<24, 6, sc_dt::SC_RND, sc_dt::SC_SAT>;
+using ScAcc = sc_dt::sc_fixed<26, 8, sc_dt::SC_RND, sc_dt::SC_SAT>;
+using ScOut = sc_dt::sc_fixed<20, 6, sc_dt::SC_RND_CONV, sc_dt::SC_SAT>;
+
+/// Shared random inputs: a near-identity soft-iron matrix, a bias and n_samples readings.
+struct Inputs {
+  std::array<std::array<double, 3>, 3> m{};
+  std::array<double, 3> b{};
+  std::vector<std::array<double, 3>> x;
+  Inputs() {
+    std::mt19937_64 rng(1234);
+    std::uniform_real_distribution<double> off(-0.2, 0.2);
+    std::uniform_real_distribution<double> field(-6.0, 6.0);
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) m[i][j] = (i == j ? 1.0 : 0.0) + off(rng);
+      b[i] = off(rng) * 10;
+    }
+    x.resize(n_samples);
+    for (auto& v : x)
+      for (double& c : v) c = field(rng);
+  }
+};
+
+const Inputs& inputs() {
+  static const Inputs in;
+  return in;
+}
+
+void bm_double(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::vector<std::array<double, 3>> y(n_samples);
+  for (auto _ : state) {
+    for (int k = 0; k < n_samples; ++k) {
+      const auto& x = in.x[k];
+      for (int i = 0; i < 3; ++i) {
+        double acc = in.m[i][0] * x[0];
+        acc = acc + in.m[i][1] * x[1];
+        acc = acc + in.m[i][2] * x[2];
+        y[k][i] = acc + in.b[i];
+      }
+    }
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_samples);
+}
+
+void bm_fx(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::array<std::array<Coef, 3>, 3> m;
+  std::array<Bias, 3> b;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i][j] = Coef(in.m[i][j]);
+    b[i] = Bias(in.b[i]);
+  }
+  std::vector<std::array<In, 3>> x(n_samples);
+  for (int k = 0; k < n_samples; ++k)
+    for (int j = 0; j < 3; ++j) x[k][j] = In(in.x[k][j]);
+  std::vector<std::array<Out, 3>> y(n_samples);
+  for (auto _ : state) {
+    for (int k = 0; k < n_samples; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        Acc acc = Prod(m[i][0] * x[k][0]);
+        acc = acc + Prod(m[i][1] * x[k][1]);
+        acc = acc + Prod(m[i][2] * x[k][2]);
+        y[k][i] = acc + b[i];
+      }
+    }
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_samples);
+}
+
+void bm_sc_fixed(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::array<std::array<ScCoef, 3>, 3> m;
+  std::array<ScBias, 3> b;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) m[i][j] = in.m[i][j];
+    b[i] = in.b[i];
+  }
+  std::vector<std::array<ScIn, 3>> x(n_samples);
+  for (int k = 0; k < n_samples; ++k)
+    for (int j = 0; j < 3; ++j) x[k][j] = in.x[k][j];
+  std::vector<std::array<ScOut, 3>> y(n_samples);
+  for (auto _ : state) {
+    for (int k = 0; k < n_samples; ++k) {
+      for (int i = 0; i < 3; ++i) {
+        ScAcc acc = ScProd(m[i][0] * x[k][0]);
+        acc = acc + ScProd(m[i][1] * x[k][1]);
+        acc = acc + ScProd(m[i][2] * x[k][2]);
+        y[k][i] = acc + b[i];
+      }
+    }
+    benchmark::DoNotOptimize(y.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * n_samples);
+}
+
+/// Checks once that fx and sc_fixed compute the same bits on the benchmark's data (else the
+/// comparison would be meaningless).
+bool same_results() {
+  const Inputs& in = inputs();
+  for (int k = 0; k < n_samples; ++k) {
+    for (int i = 0; i < 3; ++i) {
+      Acc acc = Prod(Coef(in.m[i][0]) * In(in.x[k][0]));
+      acc = acc + Prod(Coef(in.m[i][1]) * In(in.x[k][1]));
+      acc = acc + Prod(Coef(in.m[i][2]) * In(in.x[k][2]));
+      const Out y = acc + Bias(in.b[i]);
+      ScAcc sacc = ScProd(ScCoef(in.m[i][0]) * ScIn(in.x[k][0]));
+      sacc = sacc + ScProd(ScCoef(in.m[i][1]) * ScIn(in.x[k][1]));
+      sacc = sacc + ScProd(ScCoef(in.m[i][2]) * ScIn(in.x[k][2]));
+      const ScOut sy = sacc + ScBias(in.b[i]);
+      if (y.to_double() != sy.to_double()) return false;
+    }
+  }
+  return true;
+}
+
+/// Forwards to the normal display reporter, remembers each variant's time per iteration, adds the
+/// ratios as counters to the last variant's entry and prints a summary to stderr.
+class RatioReporter : public benchmark::BenchmarkReporter {
+ public:
+  explicit RatioReporter(std::unique_ptr<benchmark::BenchmarkReporter> inner) : inner_(std::move(inner)) {}
+  bool ReportContext(const Context& ctx) override { return inner_->ReportContext(ctx); }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    std::vector<Run> out = runs;
+    for (Run& r : out) {
+      if (r.run_type != Run::RT_Iteration || r.iterations == 0) continue;
+      const std::string name = r.benchmark_name();
+      const std::string variant = name.substr(name.rfind('/') + 1);
+      seconds_[variant] = r.real_accumulated_time / static_cast<double>(r.iterations);
+      if (variant == "sc_fixed" && have_all()) {
+        r.counters["fx_speedup_vs_sc_fixed"] = benchmark::Counter(ratio("sc_fixed", "fx"));
+        r.counters["fx_slowdown_vs_double"] = benchmark::Counter(ratio("fx", "double"));
+      }
+    }
+    inner_->ReportRuns(out);
+  }
+  void Finalize() override {
+    inner_->Finalize();
+    if (have_all()) {
+      std::fprintf(stderr, "bench_fx summary: fx is %.1fx faster than sc_fixed (goal >= 50x), %.2fx the time of double (goal <= 3x)\n",
+                   ratio("sc_fixed", "fx"), ratio("fx", "double"));
+    }
+  }
+
+ private:
+  bool have_all() const { return seconds_.count("double") && seconds_.count("fx") && seconds_.count("sc_fixed"); }
+  double ratio(const std::string& num, const std::string& den) const { return seconds_.at(num) / seconds_.at(den); }
+  std::unique_ptr<benchmark::BenchmarkReporter> inner_;
+  std::map<std::string, double> seconds_;
+};
+
+}  // namespace
+
+extern "C" int sc_main(int argc, char** argv) {
+  bool json = false;
+  for (int a = 1; a < argc; ++a) json = json || std::strcmp(argv[a], "--benchmark_format=json") == 0;
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (!same_results()) {
+    std::fprintf(stderr, "bench_fx: fx and sc_fixed disagree on the benchmark data\n");
+    return 1;
+  }
+  benchmark::RegisterBenchmark("magcal_3x3/double", bm_double);
+  benchmark::RegisterBenchmark("magcal_3x3/fx", bm_fx);
+  benchmark::RegisterBenchmark("magcal_3x3/sc_fixed", bm_sc_fixed);
+  std::unique_ptr<benchmark::BenchmarkReporter> inner;
+  if (json) {
+    inner = std::make_unique<benchmark::JSONReporter>();
+  } else {
+    inner = std::make_unique<benchmark::ConsoleReporter>();
+  }
+  RatioReporter reporter(std::move(inner));
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  return 0;
+}
