@@ -35,7 +35,12 @@ const char* const kPreamble =
     "Chosen so that magnetic-only lands near 5.5 mm and odometry near 8.2 mm on the four tracks; the\n"
     "MagnetOFuse column is then a prediction. `--no-calibration` uses the scenario files' values.\n\n"
     "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
-    "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png in the output folder (default out/bench/).\n";
+    "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png in the output folder (default out/bench/).\n\n"
+    "Reading the table: in the calibrated simulator the magnetic error is mostly a static bias from the\n"
+    "belt's placement and gain errors, which a complementary filter cannot remove; MagnetOFuse removes the\n"
+    "jitter (compare the sd at rest). odometry-mag starts at the first magnetic fix and keeps its bias. In\n"
+    "the gut-motion row the lumen does not move, so any shift of the estimate is error (0 is ideal). One\n"
+    "seed per scenario (its own); the seed-to-seed spread has not been measured.\n";
 
 void run_bench(const BenchOptions& o) {
   wf::golden::fusion::BenchOptions b;
