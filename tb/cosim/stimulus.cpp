@@ -197,3 +197,22 @@ Reference model_reference(model::Datapath& dp) {
 }
 
 }  // namespace wf::tb
+
+namespace wf::tb {
+
+LockstepReport cosim_trace(const model::Trace& trace, TraceReference reference, const LockstepOptions& options) {
+  std::vector<model::ChipInput> inputs;
+  inputs.reserve(trace.records.size());
+  for (const auto& r : trace.records) inputs.push_back(r.in);
+  const std::vector<RegWrite> writes = trace_writes(trace);
+  model::Datapath dp;
+  if (reference == TraceReference::kModel) return run_lockstep(inputs, writes, model_reference(dp), options);
+  std::size_t next = 0;
+  Reference recorded;
+  recorded.reset = [&next] { next = 0; };
+  recorded.write = [](int, std::int64_t) {};
+  recorded.step = [&trace, &next](const model::ChipInput&) { return trace.records[next++].out; };
+  return run_lockstep(inputs, writes, recorded, options);
+}
+
+}  // namespace wf::tb

@@ -40,3 +40,17 @@ std::vector<RegWrite> trace_writes(const model::Trace& trace);
 Reference model_reference(model::Datapath& dp);
 
 }  // namespace wf::tb
+
+namespace wf::tb {
+
+/// Where the expected outputs of a trace co-simulation come from.
+enum class TraceReference {
+  kModel,  ///< re-run the fixed model in lock-step (same register writes)
+  kTrace,  ///< the outputs recorded in the trace (e.g. a checked-in golden trace)
+};
+
+/// Co-simulates a trace (registers + records): the trace's registers are written, the block states
+/// reset and the status cleared before sample 0, then every record's inputs go through the RTL.
+LockstepReport cosim_trace(const model::Trace& trace, TraceReference reference, const LockstepOptions& options);
+
+}  // namespace wf::tb

@@ -9,6 +9,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <cstdlib>
 
@@ -94,6 +95,27 @@ TEST(CosimTop, CornerCases) {
   const LockstepReport r = run(wf::tb::corner_stimulus(), "corner");
   EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
   EXPECT_GT(r.samples, 0u);
+}
+
+TEST(CosimTop, TraceRoundTripAgainstModelAndRecordedOutputs) {
+  // A trace as `wcefuse trace` writes it: registers plus records with the model's outputs.
+  const wf::tb::Stimulus s = wf::tb::random_stimulus(99, 2000);
+  wf::model::Trace t;
+  wf::model::Datapath dp;
+  for (int k = 0; k < wf::model::kRegCount; ++k) t.regs[static_cast<std::size_t>(k)] = dp.regs().get(static_cast<wf::model::Reg>(k));
+  t.regs[static_cast<std::size_t>(wf::model::Reg::FuseEnable)] = 1;
+  for (const auto& w : wf::tb::trace_writes(t)) wf::tb::model_reference(dp).write(w.addr, w.raw);
+  for (const auto& in : s.inputs) t.records.push_back({in, dp.step(in)});
+  std::stringstream csv;
+  wf::model::write_trace_csv(csv, t);
+  const wf::model::Trace back = wf::model::read_trace_csv(csv);
+  wf::tb::LockstepOptions opt;
+  opt.fst_path.clear();
+  for (const auto ref : {wf::tb::TraceReference::kModel, wf::tb::TraceReference::kTrace}) {
+    const LockstepReport r = wf::tb::cosim_trace(back, ref, opt);
+    EXPECT_EQ(r.samples, s.inputs.size());
+    EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
+  }
 }
 
 TEST(CosimTop, ConstrainedRandom) {

@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Prints the micro-program case body of rtl/wf_ahrs.sv (the ROM) from the AHRS operation list below,
+which follows model/datapath/ahrs.cpp product for product. Paste its output between "case (pc_q)" and
+"default:" in wf_ahrs.sv:  python3 rtl/tools/gen_ahrs_rom.py"""
+ops = []   # each: dict
+def mac(a, b, neg=0, first=0, half=0, shl=0, wr=None, ct='CtRaw'):
+    ops.append(dict(op='OpMac', a=a, b=b, neg=neg, first=first, half=half, shl=shl, wr=wr, ct=ct))
+def ctl(op, **kw):
+    d = dict(op=op); d.update(kw); ops.append(d)
+labels = {}
+def label(n): labels[n] = len(ops)
+def cross(a, b, dst, ct):  # dst = a x b
+    for i in range(3):
+        j, k = (i+1) % 3, (i+2) % 3
+        mac(f'{a}{j}', f'{b}{k}', first=1)
+        mac(f'{a}{k}', f'{b}{j}', neg=1, wr=f'{dst}{i}', ct=ct)
+def dot(a, b):
+    for i in range(3):
+        mac(f'{a}{i}', f'{b}{i}', first=1 if i == 0 else 0)
+# half gravity
+mac('Q1', 'Q3', first=1); mac('Q0', 'Q2', neg=1, wr='HG0', ct='CtUnit')
+mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', wr='HG1', ct='CtUnit')
+mac('Q0', 'Q0', first=1, half=1); mac('Q3', 'Q3', wr='HG2', ct='CtUnit')
+# accelerometer
+ctl('OpJmpIf', cond='CondAccZero', target='L_MAG')
+ctl('OpNorm', src='SrcAcc', dst='DstV')
+cross('V', 'HG', 'C', 'CtUnit')
+dot('V', 'HG')
+ctl('OpSaveSign')
+ctl('OpJmpIf', cond='CondDotNonNeg', target='L_ACC_MAG2')
+ctl('OpNorm', src='SrcC', dst='DstC')
+label('L_ACC_MAG2')
+dot('C', 'C')
+ctl('OpAcceptAcc')
+label('L_MAG')
+ctl('OpJmpIf', cond='CondMagZero', target='L_TH')
+mac('Q1', 'Q2', first=1); mac('Q0', 'Q3', wr='HM0', ct='CtUnit')
+mac('Q0', 'Q0', first=1, half=1); mac('Q2', 'Q2', wr='HM1', ct='CtUnit')
+mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', neg=1, wr='HM2', ct='CtUnit')
+cross('HG', 'MAG', 'GM', 'CtGm')
+ctl('OpNorm', src='SrcGm', dst='DstV')
+ctl('OpJmpIf', cond='CondNormZero', target='L_TH')
+cross('V', 'HM', 'C', 'CtUnit')
+dot('V', 'HM')
+ctl('OpSaveSign')
+ctl('OpJmpIf', cond='CondDotNonNeg', target='L_MAG_MAG2')
+ctl('OpNorm', src='SrcC', dst='DstC')
+label('L_MAG_MAG2')
+dot('C', 'C')
+ctl('OpAcceptMag')
+label('L_TH')
+for i in range(3):
+    mac(f'GYRO{i}', 'GSCALE', first=1, shl=1)
+    mac(f'FSUM{i}', 'GAIN', wr=f'TH{i}', ct='CtTh')
+# q + q (x) (0, theta)
+terms = [
+  [('Q0','K2P31',0), ('Q1','TH0',1), ('Q2','TH1',1), ('Q3','TH2',1)],
+  [('Q1','K2P31',0), ('Q0','TH0',0), ('Q2','TH2',0), ('Q3','TH1',1)],
+  [('Q2','K2P31',0), ('Q0','TH1',0), ('Q1','TH2',1), ('Q3','TH0',0)],
+  [('Q3','K2P31',0), ('Q0','TH2',0), ('Q1','TH1',0), ('Q2','TH0',1)],
+]
+for i, t in enumerate(terms):
+    for k, (a, b, n) in enumerate(t):
+        mac(a, b, neg=n, first=1 if k == 0 else 0, wr=f'QU{i}' if k == 3 else None, ct='CtQuat' if k == 3 else 'CtRaw')
+ctl('OpNorm', src='SrcQu', dst='DstQ')
+ctl('OpEnd')
+
+out = []
+for pc, o in enumerate(ops):
+    if o['op'] == 'OpMac':
+        fields = [f"op = OpMac", f"a_sel = O{o['a']}", f"b_sel = O{o['b']}"]
+        if o['neg']: fields.append("neg = 1'b1")
+        if o['first']: fields.append("first = 1'b1")
+        if o['half']: fields.append("init_half = 1'b1")
+        if o['shl']: fields.append("shl = 1'b1")
+        if o['wr']:
+            fields.append("wr = 1'b1"); fields.append(f"a_dst = 5'(O{o['wr']})"); fields.append(f"ct = {o['ct']}")
+    elif o['op'] == 'OpJmpIf':
+        fields = [f"op = OpJmpIf", f"cond = {o['cond']}", f"target = PcW'({labels[o['target']]})"]
+    elif o['op'] == 'OpNorm':
+        fields = [f"op = OpNorm", f"src = {o['src']}", f"dst = {o['dst']}"]
+    else:
+        fields = [f"op = {o['op']}"]
+    out.append(f"      PcW'({pc}): begin " + "; ".join(fields) + "; end")
+print("\n".join(out))
+print("// steps", len(ops))
