@@ -14,7 +14,7 @@ using Triple = std::array<double, 3>;
 using Matrix3 = std::array<Triple, 3>;
 
 /// [fusion]: complementary fusion of Method 2 and the camera count scale (Fig 5.12).
-struct FusionSettings {
+struct FusionConfig {
   double alpha_min = 0.01;       ///< smallest fusion coefficient alpha, unitless
   double alpha_max = 0.1;        ///< largest fusion coefficient alpha, unitless
   double disp_alpha_max = 70.0;  ///< |D_mx| at which alpha reaches alpha_max, camera counts per sample
@@ -22,19 +22,19 @@ struct FusionSettings {
 };
 
 /// [belt]: the magnetometer belt (Fig 5.12 MAG_SESNOR_COORD, in that order).
-struct BeltSettings {
+struct BeltConfig {
   std::vector<Triple> sensor_positions_cm = {{10, 10, 0}, {10, 5, 0}, {10, 0, 0}, {5, 10, 0}, {5, 5, 0},
                                              {5, 0, 0},   {0, 10, 0}, {0, 5, 0},  {0, 0, 0}};
   double sample_period_s = 0.02;  ///< belt sample period, s
 };
 
 /// [magnet]: the capsule's permanent magnet.
-struct MagnetSettings {
+struct MagnetConfig {
   double moment_Am2 = 1.0;  ///< magnitude of the magnetic moment, A*m^2 (m = Br*V/mu0)
 };
 
 /// [optimizer]: PSO and Levenberg-Marquardt of the magnetic solver (Fig 5.12).
-struct OptimizerSettings {
+struct OptimizerConfig {
   double pso_c1 = 0.5;        ///< PSO cognitive coefficient, unitless
   double pso_c2 = 0.3;        ///< PSO social coefficient, unitless
   double pso_w = 0.9;         ///< PSO inertia weight, unitless
@@ -48,10 +48,11 @@ struct OptimizerSettings {
 };
 
 /// [capsule]: the capsule hardware of Method 1 (chapter 3).
-struct CapsuleSettings {
+struct CapsuleConfig {
   int optic_sensor_num = 4;        ///< side-wall cameras on the capsule (OPTIC_SENSOR_NUM; 4 for Method 1)
   double timer_hz = 1000.0;        ///< capsule timer tick rate (capsule.csv columns A, B), ticks per s
   double sample_period_s = 0.02;   ///< nominal IMU sample period T_s (eq 3.2), s
+  double mag_full_scale_uT = 4912.0;  ///< AK8963 range; a reading this large on any axis is clipped and not used, uT
   Triple imu_long_axis = {0, 0, 1};  ///< capsule long axis (direction of travel) in IMU axes (thesis: z)
 };
 
@@ -71,10 +72,11 @@ struct AhrsConfig {
 };
 
 /// [odometry]: side-wall camera odometry (eq 3.5, 3.6).
-struct OdometrySettings {
+struct OdometryConfig {
   int min_squal = 1;                  ///< camera surface quality at or above which it touches the wall
   std::string combine = "mean";       ///< how in-contact cameras' dx combine: "mean", "median", "best"
   Triple start_position_mm = {0, 0, 0};  ///< P_0 (eq 3.6), mm, in the output frame
+  Triple start_heading = {0, 0, 0};  ///< if non-zero: turn the output frame about z so the heading at the end of the AHRS start-up points (horizontally) this way; for runs without a usable magnetometer
   double frame_yaw_deg = 0.0;  ///< output frame = AHRS earth frame (x magnetic north, z up) turned by this about z, deg
 };
 
@@ -90,13 +92,13 @@ struct CalibrationSettings {
 
 /// The whole configuration: one member per TOML section.
 struct Config {
-  FusionSettings fusion;
-  BeltSettings belt;
-  MagnetSettings magnet;
-  OptimizerSettings optimizer;
-  CapsuleSettings capsule;
+  FusionConfig fusion;
+  BeltConfig belt;
+  MagnetConfig magnet;
+  OptimizerConfig optimizer;
+  CapsuleConfig capsule;
   AhrsConfig ahrs;
-  OdometrySettings odometry;
+  OdometryConfig odometry;
   CalibrationSettings calibration;
 };
 

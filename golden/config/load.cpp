@@ -163,6 +163,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
           [](int v) -> const char* { return v >= 1 && v <= 16 ? nullptr : "must be 1..16"; });
     s.get("timer_hz", c.capsule.timer_hz, positive);
     s.get("sample_period_s", c.capsule.sample_period_s, positive);
+    s.get("mag_full_scale_uT", c.capsule.mag_full_scale_uT, positive);
     s.get("imu_long_axis", c.capsule.imu_long_axis, [](const Triple& a) -> const char* {
       return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 1e-12 ? nullptr : "must be a non-zero vector";
     });
@@ -194,6 +195,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
                                                          : "must be \"mean\", \"median\" or \"best\"";
     });
     s.get("start_position_mm", c.odometry.start_position_mm);
+    s.get("start_heading", c.odometry.start_heading);
     s.get("frame_yaw_deg", c.odometry.frame_yaw_deg);
     s.finish();
   }

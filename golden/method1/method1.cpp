@@ -68,6 +68,8 @@ std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& co
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) S(r, c) = cal.imu_mag_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
   const Vec3 b_uT = to_vec(cal.imu_mag_b_uT);
+  // One LSB below full scale counts as clipped (the sensor saturates at its last code).
+  const double mag_clip_uT = config.capsule.mag_full_scale_uT - scale.mag_T_per_lsb * kUtPerT;
   const Vec3 gyro_bias_radps = to_vec(cal.imu_gyro_bias_dps) * kDegToRad;
   Eigen::Matrix3d Sa;
   for (int r = 0; r < 3; ++r)
@@ -95,7 +97,10 @@ std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& co
     r.gyro_radps = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * scale.gyro_radps_per_lsb - gyro_bias_radps;
     r.accel_mps2 = Sa * (Vec3(s.accel[0], s.accel[1], s.accel[2]) * scale.accel_mps2_per_lsb) + accel_b;
     const Vec3 raw_uT = Vec3(s.mag[0], s.mag[1], s.mag[2]) * (scale.mag_T_per_lsb * kUtPerT);
-    r.mag_uT = S * raw_uT + b_uT;  // eq 3.3
+    // A clipped axis (the Method 2 capsule's own magnet does this) makes the direction meaningless:
+    // report no reading, and the AHRS runs on gyro and accelerometer.
+    const bool clipped = raw_uT.cwiseAbs().maxCoeff() >= mag_clip_uT;
+    r.mag_uT = clipped ? Vec3::Zero() : Vec3(S * raw_uT + b_uT);  // eq 3.3
   }
   return out;
 }
@@ -144,7 +149,6 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
     if (s.delivered) delivered.push_back(&s);
 
   const Vec3 axis = to_vec(config.capsule.imu_long_axis).normalized();
-  const Quaternion frame = axis_angle(Vec3::UnitZ(), config.odometry.frame_yaw_deg * kDegToRad);
   const double m_per_count = metres_per_count(config);
 
   HardwareAhrs hardware(hardware_settings(config));
@@ -175,8 +179,25 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
     o.t_s = r.t_s;
     o.d_mx_m = d.d_mx_m;
     o.cameras_in_contact = d.cameras_in_contact;
-    o.heading = rotate(frame, h);
-    o.p_m = start_m + rotate(frame, odometry.position());
+    o.heading = h;                     // AHRS earth frame for now
+    o.p_m = odometry.position();
+  }
+  // Output frame: [odometry] frame_yaw_deg, or the yaw that points the heading at the end of the
+  // start-up ramp along start_heading (horizontal parts), for runs with no usable magnetometer.
+  Quaternion frame = axis_angle(Vec3::UnitZ(), config.odometry.frame_yaw_deg * kDegToRad);
+  const Vec3 want = to_vec(config.odometry.start_heading);
+  if (want.head<2>().squaredNorm() > 0.0 && !out.empty()) {
+    std::size_t k = 0;
+    while (k + 1 < out.size() && out[k].t_s - out.front().t_s < config.ahrs.initialisation_period_s) ++k;
+    const Vec3& h = out[k].heading;
+    if (h.head<2>().squaredNorm() > 0.0) {
+      const double yaw = std::atan2(want.y(), want.x()) - std::atan2(h.y(), h.x());
+      frame = axis_angle(Vec3::UnitZ(), yaw);
+    }
+  }
+  for (auto& o : out) {
+    o.heading = rotate(frame, o.heading);
+    o.p_m = start_m + rotate(frame, o.p_m);
   }
   return out;
 }

@@ -5,7 +5,7 @@
 
 namespace wf::golden::method1 {
 
-CameraDisplacement combine_cameras(const std::vector<CameraReport>& cameras, const OdometrySettings& settings,
+CameraDisplacement combine_cameras(const std::vector<CameraReport>& cameras, const OdometryConfig& settings,
                                    double m_per_count) {
   CameraDisplacement out;
   // At most a handful of cameras: a fixed buffer keeps this allocation-free.

@@ -17,7 +17,7 @@ struct CameraDisplacement {
 
 /// D_mx of one sample: the in-contact cameras' dx combined ("mean", "median" or "best" = highest
 /// squal), times the count scale. Cameras out of contact see no wall and are ignored.
-CameraDisplacement combine_cameras(const std::vector<CameraReport>& cameras, const OdometrySettings& settings,
+CameraDisplacement combine_cameras(const std::vector<CameraReport>& cameras, const OdometryConfig& settings,
                                    double m_per_count);
 
 /// Dead reckoning along the heading.

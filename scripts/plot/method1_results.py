@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Regenerates docs/results-method1.md and docs/results-method1/*.png (Method 1 on the simulated testbed).
 
-Usage: /usr/bin/python3 scripts/plot/method1_results.py [--bin build/bin] [--out /tmp/wf-method1-results]
+Usage: /usr/bin/python3 scripts/plot/method1_results.py [--bin build/bin] [--sim-bin DIR] [--out /tmp/wf-method1-results]
 
 For each scenario: `wcefuse simulate`, then `wcefuse localize --method odometry-imu` with the hardware AHRS
 and with Madgwick, both with the calibration that `wcefuse calibrate` fits on the calib_rotation run (same
@@ -137,25 +137,28 @@ def plot(name, truth_m, madg_m, path):
     plt.close(fig)
 
 
-def declination_deg(scenario_path):
+def scenario_facts(scenario_path):
+    """(magnetic declination in deg, capsule carries the Method 2 magnet)."""
     with open(scenario_path, "rb") as f:
         sc = tomllib.load(f)
     amb = sc.get("sensors", {}).get("ambient", {})
-    return math.degrees(amb.get("declination_rad", 0.0))
+    return math.degrees(amb.get("declination_rad", 0.0)), bool(sc.get("capsule", {}).get("magnet", True))
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--bin", default=os.path.join(REPO, "build", "bin"))
+    ap.add_argument("--sim-bin", default=None, help="folder of the wcefuse used for `simulate` (default --bin)")
     ap.add_argument("--out", default="/tmp/wf-method1-results")
     a = ap.parse_args()
     exe = os.path.join(a.bin, "wcefuse")
+    sim = os.path.join(a.sim_bin or a.bin, "wcefuse")
     os.makedirs(a.out, exist_ok=True)
     figdir = os.path.join(REPO, "docs", "results-method1")
     os.makedirs(figdir, exist_ok=True)
 
     calib_run = os.path.join(a.out, "calib_rotation")
-    run([exe, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run])
+    run([sim, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run])
     cal = os.path.join(a.out, "calibration.toml")
     cal_text = run([exe, "calibrate", calib_run, "-o", cal, "--belt-samples", "0"])
 
@@ -163,21 +166,26 @@ def main():
     for name, kind, thesis_text, thesis_num in SCENARIOS:
         scen = os.path.join(REPO, "golden", "scenarios", name + ".toml")
         rd = os.path.join(a.out, name)
-        run([exe, "simulate", scen, "-o", rd])
+        run([sim, "simulate", scen, "-o", rd])
         truth = read_csv(os.path.join(rd, "truth.csv"))
         start = [truth[f"lumen_{c}_mm"][0] for c in "xyz"]
+        decl, has_magnet = scenario_facts(scen)
+        # With the magnet inside, the IMU magnetometer is clipped: yaw comes from the truth at t = 3 s.
+        h3 = [float(np.interp(STARTUP_S, truth["t_s"], truth[f"h{c}"])) for c in "xyz"]
         tracks = {}
         for algo in ("hardware", "madgwick"):
             cfg = os.path.join(rd, f"m1_{algo}.toml")
             with open(cfg, "w") as f:
                 f.write(f'[ahrs]\nalgorithm = "{algo}"\n[odometry]\n')
                 f.write(f"start_position_mm = [{start[0]!r}, {start[1]!r}, {start[2]!r}]\n")
-                f.write(f"frame_yaw_deg = {declination_deg(scen)!r}\n")
+                f.write(f"frame_yaw_deg = {decl!r}\n")
+                if has_magnet:
+                    f.write(f"start_heading = [{h3[0]!r}, {h3[1]!r}, {h3[2]!r}]\n")
             out = os.path.join(rd, f"track_odometry-imu-{algo}_float.csv")
             run([exe, "localize", rd, "--method", "odometry-imu", "--config", cfg, "--calibration", cal, "-o", out, "-q"])
             tracks[algo] = metrics(truth, read_csv(out))
         plot(name, tracks["hardware"], tracks["madgwick"], os.path.join(figdir, name + ".png"))
-        results.append((name, kind, thesis_text, thesis_num, tracks))
+        results.append((name, kind, thesis_text + (" †" if has_magnet else ""), thesis_num, tracks))
         print(f"{name}: mean {tracks['hardware']['mean_mm']:.2f} mm, heading RMS "
               f"{tracks['hardware']['heading_rms_deg']:.3f} / {tracks['madgwick']['heading_rms_deg']:.3f} deg")
 
@@ -198,6 +206,10 @@ def write_md(results, cal_text):
     w("Camera error budget of the simulator (golden/world/cameras.hpp): per-camera scale error 3 % RMS drawn")
     w("once, slip 1 % ± 1 %, count noise 0.2 RMS, int8 clipping. The effective camera scale error of each run")
     w("is the column *path scale* = estimated path length / true path length − 1.")
+    w("")
+    w("† The scenario's capsule carries the Method 2 magnet (NdFeB at 12 mm from the AK8963), which clips the")
+    w("IMU magnetometer at full scale: Method 1 then runs on gyro and accelerometer only (clipped samples are")
+    w("not used), and its yaw is aligned once with the truth heading at t = 3 s (`[odometry] start_heading`).")
     w("")
     w("## Distance error on straight lines, peristalsis and speeds")
     w("")

@@ -60,6 +60,8 @@ TEST(Config, ThesisTomlEqualsStructDefaults) {
   EXPECT_EQ(file.odometry.combine, code.odometry.combine);
   EXPECT_EQ(file.odometry.start_position_mm, code.odometry.start_position_mm);
   EXPECT_EQ(file.odometry.frame_yaw_deg, code.odometry.frame_yaw_deg);
+  EXPECT_EQ(file.odometry.start_heading, code.odometry.start_heading);
+  EXPECT_EQ(file.capsule.mag_full_scale_uT, code.capsule.mag_full_scale_uT);
   EXPECT_EQ(file.calibration.imu_mag_s, code.calibration.imu_mag_s);
   EXPECT_EQ(file.calibration.imu_mag_b_uT, code.calibration.imu_mag_b_uT);
   EXPECT_EQ(file.calibration.imu_gyro_bias_dps, code.calibration.imu_gyro_bias_dps);

@@ -21,7 +21,7 @@ CameraReport cam(int dx, int squal) {
 }
 
 TEST(Odometry, CombinesOnlyCamerasInContact) {
-  OdometrySettings s;
+  OdometryConfig s;
   const std::vector<CameraReport> cams = {cam(10, 0), cam(4, 30), cam(6, 80), cam(-100, 0)};
   s.combine = "mean";
   auto d = method1::combine_cameras(cams, s, 1.0);
@@ -173,6 +173,26 @@ TEST(Method1, StillStartGyroBias) {
   r[10].gyro_radps.x() = 1.0;  // motion inside the window: no estimate
   EXPECT_EQ(method1::still_start_gyro_bias(r, 1.5, 0.005), Vec3::Zero());
   EXPECT_EQ(method1::still_start_gyro_bias(r, 0.0, 0.005), Vec3::Zero());
+}
+
+}  // namespace
+}  // namespace wf::golden
+
+namespace wf::golden {
+namespace {
+
+TEST(Method1, ClippedMagnetometerIsNotUsedAndYawAligns) {
+  RunData run = line_run(Vec3(0, 1, 0), 0.1, 0.01, 0.0, 4.0);
+  for (auto& s : run.capsule) s.mag[2] = 32747;  // clipped at the AK8963's full scale (Method 2 magnet)
+  Config config = default_config();
+  config.odometry.start_heading = {0, 1, 0};  // no magnetometer: yaw from the known start heading
+  const auto out = method1::run_method1(run, config, method1::AhrsKind::hardware);
+  for (const auto& s : out) {
+    ASSERT_TRUE(s.p_m.allFinite() && s.heading.allFinite());
+    ASSERT_TRUE(s.magnetometer_ignored);
+  }
+  EXPECT_NEAR(out.back().p_m.y(), 0.1, 1e-3);
+  EXPECT_NEAR(out.back().p_m.x(), 0.0, 2e-3);
 }
 
 }  // namespace
