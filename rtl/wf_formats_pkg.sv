@@ -464,11 +464,11 @@ package wf_formats_pkg;
   localparam logic [7:0] RegResetDirSource = 8'h0;
   localparam logic [7:0] RegLoDirSource = 8'h0;
   localparam logic [7:0] RegHiDirSource = 8'h1;
-  // FuseEnable (Select): 1: complementary fusion with the host fix
+  // FuseEnable (Select): fusion mode: 0 odometry from Start; 1 fuse every valid fix; 2 start at the first fix, then odometry
   localparam logic [RegAddrW-1:0] RegAddrFuseEnable = 8'd30;
   localparam logic [7:0] RegResetFuseEnable = 8'h0;
   localparam logic [7:0] RegLoFuseEnable = 8'h0;
-  localparam logic [7:0] RegHiFuseEnable = 8'h1;
+  localparam logic [7:0] RegHiFuseEnable = 8'h2;
   // DxCoefR (DxCoef): camera scale, m per count
   localparam logic [RegAddrW-1:0] RegAddrDxCoefR = 8'd31;
   localparam logic [31:0] RegResetDxCoefR = 32'h24b33db;

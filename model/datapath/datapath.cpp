@@ -16,14 +16,18 @@ void Datapath::derive() {
   heading_axis_ = regs_.get(Reg::HeadingAxis);
 }
 
-void Datapath::write_reg(Reg r, std::int64_t raw) {
-  if (regs_.write(r, raw)) status_ |= sticky::RegClamp;
+bool Datapath::write_reg(Reg r, std::int64_t raw) {
+  const bool clamped = regs_.write(r, raw);
+  if (clamped) status_ |= sticky::RegClamp;
   derive();
+  return clamped;
 }
 
-void Datapath::write_reg_real(Reg r, double value) {
-  if (regs_.write_real(r, value)) status_ |= sticky::RegClamp;
+bool Datapath::write_reg_real(Reg r, double value) {
+  const bool clamped = regs_.write_real(r, value);
+  if (clamped) status_ |= sticky::RegClamp;
   derive();
+  return clamped;
 }
 
 void Datapath::load_regs(const std::array<std::int64_t, kRegCount>& raw) {

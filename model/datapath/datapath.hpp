@@ -18,10 +18,10 @@ class Datapath {
  public:
   /// Chip reset: registers at their reset values, state reset, status clear.
   Datapath();
-  /// Writes a register (raw); an out-of-range value is clamped and sets sticky RegClamp.
-  void write_reg(Reg r, std::int64_t raw);
+  /// Writes a register (raw); an out-of-range value is clamped, sets sticky RegClamp and returns true.
+  bool write_reg(Reg r, std::int64_t raw);
   /// Boundary helper: writes a register from a real value (rounded, clamped as write_reg).
-  void write_reg_real(Reg r, double value);
+  bool write_reg_real(Reg r, double value);
   /// Loads a whole register file (e.g. from a trace header), clamping as write_reg.
   void load_regs(const std::array<std::int64_t, kRegCount>& raw);
   /// The register file.

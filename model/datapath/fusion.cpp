@@ -54,22 +54,24 @@ FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>
       cast<fmts::Alpha, fmts::AlphaSlope::F + fmts::Dmx::F>(i128{s.alpha_slope} * mag, status, sticky::SatFusion);
   std::int64_t alpha = cast<fmts::Alpha, fmts::Alpha::F>(i128{s.alpha_min} + ramp, status, sticky::SatFusion);
   if (alpha > s.alpha_max) alpha = s.alpha_max;
-  out.alpha = alpha;
-  // 4. Fuse: P = pred + alpha * (P_mag - pred); the first fix is taken as the position.
-  if (s.fuse_enable != 0 && fix) {
+  // 4. The first valid fix (modes 1, 2) is the position; mode 1 then fuses: P = pred + alpha*(P_mag - pred).
+  const bool take_first = s.fuse_mode != 0 && fix && !have_fix_;
+  const bool fuse = s.fuse_mode == 1 && fix && have_fix_;
+  if (take_first) {
+    for (int i = 0; i < 3; ++i) pos_[i] = in.fix_pos[i] * (std::int64_t{1} << kFixShift);
+    have_fix_ = true;
+    out.alpha = std::int64_t{1} << fmts::Alpha::F;
     out.fix_used = true;
+  } else if (fuse) {
     for (int i = 0; i < 3; ++i) {
       const i128 p_mag = i128{in.fix_pos[i]} * (i128{1} << kFixShift);
-      if (!have_fix_) {
-        pos_[i] = static_cast<std::int64_t>(p_mag);
-        continue;
-      }
       const std::int64_t innov = cast<fmts::Innov, kPosF>(p_mag - pred[i], status, sticky::SatFusion);
       constexpr int kProdF = fmts::Alpha::F + fmts::Innov::F;
       const i128 sum = i128{pred[i]} * (i128{1} << (kProdF - kPosF)) + i128{alpha} * innov;
       pos_[i] = cast<fmts::Pos, kProdF>(sum, status, sticky::SatFusion);
     }
-    have_fix_ = true;
+    out.alpha = alpha;
+    out.fix_used = true;
   } else {
     pos_ = pred;
   }

@@ -2,7 +2,9 @@
 // Complementary fusion (DESIGN §5, MagnetOFuse): D = D_mx * dir, and with a valid host fix
 // P = alpha * P_mag + (1 - alpha) * (P_prev + D), alpha = min(alpha_min + slope * |D_mx|, alpha_max),
 // evaluated as P = pred + alpha * (P_mag - pred), pred = P_prev + D (one product per axis).
-// Without a fix (or with FuseEnable = 0) it is pure odometry, P = P_prev + D (eq 3.6 / 5.12).
+// Without a fix it is pure odometry, P = P_prev + D (eq 3.6 / 5.12). FuseEnable 1 and 2 take the first valid
+// fix as the position (alpha reported as 1); mode 1 then fuses every valid fix, mode 2 never again.
+// The reported alpha is 0 on samples where nothing is fused (as the float MagnetOFuse reports).
 #include "model/datapath/registers.hpp"
 #include "model/record/chip_record.hpp"
 
@@ -14,7 +16,7 @@ namespace wf::model {
 /// Raw register values used by the fusion block.
 struct FusionSettings {
   std::int64_t dir_source = 0;   ///< Select: 0 AHRS heading, 1 host moment direction
-  std::int64_t fuse_enable = 0;  ///< Select: 1 fuses valid host fixes
+  std::int64_t fuse_mode = 0;    ///< Select: 0 odometry, 1 fuse valid fixes, 2 start at the first fix
   std::int64_t alpha_min = 0;    ///< Alpha
   std::int64_t alpha_max = 0;    ///< Alpha
   std::int64_t alpha_slope = 0;  ///< AlphaSlope, 1/m
@@ -26,7 +28,7 @@ struct FusionSettings {
 /// Output of one fusion step.
 struct FusionOut {
   std::array<std::int64_t, 3> pos{};  ///< Pos, m
-  std::int64_t alpha = 0;             ///< Alpha of this sample (computed with or without a fix)
+  std::int64_t alpha = 0;             ///< Alpha used this sample (1 at the first fix, 0 when none fused)
   bool fix_used = false;              ///< a host fix was fused (or taken as the first position)
   bool have_direction = false;        ///< a host moment direction is latched
 };

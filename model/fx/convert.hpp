@@ -39,12 +39,12 @@ constexpr cast_out<R> from_double_raw(double d, const Format& dst) noexcept {
     if (frac_bits != 0) return cast_out<R>{R(0), cast_flags{false, false, true}};
     Format sat = dst;
     if (sat.o == Ovf::WRAP) sat.o = Ovf::SAT;
-    return cast_raw<R>(neg ? R(-1) : R(1), detail::inf_frac, sat);
+    return cast_raw<R>(neg ? R(-1) : R(1), detail::inf_frac, sat, 2);
   }
   const std::uint64_t mant = biased == 0 ? frac_bits : (frac_bits | (std::uint64_t(1) << 52));
   const int exp2 = biased == 0 ? -1074 : biased - 1075;  // d = mant * 2^exp2
   const auto m = static_cast<std::int64_t>(mant);
-  return cast_raw<R>(static_cast<R>(neg ? -m : m), -exp2, dst);
+  return cast_raw<R>(static_cast<R>(neg ? -m : m), -exp2, dst, 54);  // 53-bit magnitude + sign
 }
 
 /// The value raw * 2^-frac as a double, rounded to nearest (ties to even) when raw has more than

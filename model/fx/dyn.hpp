@@ -48,14 +48,14 @@ class dyn {
   /// Casts into fmt (fmt.q, then fmt.o), reporting what happened in *flags if given.
   dyn cast(const Format& fmt, cast_flags* flags = nullptr) const {
     check_user(fmt);
-    const auto r = cast_raw<i128>(raw_, fmt_.frac(), fmt);
+    const auto r = cast_raw<i128>(raw_, fmt_.frac(), fmt, signed_bits());
     if (flags != nullptr) *flags = r.flags;
     return dyn(r.raw, fmt);
   }
   /// Casts into the fixed type T (same result as fx::cast<T>).
   template <Fixed T>
   constexpr T to_fixed(cast_flags* flags = nullptr) const noexcept {
-    const auto r = cast_raw<i128>(raw_, fmt_.frac(), T::format);
+    const auto r = cast_raw<i128>(raw_, fmt_.frac(), T::format, signed_bits());
     if (flags != nullptr) *flags = r.flags;
     return T::from_raw_exact(static_cast<typename T::raw_type>(r.raw));
   }
@@ -73,7 +73,7 @@ class dyn {
   constexpr double to_double() const noexcept { return to_double_raw(raw_, fmt_.frac()); }
 
   /// Value shifted by n bits (n < 0: right), cast back into this format (as fx::fixed::operator<<).
-  dyn operator<<(int n) const { return dyn(cast_raw<i128>(raw_, fmt_.frac() - n, fmt_).raw, fmt_); }
+  dyn operator<<(int n) const { return dyn(cast_raw<i128>(raw_, fmt_.frac() - n, fmt_, signed_bits()).raw, fmt_); }
   /// Value shifted right by n bits, cast back into this format.
   dyn operator>>(int n) const { return *this << -n; }
 
@@ -115,6 +115,7 @@ class dyn {
     if (!f.fits128()) throw std::domain_error("fx::dyn: exact result exceeds 128 bits; cast an operand first");
     return f;
   }
+  constexpr int signed_bits() const noexcept { return fmt_.w + (fmt_.is_signed ? 0 : 1); }
   i128 aligned(int frac) const noexcept { return detail::shl(raw_, frac - fmt_.frac()); }
 
   i128 raw_ = 0;

@@ -74,7 +74,11 @@ class fixed {
   static constexpr auto from_double_report(double d) noexcept;
 
   /// The mantissa (sign- or zero-extended): value = raw() * 2^-frac_bits.
-  constexpr raw_type raw() const noexcept { return raw_; }
+  /// The range is a class invariant; stating it lets the compiler drop impossible overflow checks.
+  constexpr raw_type raw() const noexcept {
+    if (raw_ < raw_min || raw_ > raw_max) __builtin_unreachable();
+    return raw_;
+  }
   /// The low W bits of the mantissa as an unsigned pattern (the bits a register would hold).
   constexpr std::uint64_t bits() const noexcept
     requires(W <= 64)
@@ -86,6 +90,10 @@ class fixed {
   constexpr double to_double() const noexcept { return to_double_raw(raw_, frac_bits); }
   /// Explicit conversion to double (boundary use only).
   constexpr explicit operator double() const noexcept { return to_double(); }
+
+  /// Mantissa range of the format.
+  static constexpr raw_type raw_min = static_cast<raw_type>(detail::min_raw<i128>(format));
+  static constexpr raw_type raw_max = static_cast<raw_type>(detail::max_raw<i128>(format));
 
   /// Largest representable value.
   static constexpr fixed max() noexcept { return make(static_cast<raw_type>(detail::max_raw<i128>(format))); }
@@ -126,7 +134,7 @@ class fixed {
   static constexpr auto cast_from(const fixed<W2, I2, S2, Q2, O2>& x) noexcept {
     using Src = fixed<W2, I2, S2, Q2, O2>;
     using R = detail::int_for_t<Src::format.fits64() && format.fits64()>;
-    return cast_raw<R>(static_cast<R>(x.raw()), Src::frac_bits, format);
+    return cast_raw<R>(static_cast<R>(x.raw()), Src::frac_bits, format, W2 + (S2 ? 0 : 1));
   }
 
  private:
@@ -143,7 +151,7 @@ class fixed {
   }
   constexpr fixed shifted(int n) const noexcept {
     using R = detail::int_for_t<format.fits64()>;
-    return make(static_cast<raw_type>(cast_raw<R>(static_cast<R>(raw_), frac_bits - n, format).raw));
+    return make(static_cast<raw_type>(cast_raw<R>(static_cast<R>(raw_), frac_bits - n, format, W + (S ? 0 : 1)).raw));
   }
 
   raw_type raw_ = 0;

@@ -107,8 +107,10 @@ struct cast_out {
 /// Casts the exact value r * 2^-src_frac into format dst: quantization (dst.q) first, then overflow
 /// handling (dst.o) on the quantized value, exactly as SystemC's scfx_rep::cast with n_bits = 0.
 /// R is int64_t or i128; r must fit R, and dst must fit R (fits64() for int64_t, w <= 64 for i128).
+/// src_bits bounds r (|r| < 2^(src_bits-1)); when it leaves headroom, rounding is one add and one shift.
 template <class R>
-[[gnu::always_inline]] constexpr cast_out<R> cast_raw(R r, int src_frac, const Format& dst) noexcept {
+[[gnu::always_inline]] constexpr cast_out<R> cast_raw(R r, int src_frac, const Format& dst,
+                                                      int src_bits = detail::bits_of<R>) noexcept {
   using U = detail::unsigned_of<R>;
   constexpr int nb = detail::bits_of<R>;
   const R hi = detail::max_raw<R>(dst);
@@ -119,28 +121,47 @@ template <class R>
   cast_out<R> out{R(0), {}};
   bool over = false;
   bool under = false;
-  R wrapped = R(0);
+  R val = R(0);  // the quantized value in target LSBs (meaningful only when it does not overflow)
   if (s > 0) {
     R q;
-    int cmp;
-    bool sticky;
-    if (s < nb) {
-      q = static_cast<R>(r >> s);  // floor
-      const U rem = static_cast<U>(r) & ((U(1) << s) - 1);
-      const U half = U(1) << (s - 1);
-      sticky = rem != 0;
-      cmp = rem < half ? -1 : (rem == half ? 0 : 1);
-    } else {  // every bit of r lies below half an LSB, except r = min of R at s == nb (a tie)
-      q = r < 0 ? R(-1) : R(0);
-      sticky = r != 0;
-      const R rmin = static_cast<R>(U(1) << (nb - 1));
-      cmp = r >= 0 ? -1 : ((s == nb && r == rmin) ? 0 : 1);
+    if (s <= nb - 2 && src_bits <= nb - 2) {
+      // Headroom: every mode is floor((r + bias) / 2^s) with a mode-dependent bias (no overflow).
+      const R mask = static_cast<R>((U(1) << s) - 1);
+      const R half = static_cast<R>(U(1) << (s - 1));
+      const R neg = r < 0 ? R(1) : R(0);
+      R bias = R(0);
+      switch (dst.q) {
+        case Quant::TRN: bias = R(0); break;
+        case Quant::TRN_ZERO: bias = neg != 0 ? mask : R(0); break;
+        case Quant::RND: bias = half; break;
+        case Quant::RND_ZERO: bias = static_cast<R>(half - 1 + neg); break;
+        case Quant::RND_MIN_INF: bias = static_cast<R>(half - 1); break;
+        case Quant::RND_INF: bias = static_cast<R>(half - neg); break;
+        case Quant::RND_CONV: bias = static_cast<R>(half - 1 + ((r >> s) & 1)); break;
+      }
+      q = static_cast<R>((r + bias) >> s);
+      out.flags.rounded = (r & mask) != 0;
+    } else {
+      int cmp;
+      bool sticky;
+      if (s < nb) {
+        q = static_cast<R>(r >> s);  // floor
+        const U rem = static_cast<U>(r) & ((U(1) << s) - 1);
+        const U half = U(1) << (s - 1);
+        sticky = rem != 0;
+        cmp = rem < half ? -1 : (rem == half ? 0 : 1);
+      } else {  // every bit of r lies below half an LSB, except r = min of R at s == nb (a tie)
+        q = r < 0 ? R(-1) : R(0);
+        sticky = r != 0;
+        const R rmin = static_cast<R>(U(1) << (nb - 1));
+        cmp = r >= 0 ? -1 : ((s == nb && r == rmin) ? 0 : 1);
+      }
+      if (sticky && detail::round_up(dst.q, r < 0, cmp, (q & 1) != 0)) q = static_cast<R>(q + 1);
+      out.flags.rounded = sticky;
     }
-    if (sticky && detail::round_up(dst.q, r < 0, cmp, (q & 1) != 0)) q = static_cast<R>(q + 1);
-    out.flags.rounded = sticky;
     over = q > hi;
     under = sym ? q <= lo : q < lo;
-    wrapped = detail::wrap_bits(q, dst.w, dst.is_signed);
+    val = q;
   } else {
     const int k = -s;  // value in target LSBs is r * 2^k
     const R hi_k = k < nb ? static_cast<R>(hi >> k) : R(0);
@@ -152,18 +173,14 @@ template <class R>
     } else {
       under = r < 0;
     }
-    wrapped = detail::wrap_bits(detail::shl(r, k), dst.w, dst.is_signed);
+    val = detail::shl(r, k);  // modulo 2^bits(R): exact unless overflowing, and right modulo 2^w for WRAP
   }
   out.flags.overflowed = over || under;
-  if (!out.flags.overflowed) {
-    out.raw = wrapped;
-    return out;
-  }
   switch (dst.o) {
-    case Ovf::WRAP: out.raw = wrapped; break;
-    case Ovf::SAT: out.raw = over ? hi : lo; break;
-    case Ovf::SAT_ZERO: out.raw = R(0); break;
-    case Ovf::SAT_SYM: out.raw = over ? hi : (dst.is_signed ? static_cast<R>(-hi) : R(0)); break;
+    case Ovf::WRAP: out.raw = detail::wrap_bits(val, dst.w, dst.is_signed); break;
+    case Ovf::SAT: out.raw = over ? hi : (under ? lo : val); break;
+    case Ovf::SAT_ZERO: out.raw = (over || under) ? R(0) : val; break;
+    case Ovf::SAT_SYM: out.raw = over ? hi : (under ? (dst.is_signed ? static_cast<R>(-hi) : R(0)) : val); break;
   }
   return out;
 }
