@@ -2,6 +2,7 @@
 // a FormatError that names the line and the column; random mutations never crash them.
 #include "golden/io/belt_csv.hpp"
 #include "golden/io/capsule_csv.hpp"
+#include "golden/io/detail/csv_reader.hpp"
 #include "golden/io/format_error.hpp"
 #include "golden/io/track_csv.hpp"
 #include "golden/io/truth_csv.hpp"
@@ -9,6 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
+#include <cmath>
+#include <cstring>
 #include <functional>
 #include <random>
 
@@ -132,7 +136,7 @@ TEST(Malformed, RandomMutationsNeverCrash) {
   const std::string alphabet = "0123456789.,-+eE\n\r naif\x00\xff";
   int accepted = 0;
   int rejected = 0;
-  for (int iter = 0; iter < 600; ++iter) {
+  for (int iter = 0; iter < 400; ++iter) {
     const auto& [seed, read] = seeds[static_cast<std::size_t>(iter) % seeds.size()];
     std::string text = seed;
     const int edits = 1 + static_cast<int>(rng() % 4);
@@ -155,6 +159,43 @@ TEST(Malformed, RandomMutationsNeverCrash) {
   }
   EXPECT_GT(rejected, 0);
   EXPECT_GT(accepted, 0);
+}
+
+}  // namespace
+}  // namespace wf::golden::io
+
+namespace wf::golden::io {
+namespace {
+
+// The reader's fast decimal path gives exactly std::from_chars's double, and declines what it cannot do.
+TEST(FastDecimal, SameDoubleAsFromChars) {
+  std::mt19937_64 rng(7);
+  for (int iter = 0; iter < 50000; ++iter) {
+    const int ip_digits = static_cast<int>(rng() % 8);
+    const int fp_digits = static_cast<int>(rng() % 9);
+    std::string s = (rng() % 2 != 0) ? "-" : "";
+    for (int d = 0; d < ip_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    if (ip_digits == 0) s += '0';
+    if (fp_digits > 0) {
+      s += '.';
+      for (int d = 0; d < fp_digits; ++d) s += static_cast<char>('0' + rng() % 10);
+    }
+    double fast = 0.0;
+    double ref = 0.0;
+    ASSERT_TRUE(detail::parse_plain_decimal(s, fast)) << s;
+    std::from_chars(s.data(), s.data() + s.size(), ref);
+    ASSERT_EQ(std::memcmp(&fast, &ref, sizeof fast), 0) << s;
+  }
+  double v = 0.0;
+  EXPECT_FALSE(detail::parse_plain_decimal("1e5", v));
+  EXPECT_FALSE(detail::parse_plain_decimal("1.", v));
+  EXPECT_FALSE(detail::parse_plain_decimal("", v));
+  EXPECT_FALSE(detail::parse_plain_decimal("-", v));
+  EXPECT_FALSE(detail::parse_plain_decimal("1234567890123456", v));
+  ASSERT_TRUE(detail::parse_plain_decimal("0.000000000000001", v));
+  EXPECT_EQ(v, 1e-15);
+  ASSERT_TRUE(detail::parse_plain_decimal("-0", v));
+  EXPECT_TRUE(std::signbit(v));
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -13,6 +15,7 @@ namespace wf::golden::io::detail {
 namespace {
 
 constexpr std::size_t kBlockBytes = std::size_t{1} << 20;  // read in 1 MiB blocks
+constexpr std::size_t kMinBlockBytes = 4096;
 constexpr std::size_t kShownChars = 40;                     // longest field text quoted in a message
 
 std::string shown(std::string_view s) {
@@ -27,6 +30,43 @@ std::string shown(std::string_view s) {
 
 }  // namespace
 
+bool parse_plain_decimal(std::string_view s, double& out) {
+  // Clinger's fast path: with at most 15 significant digits the mantissa m < 2^53 and 10^k (k <= 15) are
+  // exact doubles, so m / 10^k is one correctly rounded operation - the same double as std::from_chars.
+  constexpr std::size_t kMaxDigits = 15;
+  static constexpr std::array<double, kMaxDigits + 1> kPow10 = {1e0, 1e1, 1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                                                1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15};
+  std::size_t i = 0;
+  const bool neg = !s.empty() && s[0] == '-';
+  if (neg) ++i;
+  std::uint64_t m = 0;
+  std::size_t digits = 0;
+  std::size_t frac = 0;
+  bool dot = false;
+  bool any = false;
+  for (; i < s.size(); ++i) {
+    const char c = s[i];
+    if (c >= '0' && c <= '9') {
+      any = true;
+      if (m == 0 && c == '0') {
+        if (dot) ++frac;  // leading zeros after the point scale, but are not significant
+        continue;
+      }
+      if (++digits > kMaxDigits) return false;
+      m = m * 10 + static_cast<std::uint64_t>(c - '0');
+      if (dot) ++frac;
+    } else if (c == '.' && !dot) {
+      dot = true;
+    } else {
+      return false;
+    }
+  }
+  if (!any || frac > kMaxDigits || (dot && s.back() == '.')) return false;
+  const double v = static_cast<double>(m) / kPow10[frac];
+  out = neg ? -v : v;
+  return true;
+}
+
 CsvReader::CsvReader(const std::filesystem::path& file, const ReadOptions& options)
     : path_(file), max_line_(options.max_line_bytes), max_file_(options.max_file_bytes) {
   std::error_code ec;
@@ -35,6 +75,7 @@ CsvReader::CsvReader(const std::filesystem::path& file, const ReadOptions& optio
   if (!ec && size > max_file_) {
     fail_file(fmt::format("file is {} bytes, more than the limit of {}", size, max_file_));
   }
+  if (!ec) block_ = std::clamp<std::uintmax_t>(size + 1, kMinBlockBytes, kBlockBytes);  // small files, small buffer
   file_ = std::fopen(file.c_str(), "rb");
   if (file_ == nullptr) throw IoError(file.string() + ": cannot open for reading");
   std::string_view head;
@@ -78,13 +119,13 @@ bool CsvReader::read_line(std::string_view& out) {
     buf_.erase(0, pos_);
     pos_ = 0;
     const std::size_t old = buf_.size();
-    buf_.resize(old + kBlockBytes);
-    const std::size_t n = std::fread(buf_.data() + old, 1, kBlockBytes, file_);
+    buf_.resize(old + block_);
+    const std::size_t n = std::fread(buf_.data() + old, 1, block_, file_);
     buf_.resize(old + n);
     if (std::ferror(file_)) throw IoError(path_.string() + ": read error");
     consumed_ += n;
     if (consumed_ > max_file_) fail_file(fmt::format("file is larger than the limit of {} bytes", max_file_));
-    if (n < kBlockBytes) eof_ = std::feof(file_) != 0 || n == 0;
+    if (n < block_) eof_ = std::feof(file_) != 0 || n == 0;
   }
 }
 
@@ -121,6 +162,7 @@ double CsvReader::real(std::size_t i) const {
   const std::string_view s = fields_[i];
   if (s.empty()) fail(i, "empty field, a number is required");
   double v = 0.0;
+  if (parse_plain_decimal(s, v)) return v;
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v, std::chars_format::general);
   if (ec == std::errc::result_out_of_range) fail(i, fmt::format("'{}' is out of range", shown(s)));
   if (ec != std::errc() || end != s.data() + s.size()) fail(i, fmt::format("'{}' is not a number", shown(s)));

@@ -54,6 +54,7 @@ class CsvReader {
   std::size_t max_line_;
   std::uintmax_t max_file_;
   std::uintmax_t consumed_ = 0;
+  std::size_t block_ = std::size_t{1} << 20;  ///< bytes per read, smaller for small files
   std::string buf_;
   std::size_t pos_ = 0;
   bool eof_ = false;
@@ -61,6 +62,10 @@ class CsvReader {
   std::vector<std::string> header_;
   std::vector<std::string_view> fields_;
 };
+
+/// Parses [-]digits[.digits] with at most 15 significant digits exactly as std::from_chars would (the
+/// common case, several times faster); false for anything else, which the caller hands to from_chars.
+bool parse_plain_decimal(std::string_view s, double& out);
 
 /// Throws FormatError unless the header equals `expected` exactly (names the first differing column).
 void expect_header(const CsvReader& r, const std::vector<std::string>& expected);
