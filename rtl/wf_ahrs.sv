@@ -272,7 +272,8 @@ module wf_ahrs #(
 
   // ---- operand fetch -------------------------------------------------------------------------
   function automatic logic signed [RW-1:0] operand(input logic [5:0] sel,
-                                                   input logic [32*RW-1:0] r,
+                                                   input logic signed [RW-1:0] rsel,
+                                                   input logic [3*RW-1:0] fsum,
                                                    input logic [3*CalW-1:0] gyro,
                                                    input logic [3*MagW-1:0] mag,
                                                    input logic signed [GScaleW-1:0] gscale,
@@ -280,7 +281,7 @@ module wf_ahrs #(
     logic signed [RW-1:0] v;
     v = '0;
     if (sel < 6'd32) begin
-      v = $signed(r[RW*sel[4:0] +: RW]);
+      v = rsel;
     end else begin
       case (sel)
         OGYRO0:  v = RW'($signed(gyro[0 +: CalW]));
@@ -291,9 +292,9 @@ module wf_ahrs #(
         OMAG2:   v = RW'($signed(mag[2*MagW +: MagW]));
         OGSCALE: v = RW'(gscale);
         OGAIN:   v = RW'(gain);
-        OFSUM0:  v = $signed(r[RW*OFA0[4:0] +: RW]) + $signed(r[RW*OFM0[4:0] +: RW]);
-        OFSUM1:  v = $signed(r[RW*OFA1[4:0] +: RW]) + $signed(r[RW*OFM1[4:0] +: RW]);
-        OFSUM2:  v = $signed(r[RW*OFA2[4:0] +: RW]) + $signed(r[RW*OFM2[4:0] +: RW]);
+        OFSUM0:  v = $signed(fsum[RW*0 +: RW]);
+        OFSUM1:  v = $signed(fsum[RW*1 +: RW]);
+        OFSUM2:  v = $signed(fsum[RW*2 +: RW]);
         OK2P31:  v = RW'(1) <<< (QuF - QuatF);   // q * 2^(QuF - QuatF): q aligned to q (x) theta
         default: v = '0;
       endcase
@@ -338,8 +339,23 @@ module wf_ahrs #(
 
   // ---- multiply-accumulate and the casts -------------------------------------------------------
   logic signed [RW-1:0]   opa, opb;
-  assign opa = operand(a_sel, r_q, gyro_i, mag_i, gyro_scale_i, gain_q);
-  assign opb = operand(b_sel, r_q, gyro_i, mag_i, gyro_scale_i, gain_q);
+  // Register operands through constant part-selects only: a plain 32:1 mux per operand.
+  logic signed [RW-1:0] ra, rb;
+  always_comb begin
+    ra = '0;
+    rb = '0;
+    for (int k = 0; k < 32; k++) begin
+      if (a_sel[4:0] == 5'(k)) ra = $signed(r_q[RW*k +: RW]);
+      if (b_sel[4:0] == 5'(k)) rb = $signed(r_q[RW*k +: RW]);
+    end
+  end
+  // fb_acc + fb_mag, the feedback sum of the half-angle step.
+  logic [3*RW-1:0] fsum;
+  assign fsum[0 +: RW]    = r_q[RW*32'(OFA0) +: RW] + r_q[RW*32'(OFM0) +: RW];
+  assign fsum[RW +: RW]   = r_q[RW*32'(OFA1) +: RW] + r_q[RW*32'(OFM1) +: RW];
+  assign fsum[2*RW +: RW] = r_q[RW*32'(OFA2) +: RW] + r_q[RW*32'(OFM2) +: RW];
+  assign opa = operand(a_sel, ra, fsum, gyro_i, mag_i, gyro_scale_i, gain_q);
+  assign opb = operand(b_sel, rb, fsum, gyro_i, mag_i, gyro_scale_i, gain_q);
   assign mul_a_o = (state_q == StNormWait) ? norm_a : opa;
   assign mul_b_o = (state_q == StNormWait) ? norm_b : opb;
 
@@ -361,6 +377,19 @@ module wf_ahrs #(
     u_cast_th (.in_i (mac), .out_o (c_th), .ovf_o (o_th));
   wf_fx_resize #(.InW(AccW), .InF(QuF), .OutW(QuatW), .OutF(QuatF), .Quant(QuatQuant), .Ovf(QuatOvf))
     u_cast_quat (.in_i (mac), .out_o (c_quat), .ovf_o (o_quat));
+
+  // The register-file write of a MAC micro-op: the cast selected by ct, and its clip flag.
+  logic signed [RW-1:0] wdata;
+  logic                 wovf;
+  always_comb begin
+    case (ct)
+      CtUnit:  begin wdata = RW'(c_unit); wovf = o_unit; end
+      CtGm:    begin wdata = RW'(c_gm);   wovf = o_gm;   end
+      CtTh:    begin wdata = RW'(c_th);   wovf = o_th;   end
+      CtQuat:  begin wdata = RW'(c_quat); wovf = o_quat; end
+      default: begin wdata = RW'(mac);    wovf = 1'b0;   end
+    endcase
+  end
 
   // ---- start cycle: over-range restart and gain ramp --------------------------------------------
   logic                    over;
@@ -388,9 +417,7 @@ module wf_ahrs #(
   logic signed [TrigW-1:0] trig_in, tout_in, trig_out, tout_out, trig_step;
   logic                    used0, used, recovered;
   logic signed [ThrW-1:0]  thr;
-  logic [4:0] fb_base;  // FA or FM: where an accepted feedback goes
   assign acc_sel_mag = (op == OpAcceptMag);
-  assign fb_base     = acc_sel_mag ? OFM0[4:0] : OFA0[4:0];
   assign trig_in = acc_sel_mag ? mag_trig_q : acc_trig_q;
   assign tout_in = acc_sel_mag ? mag_tout_q : acc_tout_q;
   assign thr     = acc_sel_mag ? mag_reject_i : acc_reject_i;
@@ -489,13 +516,10 @@ module wf_ahrs #(
           OpMac: begin
             acc_d = mac;
             if (wr) begin
-              case (ct)
-                CtUnit: begin r_d[RW*a_dst +: RW] = RW'(c_unit); sat_d = sat_q | o_unit; end
-                CtGm:   begin r_d[RW*a_dst +: RW] = RW'(c_gm);   sat_d = sat_q | o_gm;   end
-                CtTh:   begin r_d[RW*a_dst +: RW] = RW'(c_th);   sat_d = sat_q | o_th;   end
-                CtQuat: begin r_d[RW*a_dst +: RW] = RW'(c_quat); sat_d = sat_q | o_quat; end
-                default: r_d[RW*a_dst +: RW] = RW'(mac);
-              endcase
+              for (int k = 0; k < 32; k++) begin
+                if (a_dst == 5'(k)) r_d[RW*k +: RW] = wdata;
+              end
+              sat_d = sat_q | wovf;
             end
           end
           OpJmpIf: begin
@@ -521,7 +545,11 @@ module wf_ahrs #(
             end
             if (used) begin
               for (int i = 0; i < 3; i++) begin
-                r_d[RW*(32'(fb_base) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+                if (acc_sel_mag) begin
+                  r_d[RW*(32'(OFM0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+                end else begin
+                  r_d[RW*(32'(OFA0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+                end
               end
               fl_d[acc_sel_mag ? FlMagIgn : FlAccIgn] = 1'b0;
             end

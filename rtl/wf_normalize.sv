@@ -157,7 +157,7 @@ module wf_normalize #(
     end
     if (busy) begin
       if (in_sq) begin
-        x_d = x_q + XW'(unsigned'(mul_p_i));
+        x_d = x_q + XW'($unsigned(mul_p_i));
       end else if (in_shift) begin
         s_d    = s_new;
         mant_d = mant_new;

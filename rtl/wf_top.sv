@@ -465,6 +465,14 @@ module wf_top (
   end
 
   // ---- blocks --------------------------------------------------------------------------------------
+  // One start pulse per block, from the sequencer state.
+  logic calib_go, ahrs_go, head_go, flow_go, fusion_go;
+  assign calib_go  = (state_q == StCalibGo);
+  assign ahrs_go   = (state_q == StAhrsGo);
+  assign head_go   = (state_q == StHeadGo);
+  assign flow_go   = (state_q == StFlowGo);
+  assign fusion_go = (state_q == StFusionGo);
+
   logic init;                   // block state reset: after chip reset and on a CtrlAddr write
   assign init = (state_q == StInit) || ctrl_init;
 
@@ -480,7 +488,7 @@ module wf_top (
     .MulW(MulW)
   ) u_calib (
     .clk_i, .rst_ni,
-    .start_i    (state_q == StCalibGo),
+    .start_i    (calib_go),
     .acc_i      (acc_q),
     .gyro_i     (gyro_q),
     .mag_i      (mag_q),
@@ -522,7 +530,7 @@ module wf_top (
   ) u_ahrs (
     .clk_i, .rst_ni,
     .init_i       (init),
-    .start_i      (state_q == StAhrsGo),
+    .start_i      (ahrs_go),
     .gyro_i       (cal_gyro),
     .acc_i        (cal_acc),
     .mag_i        (cal_mag),
@@ -555,7 +563,7 @@ module wf_top (
     .MulW(MulW)
   ) u_heading (
     .clk_i, .rst_ni,
-    .start_i (state_q == StHeadGo),
+    .start_i (head_go),
     .q_i     (quat),
     .axis_i  (axis),
     .h_o     (heading),
@@ -580,7 +588,7 @@ module wf_top (
   ) u_flow (
     .clk_i, .rst_ni,
     .init_i      (init),
-    .start_i     (state_q == StFlowGo),
+    .start_i     (flow_go),
     .dx_i        (dx_q),
     .squal_i     (squal_q),
     .squal_min_i (reg_squal_min),
@@ -615,7 +623,7 @@ module wf_top (
   ) u_fusion (
     .clk_i, .rst_ni,
     .init_i        (init),
-    .start_i       (state_q == StFusionGo),
+    .start_i       (fusion_go),
     .d_mx_i        (d_mx),
     .heading_i     (heading),
     .fix_valid_i   (fix_valid_q),
@@ -664,7 +672,7 @@ module wf_top (
       default:    state_d = StIdle;
     endcase
     // Flags of calib .. flow_accum, final once the fusion starts.
-    if (state_q == StFusionGo) begin
+    if (fusion_go) begin
       status_d[wf_formats_pkg::StickySatCalib]    = status_q[wf_formats_pkg::StickySatCalib] | calib_sat;
       status_d[wf_formats_pkg::StickySatAhrs]     = status_q[wf_formats_pkg::StickySatAhrs] | ahrs_sat;
       status_d[wf_formats_pkg::StickySatHeading]  = status_q[wf_formats_pkg::StickySatHeading] | head_sat;
