@@ -36,7 +36,12 @@ bool attitude_from_vectors(const Vec3& up, const Vec3& field, Quaternion& q) {
 
 void Madgwick::initialise(const Vec3& accel, const Vec3& mag) {
   Quaternion q;
-  if (attitude_from_vectors(accel, mag, q)) state_.q = q;
+  if (attitude_from_vectors(accel, mag, q)) {
+    state_.q = q;
+    return;
+  }
+  // No usable field: level the filter from gravity alone (yaw arbitrary: IMU x, else y, towards north).
+  if (attitude_from_vectors(accel, Vec3::UnitX(), q) || attitude_from_vectors(accel, Vec3::UnitY(), q)) state_.q = q;
 }
 
 void Madgwick::update(const Vec3& gyro_radps, const Vec3& accel, const Vec3& mag, double dt_s) {

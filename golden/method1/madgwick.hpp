@@ -28,8 +28,8 @@ class Madgwick {
 
   /// Replaces the settings (no derived constants).
   void set_settings(const MadgwickSettings& settings) { settings_ = settings; }
-  /// Starts from the attitude that explains one accel and mag reading (TRIAD: up and north); a zero or
-  /// degenerate reading leaves the identity.
+  /// Starts from the attitude that explains one accel and mag reading (TRIAD: up and north); with no
+  /// usable field, levelled from gravity alone (yaw arbitrary); a zero accel leaves the identity.
   void initialise(const Vec3& accel, const Vec3& mag);
 
   /// One sample: gyro rad/s, accel and mag any units (zero = no reading), dt s.

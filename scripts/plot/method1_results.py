@@ -213,13 +213,19 @@ def write_md(results, cal_text):
     w("")
     w("## Distance error on straight lines, peristalsis and speeds")
     w("")
+    w("Distance error: of the net distance on lines and peristalsis; of the travelled path on the speed runs")
+    w("(they go forth and back). Net distances for the speed runs are shown as true / estimated.")
+    w("")
     w("| scenario | thesis | distance error (ours) | true / estimated net distance mm | path scale | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|---|---|")
     for name, kind, thesis_text, _, tr in results:
         if kind not in ("line", "speed"):
             continue
         h, m = tr["hardware"], tr["madgwick"]
-        derr = 100 * abs(h["est_net_mm"] - h["true_net_mm"]) / max(h["true_net_mm"], 1e-9)
+        if kind == "speed":  # forth and back: compare travelled path lengths
+            derr = 100 * abs(h["est_path_mm"] - h["true_path_mm"]) / max(h["true_path_mm"], 1e-9)
+        else:
+            derr = 100 * abs(h["est_net_mm"] - h["true_net_mm"]) / max(h["true_net_mm"], 1e-9)
         scale = 100 * (h["est_path_mm"] / max(h["true_path_mm"], 1e-9) - 1)
         w(f"| {name} | {thesis_text} | {derr:.2f} % | {h['true_net_mm']:.1f} / {h['est_net_mm']:.1f} | "
           f"{scale:+.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
