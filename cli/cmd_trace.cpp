@@ -1,0 +1,70 @@
+// `wcefuse trace RUN_DIR -o FILE [--method M] [--hex]`: runs the fixed-point chip model over a run and
+// writes its chip I/O record trace (CSV, or hex for $readmemh benches). Also registers the
+// `--arith fixed` localizers (golden/fixed_adapter) with the localize registry.
+#include "cli/command.hpp"
+#include "golden/config/load.hpp"
+#include "golden/fixed_adapter/fixed_adapter.hpp"
+#include "golden/io/run_dir.hpp"
+#include "model/record/trace_io.hpp"
+
+#include <fmt/core.h>
+
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace {
+
+struct TraceArgs {
+  std::string run_dir;
+  std::string output;
+  std::string method = "odometry-imu";
+  std::string config;
+  bool hex = false;
+};
+
+void run_trace(const TraceArgs& a) {
+  wf::golden::Config config;
+  try {
+    config = wf::golden::load_config(a.config, "");
+  } catch (const wf::golden::ConfigError& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  wf::golden::io::ReadOptions read;
+  read.sample_period_s = config.belt.sample_period_s;
+  read.capsule_timer_hz = config.capsule.timer_hz;
+  const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+  wf::golden::fixed::FixedRun fx;
+  try {
+    fx = wf::golden::fixed::run_fixed(run, config, wf::golden::fixed::parse_chip_method(a.method));
+  } catch (const std::invalid_argument& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  fx.trace.meta.emplace_back("scenario", run.scenario_name);
+  fx.trace.meta.emplace_back("seed", std::to_string(run.seed));
+  std::ofstream out(a.output);
+  if (!out) throw wf::cli::UserError("cannot write " + a.output);
+  if (a.hex) {
+    wf::model::write_trace_hex(out, fx.trace);
+  } else {
+    wf::model::write_trace_csv(out, fx.trace);
+  }
+  fmt::print("wrote {} records ({}) to {}\n", fx.trace.records.size(), a.method, a.output);
+}
+
+void setup_trace(CLI::App& app) {
+  // The fixed localizers must be known before `localize` runs; registering twice replaces.
+  wf::golden::fixed::register_fixed_localizers();
+  auto args = std::make_shared<TraceArgs>();
+  auto* sub = app.add_subcommand("trace", "Write the chip I/O record trace of a run (fixed-point model)");
+  sub->add_option("run_dir", args->run_dir, "Run directory (from `wcefuse simulate`)")->required();
+  sub->add_option("-o,--output", args->output, "Trace file")->required();
+  sub->add_option("--method,-m", args->method, "Chip method: odometry-imu, odometry-mag, magnetofuse");
+  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml");
+  sub->add_flag("--hex", args->hex, "Hex ($readmemh) instead of CSV");
+  sub->callback([args] { run_trace(*args); });
+}
+
+}  // namespace
+
+WF_CLI_COMMAND("trace", setup_trace);

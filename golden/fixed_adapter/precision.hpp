@@ -1,0 +1,51 @@
+#pragma once
+// Precision of the fixed-point chip against the float golden model on the same inputs (issue 6 item 6):
+// added position and heading error per scenario and method, the sticky status seen, and the range used
+// by each accumulator. Both arithmetics see exactly the same samples and the same host fixes.
+#include "golden/config/config.hpp"
+#include "golden/core/samples.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wf::golden::fixed {
+
+/// Fixed vs float of one method on one scenario.
+struct MethodPrecision {
+  std::string method;              ///< odometry-imu, odometry-mag, magnetofuse
+  std::string fixes;               ///< where Method 2's host fixes came from ("solver", "truth"), or ""
+  std::size_t rows = 0;            ///< compared track rows
+  double pos_mean_mm = 0.0;        ///< mean |p_fixed - p_float|, mm
+  double pos_max_mm = 0.0;         ///< max |p_fixed - p_float|, mm
+  double heading_mean_deg = 0.0;   ///< mean angle between fixed and float headings, deg
+  double heading_max_deg = 0.0;    ///< max angle, deg
+  std::uint32_t status = 0;        ///< OR of the chip's sticky status over the run
+};
+
+/// How much of a format's range a quantity used over a run.
+struct RangeUse {
+  std::string quantity;  ///< what (e.g. "total distance")
+  std::string format;    ///< its format name
+  double used = 0.0;     ///< largest |value| seen, real units
+  double capacity = 0.0; ///< largest representable value, real units
+};
+
+/// Everything measured on one scenario.
+struct ScenarioPrecision {
+  std::string scenario;                 ///< scenario name
+  std::size_t samples = 0;              ///< capsule samples
+  std::vector<MethodPrecision> methods; ///< one per chip method run
+  std::vector<RangeUse> ranges;         ///< accumulator ranges (over all methods)
+};
+
+/// Measures one run. Method 2 runs only when the capsule has a magnet (`has_magnet`); its host fixes come
+/// from the float magnetic solver when the run has at most `max_solver_samples` belt samples, otherwise
+/// from the truth (every 5th sample), which keeps an 8 h exam affordable and the comparison exact.
+ScenarioPrecision measure_precision(const RunData& run, const Config& config, bool has_magnet,
+                                    std::size_t max_solver_samples);
+
+/// The report docs/precision.md: goals, one table row per scenario and method, flags, ranges.
+std::string precision_markdown(const std::vector<ScenarioPrecision>& results, const std::string& command);
+
+}  // namespace wf::golden::fixed

@@ -1,0 +1,20 @@
+// Scenario file -> simulated run (see sim_run.hpp for why this is a separate file).
+#include "golden/fixed_adapter/sim_run.hpp"
+
+#include "golden/world/scenario.hpp"
+#include "golden/world/simulator.hpp"
+
+namespace wf::golden::fixed {
+
+SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples) {
+  const Scenario sc = load_scenario(scenario_toml);
+  SimulatedRun out{simulate(sc), sc.capsule.has_magnet};
+  if (max_samples > 0) {
+    if (out.run.capsule.size() > max_samples) out.run.capsule.resize(max_samples);
+    if (out.run.belt.size() > max_samples) out.run.belt.resize(max_samples);
+    if (out.run.truth.size() > max_samples) out.run.truth.resize(max_samples);
+  }
+  return out;
+}
+
+}  // namespace wf::golden::fixed

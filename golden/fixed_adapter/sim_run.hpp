@@ -1,0 +1,22 @@
+#pragma once
+// Simulating a scenario file for the fixed-point tools. Its own translation unit because
+// golden/world/scenario.hpp and golden/config/config.hpp both define wf::golden::CapsuleSettings and
+// cannot be included together.
+#include "golden/core/samples.hpp"
+
+#include <cstddef>
+#include <string>
+
+namespace wf::golden::fixed {
+
+/// A simulated run and what the precision tools need to know about its scenario.
+struct SimulatedRun {
+  RunData run;              ///< truth, belt and capsule samples
+  bool has_magnet = false;  ///< the capsule carries the magnet (Method 2 applies)
+};
+
+/// Loads and simulates a scenario TOML with its own seed; keeps only the first `max_samples` samples
+/// (0: all).
+SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples = 0);
+
+}  // namespace wf::golden::fixed
