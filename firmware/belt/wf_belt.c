@@ -92,7 +92,9 @@ static uint8_t read_mag(wf_belt* b, uint8_t i) {
   if (st == 0) st = b->hal->i2c_transfer(b->hal->ctx, b->s.mag_addr[i], &reg, 1u, r, 6u);
   for (uint8_t k = 0; k < 3u; ++k) {
     /* LIS3MDL stores little-endian: low byte first. */
-    b->mag[i][k] = st == 0 ? (int16_t)(((uint16_t)r[2 * k + 1] << 8) | r[2 * k]) : (int16_t)0;
+    int16_t v = 0;
+    if (st == 0) v = (int16_t)(((uint16_t)r[2 * k + 1] << 8) | r[2 * k]);
+    b->mag[i][k] = v;
   }
   if (st != 0) ++b->mag_errors;
   return (uint8_t)(st != 0);

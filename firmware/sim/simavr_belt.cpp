@@ -10,6 +10,7 @@ extern "C" {
 #include <sim_elf.h>
 }
 
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
@@ -39,6 +40,12 @@ SimavrResult run_belt_image(const SimavrRun& run) {
   avr_init(avr);
   avr->frequency = run.cpu_hz;
   avr_load_firmware(avr, &fw);
+  // avr_load_firmware copied the images; elf_read_firmware's buffers are ours to free.
+  std::free(fw.flash);
+  std::free(fw.eeprom);
+  std::free(fw.fuse);
+  std::free(fw.lockbits);
+  fw.flash = fw.eeprom = fw.fuse = fw.lockbits = nullptr;
   avr->log = 0;
   avr->sleep = no_wall_clock_sleep;
 

@@ -7,6 +7,9 @@
 
 #include <cstdlib>
 
+// libsimavr keeps a few allocations (IRQ names, symbol tables) past avr_terminate; they are its own.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libsimavr"; }
+
 namespace {
 
 std::filesystem::path sim_elf() {
