@@ -8,6 +8,8 @@ wf_add_gtest(NAME test_model_ahrs SOURCES test_model_ahrs.cpp LIBS wf::model LAB
 if(TARGET wf_golden_fixed_adapter)
   wf_add_gtest(NAME test_model_golden_traces SOURCES test_model_golden_traces.cpp
     LIBS wf::golden_fixed_adapter wf::golden_io LABELS unit)
+  wf_add_gtest(NAME test_model_fixed_vs_float SOURCES test_model_fixed_vs_float.cpp
+    LIBS wf::golden_fixed_adapter wf::golden_io LABELS unit)
   wf_add_bench(NAME bench_model SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/bench_model.cpp
     LIBS wf::golden_fixed_adapter)
 endif()
