@@ -1,6 +1,13 @@
 cmake_minimum_required(VERSION 3.25)
 project(wcefuse VERSION 0.1.0 LANGUAGES C CXX)
 
+# The `avr` preset cross-builds only the firmware for the ATmega32U4 (firmware/avr); the host parts need
+# GTest, Eigen, SystemC and are not built for the target.
+if(CMAKE_SYSTEM_PROCESSOR STREQUAL "avr")
+  add_subdirectory(firmware/avr)
+  return()
+endif()
+
 # Build layout: every executable in <build>/bin, libraries in <build>/lib.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
