@@ -3,8 +3,8 @@
 //   1. fix valid: dir = normalize(fix_moment) (zero moment: ZeroNorm, direction kept)
 //   2. D_i = Pos(D_mx * dir_i);  pred_i = Pos(P_i + D_i)          dir = heading or the latched direction
 //   3. alpha = min(Alpha(alpha_min + Alpha(slope * |D_mx|)), alpha_max)
-//   4. fuse and fix: first fix: P = P_mag; else innov_i = Innov(P_mag_i - pred_i),
-//      P_i = Pos(pred_i * 2^(ProdF - PosF) + alpha * innov_i); otherwise P = pred
+//   4. mode 1 or 2, fix, no fix yet: P = P_mag (alpha reported 1); mode 1, fix: innov_i = Innov(P_mag_i - pred_i),
+//      P_i = Pos(pred_i * 2^(ProdF - PosF) + alpha * innov_i) (alpha reported); otherwise P = pred (alpha 0)
 // Iterative on the shared multiplier: normalization (16 cycles, only with a fix), one latch cycle, then 7 cycles.
 module wf_fusion #(
   parameter int DmxW       = 32,
@@ -53,7 +53,7 @@ module wf_fusion #(
   input  logic        [3*FixW-1:0]      fix_pos_i,
   input  logic        [3*MomW-1:0]      fix_mom_i,
   input  logic                          dir_source_i,  // 0 AHRS heading, 1 host moment
-  input  logic                          fuse_enable_i,
+  input  logic        [1:0]             fuse_mode_i,   // 0 odometry, 1 fuse every fix, 2 first fix only
   input  logic signed [AlphaW-1:0]      alpha_min_i,
   input  logic signed [AlphaW-1:0]      alpha_max_i,
   input  logic signed [SlopeW-1:0]      alpha_slope_i,
@@ -114,7 +114,7 @@ module wf_fusion #(
   logic        [3*UnitW-1:0]    dir_q, dir_d;
   logic                         have_dir_q, have_dir_d, have_fix_q, have_fix_d;
   logic signed [AlphaW-1:0]     alpha_q, alpha_d;
-  logic                         sat_q, sat_d, zero_q, zero_d, used_q, used_d;
+  logic                         sat_q, sat_d, zero_q, zero_d, used_q, used_d, first_q, first_d;
 
   // Direction of travel and the component of this step.
   logic [1:0] comp;
@@ -178,8 +178,10 @@ module wf_fusion #(
   wf_fx_resize #(.InW(AccW), .InF(ProdF), .OutW(PosW), .OutF(PosF), .Quant(PosQuant), .Ovf(PosOvf))
     u_cast_fuse (.in_i (fuse_wide), .out_o (fuse_cast), .ovf_o (fuse_ovf));
 
-  logic fusing;
-  assign fusing = fuse_enable_i & fix_valid_i;
+  // Mode 1 or 2 take the first fix as the position; mode 1 then fuses every fix (model fusion.cpp).
+  logic take_first, fusing;
+  assign take_first = (fuse_mode_i != 2'd0) && fix_valid_i && !have_fix_q;
+  assign fusing     = (fuse_mode_i == 2'd1) && fix_valid_i && have_fix_q;
 
   always_comb begin
     state_d       = state_q;
@@ -192,6 +194,7 @@ module wf_fusion #(
     sat_d         = sat_q;
     zero_d        = zero_q;
     used_d        = used_q;
+    first_d       = first_q;
     norm_start    = 1'b0;
     seq_start     = 1'b0;
     case (state_q)
@@ -231,9 +234,9 @@ module wf_fusion #(
             pred_d[PosW*comp +: PosW] = pred_cast;
             sat_d        = sat_d | d_ovf | pred_ovf;
           end else if (step == 3'd3) begin
-            alpha_d = (alpha_sum > alpha_max_i) ? alpha_max_i : alpha_sum;
+            alpha_d = (alpha_sum > alpha_max_i) ? alpha_max_i : alpha_sum;  // alpha of this sample
             sat_d   = sat_d | ramp_ovf | alpha_ovf;
-          end else if (fusing && !have_fix_q) begin
+          end else if (take_first) begin
             pos_d[PosW*comp +: PosW] = PosW'(p_mag);
           end else if (fusing) begin
             pos_d[PosW*comp +: PosW] = fuse_cast;
@@ -243,8 +246,9 @@ module wf_fusion #(
           end
         end
         if (seq_last) begin
-          used_d = fusing;
-          if (fusing) begin
+          used_d  = take_first | fusing;
+          first_d = take_first;
+          if (take_first) begin
             have_fix_d = 1'b1;
           end
           state_d = StIdle;
@@ -274,6 +278,7 @@ module wf_fusion #(
       sat_q         <= 1'b0;
       zero_q        <= 1'b0;
       used_q        <= 1'b0;
+      first_q       <= 1'b0;
     end else begin
       state_q       <= state_d;
       pos_q         <= pos_d;
@@ -285,11 +290,13 @@ module wf_fusion #(
       sat_q         <= sat_d;
       zero_q        <= zero_d;
       used_q        <= used_d;
+      first_q       <= first_d;
     end
   end
 
   assign pos_o      = pos_q;
-  assign alpha_o    = alpha_q;
+  // Reported alpha: 1 at the first fix, the fused alpha, or 0 when nothing was fused.
+  assign alpha_o    = !used_q ? '0 : (first_q ? AlphaW'(1) <<< AlphaF : alpha_q);
   assign fix_used_o = used_q;
   assign have_dir_o = have_dir_q;
   assign sat_o      = sat_q;

@@ -444,9 +444,10 @@ module wf_top (
   end
 
   // dy is carried by the record but not used by the datapath (model/record/chip_record.hpp).
-  // CamMask is clamped to the camera count, so its upper bits are zero.
+  // CamMask is clamped to the camera count and FuseEnable to 0 .. 2, so their upper bits are zero.
   logic unused_bits;
-  assign unused_bits = ^{cam0_dy_i, cam1_dy_i, cam2_dy_i, cam3_dy_i, reg_cam_mask[wf_formats_pkg::SelectW-1:NumCams]};
+  assign unused_bits = ^{cam0_dy_i, cam1_dy_i, cam2_dy_i, cam3_dy_i, reg_cam_mask[wf_formats_pkg::SelectW-1:NumCams],
+                        reg_fuse_enable[wf_formats_pkg::SelectW-1:2]};
 
   // ---- shared multiplier ---------------------------------------------------------------------------
   logic signed [MulW-1:0]   mul_a, mul_b;
@@ -630,7 +631,7 @@ module wf_top (
     .fix_pos_i     (fix_pos_q),
     .fix_mom_i     (fix_mom_q),
     .dir_source_i  (reg_dir_source != '0),
-    .fuse_enable_i (reg_fuse_enable != '0),
+    .fuse_mode_i   (reg_fuse_enable[1:0]),   // clamped to 0 .. 2
     .alpha_min_i   (reg_alpha_min),
     .alpha_max_i   (reg_alpha_max),
     .alpha_slope_i (reg_alpha_slope_r),
