@@ -1,6 +1,6 @@
 # firmware/avr: the ATmega32U4 cross build, its own CMake project (host-only dependencies of the top
 # level are not needed). Configure with the avr preset in this folder:
-#   cmake -S firmware/avr --preset avr && cmake --build build-avr
+#   cmake --preset avr && cmake --build --preset avr   (from the repository root)
 # Outputs build-avr/bin/wf_capsule.elf, wf_belt.elf (hardware) and wf_belt_sim.elf (simavr).
 cmake_minimum_required(VERSION 3.25)
 if(NOT CMAKE_TOOLCHAIN_FILE)

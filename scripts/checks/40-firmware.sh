@@ -16,7 +16,7 @@ ram_max=2560
 stack_reserve=512   # bytes kept free for the stack (deepest call chain measured by -fstack-usage)
 
 echo "--- avr cross build (preset avr)"
-(cd firmware/avr && cmake --preset avr >/dev/null && cmake --build --preset avr)
+cmake --preset avr >/dev/null && cmake --build --preset avr
 
 echo "--- avr-size (flash <= $flash_max B; data+bss+$stack_reserve B stack <= $ram_max B)"
 fail=0
