@@ -12,9 +12,6 @@
 #include <filesystem>
 #include <memory>
 
-// The list of methods lives in cli/localizers.cpp; the CLI build compiles only cmd_*.cpp, so it is
-// compiled here (see the note in that file).
-#include "cli/localizers.cpp"  // NOLINT(bugprone-suspicious-include)
 
 namespace {
 

@@ -3,9 +3,6 @@
 // (golden/localize/registry.hpp), link the library into the CLI (wf_cli_uses), and add one include and
 // one call below. Explicit calls, not static initializers: the linker drops unreferenced objects of
 // static libraries, and with them their initializers.
-//
-// Build note: cli/CMakeLists.txt compiles only cli/cmd_*.cpp, so cmd_localize.cpp includes this file
-// (once). If cli/CMakeLists.txt ever lists localizers.cpp itself, drop that include.
 #include "cli/localizers.hpp"
 
 #include "golden/fusion/register.hpp"
