@@ -53,8 +53,6 @@ void run_trace(const TraceArgs& a) {
 }
 
 void setup_trace(CLI::App& app) {
-  // The fixed localizers must be known before `localize` runs; registering twice replaces.
-  wf::golden::fixed::register_fixed_localizers();
   auto args = std::make_shared<TraceArgs>();
   auto* sub = app.add_subcommand("trace", "Write the chip I/O record trace of a run (fixed-point model)");
   sub->add_option("run_dir", args->run_dir, "Run directory (from `wcefuse simulate`)")->required();

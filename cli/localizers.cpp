@@ -5,6 +5,7 @@
 // static libraries, and with them their initializers.
 #include "cli/localizers.hpp"
 
+#include "golden/fixed_adapter/fixed_adapter.hpp"
 #include "golden/fusion/register.hpp"
 #include "golden/method1/register.hpp"
 
@@ -14,6 +15,7 @@ void register_all_localizers() {
   static const bool done = [] {
     wf::golden::register_method1_localizers();
     wf::golden::register_method2_localizers();
+    wf::golden::fixed::register_fixed_localizers();
     return true;
   }();
   (void)done;
