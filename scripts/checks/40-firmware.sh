@@ -36,7 +36,7 @@ for img in wf_capsule wf_belt wf_belt_sim; do
 done
 for img in wf_capsule wf_belt; do
   echo "$img largest stack frames (-fstack-usage, bytes):"
-  find build-avr/CMakeFiles/$img.dir -name '*.su' -exec cat {} + | sort -t$'\t' -k2 -n | tail -3 | sed 's/^/  /'
+  find build-avr -path "*/CMakeFiles/$img.dir/*" -name '*.su' -exec cat {} + | sort -t$'\t' -k2 -n | tail -3 | sed 's/^/  /'
 done
 [ "$fail" = 0 ]
 
