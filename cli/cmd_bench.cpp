@@ -2,7 +2,7 @@
 // thesis's Method 2 experiments on the simulated testbed (simulate, localize with every method,
 // compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
 #include "cli/command.hpp"
-#include "golden/fusion/thesis_bench.hpp"
+#include "golden/experiments/bench/thesis_bench.hpp"
 
 #include <fmt/core.h>
 #include <unistd.h>
@@ -26,7 +26,7 @@ struct BenchOptions {
 
 const char* const kPreamble =
     "# Results: the thesis's Method 2 experiments on the simulated testbed\n\n"
-    "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/fusion/thesis_bench.cpp); do not edit by hand.\n"
+    "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
     "Every scenario of golden/scenarios is simulated with its seed, localized with every method in the belt\n"
     "frame and compared with the lumen-frame truth, sample by sample. Thesis values: DESIGN §13.\n\n"
     "Simulator calibration (issue 5 item 7, `SimCalibration`, applied on top of each scenario): belt\n"

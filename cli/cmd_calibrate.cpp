@@ -1,9 +1,9 @@
 // `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and
 // the belt's offset equalizer from a calibration run (scenario calib_rotation).
 #include "cli/command.hpp"
-#include "golden/config/load.hpp"
-#include "golden/io/run_dir.hpp"
-#include "golden/method1/calibration.hpp"
+#include "golden/common/config/load.hpp"
+#include "golden/common/io/run_dir.hpp"
+#include "golden/algorithms/method1/calibration.hpp"
 
 #include <fmt/core.h>
 
@@ -70,7 +70,7 @@ void setup_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("-o,--output", args->output, "Calibration file to write (TOML, [calibration])");
-  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml")->check(CLI::ExistingFile);
+  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml")->check(CLI::ExistingFile);
   sub->add_option("--field-uT", args->field_uT,
                   "Local geomagnetic magnitude, uT: scales S so |corrected| equals it (default: det S = 1)")
       ->check(CLI::NonNegativeNumber);

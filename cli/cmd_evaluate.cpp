@@ -1,8 +1,8 @@
 // `wcefuse evaluate RUN_DIR [TRACK.csv ...] [--frame auto|lumen|belt] [--report FILE]`: error statistics of
 // every track against the run's truth (docs/evaluation.md); a table on stdout and RUN_DIR/report.json.
 #include "cli/command.hpp"
-#include "golden/eval/evaluate.hpp"
-#include "golden/io/format_error.hpp"
+#include "golden/experiments/eval/evaluate.hpp"
+#include "golden/common/io/format_error.hpp"
 
 #include <fmt/core.h>
 

@@ -2,10 +2,10 @@
 // runs a registered localization method on a run directory and writes its track.
 #include "cli/command.hpp"
 #include "cli/localizers.hpp"
-#include "golden/config/load.hpp"
-#include "golden/io/run_dir.hpp"
-#include "golden/io/track_csv.hpp"
-#include "golden/localize/registry.hpp"
+#include "golden/common/config/load.hpp"
+#include "golden/common/io/run_dir.hpp"
+#include "golden/common/io/track_csv.hpp"
+#include "golden/algorithms/localize/registry.hpp"
 
 #include <fmt/core.h>
 
@@ -98,7 +98,7 @@ void setup_localize(CLI::App& app) {
       ->required();
   sub->add_option("--arith", args->arith, "Arithmetic: float (golden), fixed (bit-accurate model), rtl")
       ->check(CLI::IsMember({"float", "fixed", "rtl"}));
-  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml (docs/config.md)")
+  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (docs/config.md)")
       ->check(CLI::ExistingFile);
   sub->add_option("--calibration", args->calibration, "Calibration file from `wcefuse calibrate`")
       ->check(CLI::ExistingFile);

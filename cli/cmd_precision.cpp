@@ -2,7 +2,7 @@
 // chip method in float and in fixed point on the same inputs and writes the precision report
 // (docs/precision.md by default). Thin: the measurement lives in golden/fixed_adapter/precision.
 #include "cli/command.hpp"
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 #include "golden/fixed_adapter/precision.hpp"
 #include "golden/fixed_adapter/sim_run.hpp"
 

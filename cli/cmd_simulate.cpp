@@ -1,9 +1,9 @@
 // `wcefuse simulate SCENARIO.toml -o RUN_DIR [--seed N]`: runs the simulated testbed and writes a run
 // directory (truth.csv, belt.csv, capsule.csv, scenario.toml, meta.json).
 #include "cli/command.hpp"
-#include "golden/io/run_dir.hpp"
-#include "golden/world/scenario.hpp"
-#include "golden/world/simulator.hpp"
+#include "golden/common/io/run_dir.hpp"
+#include "golden/testbed/scenario.hpp"
+#include "golden/testbed/simulator.hpp"
 
 #include <fmt/core.h>
 #include <unistd.h>

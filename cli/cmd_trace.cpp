@@ -2,9 +2,9 @@
 // writes its chip I/O record trace (CSV, or hex for $readmemh benches). Also registers the
 // `--arith fixed` localizers (golden/fixed_adapter) with the localize registry.
 #include "cli/command.hpp"
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 #include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/io/run_dir.hpp"
+#include "golden/common/io/run_dir.hpp"
 #include "model/record/trace_io.hpp"
 
 #include <fmt/core.h>
@@ -58,7 +58,7 @@ void setup_trace(CLI::App& app) {
   sub->add_option("run_dir", args->run_dir, "Run directory (from `wcefuse simulate`)")->required();
   sub->add_option("-o,--output", args->output, "Trace file")->required();
   sub->add_option("--method,-m", args->method, "Chip method: odometry-imu, odometry-mag, magnetofuse");
-  sub->add_option("--config", args->config, "TOML overrides of golden/config/thesis.toml");
+  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml");
   sub->add_flag("--hex", args->hex, "Hex ($readmemh) instead of CSV");
   sub->callback([args] { run_trace(*args); });
 }

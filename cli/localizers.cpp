@@ -1,13 +1,13 @@
 // The one list of localization methods known to `wcefuse localize`. To add a method: give your library a
 // function `void wf::golden::register_<name>_localizers()` that calls wf::golden::register_localizer(...)
-// (golden/localize/registry.hpp), link the library into the CLI (wf_cli_uses), and add one include and
+// (golden/algorithms/localize/registry.hpp), link the library into the CLI (wf_cli_uses), and add one include and
 // one call below. Explicit calls, not static initializers: the linker drops unreferenced objects of
 // static libraries, and with them their initializers.
 #include "cli/localizers.hpp"
 
 #include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/fusion/register.hpp"
-#include "golden/method1/register.hpp"
+#include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/method1/register.hpp"
 
 namespace wf::cli {
 

@@ -1,5 +1,5 @@
 #pragma once
-// Registration of every localization method with golden/localize (cli/localizers.cpp).
+// Registration of every localization method with golden/algorithms/localize (cli/localizers.cpp).
 
 namespace wf::cli {
 

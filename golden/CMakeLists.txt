@@ -1,2 +1,2 @@
-# Each subfolder with a CMakeLists.txt is one part with one job; see DESIGN §3.
+# golden/: the floating-point golden model; golden/README.md says what each folder holds.
 wf_add_present_subdirs()

@@ -3,7 +3,7 @@
 
 #include "firmware/host/live_localizer.hpp"
 #include "firmware/host/serial_port.hpp"
-#include "golden/io/belt_csv.hpp"
+#include "golden/common/io/belt_csv.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>

@@ -5,7 +5,7 @@
 #include "firmware/hal/wf_devices.h"
 #include "firmware/protocol/wf_frames.h"
 #include "firmware/protocol/wf_link.h"
-#include "golden/core/samples.hpp"
+#include "golden/common/records/samples.hpp"
 
 #include <array>
 #include <cstdint>

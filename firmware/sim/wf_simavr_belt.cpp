@@ -3,7 +3,7 @@
 // the stream had no host-link errors. scripts/checks/40-firmware.sh runs it after the AVR build.
 #include "firmware/host/stream_codec.hpp"
 #include "firmware/sim/simavr_belt.hpp"
-#include "golden/io/belt_csv.hpp"
+#include "golden/common/io/belt_csv.hpp"
 
 #include <fmt/core.h>
 

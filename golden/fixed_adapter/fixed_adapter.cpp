@@ -1,12 +1,12 @@
 // Run data <-> chip I/O records, registers from the configuration, and the fixed-point localizers.
 #include "golden/fixed_adapter/fixed_adapter.hpp"
 
-#include "golden/fusion/register.hpp"
-#include "golden/localize/registry.hpp"
-#include "golden/magnetic/tracker.hpp"
-#include "golden/method1/heading.hpp"
-#include "golden/method1/method1.hpp"
-#include "golden/method1/vector_ops.hpp"
+#include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/magnetic/tracker.hpp"
+#include "golden/algorithms/method1/heading.hpp"
+#include "golden/algorithms/method1/method1.hpp"
+#include "golden/algorithms/method1/vector_ops.hpp"
 #include "model/formats/cast.hpp"
 
 #include <cmath>

@@ -4,9 +4,9 @@
 // tracks. This is the chip boundary, so floating point appears here (and only here) to convert.
 // The three methods map onto one chip by registers: odometry-imu (AHRS heading, no fix), odometry-mag
 // (host moment direction, start at the first fix), magnetofuse (host moment direction, fuse every fix).
-#include "golden/config/config.hpp"
-#include "golden/core/samples.hpp"
-#include "golden/fusion/magnetofuse.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/samples.hpp"
+#include "golden/algorithms/fusion/magnetofuse.hpp"
 #include "model/datapath/datapath.hpp"
 #include "model/record/trace_io.hpp"
 

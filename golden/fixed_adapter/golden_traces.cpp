@@ -2,7 +2,7 @@
 // seeded random records, FuseEnable = 1 with the AHRS heading).
 #include "golden/fixed_adapter/golden_traces.hpp"
 
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 #include "golden/fixed_adapter/fixed_adapter.hpp"
 #include "golden/fixed_adapter/sim_run.hpp"
 

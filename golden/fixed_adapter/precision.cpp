@@ -2,9 +2,9 @@
 #include "golden/fixed_adapter/precision.hpp"
 
 #include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/fusion/register.hpp"
-#include "golden/magnetic/tracker.hpp"
-#include "golden/method1/method1.hpp"
+#include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/magnetic/tracker.hpp"
+#include "golden/algorithms/method1/method1.hpp"
 #include "model/formats/cast.hpp"
 
 #include <algorithm>

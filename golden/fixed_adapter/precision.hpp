@@ -2,8 +2,8 @@
 // Precision of the fixed-point chip against the float golden model on the same inputs (issue 6 item 6):
 // added position and heading error per scenario and method, the sticky status seen, and the range used
 // by each accumulator. Both arithmetics see exactly the same samples and the same host fixes.
-#include "golden/config/config.hpp"
-#include "golden/core/samples.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/samples.hpp"
 
 #include <cstdint>
 #include <string>

@@ -1,8 +1,8 @@
 // Scenario file -> simulated run (see sim_run.hpp for why this is a separate file).
 #include "golden/fixed_adapter/sim_run.hpp"
 
-#include "golden/world/scenario.hpp"
-#include "golden/world/simulator.hpp"
+#include "golden/testbed/scenario.hpp"
+#include "golden/testbed/simulator.hpp"
 
 namespace wf::golden::fixed {
 

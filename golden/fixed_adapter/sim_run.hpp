@@ -1,8 +1,8 @@
 #pragma once
 // Simulating a scenario file for the fixed-point tools. Its own translation unit because
-// golden/world/scenario.hpp and golden/config/config.hpp both define wf::golden::CapsuleSettings and
+// golden/testbed/scenario.hpp and golden/common/config/config.hpp both define wf::golden::CapsuleSettings and
 // cannot be included together.
-#include "golden/core/samples.hpp"
+#include "golden/common/records/samples.hpp"
 
 #include <cstddef>
 #include <string>

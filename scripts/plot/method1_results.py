@@ -203,7 +203,7 @@ def write_md(results, cal_text):
     w("the calibration fitted by `wcefuse calibrate` on the `calib_rotation` run. The estimate starts at the")
     w("first lumen-frame truth point; errors are against the lumen-frame truth at the same time.")
     w("")
-    w("Camera error budget of the simulator (golden/world/cameras.hpp): per-camera scale error 3 % RMS drawn")
+    w("Camera error budget of the simulator (golden/testbed/cameras.hpp): per-camera scale error 3 % RMS drawn")
     w("once, slip 1 % ± 1 %, count noise 0.2 RMS, int8 clipping. The effective camera scale error of each run")
     w("is the column *path scale* = estimated path length / true path length − 1.")
     w("")

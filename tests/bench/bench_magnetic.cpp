@@ -1,11 +1,11 @@
 // Speed of the host magnetic solver (issue 5 goals): LM warm-start fix, PSO 150 x 150, a whole long
 // track. The scipy baseline (scripts/baseline_scipy_lm.py) is run on the same residuals and data from
 // BM_LmWarmStartFix's problem set; its per-fix time is read back to print the ratio.
-#include "golden/magnetic/lm.hpp"
-#include "golden/magnetic/problem.hpp"
-#include "golden/magnetic/pso.hpp"
-#include "golden/magnetic/settings.hpp"
-#include "golden/magnetic/tracker.hpp"
+#include "golden/algorithms/magnetic/lm.hpp"
+#include "golden/algorithms/magnetic/problem.hpp"
+#include "golden/algorithms/magnetic/pso.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
+#include "golden/algorithms/magnetic/tracker.hpp"
 #include "tests/magnetic/synthetic.hpp"
 
 #include <benchmark/benchmark.h>

@@ -1,11 +1,11 @@
 // Throughput of the whole fixed-point datapath (calibration, AHRS, heading, flow, fusion) against the
 // float golden datapath (hardware AHRS, heading, camera mean, odometry) on the same capsule samples.
 // Prints the fixed/float ratio measured in the same run.
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 #include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/method1/hardware_ahrs.hpp"
-#include "golden/method1/heading.hpp"
-#include "golden/method1/odometry.hpp"
+#include "golden/algorithms/method1/hardware_ahrs.hpp"
+#include "golden/algorithms/method1/heading.hpp"
+#include "golden/algorithms/method1/odometry.hpp"
 #include "golden/fixed_adapter/sim_run.hpp"
 
 #include <benchmark/benchmark.h>

@@ -1,2 +1,2 @@
-# tests/config: loading golden/config/thesis.toml and overrides.
+# tests/config: loading golden/common/config/thesis.toml and overrides.
 wf_add_gtest(NAME test_config SOURCES test_config.cpp LIBS wf_golden_config LABELS unit)

@@ -1,6 +1,6 @@
 // Configuration: thesis.toml equals the struct defaults, has every key of both methods, and a wrong
 // key, type or value is an error naming file, line and key.
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 
 #include <gtest/gtest.h>
 
@@ -86,7 +86,7 @@ TEST(Config, ThesisValuesOfFig512) {
 }
 
 TEST(Config, CheckedInFileMatchesCompiledText) {
-  std::ifstream in("golden/config/thesis.toml");
+  std::ifstream in("golden/common/config/thesis.toml");
   ASSERT_TRUE(in) << "tests run from the repository root";
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_EQ(text, std::string(thesis_toml_text()));

@@ -1,4 +1,4 @@
-# tests/eval: track evaluation (golden/eval) and the `wcefuse evaluate` command on a hand-made run.
+# tests/eval: track evaluation (golden/experiments/eval) and the `wcefuse evaluate` command on a hand-made run.
 wf_add_gtest(NAME test_eval
   SOURCES test_evaluate.cpp
   LIBS wf::golden_eval wf::golden_io nlohmann_json::nlohmann_json

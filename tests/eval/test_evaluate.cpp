@@ -1,8 +1,8 @@
 // Evaluation on hand-made truth and tracks whose errors are known by construction.
-#include "golden/eval/evaluate.hpp"
+#include "golden/experiments/eval/evaluate.hpp"
 
-#include "golden/io/track_csv.hpp"
-#include "golden/io/truth_csv.hpp"
+#include "golden/common/io/track_csv.hpp"
+#include "golden/common/io/truth_csv.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

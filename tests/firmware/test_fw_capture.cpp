@@ -4,7 +4,7 @@
 // that a capture ends when the port hangs up.
 #include "firmware/host/capture.hpp"
 #include "firmware/host/live_localizer.hpp"
-#include "golden/io/belt_csv.hpp"
+#include "golden/common/io/belt_csv.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,9 +6,9 @@
 #include "firmware/belt/wf_belt.h"
 #include "firmware/capsule/wf_capsule.h"
 #include "firmware/host/stream_codec.hpp"
-#include "golden/world/rf_link.hpp"
-#include "golden/world/scenario.hpp"
-#include "golden/world/simulator.hpp"
+#include "golden/testbed/rf_link.hpp"
+#include "golden/testbed/scenario.hpp"
+#include "golden/testbed/simulator.hpp"
 
 #include <gtest/gtest.h>
 

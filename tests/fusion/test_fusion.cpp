@@ -1,9 +1,9 @@
 // MagnetOFuse: dynamic alpha (DESIGN §5), the complementary update, odometry-mag, and the whole
 // Method 2 chain on synthetic dipole data with camera counts.
-#include "golden/fusion/magnetofuse.hpp"
-#include "golden/fusion/methods.hpp"
-#include "golden/magnetic/dipole.hpp"
-#include "golden/magnetic/pso.hpp"
+#include "golden/algorithms/fusion/magnetofuse.hpp"
+#include "golden/algorithms/fusion/methods.hpp"
+#include "golden/algorithms/magnetic/dipole.hpp"
+#include "golden/algorithms/magnetic/pso.hpp"
 
 #include <gtest/gtest.h>
 

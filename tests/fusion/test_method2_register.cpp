@@ -1,9 +1,9 @@
-// Method 2's localizers through the registry, with the thesis configuration (golden/config/thesis.toml).
-#include "golden/config/load.hpp"
-#include "golden/fusion/register.hpp"
-#include "golden/localize/registry.hpp"
-#include "golden/magnetic/dipole.hpp"
-#include "golden/magnetic/settings.hpp"
+// Method 2's localizers through the registry, with the thesis configuration (golden/common/config/thesis.toml).
+#include "golden/common/config/load.hpp"
+#include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/magnetic/dipole.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
 
 #include <gtest/gtest.h>
 

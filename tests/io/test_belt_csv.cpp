@@ -1,7 +1,7 @@
 // belt.csv: the thesis Fig 5.13 layout, byte-exact round trip, units, and belt_ext.csv.
-#include "golden/io/belt_csv.hpp"
+#include "golden/common/io/belt_csv.hpp"
 
-#include "golden/io/format_error.hpp"
+#include "golden/common/io/format_error.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // capsule.csv: the thesis Fig 3.13 layout; raw int16 codes survive the SI text exactly.
-#include "golden/io/capsule_csv.hpp"
+#include "golden/common/io/capsule_csv.hpp"
 
-#include "golden/io/format_error.hpp"
+#include "golden/common/io/format_error.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

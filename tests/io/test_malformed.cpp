@@ -1,11 +1,11 @@
 // Readers fed truncated, garbled, non-numeric, NaN, out-of-range and oversized input fail cleanly with
 // a FormatError that names the line and the column; random mutations never crash them.
-#include "golden/io/belt_csv.hpp"
-#include "golden/io/capsule_csv.hpp"
-#include "golden/io/detail/csv_reader.hpp"
-#include "golden/io/format_error.hpp"
-#include "golden/io/track_csv.hpp"
-#include "golden/io/truth_csv.hpp"
+#include "golden/common/io/belt_csv.hpp"
+#include "golden/common/io/capsule_csv.hpp"
+#include "golden/common/io/detail/csv_reader.hpp"
+#include "golden/common/io/format_error.hpp"
+#include "golden/common/io/track_csv.hpp"
+#include "golden/common/io/truth_csv.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Run directory: deterministic bytes, meta.json, checksums, partial directories.
-#include "golden/io/run_dir.hpp"
+#include "golden/common/io/run_dir.hpp"
 
-#include "golden/io/format_error.hpp"
+#include "golden/common/io/format_error.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

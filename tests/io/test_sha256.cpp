@@ -1,8 +1,8 @@
 // SHA-256 against the FIPS 180-4 / NIST example vectors.
-#include "golden/io/sha256.hpp"
+#include "golden/common/io/sha256.hpp"
 
-#include "golden/io/detail/sha256_compress.hpp"
-#include "golden/io/format_error.hpp"
+#include "golden/common/io/detail/sha256_compress.hpp"
+#include "golden/common/io/format_error.hpp"
 
 #include "tests/io/temp_dir.hpp"
 

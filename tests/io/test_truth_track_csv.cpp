@@ -1,8 +1,8 @@
 // truth.csv and track_*.csv: columns, units, resolution, stable bytes.
-#include "golden/io/track_csv.hpp"
-#include "golden/io/truth_csv.hpp"
+#include "golden/common/io/track_csv.hpp"
+#include "golden/common/io/truth_csv.hpp"
 
-#include "golden/io/format_error.hpp"
+#include "golden/common/io/format_error.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-# tests/magnetic: the host magnetic solver (golden/magnetic) and its benchmark.
+# tests/magnetic: the host magnetic solver (golden/algorithms/magnetic) and its benchmark.
 wf_add_gtest(NAME test_magnetic_model SOURCES test_magnetic_model.cpp LIBS wf_golden_magnetic LABELS unit)
 wf_add_gtest(NAME test_magnetic_solvers SOURCES test_magnetic_solvers.cpp LIBS wf_golden_magnetic LABELS unit)
 wf_add_bench(NAME bench_magnetic SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/bench_magnetic.cpp LIBS wf_golden_magnetic)

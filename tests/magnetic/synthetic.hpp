@@ -1,7 +1,7 @@
 #pragma once
 // Synthetic belt readings from the solver's own dipole model, for noise-free tests and benchmarks.
-#include "golden/magnetic/dipole.hpp"
-#include "golden/magnetic/pso.hpp"
+#include "golden/algorithms/magnetic/dipole.hpp"
+#include "golden/algorithms/magnetic/pso.hpp"
 
 #include <vector>
 

@@ -1,7 +1,7 @@
 // Dipole field (eq 5.1-5.3), its analytic Jacobian, and the pairwise-difference residuals (eq 5.5-5.9).
-#include "golden/magnetic/dipole.hpp"
-#include "golden/magnetic/problem.hpp"
-#include "golden/magnetic/settings.hpp"
+#include "golden/algorithms/magnetic/dipole.hpp"
+#include "golden/algorithms/magnetic/problem.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
 #include "tests/magnetic/synthetic.hpp"
 
 #include <gtest/gtest.h>

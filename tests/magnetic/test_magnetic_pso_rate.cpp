@@ -1,9 +1,9 @@
 // PSO global-minimum rate (issue 5 goal: >= 99 % of seeded trials), thesis settings 150 x 150.
 // Label "slow": 1200 full PSO runs; not repeated under the sanitizers.
-#include "golden/magnetic/lm.hpp"
-#include "golden/magnetic/problem.hpp"
-#include "golden/magnetic/pso.hpp"
-#include "golden/magnetic/settings.hpp"
+#include "golden/algorithms/magnetic/lm.hpp"
+#include "golden/algorithms/magnetic/problem.hpp"
+#include "golden/algorithms/magnetic/pso.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
 #include "tests/magnetic/synthetic.hpp"
 
 #include <gtest/gtest.h>

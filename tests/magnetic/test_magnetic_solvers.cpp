@@ -1,8 +1,8 @@
 // PSO and Levenberg-Marquardt on noise-free synthetic readings from the dipole model itself.
-#include "golden/magnetic/lm.hpp"
-#include "golden/magnetic/problem.hpp"
-#include "golden/magnetic/pso.hpp"
-#include "golden/magnetic/settings.hpp"
+#include "golden/algorithms/magnetic/lm.hpp"
+#include "golden/algorithms/magnetic/problem.hpp"
+#include "golden/algorithms/magnetic/pso.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
 #include "tests/magnetic/synthetic.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The fix policy (PSO / LM / fallback, averaging, interval) and broken-magnetometer handling.
-#include "golden/magnetic/health.hpp"
-#include "golden/magnetic/settings.hpp"
-#include "golden/magnetic/tracker.hpp"
+#include "golden/algorithms/magnetic/health.hpp"
+#include "golden/algorithms/magnetic/settings.hpp"
+#include "golden/algorithms/magnetic/tracker.hpp"
 #include "tests/magnetic/synthetic.hpp"
 
 #include <gtest/gtest.h>

@@ -1,8 +1,8 @@
 #pragma once
 // Synthetic capsule data for the Method 1 tests (until the simulator exists, and for exact cases):
 // an attitude trajectory in the NWU earth frame -> raw MPU-9250 codes and camera reports.
-#include "golden/core/samples.hpp"
-#include "golden/method1/vector_ops.hpp"
+#include "golden/common/records/samples.hpp"
+#include "golden/algorithms/method1/vector_ops.hpp"
 
 #include <algorithm>
 #include <cmath>

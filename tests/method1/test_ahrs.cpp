@@ -1,8 +1,8 @@
 // Hardware AHRS and Madgwick: convergence, tracking, unit norm, bad inputs, rejection and recovery.
-#include "golden/method1/hardware_ahrs.hpp"
-#include "golden/method1/heading.hpp"
-#include "golden/method1/madgwick.hpp"
-#include "golden/method1/method1.hpp"
+#include "golden/algorithms/method1/hardware_ahrs.hpp"
+#include "golden/algorithms/method1/heading.hpp"
+#include "golden/algorithms/method1/madgwick.hpp"
+#include "golden/algorithms/method1/method1.hpp"
 #include "tests/method1/synthetic_imu.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // Calibration: the ellipsoid fit recovers the distortion (S, b of eq 3.3) from a rotation sweep; the
 // belt offset equalizer and the gyro bias.
-#include "golden/method1/calibration.hpp"
-#include "golden/method1/heading.hpp"
+#include "golden/algorithms/method1/calibration.hpp"
+#include "golden/algorithms/method1/heading.hpp"
 #include "tests/method1/synthetic_imu.hpp"
 
 #include <gtest/gtest.h>

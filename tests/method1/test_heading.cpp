@@ -1,5 +1,5 @@
 // Heading: R(q) a from the quaternion equals eq 3.4 under the thesis's angle convention.
-#include "golden/method1/heading.hpp"
+#include "golden/algorithms/method1/heading.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,9 +1,9 @@
 // Odometry (eq 3.5, 3.6) and the Method 1 pipeline on synthetic runs: straight line with a camera
 // scale error, relative (gut) motion, cameras out of contact, timer wrap.
-#include "golden/config/load.hpp"
-#include "golden/method1/heading.hpp"
-#include "golden/method1/method1.hpp"
-#include "golden/method1/odometry.hpp"
+#include "golden/common/config/load.hpp"
+#include "golden/algorithms/method1/heading.hpp"
+#include "golden/algorithms/method1/method1.hpp"
+#include "golden/algorithms/method1/odometry.hpp"
 #include "tests/method1/synthetic_imu.hpp"
 
 #include <gtest/gtest.h>

@@ -1,9 +1,9 @@
 // Fixed-point chip vs float golden on the same inputs: the issue-6 error goals on short scenarios, and
 // the `--arith fixed` localizers giving the float tracks' rows.
-#include "golden/config/load.hpp"
+#include "golden/common/config/load.hpp"
 #include "golden/fixed_adapter/fixed_adapter.hpp"
 #include "golden/fixed_adapter/precision.hpp"
-#include "golden/localize/registry.hpp"
+#include "golden/algorithms/localize/registry.hpp"
 #include "golden/fixed_adapter/sim_run.hpp"
 
 #include <gtest/gtest.h>
@@ -25,7 +25,7 @@ void expect_goals(const ScenarioPrecision& p, bool method2_only) {
   }
 }
 
-// Disabled: golden/method1 now adds host-side steps the chip does not mirror yet (still-start gyro bias,
+// Disabled: golden/algorithms/method1 now adds host-side steps the chip does not mirror yet (still-start gyro bias,
 // accelerometer calibration, start-heading yaw); the adapter must follow them first.
 TEST(ModelFixedVsFloat, DISABLED_Method1LineMeetsTheGoals) {
   const RunData run = simulate_file("golden/scenarios/line_150mm.toml").run;

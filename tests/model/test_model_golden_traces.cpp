@@ -2,7 +2,7 @@
 // registers through the model, which must reproduce every output field of every record. A deliberate arithmetic change regenerates them: WF_REGENERATE_TRACES=1 bin/test_model_golden_traces
 // (run from the repository root), then review and commit golden/traces/.
 #include "golden/fixed_adapter/golden_traces.hpp"
-#include "golden/io/sha256.hpp"
+#include "golden/common/io/sha256.hpp"
 #include "model/datapath/datapath.hpp"
 
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // The finite-cylinder field: against the dipole far away, the closed-form on-axis field, and a direct
 // numerical Biot-Savart integration of the magnet's surface current near the magnet.
-#include "golden/world/magnet_field.hpp"
-#include "golden/world/rng.hpp"
+#include "golden/testbed/magnet_field.hpp"
+#include "golden/testbed/rng.hpp"
 
 #include <gtest/gtest.h>
 

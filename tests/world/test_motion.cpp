@@ -1,8 +1,8 @@
 // Paths are parametrized by arc length; motion segments move the capsule where they say; rigid
 // disturbances rise, hold and return as configured.
-#include "golden/world/motion.hpp"
-#include "golden/world/path.hpp"
-#include "golden/world/rigid_motion.hpp"
+#include "golden/testbed/motion.hpp"
+#include "golden/testbed/path.hpp"
+#include "golden/testbed/rigid_motion.hpp"
 
 #include <gtest/gtest.h>
 

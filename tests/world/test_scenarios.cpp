@@ -1,6 +1,6 @@
 // Scenario files: every file in golden/scenarios loads; bad files are rejected with file, line and key.
-#include "golden/world/kinematics.hpp"
-#include "golden/world/scenario.hpp"
+#include "golden/testbed/kinematics.hpp"
+#include "golden/testbed/scenario.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Sensor models: measured noise RMS equals the configured one; quantization, saturation, camera
 // counting and clipping, wall contact, RF loss and its bursts.
-#include "golden/world/ambient_field.hpp"
-#include "golden/world/belt_magnetometers.hpp"
-#include "golden/world/cameras.hpp"
-#include "golden/world/imu.hpp"
-#include "golden/world/rf_link.hpp"
-#include "golden/world/rng.hpp"
+#include "golden/testbed/ambient_field.hpp"
+#include "golden/testbed/belt_magnetometers.hpp"
+#include "golden/testbed/cameras.hpp"
+#include "golden/testbed/imu.hpp"
+#include "golden/testbed/rf_link.hpp"
+#include "golden/testbed/rng.hpp"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 // The simulator: deterministic per seed, truth consistent with the path, disturbances in the right frames.
-#include "golden/io/run_dir.hpp"
-#include "golden/world/scenario.hpp"
-#include "golden/world/simulator.hpp"
+#include "golden/common/io/run_dir.hpp"
+#include "golden/testbed/scenario.hpp"
+#include "golden/testbed/simulator.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>

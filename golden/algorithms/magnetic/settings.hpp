@@ -1,0 +1,99 @@
+#pragma once
+// Settings of the host magnetic solver (thesis chapter 5, Fig 5.12). SI units inside (m, T, s); the
+// thesis's file units (cm, ms) are converted by `thesis_*` helpers so the loader never scales by hand.
+#include "golden/common/records/samples.hpp"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace wf::golden::magnetic {
+
+/// Which sensor pairs form the differential residuals (eq 5.5–5.9).
+enum class PairMode {
+  kAll,       ///< every pair i<j (the thesis: 36 pairs for 9 sensors)
+  kAdjacent,  ///< only pairs at the grid pitch (12 pairs on a 3x3 grid); less sensitive to field gradients
+};
+
+/// Belt geometry: where the magnetometers sit in the belt frame.
+struct BeltGeometry {
+  std::vector<Vec3> sensor_positions_m;  ///< sensor centres, belt frame, m (Fig 5.12 order)
+  double full_scale_T = 1.6e-3;          ///< magnetometer range, T (LIS3MDL +-16 gauss)
+};
+
+/// The magnet in the capsule.
+struct MagnetSettings {
+  double moment_Am2 = 1.0;        ///< dipole moment |m|, A*m^2 (thesis magnet: Br*V/mu0 ~ 1)
+  bool estimate_strength = false;  ///< true: |m| is a free parameter of the fit (eq 5.1's M_T unknown)
+};
+
+/// Global-best particle swarm (the thesis's PSO_OPTIONS / PSO_PARTICLES / PSO_ITERATION / OPT_BOUNDS).
+struct PsoSettings {
+  double c1 = 0.5;          ///< cognitive coefficient (pull to the particle's best), unitless
+  double c2 = 0.3;          ///< social coefficient (pull to the swarm's best), unitless
+  double w = 0.9;           ///< inertia weight, unitless
+  int particles = 150;      ///< swarm size
+  int iterations = 150;     ///< velocity updates per run
+  /// Bounds of (x, y, z, m, n, p): position in m, moment components unitless (OPT_BOUNDS).
+  std::array<double, 6> lower{-0.03, -0.03, -0.03, -1.0, -1.0, -1.0};
+  std::array<double, 6> upper{0.15, 0.15, 0.15, 1.0, 1.0, 1.0};
+  double init_velocity_fraction = 0.1;  ///< initial |v| per axis as a fraction of the bound span, unitless
+  /// Search E_L minimized over the strength (closed form) even when the strength is known: that cost has
+  /// no false basins from a wrong distance/strength balance (measured: misses 1 % -> 0 %); the LM polish
+  /// then applies the known strength.
+  bool profile_strength = true;
+};
+
+/// Levenberg–Marquardt refinement and its failure detection.
+struct LmSettings {
+  int max_iterations = 30;            ///< iterations per fix before giving up (divergence)
+  double initial_lambda = 1e-3;       ///< initial damping, relative to diag(J^T J), unitless
+  double cost_tolerance = 1e-10;      ///< stop when the relative cost decrease falls below this
+  double step_tolerance_m = 1e-9;     ///< stop when the position step falls below this, m
+  /// A fix fails when rms(residual) / rms(centred measurement) exceeds this (model does not fit), unitless.
+  double max_relative_residual = 0.25;
+  double max_jump_m = 0.03;           ///< a fix that moves more than this from the last one fails, m
+};
+
+/// When fixes are made (MAX_OPT_CYCLE, OPT_AVG_SAMPLE_NUM, UPDATE_LOC_INTERVAL).
+struct FixPolicy {
+  int max_opt_cycle = 50;             ///< LM fixes between two PSO runs
+  int opt_avg_sample_num = 5;         ///< belt samples averaged into one fix
+  double update_loc_interval_s = 0.1;  ///< time between fixes, s
+};
+
+/// Detection of broken magnetometers (excluded with a warning, never a crash).
+struct HealthSettings {
+  int stuck_samples = 25;           ///< bit-identical consecutive readings that mean "stuck"
+  double saturation_fraction = 0.995;  ///< |axis| >= this * full scale means "saturated", unitless
+  int min_active_sensors = 4;       ///< fewer healthy sensors than this: no fix is made
+};
+
+/// Everything the magnetic localizer needs.
+struct MagneticSettings {
+  BeltGeometry belt;
+  MagnetSettings magnet;
+  PairMode pairs = PairMode::kAll;
+  PsoSettings pso;
+  LmSettings lm;
+  FixPolicy policy;
+  HealthSettings health;
+  std::uint64_t seed = 1;  ///< PSO random seed (runs are reproducible)
+};
+
+/// The thesis's belt (Fig 5.12 MAG_SESNOR_COORD, cm), converted to m.
+std::vector<Vec3> thesis_sensor_positions_m();
+
+/// Converts a Fig 5.12-style list of [x, y, z] in cm to m.
+std::vector<Vec3> sensor_positions_from_cm(const std::vector<std::array<double, 3>>& cm);
+
+/// Converts OPT_BOUNDS (position in cm, moment unitless) to PsoSettings bounds (m, unitless).
+std::array<double, 6> bounds_from_thesis_units(const std::array<double, 6>& cm_and_unitless);
+
+/// Settings with every thesis default (Fig 5.12), belt included.
+MagneticSettings thesis_magnetic_settings();
+
+/// B_T = mu0 * |m| / (4 pi): the dipole constant of eq 5.1, T*m^3.
+double dipole_constant_Tm3(double moment_Am2);
+
+}  // namespace wf::golden::magnetic

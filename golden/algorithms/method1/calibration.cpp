@@ -1,0 +1,159 @@
+// Ellipsoid fit, belt offset equalizer and gyro bias (eq 3.3, 5.10).
+#include "golden/algorithms/method1/calibration.hpp"
+
+#include <Eigen/Eigenvalues>
+
+#include <cmath>
+#include <numbers>
+
+namespace wf::golden::method1 {
+namespace {
+/// Fewer delivered frames than this and calibrate_run() uses every frame of the run.
+constexpr std::size_t kMinDeliveredForCalibration = 100;
+}  // namespace
+
+EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnitude) {
+  EllipsoidFit fit;
+  const std::size_t n = samples.size();
+  if (n < 10) return fit;
+
+  // Normalise the data (centre and scale) so the 10 quadric coefficients are well conditioned.
+  Vec3 mean = Vec3::Zero();
+  for (const auto& s : samples) mean += s;
+  mean /= static_cast<double>(n);
+  double spread = 0.0;
+  for (const auto& s : samples) spread += (s - mean).squaredNorm();
+  spread = std::sqrt(spread / static_cast<double>(n));
+  if (!(spread > 0.0)) return fit;
+
+  // Quadric a x^2 + b y^2 + c z^2 + 2d xy + 2e xz + 2f yz + 2g x + 2h y + 2i z + j = 0:
+  // the coefficient vector minimising |D v| with |v| = 1 is the smallest eigenvector of D^T D.
+  Eigen::Matrix<double, 10, 10> dtd = Eigen::Matrix<double, 10, 10>::Zero();
+  for (const auto& s : samples) {
+    const Vec3 p = (s - mean) / spread;
+    Eigen::Matrix<double, 10, 1> row;
+    row << p.x() * p.x(), p.y() * p.y(), p.z() * p.z(), 2 * p.x() * p.y(), 2 * p.x() * p.z(),
+        2 * p.y() * p.z(), 2 * p.x(), 2 * p.y(), 2 * p.z(), 1.0;
+    dtd += row * row.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 10, 10>> es(dtd);
+  if (es.info() != Eigen::Success) return fit;
+  Eigen::Matrix<double, 10, 1> v = es.eigenvectors().col(0);
+
+  Eigen::Matrix3d A;
+  A << v(0), v(3), v(4), v(3), v(1), v(5), v(4), v(5), v(2);
+  Vec3 g(v(6), v(7), v(8));
+  double j = v(9);
+  if (A.trace() < 0) {  // sign of the eigenvector is arbitrary
+    A = -A;
+    g = -g;
+    j = -j;
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> ea(A);
+  if (ea.info() != Eigen::Success || ea.eigenvalues().minCoeff() <= 0.0) return fit;  // not an ellipsoid
+
+  // Centre c = -A^-1 g; then (p - c)^T A (p - c) = c^T A c - j =: k, so M_norm = A / k.
+  const Vec3 c = -A.ldlt().solve(g);
+  const double k = c.dot(A * c) - j;
+  if (!(k > 0.0)) return fit;
+  const Eigen::Matrix3d M_norm = A / k;
+
+  // Back to sample units: p = (x - mean)/spread  =>  M = M_norm / spread^2, centre = mean + spread c.
+  const Eigen::Matrix3d M = M_norm / (spread * spread);
+  fit.centre = mean + spread * c;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> em(M);
+  const Eigen::Matrix3d sqrtM =
+      em.eigenvectors() * em.eigenvalues().cwiseSqrt().asDiagonal() * em.eigenvectors().transpose();
+  const double r = field_magnitude > 0.0 ? field_magnitude : 1.0 / std::cbrt(sqrtM.determinant());
+  fit.S = r * sqrtM;
+  fit.b = -fit.S * fit.centre;
+  fit.radius = r;
+  double sq = 0.0;
+  for (const auto& s : samples) {
+    const double e = (fit.S * s + fit.b).norm() - r;
+    sq += e * e;
+  }
+  fit.rms_residual = std::sqrt(sq / static_cast<double>(n));
+  fit.ok = std::isfinite(fit.rms_residual);
+  return fit;
+}
+
+std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, std::size_t count) {
+  std::vector<Triple> out;
+  const std::size_t n = std::min(count, belt.size());
+  if (n == 0) return out;
+  const std::size_t sensors = belt.front().b_T.size();
+  std::vector<Vec3> sum(sensors, Vec3::Zero());
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < sensors && k < belt[i].b_T.size(); ++k) sum[k] += belt[i].b_T[k];
+  constexpr double kUtPerT = 1e6;
+  for (const auto& s : sum) {
+    const Vec3 mean_uT = s * (kUtPerT / static_cast<double>(n));
+    out.push_back({-mean_uT.x(), -mean_uT.y(), -mean_uT.z()});
+  }
+  return out;
+}
+
+Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, const ImuScale& scale,
+                                  double seconds, double max_std_dps) {
+  constexpr double kDpsPerRadps = 180.0 / std::numbers::pi;
+  if (capsule.empty()) return {0, 0, 0};
+  const double t0 = capsule.front().t_s;
+  Vec3 sum = Vec3::Zero();
+  Vec3 sum_sq = Vec3::Zero();
+  std::size_t n = 0;
+  for (const auto& s : capsule) {
+    if (s.t_s - t0 > seconds) break;
+    const Vec3 g = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * (scale.gyro_radps_per_lsb * kDpsPerRadps);
+    sum += g;
+    sum_sq += g.cwiseProduct(g);
+    ++n;
+  }
+  if (n < 10) return {0, 0, 0};
+  const Vec3 mean = sum / static_cast<double>(n);
+  const Vec3 var = sum_sq / static_cast<double>(n) - mean.cwiseProduct(mean);
+  if (var.maxCoeff() > max_std_dps * max_std_dps) return {0, 0, 0};
+  return {mean.x(), mean.y(), mean.z()};
+}
+
+CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out, double still_s,
+                                  double gravity_mps2) {
+  CalibrationSettings cal;
+  constexpr double kUtPerT = 1e6;
+  // A calibration needs only the shape of the data cloud, so frames marked lost are used too when
+  // the link delivered too few (the samples are what the capsule measured either way).
+  std::size_t delivered = 0;
+  for (const auto& s : run.capsule) delivered += s.delivered ? 1 : 0;
+  const bool use_all = delivered < kMinDeliveredForCalibration;
+  std::vector<Vec3> mag_uT;
+  mag_uT.reserve(run.capsule.size());
+  for (const auto& s : run.capsule) {
+    if (!s.delivered && !use_all) continue;
+    mag_uT.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * (run.imu_scale.mag_T_per_lsb * kUtPerT));
+  }
+  const EllipsoidFit fit = fit_ellipsoid(mag_uT, field_uT);
+  if (fit.ok) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cal.imu_mag_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = fit.S(r, c);
+    cal.imu_mag_b_uT = {fit.b.x(), fit.b.y(), fit.b.z()};
+  }
+  // Accelerometer: the same fit on the specific force of the sweep (|f| = g while the rotation is slow).
+  std::vector<Vec3> accel;
+  accel.reserve(run.capsule.size());
+  for (const auto& s : run.capsule)
+    if (s.delivered || use_all) accel.push_back(Vec3(s.accel[0], s.accel[1], s.accel[2]) * run.imu_scale.accel_mps2_per_lsb);
+  const EllipsoidFit afit = fit_ellipsoid(accel, gravity_mps2);
+  if (afit.ok) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = afit.S(r, c);
+    cal.imu_accel_b_mps2 = {afit.b.x(), afit.b.y(), afit.b.z()};
+  }
+  cal.imu_gyro_bias_dps = gyro_bias_from_still_start(run.capsule, run.imu_scale, still_s);
+  cal.belt_offsets_uT = belt_offset_equalizer(run.belt);
+  if (fit_out) *fit_out = fit;
+  return cal;
+}
+
+}  // namespace wf::golden::method1

@@ -1,0 +1,19 @@
+// Method 1 in the localizer registry.
+#include "golden/algorithms/method1/register.hpp"
+
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/method1/method1.hpp"
+
+namespace wf::golden {
+
+void register_method1_localizers() {
+  register_localizer(
+      "odometry-imu", "float",
+      [](const RunData& run, const Config& config, const LocalizeOptions&) {
+        const auto kind = method1::parse_ahrs_kind(config.ahrs.algorithm);
+        return method1::to_track(method1::run_method1(run, config, kind));
+      },
+      "Method 1: IMU heading (AHRS) x side-wall camera displacement (eq 3.4-3.6)");
+}
+
+}  // namespace wf::golden

@@ -1,0 +1,2 @@
+# golden/common: what every golden library shares — sample records, configuration, run-directory files.
+wf_add_present_subdirs()

@@ -1,0 +1,16 @@
+# golden/common/config: typed configuration loaded from golden/common/config/thesis.toml (compiled in) and overrides.
+set(WF_THESIS_TOML ${CMAKE_CURRENT_SOURCE_DIR}/thesis.toml)
+set(WF_THESIS_TOML_CPP ${CMAKE_CURRENT_BINARY_DIR}/thesis_toml.cpp)
+add_custom_command(
+  OUTPUT ${WF_THESIS_TOML_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${WF_THESIS_TOML} -DOUT=${WF_THESIS_TOML_CPP}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_toml.cmake
+  DEPENDS ${WF_THESIS_TOML} ${CMAKE_CURRENT_SOURCE_DIR}/embed_toml.cmake
+  COMMENT "Embedding golden/common/config/thesis.toml")
+
+add_library(wf_golden_config STATIC load.cpp ${WF_THESIS_TOML_CPP})
+add_library(wf::golden_config ALIAS wf_golden_config)
+wf_warnings(wf_golden_config)
+target_include_directories(wf_golden_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(wf_golden_config PRIVATE tomlplusplus::tomlplusplus)
+wf_cli_uses(wf_golden_config)

@@ -1,0 +1,282 @@
+// TOML -> Config with toml++. One SectionReader per section binds keys to struct members, checks
+// types, and reports keys it does not know; every message carries file and line.
+#include "golden/common/config/load.hpp"
+
+#include <toml++/toml.h>
+
+#include <fstream>
+#include <iomanip>
+#include <set>
+#include <sstream>
+
+namespace wf::golden {
+namespace {
+
+/// "FILE:LINE" of a node (line 0 when toml++ has no position for it).
+std::string where(const std::string& file, const toml::source_region& src) {
+  return file + ":" + std::to_string(src.begin.line);
+}
+
+/// Binds the keys of one TOML table to members, checking type; remembers which keys it knew.
+class SectionReader {
+ public:
+  SectionReader(const toml::table* table, std::string section, const std::string& file,
+                const toml::source_region& section_src, bool require_all)
+      : table_(table), section_(std::move(section)), file_(file), section_src_(section_src),
+        require_all_(require_all) {}
+
+  /// Reads `key` into `out` when present (a missing key is an error only with require_all).
+  template <class T>
+  void get(const char* key, T& out) {
+    get(key, out, [](const T&) -> const char* { return nullptr; });
+  }
+
+  /// As get(), then `check(value)` returns an error text (or nullptr when the value is fine).
+  template <class T, class Check>
+  void get(const char* key, T& out, Check check) {
+    known_.insert(key);
+    const toml::node* node = table_ ? table_->get(key) : nullptr;
+    if (!node) {
+      if (require_all_) fail(section_src_, key, "missing key");
+      return;
+    }
+    T value = out;
+    read(*node, key, value);
+    if (const char* error = check(value)) fail(node->source(), key, error);
+    out = std::move(value);
+  }
+
+  /// Fails on any key of the table that no get() asked for.
+  void finish() const {
+    if (!table_) return;
+    for (const auto& [k, v] : *table_) {
+      if (!known_.count(std::string(k.str())))
+        fail(k.source(), std::string(k.str()), "unknown key in [" + section_ + "]");
+    }
+  }
+
+ private:
+  [[noreturn]] void fail(const toml::source_region& src, const std::string& key,
+                         const std::string& what) const {
+    throw ConfigError(where(file_, src) + ": [" + section_ + "] " + key + ": " + what);
+  }
+
+  void read(const toml::node& n, const std::string& key, double& out) const {
+    if (!n.is_number()) fail(n.source(), key, "expected a number");
+    out = n.value<double>().value_or(0.0);
+  }
+  void read(const toml::node& n, const std::string& key, int& out) const {
+    if (!n.is_integer()) fail(n.source(), key, "expected an integer");
+    const auto v = n.value<std::int64_t>().value_or(0);
+    if (v < INT32_MIN || v > INT32_MAX) fail(n.source(), key, "integer out of range");
+    out = static_cast<int>(v);
+  }
+  void read(const toml::node& n, const std::string& key, std::string& out) const {
+    if (!n.is_string()) fail(n.source(), key, "expected a string");
+    out = n.value<std::string>().value_or("");
+  }
+  template <std::size_t N>
+  void read(const toml::node& n, const std::string& key, std::array<double, N>& out) const {
+    const auto* arr = n.as_array();
+    if (!arr || arr->size() != N)
+      fail(n.source(), key, "expected an array of " + std::to_string(N) + " numbers");
+    for (std::size_t i = 0; i < N; ++i) read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
+  }
+  void read(const toml::node& n, const std::string& key, Matrix3& out) const {
+    const auto* arr = n.as_array();
+    if (!arr || arr->size() != 3) fail(n.source(), key, "expected a 3x3 array of numbers");
+    for (std::size_t i = 0; i < 3; ++i) read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
+  }
+  void read(const toml::node& n, const std::string& key, std::vector<Triple>& out) const {
+    const auto* arr = n.as_array();
+    if (!arr) fail(n.source(), key, "expected an array of [x, y, z]");
+    out.assign(arr->size(), Triple{});
+    for (std::size_t i = 0; i < arr->size(); ++i)
+      read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
+  }
+
+  const toml::table* table_;
+  std::string section_;
+  const std::string& file_;
+  toml::source_region section_src_;
+  bool require_all_;
+  std::set<std::string> known_;
+};
+
+/// Value checks shared by several keys.
+const char* positive(double v) { return v > 0 ? nullptr : "must be > 0"; }
+const char* non_negative(double v) { return v >= 0 ? nullptr : "must be >= 0"; }
+
+/// Applies one parsed document onto the config.
+void apply_table(Config& c, const toml::table& root, const std::string& file, bool require_all) {
+  static const std::set<std::string> sections = {"fusion",  "belt", "magnet",   "optimizer",
+                                                 "capsule", "ahrs", "odometry", "calibration"};
+  for (const auto& [k, v] : root) {
+    if (!sections.count(std::string(k.str())))
+      throw ConfigError(where(file, k.source()) + ": unknown section or top-level key '" +
+                        std::string(k.str()) + "'");
+    if (!v.is_table())
+      throw ConfigError(where(file, k.source()) + ": '" + std::string(k.str()) + "' must be a [section]");
+  }
+  auto section = [&](const char* name) {
+    const toml::node* n = root.get(name);
+    const toml::table* t = n ? n->as_table() : nullptr;
+    if (!t && require_all) throw ConfigError(file + ":0: missing section [" + std::string(name) + "]");
+    return SectionReader(t, name, file, t ? t->source() : root.source(), require_all);
+  };
+  {
+    auto s = section("fusion");
+    s.get("alpha_min", c.fusion.alpha_min);
+    s.get("alpha_max", c.fusion.alpha_max);
+    s.get("disp_alpha_max", c.fusion.disp_alpha_max, positive);
+    s.get("dx_coef", c.fusion.dx_coef, positive);
+    s.finish();
+  }
+  {
+    auto s = section("belt");
+    s.get("sensor_positions_cm", c.belt.sensor_positions_cm);
+    s.get("sample_period_s", c.belt.sample_period_s, positive);
+    s.finish();
+  }
+  {
+    auto s = section("magnet");
+    s.get("moment_Am2", c.magnet.moment_Am2);
+    s.finish();
+  }
+  {
+    auto s = section("optimizer");
+    s.get("pso_c1", c.optimizer.pso_c1);
+    s.get("pso_c2", c.optimizer.pso_c2);
+    s.get("pso_w", c.optimizer.pso_w);
+    s.get("pso_particles", c.optimizer.pso_particles);
+    s.get("pso_iterations", c.optimizer.pso_iterations);
+    s.get("bounds_lower", c.optimizer.bounds_lower);
+    s.get("bounds_upper", c.optimizer.bounds_upper);
+    s.get("max_opt_cycle", c.optimizer.max_opt_cycle);
+    s.get("opt_avg_sample_num", c.optimizer.opt_avg_sample_num);
+    s.get("update_loc_interval_ms", c.optimizer.update_loc_interval_ms);
+    s.finish();
+  }
+  {
+    auto s = section("capsule");
+    s.get("optic_sensor_num", c.capsule.optic_sensor_num,
+          [](int v) -> const char* { return v >= 1 && v <= 16 ? nullptr : "must be 1..16"; });
+    s.get("timer_hz", c.capsule.timer_hz, positive);
+    s.get("sample_period_s", c.capsule.sample_period_s, positive);
+    s.get("mag_full_scale_uT", c.capsule.mag_full_scale_uT, positive);
+    s.get("imu_long_axis", c.capsule.imu_long_axis, [](const Triple& a) -> const char* {
+      return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 1e-12 ? nullptr : "must be a non-zero vector";
+    });
+    s.finish();
+  }
+  {
+    auto s = section("ahrs");
+    s.get("algorithm", c.ahrs.algorithm, [](const std::string& v) -> const char* {
+      return v == "hardware" || v == "madgwick" ? nullptr : "must be \"hardware\" or \"madgwick\"";
+    });
+    s.get("gain", c.ahrs.gain, non_negative);
+    s.get("initial_gain", c.ahrs.initial_gain, non_negative);
+    s.get("initialisation_period_s", c.ahrs.initialisation_period_s, non_negative);
+    s.get("gyroscope_range_dps", c.ahrs.gyroscope_range_dps, non_negative);
+    s.get("acceleration_rejection_deg", c.ahrs.acceleration_rejection_deg, non_negative);
+    s.get("magnetic_rejection_deg", c.ahrs.magnetic_rejection_deg, non_negative);
+    s.get("recovery_trigger_period_s", c.ahrs.recovery_trigger_period_s, non_negative);
+    s.get("madgwick_beta", c.ahrs.madgwick_beta, non_negative);
+    s.get("gyro_bias_still_s", c.ahrs.gyro_bias_still_s, non_negative);
+    s.get("gyro_bias_still_max_std_dps", c.ahrs.gyro_bias_still_max_std_dps, non_negative);
+    s.finish();
+  }
+  {
+    auto s = section("odometry");
+    s.get("min_squal", c.odometry.min_squal,
+          [](int v) -> const char* { return v >= 0 && v <= 255 ? nullptr : "must be 0..255"; });
+    s.get("combine", c.odometry.combine, [](const std::string& v) -> const char* {
+      return v == "mean" || v == "median" || v == "best" ? nullptr
+                                                         : "must be \"mean\", \"median\" or \"best\"";
+    });
+    s.get("start_position_mm", c.odometry.start_position_mm);
+    s.get("start_heading", c.odometry.start_heading);
+    s.get("frame_yaw_deg", c.odometry.frame_yaw_deg);
+    s.finish();
+  }
+  {
+    auto s = section("calibration");
+    s.get("imu_mag_s", c.calibration.imu_mag_s);
+    s.get("imu_mag_b_uT", c.calibration.imu_mag_b_uT);
+    s.get("imu_gyro_bias_dps", c.calibration.imu_gyro_bias_dps);
+    s.get("imu_accel_s", c.calibration.imu_accel_s);
+    s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2);
+    s.get("belt_offsets_uT", c.calibration.belt_offsets_uT);
+    s.finish();
+  }
+}
+
+}  // namespace
+
+void apply_config_text(Config& config, std::string_view text, const std::string& source,
+                       bool require_all) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(where(source, e.source()) + ": " + std::string(e.description()));
+  }
+  Config updated = config;
+  apply_table(updated, root, source, require_all);
+  config = std::move(updated);
+}
+
+void apply_config_file(Config& config, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError(path + ":0: cannot open configuration file");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  apply_config_text(config, ss.str(), path);
+}
+
+Config default_config() {
+  Config c;
+  apply_config_text(c, thesis_toml_text(), "golden/common/config/thesis.toml", true);
+  return c;
+}
+
+Config load_config(const std::string& config_path, const std::string& calibration_path) {
+  Config c = default_config();
+  if (!config_path.empty()) apply_config_file(c, config_path);
+  if (!calibration_path.empty()) apply_config_file(c, calibration_path);
+  return c;
+}
+
+std::string calibration_to_toml(const CalibrationSettings& cal) {
+  std::ostringstream o;
+  o << std::setprecision(17);
+  auto triple = [&](const Triple& t) { o << "[" << t[0] << ", " << t[1] << ", " << t[2] << "]"; };
+  o << "# Written by `wcefuse calibrate`; load with --calibration FILE (docs/config.md).\n";
+  o << "[calibration]\n";
+  o << "imu_mag_s = [";
+  for (int r = 0; r < 3; ++r) {
+    if (r) o << ", ";
+    triple(cal.imu_mag_s[static_cast<std::size_t>(r)]);
+  }
+  o << "]\n";
+  o << "imu_mag_b_uT = ";
+  triple(cal.imu_mag_b_uT);
+  o << "\nimu_gyro_bias_dps = ";
+  triple(cal.imu_gyro_bias_dps);
+  o << "\nimu_accel_s = [";
+  for (int r = 0; r < 3; ++r) {
+    if (r) o << ", ";
+    triple(cal.imu_accel_s[static_cast<std::size_t>(r)]);
+  }
+  o << "]\nimu_accel_b_mps2 = ";
+  triple(cal.imu_accel_b_mps2);
+  o << "\nbelt_offsets_uT = [";
+  for (std::size_t i = 0; i < cal.belt_offsets_uT.size(); ++i) {
+    if (i) o << ", ";
+    triple(cal.belt_offsets_uT[i]);
+  }
+  o << "]\n";
+  return o.str();
+}
+
+}  // namespace wf::golden

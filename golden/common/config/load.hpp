@@ -1,0 +1,37 @@
+#pragma once
+// Loading the configuration: the defaults of golden/common/config/thesis.toml (compiled in), then override
+// files (--config, --calibration). Every error names the file, the line and the key.
+#include "golden/common/config/config.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace wf::golden {
+
+/// A configuration file that cannot be used: message is "FILE:LINE: [section] key: what is wrong".
+struct ConfigError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The text of golden/common/config/thesis.toml as compiled into the library.
+std::string_view thesis_toml_text();
+
+/// The thesis defaults: golden/common/config/thesis.toml parsed strictly (every key must be present).
+Config default_config();
+
+/// Applies the keys of a TOML text onto `config` (keys may be missing). `source` names it in errors.
+/// `require_all` makes a missing key an error too. Throws ConfigError.
+void apply_config_text(Config& config, std::string_view text, const std::string& source,
+                       bool require_all = false);
+
+/// Reads a TOML file and applies it onto `config` (see apply_config_text). Throws ConfigError.
+void apply_config_file(Config& config, const std::string& path);
+
+/// Defaults, then the optional --config file, then the optional --calibration file (empty = none).
+Config load_config(const std::string& config_path, const std::string& calibration_path);
+
+/// The [calibration] section as TOML text, loadable by apply_config_text (what `calibrate` writes).
+std::string calibration_to_toml(const CalibrationSettings& calibration);
+
+}  // namespace wf::golden

@@ -1,0 +1,288 @@
+// Track evaluation: time matching, error statistics, drift, heading, disturbance windows.
+#include "golden/experiments/eval/evaluate.hpp"
+
+#include "golden/common/io/read_options.hpp"
+#include "golden/common/io/run_dir.hpp"
+#include "golden/common/io/track_csv.hpp"
+#include "golden/common/io/truth_csv.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace wf::golden::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kMilli = 1e3;                    // m -> mm
+constexpr double kPercent = 100.0;
+constexpr double kRadToDeg = 57.29577951308232;   // 180 / pi
+constexpr double kMinNorm = 1e-9;                 // shorter heading vectors carry no direction
+constexpr double kMinDistance_mm = 1e-6;          // no drift ratio below this distance travelled
+constexpr double kHalf = 0.5;
+constexpr double kSingleSampleTolerance_s = 1e-6;
+
+// Running sums for mean, population std, RMS and max.
+struct Accumulator {
+  std::size_t n = 0;
+  double sum = 0.0;
+  double sum_sq = 0.0;
+  double max = 0.0;
+  void add(double e) {
+    ++n;
+    sum += e;
+    sum_sq += e * e;
+    max = std::max(max, e);
+  }
+  [[nodiscard]] double mean() const { return n == 0 ? kNaN : sum / static_cast<double>(n); }
+  [[nodiscard]] ErrorStats stats() const {
+    ErrorStats s;
+    s.n = n;
+    if (n == 0) return s;
+    const double m = mean();
+    s.mean_mm = m;
+    s.rms_mm = std::sqrt(sum_sq / static_cast<double>(n));
+    s.std_mm = std::sqrt(std::max(0.0, sum_sq / static_cast<double>(n) - m * m));
+    s.max_mm = max;
+    return s;
+  }
+};
+
+// Index of the truth sample matched to time t, or npos.
+constexpr std::size_t npos = static_cast<std::size_t>(-1);
+
+std::size_t match(const std::vector<TruthSample>& truth, double t, double tol) {
+  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
+                                   [](const TruthSample& s, double v) { return s.t_s < v; });
+  std::size_t best = npos;
+  double best_dt = tol;
+  const auto consider = [&](std::vector<TruthSample>::const_iterator c) {
+    const double dt = std::fabs(c->t_s - t);
+    if (dt <= best_dt) {
+      best_dt = dt;
+      best = static_cast<std::size_t>(c - truth.begin());
+    }
+  };
+  if (it != truth.end()) consider(it);
+  if (it != truth.begin()) consider(std::prev(it));
+  return best;
+}
+
+double tolerance(const std::vector<TruthSample>& truth, const EvalOptions& o) {
+  if (o.time_tolerance_s > 0.0) return o.time_tolerance_s;
+  if (truth.size() < 2) return kSingleSampleTolerance_s;
+  return kHalf * (truth.back().t_s - truth.front().t_s) / static_cast<double>(truth.size() - 1);
+}
+
+// Maximal runs [first, last] of truth samples whose flag is set.
+template <typename Flag>
+std::vector<std::pair<std::size_t, std::size_t>> runs(const std::vector<TruthSample>& truth, Flag flag) {
+  std::vector<std::pair<std::size_t, std::size_t>> out;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (!flag(truth[i])) continue;
+    if (!out.empty() && out.back().second + 1 == i) {
+      out.back().second = i;
+    } else {
+      out.emplace_back(i, i);
+    }
+  }
+  return out;
+}
+
+// Lumen-frame error of each matched track sample, keyed by truth index.
+std::map<std::size_t, double> lumen_errors(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track,
+                                           double tol) {
+  std::map<std::size_t, double> out;
+  for (const TrackSample& s : track) {
+    const std::size_t k = match(truth, s.t_s, tol);
+    if (k != npos) out[k] = (s.p_m - truth[k].p_lumen_m).norm() * kMilli;
+  }
+  return out;
+}
+
+double mean_in(const std::map<std::size_t, double>& err, std::size_t first, std::size_t last, std::size_t* count) {
+  Accumulator a;
+  for (auto it = err.lower_bound(first); it != err.end() && it->first <= last; ++it) a.add(it->second);
+  if (count != nullptr) *count = a.n;
+  return a.mean();
+}
+
+double rejection(double e_method, double e_magnetic) {
+  if (!std::isfinite(e_method) || !std::isfinite(e_magnetic) || !(e_magnetic > 0.0)) return kNaN;
+  return 1.0 - e_method / e_magnetic;
+}
+
+template <typename Flag>
+Disturbance disturbance(const std::vector<TruthSample>& truth, const std::map<std::size_t, double>& err,
+                        const std::map<std::size_t, double>* mag, Flag flag) {
+  Disturbance d;
+  Accumulator all;
+  Accumulator all_mag;
+  for (const auto& [first, last] : runs(truth, flag)) {
+    Window w;
+    w.start_s = truth[first].t_s;
+    w.end_s = truth[last].t_s;
+    w.mean_error_mm = mean_in(err, first, last, &w.samples);
+    for (auto it = err.lower_bound(first); it != err.end() && it->first <= last; ++it) all.add(it->second);
+    if (mag != nullptr) {
+      w.magnetic_mean_error_mm = mean_in(*mag, first, last, nullptr);
+      for (auto it = mag->lower_bound(first); it != mag->end() && it->first <= last; ++it) all_mag.add(it->second);
+    }
+    w.rejection = rejection(w.mean_error_mm, w.magnetic_mean_error_mm);
+    d.windows.push_back(w);
+  }
+  if (!d.windows.empty()) {
+    d.all.start_s = d.windows.front().start_s;
+    d.all.end_s = d.windows.back().end_s;
+  }
+  d.all.samples = all.n;
+  d.all.mean_error_mm = all.mean();
+  d.all.magnetic_mean_error_mm = all_mag.mean();
+  d.all.rejection = rejection(d.all.mean_error_mm, d.all.magnetic_mean_error_mm);
+  return d;
+}
+
+double angle_deg(const Vec3& a, const Vec3& b) {
+  const double na = a.norm();
+  const double nb = b.norm();
+  if (!(na > kMinNorm) || !(nb > kMinNorm) || !std::isfinite(na) || !std::isfinite(nb)) return kNaN;
+  const double c = std::clamp(a.dot(b) / (na * nb), -1.0, 1.0);
+  return std::acos(c) * kRadToDeg;
+}
+
+void check_truth(const std::vector<TruthSample>& truth) {
+  if (truth.empty()) throw std::invalid_argument("evaluate: the run has no truth samples (truth.csv)");
+  for (std::size_t i = 1; i < truth.size(); ++i) {
+    if (!(truth[i].t_s > truth[i - 1].t_s)) {
+      throw std::invalid_argument(fmt::format("evaluate: truth times not increasing at sample {} (t = {} s)", i,
+                                              truth[i].t_s));
+    }
+  }
+}
+
+}  // namespace
+
+std::string_view frame_name(TrackFrame f) { return f == TrackFrame::lumen ? "lumen" : "belt"; }
+
+TrackFrame default_frame(std::string_view method) {
+  return method == "odometry-imu" ? TrackFrame::lumen : TrackFrame::belt;
+}
+
+TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track,
+                           TrackFrame frame, const std::vector<TrackSample>* magnetic, const EvalOptions& options) {
+  check_truth(truth);
+  const double tol = tolerance(truth, options);
+  TrackReport r;
+  r.frame = frame;
+  r.samples = track.size();
+  Accumulator lumen;
+  Accumulator body;
+  Accumulator belt;
+  Accumulator heading_sum;
+  std::size_t first = npos;
+  std::size_t last = npos;
+  double last_error = kNaN;
+  for (const TrackSample& s : track) {
+    const std::size_t k = match(truth, s.t_s, tol);
+    if (k == npos) continue;
+    ++r.matched;
+    const TruthSample& t = truth[k];
+    const double e = (s.p_m - t.p_lumen_m).norm() * kMilli;
+    lumen.add(e);
+    body.add((s.p_m - t.p_body_m).norm() * kMilli);
+    if (frame == TrackFrame::belt) belt.add((s.p_m - t.p_belt_m).norm() * kMilli);
+    const Vec3& ref = frame == TrackFrame::belt ? t.moment_belt_Am2 : t.heading_body;
+    const double a = angle_deg(s.heading, ref);
+    if (std::isfinite(a)) heading_sum.add(a);
+    if (first == npos || k < first) first = k;
+    if (last == npos || k >= last) {
+      last = k;
+      last_error = e;
+    }
+  }
+  r.lumen = lumen.stats();
+  r.body = body.stats();
+  r.belt = belt.stats();
+  const ErrorStats h = heading_sum.stats();
+  r.heading.n = h.n;
+  r.heading.mean_deg = h.mean_mm;
+  r.heading.rms_deg = h.rms_mm;
+  r.heading.max_deg = h.max_mm;
+  if (first != npos) {
+    r.distance_travelled_mm = (truth[last].path_length_m - truth[first].path_length_m) * kMilli;
+    r.final_error_mm = last_error;
+    if (r.distance_travelled_mm > kMinDistance_mm) r.drift_percent = kPercent * last_error / r.distance_travelled_mm;
+  }
+  const auto err = lumen_errors(truth, track, tol);
+  std::map<std::size_t, double> mag;
+  if (magnetic != nullptr) mag = lumen_errors(truth, *magnetic, tol);
+  const auto* magp = magnetic != nullptr ? &mag : nullptr;
+  r.gut = disturbance(truth, err, magp, [](const TruthSample& s) { return s.gut_moving; });
+  r.belt_motion = disturbance(truth, err, magp, [](const TruthSample& s) { return s.belt_moving; });
+  return r;
+}
+
+std::vector<fs::path> find_tracks(const fs::path& run_dir) {
+  std::vector<fs::path> out;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(run_dir, ec)) {
+    if (entry.is_regular_file() && io::parse_track_file_name(entry.path().filename().string())) {
+      out.push_back(entry.path());
+    }
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+RunReport evaluate_run(const fs::path& run_dir, const std::vector<fs::path>& tracks, const EvalOptions& options) {
+  RunReport rep;
+  rep.run_dir = run_dir.string();
+  const fs::path truth_file = run_dir / "truth.csv";
+  if (!fs::exists(truth_file)) throw std::invalid_argument(fmt::format("{}: no truth.csv", run_dir.string()));
+  io::ReadOptions ro;
+  const auto truth = io::read_truth_csv(truth_file, ro);
+  rep.truth_samples = truth.size();
+  rep.scenario = io::read_run_meta(run_dir, ro).scenario;  // empty when there is no meta.json
+  const std::vector<fs::path> files = tracks.empty() ? find_tracks(run_dir) : tracks;
+
+  // Magnetic-only references by arithmetic: given tracks first, then the run directory.
+  std::map<std::string, fs::path> magnetic;
+  for (const auto& candidates : {files, find_tracks(run_dir)}) {
+    for (const fs::path& f : candidates) {
+      const auto name = io::parse_track_file_name(f.filename().string());
+      if (name && name->method == "magnetic" && !magnetic.count(name->arith)) magnetic[name->arith] = f;
+    }
+  }
+  std::map<fs::path, std::vector<TrackSample>> cache;
+  const auto load = [&](const fs::path& f) -> const std::vector<TrackSample>& {
+    auto it = cache.find(f);
+    if (it == cache.end()) it = cache.emplace(f, io::read_track_csv(f, ro)).first;
+    return it->second;
+  };
+  for (const fs::path& f : files) {
+    const auto name = io::parse_track_file_name(f.filename().string());
+    const std::string method = name ? name->method : std::string();
+    const std::string arith = name ? name->arith : std::string();
+    const TrackFrame frame = options.frame.value_or(default_frame(method));
+    const fs::path* ref = nullptr;
+    if (auto it = magnetic.find(arith); it != magnetic.end()) {
+      ref = &it->second;
+    } else if (auto fl = magnetic.find("float"); fl != magnetic.end()) {
+      ref = &fl->second;
+    }
+    const auto& track = load(f);
+    TrackReport r = evaluate_track(truth, track, frame, ref != nullptr ? &load(*ref) : nullptr, options);
+    r.file = f.string();
+    r.method = method;
+    r.arith = arith;
+    if (ref != nullptr) r.magnetic_reference = ref->string();
+    rep.tracks.push_back(std::move(r));
+  }
+  return rep;
+}
+
+}  // namespace wf::golden::eval

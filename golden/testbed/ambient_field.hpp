@@ -1,0 +1,49 @@
+#pragma once
+// The magnetic field of the room without the capsule magnet: the geomagnetic field with a small
+// spatial gradient, plus slowly varying interference (lifts, cars, equipment) as a sum of slow
+// sinusoids with a spatial gradient of their own. Body frame, T.
+#include "golden/common/records/samples.hpp"
+#include "golden/testbed/rng.hpp"
+
+#include <vector>
+
+namespace wf::golden {
+
+/// Settings of the ambient field ([sensors.ambient]). Body frame: z up, x towards magnetic north.
+struct AmbientFieldSettings {
+  double intensity_T = 50e-6;          ///< geomagnetic total intensity (mid-latitude ≈ 50 uT)
+  double inclination_rad = 1.0472;     ///< dip angle below horizontal (≈ 60 deg at mid-latitude)
+  double declination_rad = 0.0;        ///< angle of magnetic north from body +x about +z
+  double gradient_T_per_m = 1e-6;      ///< RMS of each gradient-tensor entry (indoor ≈ 1 uT/m)
+  double interference_rms_T = 0.2e-6;  ///< RMS of the slowly varying interference per axis
+  double interference_period_min_s = 5.0;   ///< shortest interference period
+  double interference_period_max_s = 200.0; ///< longest interference period
+  int interference_components = 6;     ///< number of sinusoids
+  double interference_gradient_per_m = 2.0; ///< relative spatial change of the interference per m
+  Vec3 reference_m{0.05, 0.05, 0.0};   ///< where the gradient is zero (belt centre), body frame
+};
+
+/// The ambient field model with its random parts drawn once per run.
+class AmbientField {
+ public:
+  /// Draws the gradient tensor and the interference components from `rng`.
+  AmbientField(const AmbientFieldSettings& settings, Rng& rng);
+  /// Field at body-frame point p (m) and time t (s), T.
+  Vec3 at(const Vec3& p, double t) const;
+  /// The uniform geomagnetic vector (no gradient, no interference), T.
+  const Vec3& earth() const { return earth_; }
+
+ private:
+  struct Component {
+    Vec3 amplitude;
+    Vec3 gradient_dir;
+    double omega;
+    double phase;
+  };
+  AmbientFieldSettings s_;
+  Vec3 earth_;
+  Eigen::Matrix3d gradient_;
+  std::vector<Component> components_;
+};
+
+}  // namespace wf::golden

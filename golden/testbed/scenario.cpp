@@ -1,0 +1,307 @@
+// Strict scenario loading: every key typed and range-checked, unknown keys rejected (docs/testbed.md).
+#include "golden/testbed/scenario.hpp"
+
+#include "golden/testbed/toml_reader.hpp"
+
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+namespace wf::golden {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kMicro = 1e-6;
+constexpr double kBig = 1e9;             // generic upper bound for positive quantities
+constexpr double kMaxCoord = 100.0;      // m: scenario coordinates stay within +-100 m
+constexpr double kMaxDuration = 1e6;     // s: about 11.6 days
+
+void read_info(TomlReader r, ScenarioInfo& info) {
+  if (!r.has("name")) r.fail("name", "required key is missing");
+  info.name = r.string("name", "");
+  if (info.name.empty()) r.fail("name", "must not be empty");
+  info.description = r.string("description", "");
+  info.duration_s = r.required_number("duration_s", 0.02, kMaxDuration);
+  info.sample_rate_hz = r.number("sample_rate_hz", info.sample_rate_hz, 1.0, 1000.0);
+  info.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  r.finish();
+}
+
+void read_path(TomlReader r, PathSettings& p) {
+  const std::string type = r.choice("type", "line", {"line", "polyline", "helix", "spline"});
+  p.lumen_diameter_m = r.number("lumen_diameter_m", p.lumen_diameter_m, 0.005, 0.1);
+  if (type == "line") {
+    p.kind = PathKind::line;
+    p.start_m = r.vec3("start_m", p.start_m, -kMaxCoord, kMaxCoord);
+    p.direction = r.vec3("direction", p.direction, -kBig, kBig);
+    if (p.direction.norm() < 1e-12) r.fail("direction", "must not be zero");
+    p.length_m = r.required_number("length_m", 1e-6, kMaxCoord);
+  } else if (type == "polyline" || type == "spline") {
+    p.kind = type == "polyline" ? PathKind::polyline : PathKind::spline;
+    if (!r.has("points_m")) r.fail("points_m", "required key is missing");
+    p.points_m = r.vec3_list("points_m", {}, -kMaxCoord, kMaxCoord);
+    if (p.points_m.size() < 2) r.fail("points_m", "needs at least 2 points");
+    if (p.kind == PathKind::polyline) p.corner_radius_m = r.number("corner_radius_m", p.corner_radius_m, 0.0, kMaxCoord);
+  } else {
+    p.kind = PathKind::helix;
+    p.center_m = r.vec3("center_m", p.center_m, -kMaxCoord, kMaxCoord);
+    p.axis = r.vec3("axis", p.axis, -kBig, kBig);
+    if (p.axis.norm() < 1e-12) r.fail("axis", "must not be zero");
+    p.radius_m = r.number("radius_m", p.radius_m, 1e-4, kMaxCoord);
+    p.pitch_m = r.number("pitch_m", p.pitch_m, -kMaxCoord, kMaxCoord);
+    p.turns = r.number("turns", p.turns, 1e-3, 1e4);
+    p.start_angle_rad = r.number("start_angle_deg", 0.0, -360.0, 360.0) * kDeg;
+  }
+  try {
+    (void)make_path(p);
+  } catch (const std::invalid_argument& e) {
+    r.fail("type", std::string("invalid path: ") + e.what());
+  }
+  r.finish();
+}
+
+void read_capsule(TomlReader r, CapsuleSettings& c) {
+  c.diameter_m = r.number("diameter_m", c.diameter_m, 0.005, 0.05);
+  c.length_m = r.number("length_m", c.length_m, 0.005, 0.1);
+  c.has_magnet = r.boolean("magnet", c.has_magnet);
+  c.magnet.diameter_m = r.number("magnet_diameter_m", c.magnet.diameter_m, 1e-4, 0.05);
+  c.magnet.length_m = r.number("magnet_length_m", c.magnet.length_m, 1e-4, 0.1);
+  c.magnet.remanence_T = r.number("remanence_T", c.magnet.remanence_T, 0.0, 2.0);
+  c.start_arc_m = r.number("start_arc_m", c.start_arc_m, 0.0, kMaxCoord);
+  c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * kDeg;
+  c.timer_hz = r.number("timer_hz", c.timer_hz, 1.0, 1e7);
+  r.finish();
+}
+
+MotionSegment read_segment(TomlReader r) {
+  MotionSegment m;
+  const std::string type =
+      r.choice("type", "", {"stationary", "constant", "peristalsis", "surge", "scripted", "bursts"});
+  m.roll_rate_rad_s = r.number("roll_rate_dps", 0.0, -3600.0, 3600.0) * kDeg;
+  m.squeeze = r.boolean("squeeze", type == "peristalsis" || type == "surge");
+  const auto speed = [&] { m.speed_mps = r.number("speed_mps", m.speed_mps, 1e-6, 10.0); };
+  const auto ramp = [&] { m.ramp_s = r.number("ramp_s", m.ramp_s, 0.0, 1e3); };
+  const auto rest = [&] { m.rest_s = r.number("rest_s", 0.0, 0.0, kMaxDuration); };
+  if (type == "stationary") {
+    m.kind = MotionKind::stationary;
+    m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
+  } else if (type == "constant") {
+    m.kind = MotionKind::constant;
+    m.distance_m = r.required_number("distance_m", -kMaxCoord, kMaxCoord);
+    speed();
+    ramp();
+    rest();
+  } else if (type == "peristalsis") {
+    m.kind = MotionKind::peristalsis;
+    m.distance_m = r.required_number("forward_m", 0.0, kMaxCoord);
+    m.back_m = r.required_number("back_m", 0.0, kMaxCoord);
+    m.cycles = static_cast<int>(r.integer("cycles", 1, 1, 100000));
+    speed();
+    ramp();
+    rest();
+  } else if (type == "surge") {
+    m.kind = MotionKind::surge;
+    m.distance_m = r.required_number("distance_m", -kMaxCoord, kMaxCoord);
+    m.cycles = static_cast<int>(r.integer("count", 1, 1, 100000));
+    m.speed_mps = 0.05;
+    m.ramp_s = 0.05;
+    speed();
+    ramp();
+    rest();
+  } else if (type == "scripted") {
+    m.kind = MotionKind::scripted;
+    if (!r.has("times_s")) r.fail("times_s", "required key is missing");
+    m.times_s = r.numbers("times_s", {}, 0.0, kMaxDuration);
+    m.arc_m = r.numbers("arc_m", {}, -kMaxCoord, kMaxCoord);
+    if (m.times_s.size() != m.arc_m.size()) r.fail("arc_m", "must have as many entries as times_s");
+    if (m.times_s.empty() || m.times_s.front() != 0.0) r.fail("times_s", "must start at 0");
+    for (std::size_t i = 1; i < m.times_s.size(); ++i) {
+      if (m.times_s[i] <= m.times_s[i - 1]) r.fail("times_s", "must increase strictly");
+    }
+  } else {
+    m.kind = MotionKind::bursts;
+    m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
+    m.mean_rest_s = r.number("mean_rest_s", m.mean_rest_s, 1e-3, kMaxDuration);
+    m.push_min_m = r.number("push_min_m", m.push_min_m, 0.0, kMaxCoord);
+    m.push_max_m = r.number("push_max_m", m.push_max_m, m.push_min_m, kMaxCoord);
+    m.speed_min_mps = r.number("speed_min_mps", m.speed_min_mps, 1e-6, 10.0);
+    m.speed_max_mps = r.number("speed_max_mps", m.speed_max_mps, m.speed_min_mps, 10.0);
+    m.back_probability = r.number("back_probability", m.back_probability, 0.0, 1.0);
+    m.back_fraction = r.number("back_fraction", m.back_fraction, 0.0, 1.0);
+    ramp();
+  }
+  r.finish();
+  return m;
+}
+
+RigidEvent read_event(TomlReader r) {
+  RigidEvent e;
+  const std::string type = r.choice("type", "", {"shift", "breathing", "tumble"});
+  e.start_s = r.number("start_s", 0.0, 0.0, kMaxDuration);
+  e.pivot_m = r.vec3("pivot_m", e.pivot_m, -kMaxCoord, kMaxCoord);
+  if (type == "tumble") {
+    e.kind = RigidKind::tumble;
+    e.rates_rad_s = r.vec3("rates_dps", Vec3::Zero(), -3600.0, 3600.0) * kDeg;
+    e.duration_s = r.number("duration_s", -1.0, -1.0, kMaxDuration);
+  } else {
+    e.translation_m = r.vec3("translation_m", Vec3::Zero(), -kMaxCoord, kMaxCoord);
+    e.rotation_rad = r.vec3("rotation_deg", Vec3::Zero(), -360.0, 360.0) * kDeg;
+    if (type == "shift") {
+      e.kind = RigidKind::shift;
+      e.rise_s = r.number("rise_s", e.rise_s, 0.0, kMaxDuration);
+      e.hold_s = r.number("hold_s", e.hold_s, 0.0, kMaxDuration);
+      e.return_s = r.number("return_s", e.return_s, 0.0, kMaxDuration);
+      e.return_fraction = r.number("return_fraction", e.return_fraction, 0.0, 1.0);
+    } else {
+      e.kind = RigidKind::breathing;
+      e.period_s = r.number("period_s", e.period_s, 0.1, 1e4);
+      e.duration_s = r.number("duration_s", -1.0, -1.0, kMaxDuration);
+    }
+  }
+  r.finish();
+  return e;
+}
+
+void read_belt(TomlReader r, BeltMagnetometerSettings& b) {
+  b.positions_m = r.vec3_list("positions_m", b.positions_m, -kMaxCoord, kMaxCoord);
+  if (b.positions_m.size() < 2 || b.positions_m.size() > 64) r.fail("positions_m", "needs 2 to 64 sensors");
+  b.noise_rms_T = r.number("noise_rms_uT", b.noise_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  b.lsb_T = r.number("lsb_uT", b.lsb_T / kMicro, 1e-6, 1e3) * kMicro;
+  b.full_scale_T = r.number("full_scale_uT", b.full_scale_T / kMicro, 1.0, 1e6) * kMicro;
+  b.position_error_m = r.number("position_error_m", b.position_error_m, 0.0, 0.1);
+  b.misalignment_rad = r.number("misalignment_deg", b.misalignment_rad / kDeg, 0.0, 45.0) * kDeg;
+  b.gain_error = r.number("gain_error", b.gain_error, 0.0, 0.5);
+  b.offset_rms_T = r.number("offset_rms_uT", b.offset_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  r.finish();
+}
+
+void read_imu(TomlReader r, ImuSettings& s) {
+  const auto pick = [&](std::string_view key, double def, std::initializer_list<double> allowed) {
+    const double v = r.number(key, def, 0.0, 1e5);
+    for (const double a : allowed) {
+      if (v == a) return v;
+    }
+    r.fail(key, "not a full scale the MPU-9250 offers");
+  };
+  const std::string mounting = r.choice("mounting", "thesis", {"thesis", "aligned"});
+  s.mounting = mounting == "thesis" ? thesis_imu_mounting() : Eigen::Matrix3d::Identity();
+  s.accel_full_scale_g = pick("accel_full_scale_g", s.accel_full_scale_g, {2.0, 4.0, 8.0, 16.0});
+  s.gyro_full_scale_dps = pick("gyro_full_scale_dps", s.gyro_full_scale_dps, {250.0, 500.0, 1000.0, 2000.0});
+  s.bandwidth_hz = r.number("bandwidth_hz", s.bandwidth_hz, 0.1, 4000.0);
+  s.gyro_noise_density = r.number("gyro_noise_density_dps_rthz", s.gyro_noise_density / kDeg, 0.0, 10.0) * kDeg;
+  s.gyro_bias_rms = r.number("gyro_bias_rms_dps", s.gyro_bias_rms / kDeg, 0.0, 100.0) * kDeg;
+  s.gyro_bias_walk = r.number("gyro_bias_walk_dps_rts", s.gyro_bias_walk / kDeg, 0.0, 10.0) * kDeg;
+  s.gyro_scale_error_rms = r.number("gyro_scale_error_rms", s.gyro_scale_error_rms, 0.0, 0.5);
+  s.accel_noise_density = r.number("accel_noise_density_ug_rthz", s.accel_noise_density / (kMicro * s.gravity_mps2),
+                                   0.0, 1e5) * kMicro * s.gravity_mps2;
+  s.accel_bias_rms = r.number("accel_bias_rms_mg", s.accel_bias_rms / (1e-3 * s.gravity_mps2), 0.0, 1e4) * 1e-3 *
+                     s.gravity_mps2;
+  s.accel_scale_error_rms = r.number("accel_scale_error_rms", s.accel_scale_error_rms, 0.0, 0.5);
+  s.mag_noise_rms_T = r.number("mag_noise_rms_uT", s.mag_noise_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  s.mag_hard_iron_rms_T = r.number("mag_hard_iron_rms_uT", s.mag_hard_iron_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  s.mag_soft_iron_rms = r.number("mag_soft_iron_rms", s.mag_soft_iron_rms, 0.0, 0.5);
+  s.mag_offset_from_magnet_m = r.vec3("mag_offset_from_magnet_m", s.mag_offset_from_magnet_m, -1.0, 1.0);
+  r.finish();
+}
+
+void read_camera(TomlReader r, CameraSettings& c) {
+  c.count = static_cast<int>(r.integer("count", c.count, 1, 8));
+  c.first_angle_rad = r.number("first_angle_deg", 0.0, -360.0, 360.0) * kDeg;
+  c.count_m = r.number("dx_coef_cm", c.count_m * 100.0, 1e-6, 1.0) / 100.0;
+  c.scale_error_rms = r.number("scale_error_rms", c.scale_error_rms, 0.0, 0.5);
+  c.scale_bias = r.number("scale_bias", c.scale_bias, -0.5, 0.5);
+  c.slip_mean = r.number("slip_mean", c.slip_mean, 0.0, 1.0);
+  c.slip_rms = r.number("slip_rms", c.slip_rms, 0.0, 1.0);
+  c.clip_counts = r.number("clip_counts", c.clip_counts, 1.0, 127.0);
+  c.max_speed_mps = r.number("max_speed_mps", c.max_speed_mps, 0.0, 100.0);
+  c.focus_gap_m = r.number("focus_gap_m", c.focus_gap_m, 0.0, 0.05);
+  c.noise_counts_rms = r.number("noise_counts_rms", c.noise_counts_rms, 0.0, 100.0);
+  c.out_of_contact_noise_counts_rms =
+      r.number("out_of_contact_noise_counts_rms", c.out_of_contact_noise_counts_rms, 0.0, 100.0);
+  c.squal_contact = r.number("squal_contact", c.squal_contact, 1.0, 255.0);
+  c.squal_rms = r.number("squal_rms", c.squal_rms, 0.0, 255.0);
+  r.finish();
+}
+
+void read_ambient(TomlReader r, AmbientFieldSettings& a) {
+  a.intensity_T = r.number("intensity_uT", a.intensity_T / kMicro, 0.0, 1e4) * kMicro;
+  a.inclination_rad = r.number("inclination_deg", a.inclination_rad / kDeg, -90.0, 90.0) * kDeg;
+  a.declination_rad = r.number("declination_deg", a.declination_rad / kDeg, -180.0, 180.0) * kDeg;
+  a.gradient_T_per_m = r.number("gradient_uT_per_m", a.gradient_T_per_m / kMicro, 0.0, 1e4) * kMicro;
+  a.interference_rms_T = r.number("interference_rms_uT", a.interference_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  a.interference_period_min_s = r.number("interference_period_min_s", a.interference_period_min_s, 0.01, 1e6);
+  a.interference_period_max_s =
+      r.number("interference_period_max_s", a.interference_period_max_s, a.interference_period_min_s, 1e6);
+  a.interference_components = static_cast<int>(r.integer("interference_components", a.interference_components, 0, 64));
+  a.interference_gradient_per_m = r.number("interference_gradient_per_m", a.interference_gradient_per_m, 0.0, 100.0);
+  a.reference_m = r.vec3("reference_m", a.reference_m, -kMaxCoord, kMaxCoord);
+  r.finish();
+}
+
+void read_link(TomlReader r, RfLinkSettings& l) {
+  const std::string medium = r.choice("medium", "minced_meat", {"minced_meat", "liquid_phantom", "custom"});
+  if (medium == "liquid_phantom") l.table_loss = {0.0, 0.0, 0.0, 0.1};  // Table 4.1: 90 % at 10 m
+  if (medium == "custom") {
+    l.table_distance_m = r.numbers("table_distance_m", l.table_distance_m, 0.0, 1e4);
+    l.table_loss = r.numbers("table_loss", l.table_loss, 0.0, 1.0);
+    if (l.table_distance_m.empty() || l.table_distance_m.size() != l.table_loss.size()) {
+      r.fail("table_loss", "needs as many entries as table_distance_m (at least 1)");
+    }
+    for (std::size_t i = 1; i < l.table_distance_m.size(); ++i) {
+      if (l.table_distance_m[i] <= l.table_distance_m[i - 1]) r.fail("table_distance_m", "must increase strictly");
+    }
+  }
+  l.extra_loss = r.number("extra_loss", l.extra_loss, 0.0, 1.0);
+  l.mean_burst_frames = r.number("mean_burst_frames", l.mean_burst_frames, 1.0, 1e6);
+  const Vec3 logger = r.vec3("logger_m", Vec3(l.logger_x_m, l.logger_y_m, l.logger_z_m), -1e4, 1e4);
+  l.logger_x_m = logger.x();
+  l.logger_y_m = logger.y();
+  l.logger_z_m = logger.z();
+  r.finish();
+}
+
+}  // namespace
+
+Scenario parse_scenario(std::string_view text, const std::string& source) {
+  const toml::table root = parse_toml(text, source);
+  auto file = std::make_shared<const std::string>(source);
+  TomlReader top(&root, "", file);
+  Scenario sc;
+  sc.source_text = std::string(text);
+  sc.source_name = source;
+  if (!top.has("scenario")) top.fail("scenario", "required table [scenario] is missing");
+  read_info(top.table("scenario"), sc.info);
+  if (!top.has("path")) top.fail("path", "required table [path] is missing");
+  read_path(top.table("path"), sc.path);
+  read_capsule(top.table("capsule"), sc.capsule);
+  for (auto& seg : top.table_array("motion")) sc.motion.push_back(read_segment(std::move(seg)));
+  for (auto& ev : top.table_array("gut_motion")) sc.gut_motion.push_back(read_event(std::move(ev)));
+  for (auto& ev : top.table_array("belt_motion")) sc.belt_motion.push_back(read_event(std::move(ev)));
+  TomlReader sensors = top.table("sensors");
+  read_belt(sensors.table("belt"), sc.belt);
+  read_imu(sensors.table("imu"), sc.imu);
+  read_camera(sensors.table("camera"), sc.camera);
+  read_ambient(sensors.table("ambient"), sc.ambient);
+  sensors.finish();
+  read_link(top.table("link"), sc.link);
+  top.finish();
+  const double len = make_path(sc.path)->length();
+  if (sc.capsule.start_arc_m > len) {
+    TomlReader cap = TomlReader(root["capsule"].as_table(), "capsule", file);
+    cap.fail("start_arc_m", "beyond the end of the path");
+  }
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario(text.str(), file.string());
+}
+
+}  // namespace wf::golden

@@ -1,0 +1,21 @@
+#pragma once
+// The simulated testbed: runs a scenario and produces what a run directory holds (truth, belt and
+// capsule samples). Same scenario and seed give identical results on every machine.
+#include "golden/common/records/samples.hpp"
+#include "golden/testbed/scenario.hpp"
+
+#include <cstdint>
+#include <functional>
+
+namespace wf::golden {
+
+/// Called now and then with the fraction done (0..1).
+using ProgressFn = std::function<void(double fraction)>;
+
+/// Simulates `scenario` with `seed`; `progress` (may be empty) is told how far it got.
+RunData simulate(const Scenario& scenario, std::uint64_t seed, const ProgressFn& progress = {});
+
+/// Simulates with the scenario's own seed.
+RunData simulate(const Scenario& scenario);
+
+}  // namespace wf::golden
