@@ -35,6 +35,7 @@ enable_testing()
 
 add_subdirectory(model)
 add_subdirectory(golden)
+add_subdirectory(host)
 add_subdirectory(rtl)
 add_subdirectory(tb)
 add_subdirectory(firmware)

@@ -1,8 +1,8 @@
 // `wcefuse capture --port PATH -o RUN_DIR [--localize METHOD]`: records a live belt stream into a run
-// directory, counting link errors and printing the position as samples arrive (firmware/host/capture.hpp).
+// directory, counting link errors and printing the position as samples arrive (host/link/capture.hpp).
 #include "cli/command.hpp"
-#include "firmware/host/capture.hpp"
-#include "firmware/host/live_localizer.hpp"
+#include "host/link/capture.hpp"
+#include "host/link/live_localizer.hpp"
 
 #include <algorithm>
 #include <atomic>

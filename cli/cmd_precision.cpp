@@ -1,10 +1,10 @@
 // `wcefuse precision [--scenarios DIR] [-o FILE] [--only NAME ...]`: simulates every scenario, runs each
 // chip method in float and in fixed point on the same inputs and writes the precision report
-// (docs/precision.md by default). Thin: the measurement lives in golden/fixed_adapter/precision.
+// (docs/precision.md by default). Thin: the measurement lives in host/chip_driver/precision.
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
-#include "golden/fixed_adapter/precision.hpp"
-#include "golden/fixed_adapter/sim_run.hpp"
+#include "host/chip_driver/precision.hpp"
+#include "host/chip_driver/sim_run.hpp"
 
 #include <fmt/core.h>
 
@@ -30,13 +30,13 @@ void run_precision(const PrecisionArgs& a) {
     if (e.path().extension() == ".toml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
   const wf::golden::Config config = wf::golden::default_config();
-  std::vector<wf::golden::fixed::ScenarioPrecision> results;
+  std::vector<wf::host::ScenarioPrecision> results;
   for (const auto& f : files) {
     const std::string name = f.stem().string();
     if (!a.only.empty() && std::find(a.only.begin(), a.only.end(), name) == a.only.end()) continue;
     const auto t0 = std::chrono::steady_clock::now();
-    const auto sim = wf::golden::fixed::simulate_file(f.string());
-    results.push_back(wf::golden::fixed::measure_precision(sim.run, config, sim.has_magnet, a.max_solver_samples));
+    const auto sim = wf::host::simulate_file(f.string());
+    results.push_back(wf::host::measure_precision(sim.run, config, sim.has_magnet, a.max_solver_samples));
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     for (const auto& m : results.back().methods)
       fmt::print("{:24} {:13} mean {:.6f} mm  max {:.6f} mm  heading max {:.6f} deg  ({:.1f} s)\n", name, m.method,
@@ -46,7 +46,7 @@ void run_precision(const PrecisionArgs& a) {
   for (const auto& o : a.only) command += " --only " + o;
   std::ofstream out(a.output);
   if (!out) throw wf::cli::UserError("cannot write " + a.output);
-  out << wf::golden::fixed::precision_markdown(results, command);
+  out << wf::host::precision_markdown(results, command);
   fmt::print("wrote {}\n", a.output);
 }
 

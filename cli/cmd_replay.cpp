@@ -1,7 +1,7 @@
 // `wcefuse replay RUN_DIR --port PATH [--speed X]`: sends a run's belt.csv as the belt's live stream
-// (firmware/host/capture.hpp), e.g. into a pty that `wcefuse capture` reads.
+// (host/link/capture.hpp), e.g. into a pty that `wcefuse capture` reads.
 #include "cli/command.hpp"
-#include "firmware/host/capture.hpp"
+#include "host/link/capture.hpp"
 
 #include <iostream>
 

@@ -1,9 +1,9 @@
 // `wcefuse trace RUN_DIR -o FILE [--method M] [--hex]`: runs the fixed-point chip model over a run and
 // writes its chip I/O record trace (CSV, or hex for $readmemh benches). Also registers the
-// `--arith fixed` localizers (golden/fixed_adapter) with the localize registry.
+// `--arith fixed` localizers (host/chip_driver) with the localize registry.
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
-#include "golden/fixed_adapter/fixed_adapter.hpp"
+#include "host/chip_driver/chip_driver.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "model/record/trace_io.hpp"
 
@@ -34,9 +34,9 @@ void run_trace(const TraceArgs& a) {
   read.sample_period_s = config.belt.sample_period_s;
   read.capsule_timer_hz = config.capsule.timer_hz;
   const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
-  wf::golden::fixed::FixedRun fx;
+  wf::host::FixedRun fx;
   try {
-    fx = wf::golden::fixed::run_fixed(run, config, wf::golden::fixed::parse_chip_method(a.method));
+    fx = wf::host::run_fixed(run, config, wf::host::parse_chip_method(a.method));
   } catch (const std::invalid_argument& e) {
     throw wf::cli::UserError(e.what());
   }

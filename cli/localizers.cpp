@@ -5,7 +5,7 @@
 // static libraries, and with them their initializers.
 #include "cli/localizers.hpp"
 
-#include "golden/fixed_adapter/fixed_adapter.hpp"
+#include "host/chip_driver/chip_driver.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/method1/register.hpp"
 
@@ -15,7 +15,7 @@ void register_all_localizers() {
   static const bool done = [] {
     wf::golden::register_method1_localizers();
     wf::golden::register_method2_localizers();
-    wf::golden::fixed::register_fixed_localizers();
+    wf::host::register_fixed_localizers();
     return true;
   }();
   (void)done;

@@ -2,6 +2,7 @@
 // (docs/model.md, "calib"):
 //   acc_i  = ImuCal(raw_i * 2^OffF - acc_off_i)        gyro_i = ImuCal(raw_i * 2^OffF - gyro_off_i)
 //   mag_i  = MagCal(b_i * 2^(SF - BF) + sum_j S_ij * raw_j)                    (in F(SF), one cast)
+//   mag    = 0 when any |raw_j| >= MagClip (a saturated magnetometer carries no direction)
 // Iterative: the nine S_ij * raw_j products on the shared multiplier, 9 cycles; acc/gyro in the first.
 module wf_calib #(
   parameter int RawW     = 16,
@@ -19,6 +20,7 @@ module wf_calib #(
   parameter int MagF     = 14,
   parameter int MagQuant = 1,
   parameter int MagOvf   = 1,
+  parameter int ClipW    = 16,
   parameter int MulW     = 34
 ) (
   input  logic                         clk_i,
@@ -31,6 +33,7 @@ module wf_calib #(
   input  logic        [3*OffW-1:0]     gyro_off_i,
   input  logic        [9*SW-1:0]       mag_s_i,   // row-major S
   input  logic        [3*BW-1:0]       mag_b_i,
+  input  logic        [ClipW-1:0]      mag_clip_i, // unsigned code
   output logic        [3*CalW-1:0]     acc_o,     // valid the cycle after done_o
   output logic        [3*CalW-1:0]     gyro_o,
   output logic        [3*MagW-1:0]     mag_o,
@@ -89,6 +92,19 @@ module wf_calib #(
     .in_i (sum), .out_o (mag_cast), .ovf_o (mag_ovf)
   );
 
+  // Clipped magnetometer: any |raw| >= MagClip (|raw| needs one bit more than raw for -2^(RawW-1)).
+  localparam int AbsW = (RawW + 1 > ClipW) ? RawW + 1 : ClipW;
+  logic [2:0] mag_at_clip;
+  logic       mag_clipped;
+  for (genvar i = 0; i < 3; i++) begin : g_clip
+    logic signed [RawW:0] raw_ext;
+    logic        [AbsW-1:0] raw_abs;
+    assign raw_ext        = (RawW + 1)'($signed(mag_i[RawW*i +: RawW]));
+    assign raw_abs        = AbsW'(raw_ext[RawW] ? -raw_ext : raw_ext);
+    assign mag_at_clip[i] = raw_abs >= AbsW'(mag_clip_i);
+  end
+  assign mag_clipped = |mag_at_clip;
+
   // raw - offset for accelerometer and gyroscope: six exact differences, cast to ImuCal.
   logic        [3*CalW-1:0]    acc_cast, gyro_cast;
   logic        [5:0]           off_ovf;
@@ -128,8 +144,8 @@ module wf_calib #(
         sat_d  = sat_d | (|off_ovf);
       end
       if (col == 2'd2) begin
-        mag_d[MagW*row +: MagW] = mag_cast;
-        sat_d      = sat_d | mag_ovf;
+        mag_d[MagW*row +: MagW] = mag_clipped ? '0 : mag_cast;
+        sat_d      = sat_d | (mag_ovf & ~mag_clipped);
       end else begin
         mac_d = sum;
       end

@@ -312,7 +312,7 @@ package wf_formats_pkg;
   localparam logic [31:0] InnovMin = 32'h80000000;
 
   // ---- register map (address = index; writes outside [Lo, Hi] clamp and set StickyRegClamp) ----
-  localparam int RegCount = 38;
+  localparam int RegCount = 39;
   localparam int RegAddrW = 8;
   // AccOffX (ImuOffset): accelerometer offset x, LSB
   localparam logic [RegAddrW-1:0] RegAddrAccOffX = 8'd0;
@@ -504,6 +504,11 @@ package wf_formats_pkg;
   localparam logic [31:0] RegResetStartZ = 32'h0;
   localparam logic [31:0] RegLoStartZ = 32'h80000000;
   localparam logic [31:0] RegHiStartZ = 32'h7fffffff;
+  // MagClip (Count16): magnetometer sample clipped (no direction: zero vector) when any |raw| >= this, LSB
+  localparam logic [RegAddrW-1:0] RegAddrMagClip = 8'd38;
+  localparam logic [15:0] RegResetMagClip = 16'hffff;
+  localparam logic [15:0] RegLoMagClip = 16'h0;
+  localparam logic [15:0] RegHiMagClip = 16'hffff;
 
   // ---- status bits ---------------------------------------------------------------------
   localparam int StickySatFlow = 0;  // flow accumulation: D_mx or total distance clipped

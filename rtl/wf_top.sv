@@ -130,6 +130,7 @@ module wf_top (
   logic [wf_formats_pkg::FixPosW-1:0] reg_start_x;
   logic [wf_formats_pkg::FixPosW-1:0] reg_start_y;
   logic [wf_formats_pkg::FixPosW-1:0] reg_start_z;
+  logic [wf_formats_pkg::Count16W-1:0] reg_mag_clip;
   logic [NumRegs-1:0]       reg_clamp;
   logic [32*NumRegs-1:0]    reg_rdata;   // register k at [32*k +: 32]
   wf_reg #(
@@ -398,6 +399,13 @@ module wf_top (
     .clk_i, .rst_ni, .we_i (reg_write && reg_addr_i == wf_formats_pkg::RegAddrStartZ),
     .wdata_i (reg_wdata_i), .q_o (reg_start_z), .clamp_o (reg_clamp[37]), .rdata_o (reg_rdata[32*37 +: 32])
   );
+  wf_reg #(
+    .W(wf_formats_pkg::Count16W), .Signed(wf_formats_pkg::Count16Signed), .Reset(wf_formats_pkg::RegResetMagClip),
+    .Lo(wf_formats_pkg::RegLoMagClip), .Hi(wf_formats_pkg::RegHiMagClip)
+  ) u_reg_mag_clip (
+    .clk_i, .rst_ni, .we_i (reg_write && reg_addr_i == wf_formats_pkg::RegAddrMagClip),
+    .wdata_i (reg_wdata_i), .q_o (reg_mag_clip), .clamp_o (reg_clamp[38]), .rdata_o (reg_rdata[32*38 +: 32])
+  );
   // END register file
   logic [wf_formats_pkg::SelectW-1:0] status_q, status_d;
   always_comb begin
@@ -486,7 +494,7 @@ module wf_top (
     .SW(wf_formats_pkg::MagScaleW), .SF(wf_formats_pkg::MagScaleF),
     .BW(wf_formats_pkg::MagOffsetW), .BF(wf_formats_pkg::MagOffsetF),
     .MagW(wf_formats_pkg::MagCalW), .MagF(wf_formats_pkg::MagCalF), .MagQuant(QRnd), .MagOvf(OSat),
-    .MulW(MulW)
+    .ClipW(wf_formats_pkg::Count16W), .MulW(MulW)
   ) u_calib (
     .clk_i, .rst_ni,
     .start_i    (calib_go),
@@ -498,6 +506,7 @@ module wf_top (
     .mag_s_i    ({reg_mag_s22, reg_mag_s21, reg_mag_s20, reg_mag_s12, reg_mag_s11, reg_mag_s10,
                   reg_mag_s02, reg_mag_s01, reg_mag_s00}),
     .mag_b_i    ({reg_mag_off_z, reg_mag_off_y, reg_mag_off_x}),
+    .mag_clip_i (reg_mag_clip),
     .acc_o      (cal_acc),
     .gyro_o     (cal_gyro),
     .mag_o      (cal_mag),

@@ -13,7 +13,7 @@ if(WF_SIMAVR_INCLUDE_DIR AND WF_SIMAVR_LIBRARY AND WF_ELF_LIBRARY)
   add_library(wf_fw_simavr STATIC simavr_belt.cpp)
   wf_warnings(wf_fw_simavr)
   target_include_directories(wf_fw_simavr SYSTEM PRIVATE ${WF_SIMAVR_INCLUDE_DIR})
-  target_link_libraries(wf_fw_simavr PUBLIC wf_fw_host wf_fw_sim wf_fw_capsule PRIVATE ${WF_SIMAVR_LIBRARY}
+  target_link_libraries(wf_fw_simavr PUBLIC wf_host_link wf_fw_sim wf_fw_capsule PRIVATE ${WF_SIMAVR_LIBRARY}
                         ${WF_ELF_LIBRARY})
   add_executable(wf_simavr_belt wf_simavr_belt.cpp)
   wf_warnings(wf_simavr_belt)

@@ -1,7 +1,7 @@
 #pragma once
 // Runs the belt's simavr image (firmware/avr/main_belt_sim.c) under libsimavr, captures the raw bytes
 // of its USART1, and says what a correct stream must decode to, from the same table the image replays.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 #include "golden/common/records/samples.hpp"
 
 #include <cstdint>

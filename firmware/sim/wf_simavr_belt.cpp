@@ -1,7 +1,7 @@
 // wf_simavr_belt ELF OUT_DIR: runs the belt image in simavr, writes the UART capture (uart.bin), the
 // decoded belt.csv and the expected expected_belt.csv, and exits 0 only when both files are equal and
 // the stream had no host-link errors. scripts/checks/40-firmware.sh runs it after the AVR build.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 #include "firmware/sim/simavr_belt.hpp"
 #include "golden/common/io/belt_csv.hpp"
 

@@ -13,6 +13,7 @@ CalibSettings CalibSettings::from(const RegisterFile& r) {
     s.mag_b[i] = r.get(static_cast<Reg>(static_cast<int>(Reg::MagOffX) + i));
   }
   for (int k = 0; k < 9; ++k) s.mag_s[k] = r.get(static_cast<Reg>(static_cast<int>(Reg::MagS00) + k));
+  s.mag_clip = r.get(Reg::MagClip);
   return s;
 }
 
@@ -26,6 +27,10 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
     out.acc[i] = cast<fmts::ImuCal, kOffF>(i128{acc[i]} * (i128{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
     out.gyro[i] = cast<fmts::ImuCal, kOffF>(i128{gyro[i]} * (i128{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
   }
+  // A saturated axis (the capsule's own magnet does this) leaves no usable direction.
+  bool clipped = false;
+  for (const std::int64_t m : mag) clipped = clipped || m >= s.mag_clip || -m >= s.mag_clip;
+  if (clipped) return out;  // out.mag stays the zero vector
   constexpr int kSF = fmts::MagScale::F;
   constexpr int kBShift = kSF - fmts::MagOffset::F;
   static_assert(kBShift >= 0);

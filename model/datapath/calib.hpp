@@ -14,6 +14,7 @@ struct CalibSettings {
   std::array<std::int64_t, 3> gyro_off{};  ///< ImuOffset, LSB
   std::array<std::int64_t, 9> mag_s{};     ///< MagScale, row-major S
   std::array<std::int64_t, 3> mag_b{};     ///< MagOffset, LSB
+  std::int64_t mag_clip = 0;               ///< Count16: a sample with any |raw| >= this is clipped, LSB
   /// Reads the settings from the register file.
   static CalibSettings from(const RegisterFile& r);
 };
@@ -28,7 +29,8 @@ struct CalibOut {
 /// The calibration block (combinational).
 class CalibBlock {
  public:
-  /// Calibrates one IMU sample (ImuRaw inputs). Magnetometer clips set sticky SatCalib in `status`.
+  /// Calibrates one IMU sample (ImuRaw inputs). A clipped magnetometer sample (any |raw| >= MagClip)
+  /// gives the zero vector, which the AHRS reads as "no reading". Calibration clips set sticky SatCalib.
   static CalibOut step(const std::array<std::int64_t, 3>& acc, const std::array<std::int64_t, 3>& gyro,
                        const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status);
 };

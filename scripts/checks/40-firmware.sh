@@ -54,7 +54,7 @@ for c in firmware/protocol/*.c; do
   clang -std=c11 $san -fsanitize=fuzzer-no-link -I. -c "$c" -o "$fuzz_dir/obj/$(basename "$c").o"
 done
 clang++ -std=c++20 $san -I. -isystem /usr/include/eigen3 -DWF_FUZZ \
-  tests/firmware/fuzz_fw_decoder.cpp firmware/host/stream_codec.cpp "$fuzz_dir"/obj/*.o \
+  tests/firmware/fuzz_fw_decoder.cpp host/link/stream_codec.cpp "$fuzz_dir"/obj/*.o \
   -o "$fuzz_dir/fuzz_fw_decoder"
 # Seed with real traffic: slices of the simavr capture (a few belt packets each; short inputs keep
 # the execution rate high).

@@ -2,11 +2,11 @@
 // float golden datapath (hardware AHRS, heading, camera mean, odometry) on the same capsule samples.
 // Prints the fixed/float ratio measured in the same run.
 #include "golden/common/config/load.hpp"
-#include "golden/fixed_adapter/fixed_adapter.hpp"
+#include "host/chip_driver/chip_driver.hpp"
 #include "golden/algorithms/method1/hardware_ahrs.hpp"
 #include "golden/algorithms/method1/heading.hpp"
 #include "golden/algorithms/method1/odometry.hpp"
-#include "golden/fixed_adapter/sim_run.hpp"
+#include "host/chip_driver/sim_run.hpp"
 
 #include <benchmark/benchmark.h>
 

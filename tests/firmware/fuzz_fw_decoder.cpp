@@ -3,7 +3,7 @@
 // beyond "no crash, no out-of-bounds access" (ASan/UBSan): every payload that unpacks re-packs to
 // the same bytes, and the receiver's counters account for every completed packet.
 // Built and run by scripts/checks/40-firmware.sh with clang -fsanitize=fuzzer,address,undefined.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 #include "firmware/protocol/wf_cobs.h"
 #include "firmware/protocol/wf_frames.h"
 #include "firmware/protocol/wf_link.h"

@@ -2,8 +2,8 @@
 // every 5th belt packet, prefixes garbage to every 7th and flips a bit in every 11th: the captured run
 // keeps the 20 ms grid, its odometry is exact, and every injected fault is counted. A second test checks
 // that a capture ends when the port hangs up.
-#include "firmware/host/capture.hpp"
-#include "firmware/host/live_localizer.hpp"
+#include "host/link/capture.hpp"
+#include "host/link/live_localizer.hpp"
 #include "golden/common/io/belt_csv.hpp"
 
 #include <gtest/gtest.h>

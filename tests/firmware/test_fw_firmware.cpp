@@ -4,7 +4,7 @@
 #include "fake_board.hpp"
 #include "firmware/belt/wf_belt.h"
 #include "firmware/capsule/wf_capsule.h"
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 
 #include <gtest/gtest.h>
 

@@ -5,7 +5,7 @@
 #include "fake_board.hpp"
 #include "firmware/belt/wf_belt.h"
 #include "firmware/capsule/wf_capsule.h"
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 #include "golden/testbed/rf_link.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"

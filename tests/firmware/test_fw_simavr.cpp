@@ -1,6 +1,6 @@
 // The belt's simavr image decodes to exactly the table it replays. Needs the AVR build
 // (build-avr/bin/wf_belt_sim.elf, or WF_BELT_SIM_ELF); skipped when that image is absent.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 #include "firmware/sim/simavr_belt.hpp"
 
 #include <gtest/gtest.h>

@@ -5,11 +5,13 @@ wf_add_gtest(NAME test_model_isqrt_exhaustive SOURCES test_model_isqrt_exhaustiv
 wf_add_gtest(NAME test_model_record SOURCES test_model_record.cpp LIBS wf::model LABELS unit)
 wf_add_gtest(NAME test_model_blocks SOURCES test_model_blocks.cpp LIBS wf::model LABELS unit)
 wf_add_gtest(NAME test_model_ahrs SOURCES test_model_ahrs.cpp LIBS wf::model LABELS unit)
-if(TARGET wf_golden_fixed_adapter)
+if(TARGET wf_host_chip_driver)
   wf_add_gtest(NAME test_model_golden_traces SOURCES test_model_golden_traces.cpp
-    LIBS wf::golden_fixed_adapter wf::golden_io LABELS unit)
+    LIBS wf::host_chip_driver wf::golden_io LABELS unit)
   wf_add_gtest(NAME test_model_fixed_vs_float SOURCES test_model_fixed_vs_float.cpp
-    LIBS wf::golden_fixed_adapter wf::golden_io LABELS unit)
+    LIBS wf::host_chip_driver wf::golden_io LABELS unit)
+  wf_add_gtest(NAME test_model_fixed_vs_float_exam SOURCES test_model_fixed_vs_float_exam.cpp
+    LIBS wf::host_chip_driver wf::golden_io LABELS slow TIMEOUT 3600)
   wf_add_bench(NAME bench_model SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/bench_model.cpp
-    LIBS wf::golden_fixed_adapter)
+    LIBS wf::host_chip_driver)
 endif()

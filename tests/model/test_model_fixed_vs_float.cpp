@@ -1,65 +1,103 @@
-// Fixed-point chip vs float golden on the same inputs: the issue-6 error goals on short scenarios, and
-// the `--arith fixed` localizers giving the float tracks' rows.
-#include "golden/common/config/load.hpp"
-#include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/fixed_adapter/precision.hpp"
+// Fixed-point chip vs float golden on the same inputs (docs/precision.md): every scenario of
+// golden/scenarios/ with every chip method meets the added-error goals and raises no overflow flag.
+// Method 2 takes its host fixes from the truth here (the magnetic solver is the same float code for both
+// arithmetics and would only make the test slow); `wcefuse precision` uses the solver where affordable.
 #include "golden/algorithms/localize/registry.hpp"
-#include "golden/fixed_adapter/sim_run.hpp"
+#include "golden/common/config/load.hpp"
+#include "host/chip_driver/chip_driver.hpp"
+#include "host/chip_driver/precision.hpp"
+#include "host/chip_driver/sim_run.hpp"
 
 #include <gtest/gtest.h>
 
-namespace wf::golden::fixed {
+#include <algorithm>
+#include <filesystem>
+
+namespace wf::host {
 namespace {
 
-void expect_goals(const ScenarioPrecision& p, bool method2_only) {
+using golden::Config;
+using golden::default_config;
+
+/// Scenario names of golden/scenarios/ (sorted), without `exam_8h` unless `long_runs`.
+std::vector<std::string> scenario_names(bool long_runs) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator("golden/scenarios"))
+    if (e.path().extension() == ".toml") names.push_back(e.path().stem().string());
+  std::sort(names.begin(), names.end());
+  std::erase_if(names, [&](const std::string& n) { return (n == "exam_8h") != long_runs; });
+  return names;
+}
+
+void expect_goals(const ScenarioPrecision& p) {
+  EXPECT_FALSE(p.methods.empty());
   for (const auto& m : p.methods) {
-    if (method2_only && m.method == "odometry-imu") continue;
     SCOPED_TRACE(p.scenario + " " + m.method);
     EXPECT_GT(m.rows, 100u);
-    EXPECT_LE(m.pos_mean_mm, 0.05);
-    EXPECT_LE(m.pos_max_mm, 0.2);
-    EXPECT_LE(m.heading_max_deg, 0.05);
-    EXPECT_EQ(m.status & (model::sticky::SatFlow | model::sticky::SatCalib | model::sticky::SatAhrs |
-                          model::sticky::SatHeading | model::sticky::SatFusion | model::sticky::RegClamp),
-              0u);
+    EXPECT_TRUE(meets_goals(m));
+    EXPECT_LE(m.pos_mean_mm, kGoalMeanMm);
+    EXPECT_LE(m.pos_max_mm, kGoalMaxMm);
+    EXPECT_LE(m.heading_max_deg, kGoalHeadingDeg);
+    EXPECT_EQ(m.status, 0u) << "sticky status " << m.status;
+    std::printf("%-22s %-13s rows %7zu  mean %.2e mm  max %.2e mm  heading max %.2e deg\n", p.scenario.c_str(),
+                m.method.c_str(), m.rows, m.pos_mean_mm, m.pos_max_mm, m.heading_max_deg);
   }
 }
 
-// Disabled: golden/algorithms/method1 now adds host-side steps the chip does not mirror yet (still-start gyro bias,
-// accelerometer calibration, start-heading yaw); the adapter must follow them first.
-TEST(ModelFixedVsFloat, DISABLED_Method1LineMeetsTheGoals) {
-  const RunData run = simulate_file("golden/scenarios/line_150mm.toml").run;
-  const ScenarioPrecision p = measure_precision(run, default_config(), false, 0);
-  expect_goals(p, false);
-  std::printf("line_150mm odometry-imu: mean %.2e mm max %.2e mm heading %.2e deg\n", p.methods[0].pos_mean_mm,
-              p.methods[0].pos_max_mm, p.methods[0].heading_max_deg);
+class FixedVsFloat : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(FixedVsFloat, EveryMethodMeetsTheGoals) {
+  const SimulatedRun sim = simulate_file("golden/scenarios/" + GetParam() + ".toml");
+  expect_goals(measure_precision(sim.run, default_config(), sim.has_magnet, 0));
 }
 
-TEST(ModelFixedVsFloat, Method2WithTruthFixesMeetsTheGoals) {
-  const RunData run = simulate_file("golden/scenarios/l_shape.toml").run;
-  const ScenarioPrecision p = measure_precision(run, default_config(), true, 0);
-  ASSERT_EQ(p.methods.size(), 3u);
-  expect_goals(p, true);
-  for (const auto& m : p.methods)
-    std::printf("l_shape %s: mean %.2e mm max %.2e mm heading %.2e deg\n", m.method.c_str(), m.pos_mean_mm,
-                m.pos_max_mm, m.heading_max_deg);
-}
+INSTANTIATE_TEST_SUITE_P(Scenarios, FixedVsFloat, ::testing::ValuesIn(scenario_names(false)),
+                         [](const auto& p) { return p.param; });
 
 TEST(ModelFixedVsFloat, FixedLocalizersAreRegisteredForTheThreeMethods) {
   register_fixed_localizers();
-  for (const char* m : {"odometry-imu", "odometry-mag", "magnetofuse"}) EXPECT_NE(find_localizer(m, "fixed"), nullptr) << m;
+  for (const char* m : {"odometry-imu", "odometry-mag", "magnetofuse"})
+    EXPECT_NE(golden::find_localizer(m, "fixed"), nullptr) << m;
 }
 
 TEST(ModelFixedVsFloat, UnsupportedSettingsAreRejected) {
+  const golden::ImuScale imu;
   Config c = default_config();
   c.odometry.combine = "median";
   model::Datapath chip;
-  EXPECT_THROW(configure_chip(chip, c, ImuScale{}, ChipMethod::kOdometryImu), std::invalid_argument);
+  EXPECT_THROW(configure_chip(chip, c, imu, golden::method1::configured_calibration(c, imu), ChipMethod::kOdometryImu),
+               std::invalid_argument);
   c = default_config();
   c.capsule.imu_long_axis = {0.6, 0.8, 0};
-  EXPECT_THROW(configure_chip(chip, c, ImuScale{}, ChipMethod::kOdometryImu), std::invalid_argument);
-  EXPECT_FALSE(configure_chip(chip, default_config(), ImuScale{}, ChipMethod::kMagnetOFuse));
+  EXPECT_THROW(configure_chip(chip, c, imu, golden::method1::configured_calibration(c, imu), ChipMethod::kOdometryImu),
+               std::invalid_argument);
+  c = default_config();
+  c.calibration.imu_accel_s = {{{1.0, 0.01, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}}};
+  EXPECT_THROW(configure_chip(chip, c, imu, golden::method1::configured_calibration(c, imu), ChipMethod::kOdometryImu),
+               std::invalid_argument);
+  c = default_config();
+  EXPECT_FALSE(configure_chip(chip, c, imu, golden::method1::configured_calibration(c, imu), ChipMethod::kMagnetOFuse));
+}
+
+TEST(ModelFixedVsFloat, ProgrammedCalibrationIsWhatTheRegistersHold) {
+  const golden::ImuScale imu;
+  const Config c = default_config();
+  golden::method1::ImuCalibration cal = golden::method1::configured_calibration(c, imu);
+  cal.gyro_bias_radps = {0.0123456789, -0.02, 0.001};
+  cal.mag_b_uT = {12.345678, -3.0, 0.5};
+  cal.accel_b_mps2 = {0.0123, 0.0, -0.04};
+  model::Datapath chip;
+  configure_chip(chip, c, imu, cal, ChipMethod::kOdometryImu);
+  const auto programmed = programmed_calibration(chip, imu, cal);
+  // Within one register LSB of what was asked, and programming it again changes nothing.
+  EXPECT_NEAR(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x(), imu.gyro_radps_per_lsb / 256.0);
+  EXPECT_NEAR(programmed.mag_b_uT.x(), cal.mag_b_uT.x(), 0.15 / 16384.0);
+  EXPECT_EQ(programmed.mag_clip_code, golden::method1::mag_clip_code(c, imu));
+  model::Datapath again;
+  configure_chip(again, c, imu, programmed, ChipMethod::kOdometryImu);
+  for (int k = 0; k < model::kRegCount; ++k)
+    EXPECT_EQ(again.regs().get(static_cast<model::Reg>(k)), chip.regs().get(static_cast<model::Reg>(k))) << k;
 }
 
 }  // namespace
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

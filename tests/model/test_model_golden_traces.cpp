@@ -1,7 +1,7 @@
 // Golden traces: checks each trace of golden/traces/ against the SHA-256 manifest and replays its inputs and
 // registers through the model, which must reproduce every output field of every record. A deliberate arithmetic change regenerates them: WF_REGENERATE_TRACES=1 bin/test_model_golden_traces
 // (run from the repository root), then review and commit golden/traces/.
-#include "golden/fixed_adapter/golden_traces.hpp"
+#include "host/chip_driver/golden_traces.hpp"
 #include "golden/common/io/sha256.hpp"
 #include "model/datapath/datapath.hpp"
 
@@ -12,7 +12,7 @@
 #include <map>
 #include <sstream>
 
-namespace wf::golden::fixed {
+namespace wf::host {
 namespace {
 
 const char* kDir = "golden/traces/";
@@ -61,4 +61,4 @@ TEST(ModelGoldenTraces, ModelReproducesEveryCheckedInTraceBitForBit) {
 }
 
 }  // namespace
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

@@ -1,5 +1,7 @@
 #include "golden/algorithms/fusion/magnetofuse.hpp"
 
+#include "golden/common/records/units.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -7,7 +9,7 @@
 namespace wf::golden::fusion {
 
 namespace {
-constexpr double kMetrePerCm = 0.01;
+constexpr double kMetrePerCm = units::kMPerCm;
 }  // namespace
 
 double dynamic_alpha(const MagnetOFuseSettings& s, double d_mx_counts) {
@@ -42,30 +44,40 @@ bool MagnetOFuse::step(double d_mx_counts, const std::optional<MagFix>& fix) {
   return true;
 }
 
+AgedFix::AgedFix(const std::vector<BeltSample>& belt, const std::vector<MagFix>& fixes,
+                 const std::vector<std::size_t>& available_at, const MagnetOFuseSettings& s)
+    : belt_(belt), fixes_(fixes), available_at_(available_at), s_(s), m_per_count_(s.dx_coef_cm * kMetrePerCm) {
+  if (fixes.size() != available_at.size()) throw std::invalid_argument("fixes/available_at sizes differ");
+}
+
+const std::optional<MagFix>& AgedFix::advance(std::size_t k) {
+  counts_ = axial_counts(belt_[k].cameras, s_.min_squal);
+  if (latest_) latest_->p_m += counts_ * m_per_count_ * latest_->h;
+  while (next_ < fixes_.size() && available_at_[next_] <= k) {
+    MagFix f = fixes_[next_++];
+    if (s_.age_fix_by_odometry) {
+      // Odometry of the samples after the fix's time, up to and including this one.
+      for (std::size_t j = k + 1; j-- > 0 && belt_[j].t_s > f.t_s;)
+        f.p_m += axial_counts(belt_[j].cameras, s_.min_squal) * m_per_count_ * f.h;
+    }
+    latest_ = f;
+  }
+  return latest_;
+}
+
 std::vector<TrackSample> fuse_track(const std::vector<BeltSample>& belt, const std::vector<MagFix>& fixes,
                                     const std::vector<std::size_t>& available_at, const MagnetOFuseSettings& s,
                                     TrackKind kind) {
-  if (fixes.size() != available_at.size()) throw std::invalid_argument("fuse_track: fixes/available_at sizes differ");
   const double m_per_count = s.dx_coef_cm * kMetrePerCm;
   std::vector<TrackSample> out;
   out.reserve(belt.size());
   MagnetOFuse filter(s);
-  std::size_t next = 0;
-  std::optional<MagFix> latest;  // newest fix, aged to the current sample
-  Vec3 odo = Vec3::Zero();       // odometry-mag position
+  AgedFix aged(belt, fixes, available_at, s);
+  Vec3 odo = Vec3::Zero();  // odometry-mag position
   bool odo_started = false;
   for (std::size_t k = 0; k < belt.size(); ++k) {
-    const double counts = axial_counts(belt[k].cameras, s.min_squal);
-    if (latest) latest->p_m += counts * m_per_count * latest->h;
-    while (next < fixes.size() && available_at[next] <= k) {
-      MagFix f = fixes[next++];
-      if (s.age_fix_by_odometry) {
-        // Odometry of the samples after the fix's time, up to and including this one.
-        for (std::size_t j = k + 1; j-- > 0 && belt[j].t_s > f.t_s;)
-          f.p_m += axial_counts(belt[j].cameras, s.min_squal) * m_per_count * f.h;
-      }
-      latest = f;
-    }
+    const std::optional<MagFix>& latest = aged.advance(k);
+    const double counts = aged.counts();
     if (!latest) continue;  // no position before the first fix
     TrackSample t;
     t.t_s = belt[k].t_s;

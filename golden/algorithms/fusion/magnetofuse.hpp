@@ -39,6 +39,32 @@ struct MagFix {
   Vec3 h = Vec3::UnitX();        ///< unit moment = direction of travel
 };
 
+/// The host's P_mag: the newest magnetic fix, aged to the current belt sample by the odometry since
+/// the fix's time (when MagnetOFuseSettings::age_fix_by_odometry). One implementation for the float
+/// MagnetOFuse and for the chip driver, which sends this fix to the chip with every belt sample.
+class AgedFix {
+ public:
+  /// Over `belt`, with `fixes` sorted by the belt sample at which each became available
+  /// (`available_at`, same length; throws std::invalid_argument otherwise). Keeps references.
+  AgedFix(const std::vector<BeltSample>& belt, const std::vector<MagFix>& fixes,
+          const std::vector<std::size_t>& available_at, const MagnetOFuseSettings& s);
+  /// Moves to belt sample `k` (call for k = 0, 1, 2, ... in order): ages the held fix by this sample's
+  /// odometry, then takes every fix available at `k`. Returns the aged newest fix, if any yet.
+  const std::optional<MagFix>& advance(std::size_t k);
+  /// Axial displacement of the sample last advanced to, camera counts.
+  double counts() const { return counts_; }
+
+ private:
+  const std::vector<BeltSample>& belt_;
+  const std::vector<MagFix>& fixes_;
+  const std::vector<std::size_t>& available_at_;
+  MagnetOFuseSettings s_;
+  double m_per_count_;
+  std::size_t next_ = 0;
+  double counts_ = 0.0;
+  std::optional<MagFix> latest_;
+};
+
 /// The filter state, advanced one belt sample at a time.
 class MagnetOFuse {
  public:

@@ -1,6 +1,7 @@
 # golden/algorithms/method1: Method 1 in floating point (calibration, AHRS, heading, odometry).
 add_library(wf_golden_method1 STATIC
-  calibration.cpp hardware_ahrs.cpp madgwick.cpp heading.cpp odometry.cpp method1.cpp register.cpp)
+  calibration.cpp hardware_ahrs.cpp madgwick.cpp heading.cpp odometry.cpp imu_calibration.cpp output_frame.cpp
+  method1.cpp register.cpp)
 add_library(wf::golden_method1 ALIAS wf_golden_method1)
 wf_warnings(wf_golden_method1)
 target_include_directories(wf_golden_method1 PUBLIC ${PROJECT_SOURCE_DIR})

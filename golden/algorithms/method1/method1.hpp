@@ -4,6 +4,8 @@
 // by [odometry] frame_yaw_deg about z, starting at [odometry] start_position_mm.
 #include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
+#include "golden/algorithms/method1/hardware_ahrs.hpp"
+#include "golden/algorithms/method1/imu_calibration.hpp"
 #include "golden/algorithms/method1/vector_ops.hpp"
 
 #include <string>
@@ -16,27 +18,6 @@ enum class AhrsKind { hardware, madgwick };
 
 /// "hardware" / "madgwick" -> AhrsKind (throws std::invalid_argument otherwise).
 AhrsKind parse_ahrs_kind(const std::string& name);
-
-/// One capsule sample in SI units after calibration.
-struct ImuReading {
-  double t_s = 0.0;            ///< sample time from the timer, s
-  double dt_s = 0.0;           ///< time since the previous delivered sample, s
-  Vec3 gyro_radps = Vec3::Zero();  ///< rad/s, bias removed
-  Vec3 accel_mps2 = Vec3::Zero();  ///< m/s^2
-  Vec3 mag_uT = Vec3::Zero();      ///< uT, S * raw + b (eq 3.3)
-};
-
-/// Sample times (s) of the capsule samples from the 16-bit timer, unwrapped, at `timer_hz`
-/// (thesis columns A, B). The first sample is at 0 s.
-std::vector<double> times_from_timer(const std::vector<CapsuleSample>& capsule, double timer_hz);
-
-/// Raw codes -> calibrated SI readings for the delivered samples (the host never sees lost frames).
-std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& config);
-
-/// Residual gyro bias from a still start: the mean gyro of the readings in the first `window_s`
-/// seconds when every gyro axis' standard deviation there is below `max_std_radps` and accel and mag
-/// are steady too; zero otherwise (and with fewer than 10 readings). rad/s.
-Vec3 still_start_gyro_bias(const std::vector<ImuReading>& readings, double window_s, double max_std_radps);
 
 /// One output sample of Method 1, with the internals useful for evaluation and the fixed model.
 struct Method1Sample {
@@ -51,8 +32,14 @@ struct Method1Sample {
   bool magnetometer_ignored = false;   ///< AHRS rejected the magnetometer this sample
 };
 
-/// Runs Method 1 with the given filter over the run's capsule samples.
+/// Runs Method 1 with the given filter over the run's capsule samples, calibrated by host_calibration().
 std::vector<Method1Sample> run_method1(const RunData& run, const Config& config, AhrsKind ahrs);
+/// Runs Method 1 with an explicit calibration (e.g. the values the chip's registers hold).
+std::vector<Method1Sample> run_method1(const RunData& run, const Config& config, AhrsKind ahrs,
+                                       const ImuCalibration& cal);
+
+/// The hardware AHRS settings of the configuration ([ahrs], and [capsule] sample_period_s).
+HardwareAhrsSettings hardware_ahrs_settings(const Config& config);
 
 /// The track of run_method1 as TrackSamples.
 std::vector<TrackSample> to_track(const std::vector<Method1Sample>& samples);

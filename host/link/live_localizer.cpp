@@ -1,5 +1,5 @@
 // Registry of live estimators and the built-in odometry.
-#include "firmware/host/live_localizer.hpp"
+#include "host/link/live_localizer.hpp"
 
 #include <fmt/core.h>
 

@@ -1,16 +1,18 @@
 // Golden traces: line_150mm (odometry-imu), l_shape (magnetofuse), corners (directed corner cases and
 // seeded random records, FuseEnable = 1 with the AHRS heading).
-#include "golden/fixed_adapter/golden_traces.hpp"
+#include "host/chip_driver/golden_traces.hpp"
 
 #include "golden/common/config/load.hpp"
-#include "golden/fixed_adapter/fixed_adapter.hpp"
-#include "golden/fixed_adapter/sim_run.hpp"
+#include "host/chip_driver/chip_driver.hpp"
+#include "host/chip_driver/sim_run.hpp"
 
 #include <random>
 #include <sstream>
 #include <stdexcept>
 
-namespace wf::golden::fixed {
+namespace wf::host {
+
+using namespace wf::golden;  // this file converts golden run data for the chip
 
 namespace {
 
@@ -116,4 +118,4 @@ std::string golden_trace_csv(const std::string& name) {
   return os.str();
 }
 
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

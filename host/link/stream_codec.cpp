@@ -1,5 +1,5 @@
 // Belt stream decoding and encoding on the host.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Position estimators that run while `wcefuse capture` receives samples (--localize NAME). Built in:
 // "odometry", the distance along the capsule axis from camera 0's counts (DESIGN §5, eq 3.5 with the
 // heading left out). Other libraries add methods with register_live_localizer.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 
 #include <functional>
 #include <memory>

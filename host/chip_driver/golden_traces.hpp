@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-namespace wf::golden::fixed {
+namespace wf::host {
 
 /// Names of the golden traces (file golden/traces/<name>.csv).
 std::vector<std::string> golden_trace_names();
@@ -17,4 +17,4 @@ model::Trace make_golden_trace(const std::string& name);
 /// The trace as the CSV text that is checked in.
 std::string golden_trace_csv(const std::string& name);
 
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

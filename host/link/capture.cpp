@@ -1,8 +1,8 @@
 // Capture and replay sessions over a SerialPort.
-#include "firmware/host/capture.hpp"
+#include "host/link/capture.hpp"
 
-#include "firmware/host/live_localizer.hpp"
-#include "firmware/host/serial_port.hpp"
+#include "host/link/live_localizer.hpp"
+#include "host/link/serial_port.hpp"
 #include "golden/common/io/belt_csv.hpp"
 
 #include <fmt/core.h>

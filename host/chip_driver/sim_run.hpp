@@ -7,11 +7,11 @@
 #include <cstddef>
 #include <string>
 
-namespace wf::golden::fixed {
+namespace wf::host {
 
 /// A simulated run and what the precision tools need to know about its scenario.
 struct SimulatedRun {
-  RunData run;              ///< truth, belt and capsule samples
+  golden::RunData run;              ///< truth, belt and capsule samples
   bool has_magnet = false;  ///< the capsule carries the magnet (Method 2 applies)
 };
 
@@ -19,4 +19,4 @@ struct SimulatedRun {
 /// (0: all).
 SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples = 0);
 
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

@@ -1,5 +1,5 @@
 // termios raw mode, poll()-based timed reads.
-#include "firmware/host/serial_port.hpp"
+#include "host/link/serial_port.hpp"
 
 #include <cerrno>
 #include <cstring>

@@ -1,10 +1,12 @@
 // Scenario file -> simulated run (see sim_run.hpp for why this is a separate file).
-#include "golden/fixed_adapter/sim_run.hpp"
+#include "host/chip_driver/sim_run.hpp"
 
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
 
-namespace wf::golden::fixed {
+namespace wf::host {
+
+using namespace wf::golden;  // this file converts golden run data for the chip
 
 SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples) {
   const Scenario sc = load_scenario(scenario_toml);
@@ -17,4 +19,4 @@ SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_sam
   return out;
 }
 
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

@@ -1,5 +1,5 @@
 #pragma once
-// Precision of the fixed-point chip against the float golden model on the same inputs (issue 6 item 6):
+// Precision of the fixed-point chip against the float golden model on the same inputs:
 // added position and heading error per scenario and method, the sticky status seen, and the range used
 // by each accumulator. Both arithmetics see exactly the same samples and the same host fixes.
 #include "golden/common/config/config.hpp"
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace wf::golden::fixed {
+namespace wf::host {
 
 /// Fixed vs float of one method on one scenario.
 struct MethodPrecision {
@@ -23,12 +23,23 @@ struct MethodPrecision {
   std::uint32_t status = 0;        ///< OR of the chip's sticky status over the run
 };
 
-/// How much of a format's range a quantity used over a run.
+/// Added-error goals of the fixed model against its golden on the same inputs (docs/precision.md).
+inline constexpr double kGoalMeanMm = 0.05;      ///< mean added position error, mm
+inline constexpr double kGoalMaxMm = 0.2;        ///< largest added position error, mm
+inline constexpr double kGoalHeadingDeg = 0.05;  ///< largest added heading error, deg
+
+/// True when `m` meets every goal and the chip set no sticky status bit.
+bool meets_goals(const MethodPrecision& m);
+
+/// How much of its format's range one accumulator or state used over a run.
 struct RangeUse {
-  std::string quantity;  ///< what (e.g. "total distance")
-  std::string format;    ///< its format name
-  double used = 0.0;     ///< largest |value| seen, real units
-  double capacity = 0.0; ///< largest representable value, real units
+  std::string quantity;      ///< what (e.g. "total distance")
+  std::string format;        ///< its format name (model/formats/formats.def)
+  std::int64_t min_raw = 0;  ///< smallest raw value seen
+  std::int64_t max_raw = 0;  ///< largest raw value seen
+  double used = 0.0;         ///< largest |value| seen, real units
+  double capacity = 0.0;     ///< largest representable value, real units
+  int headroom_bits = 0;     ///< integer bits never used: floor(log2(capacity / used)), W - 1 when unused
 };
 
 /// Everything measured on one scenario.
@@ -42,10 +53,10 @@ struct ScenarioPrecision {
 /// Measures one run. Method 2 runs only when the capsule has a magnet (`has_magnet`); its host fixes come
 /// from the float magnetic solver when the run has at most `max_solver_samples` belt samples, otherwise
 /// from the truth (every 5th sample), which keeps an 8 h exam affordable and the comparison exact.
-ScenarioPrecision measure_precision(const RunData& run, const Config& config, bool has_magnet,
+ScenarioPrecision measure_precision(const golden::RunData& run, const golden::Config& config, bool has_magnet,
                                     std::size_t max_solver_samples);
 
 /// The report docs/precision.md: goals, one table row per scenario and method, flags, ranges.
 std::string precision_markdown(const std::vector<ScenarioPrecision>& results, const std::string& command);
 
-}  // namespace wf::golden::fixed
+}  // namespace wf::host

@@ -1,7 +1,7 @@
 #pragma once
 // Live capture (belt stream -> run directory, position printed as it goes) and replay (run
 // directory -> belt stream), the library behind `wcefuse capture` and `wcefuse replay`.
-#include "firmware/host/stream_codec.hpp"
+#include "host/link/stream_codec.hpp"
 
 #include <atomic>
 #include <cstdint>

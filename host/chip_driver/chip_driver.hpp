@@ -1,0 +1,73 @@
+#pragma once
+// The host's chip driver: converts run data to chip I/O records, programs the chip's registers from
+// the golden configuration, runs model::Datapath and converts its outputs back to tracks. This is the
+// chip boundary, so floating point appears here (and only here) to convert. Every host step around the
+// chip (calibration and still-start gyro bias, clipped-magnetometer code, AHRS constants, output frame,
+// fix aging) is golden's own function, called here, never restated (docs/model.md, "Host and chip").
+// The three methods map onto one chip by registers: odometry-imu (AHRS heading, no fix), odometry-mag
+// (host moment direction, start at the first fix), magnetofuse (host moment direction, fuse every fix).
+#include "golden/algorithms/fusion/magnetofuse.hpp"
+#include "golden/algorithms/method1/imu_calibration.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/samples.hpp"
+#include "model/datapath/datapath.hpp"
+#include "model/record/trace_io.hpp"
+
+#include <string>
+#include <vector>
+
+namespace wf::host {
+
+/// The methods the chip runs.
+enum class ChipMethod { kOdometryImu, kOdometryMag, kMagnetOFuse };
+
+/// "odometry-imu" | "odometry-mag" | "magnetofuse" -> ChipMethod (throws std::invalid_argument).
+ChipMethod parse_chip_method(const std::string& name);
+/// Method name as on the command line.
+std::string method_name(ChipMethod m);
+
+/// Writes every register from the configuration, the IMU scale and the host calibration `cal` for
+/// `method`; throws std::invalid_argument for settings the chip does not implement (median/best
+/// combine, Madgwick, a long axis that is not an IMU axis, more than 4 cameras, an accelerometer matrix
+/// that is not a multiple of the identity). Returns true if a value was clamped.
+bool configure_chip(model::Datapath& chip, const golden::Config& config, const golden::ImuScale& imu,
+                    const golden::method1::ImuCalibration& cal, ChipMethod method);
+
+/// `cal` as the chip's registers hold it (offsets and matrices rounded to their register formats), so
+/// that the float pipeline can run on exactly the numbers the chip was given.
+golden::method1::ImuCalibration programmed_calibration(const model::Datapath& chip, const golden::ImuScale& imu,
+                                                       golden::method1::ImuCalibration cal);
+
+/// Chip inputs of one capsule sample (no host fix).
+model::ChipInput chip_input(const golden::CapsuleSample& s);
+/// Chip inputs of one belt sample's cameras plus an optional host fix (position m, moment direction).
+model::ChipInput chip_input(const std::vector<golden::CameraReport>& cameras, const golden::fusion::MagFix* fix);
+
+/// Result of a fixed-point run: the track (float columns as the float localizers) and the chip trace.
+struct FixedRun {
+  std::vector<golden::TrackSample> track;  ///< same rows and columns as the float method's track
+  model::Trace trace;                      ///< registers and every record the chip saw
+  std::vector<std::size_t> row_record;     ///< record index of each track row
+};
+
+/// Method 1 on the chip with calibration `cal`: every capsule sample goes through the chip (it lives in
+/// the capsule); a track row is written for each delivered sample, at the float method's time, in the
+/// output frame of golden's output_frame().
+FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config,
+                           const golden::method1::ImuCalibration& cal);
+/// Method 1 on the chip with the host calibration of golden::method1::host_calibration().
+FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config);
+
+/// Method 2 on the chip from the magnetic fixes (float host solver): the host sends golden's aged fix
+/// (fusion::AgedFix) with every belt sample from the first fix on.
+FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const std::vector<golden::fusion::MagFix>& fixes,
+                           const std::vector<std::size_t>& available_at, const golden::Config& config,
+                           const golden::ImuScale& imu, ChipMethod method);
+
+/// Whole method from run data (Method 2 runs the float magnetic solver first).
+FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method);
+
+/// Registers odometry-imu, odometry-mag and magnetofuse with --arith fixed in the localize registry.
+void register_fixed_localizers();
+
+}  // namespace wf::host
