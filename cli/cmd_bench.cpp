@@ -28,8 +28,9 @@ const char* const kPreamble =
     "# Results: the thesis's Method 2 experiments on the simulated testbed\n\n"
     "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
     "Every scenario of golden/scenarios is simulated with its seed, localized with every method in the belt\n"
-    "frame and compared with the lumen-frame truth, sample by sample. Thesis values: DESIGN §13.\n\n"
-    "Simulator calibration (issue 5 item 7, `SimCalibration`, applied on top of each scenario): belt\n"
+    "frame and compared with the lumen-frame truth, sample by sample. Thesis values: the thesis column\n"
+    "(each row names its figure or table).\n\n"
+    "Simulator calibration (`SimCalibration`, applied on top of each scenario): belt\n"
     "magnetometer placement error 4 mm RMS per axis, field noise 20 µT RMS (sensor + lab environment),\n"
     "gain error 2 %, axis misalignment 2°; cameras as in the scenarios (3 % scale error, 1 % slip).\n"
     "Chosen so that magnetic-only lands near 5.5 mm and odometry near 8.2 mm on the four tracks; the\n"
@@ -79,7 +80,7 @@ void setup_bench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
   auto* sub = app.add_subcommand("bench", "Reproduce the thesis's experiments and compare");
   sub->require_subcommand(1);
-  auto* thesis = sub->add_subcommand("thesis", "Method 2 experiments of DESIGN §13: table, docs/results.md, plots");
+  auto* thesis = sub->add_subcommand("thesis", "Method 2 experiments (thesis chapter 6): table, docs/results.md, plots");
   thesis->add_option("-o,--output", opts->out, "folder for the CSVs and plots")->capture_default_str();
   thesis->add_option("--results", opts->results, "Markdown results file ('' = none)")->capture_default_str();
   thesis->add_option("--scenarios", opts->scenarios, "scenario folder")->capture_default_str();

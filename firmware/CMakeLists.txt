@@ -1,4 +1,4 @@
-# Each subfolder with a CMakeLists.txt is one part with one job; see DESIGN §3.
+# Each subfolder with a CMakeLists.txt is one part with one job; see docs/architecture.md, "Layers".
 
 # wf_fw_c_warnings(target): the C twin of wf_warnings (its C++-only flags would warn on C sources).
 function(wf_fw_c_warnings target)

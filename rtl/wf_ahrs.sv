@@ -1,4 +1,4 @@
-// wf_ahrs: the hardware AHRS (DESIGN §5): quaternion complementary filter with cross-product feedback of
+// wf_ahrs: the hardware AHRS (docs/method1.md): quaternion complementary filter with cross-product feedback of
 // the gravity and magnetic-west residuals (x-io Fusion's revised Madgwick filter), start-up gain ramp,
 // acceleration / magnetic rejection with recovery, restart on gyroscope over-range. Operation sequence
 // of model/datapath/ahrs.cpp (docs/model.md, "ahrs"), product for product:

@@ -1,4 +1,4 @@
-// wf_calib: IMU calibration (DESIGN §5, eq 3.3). Operation sequence of model/datapath/calib.cpp
+// wf_calib: IMU calibration (eq 3.3). Operation sequence of model/datapath/calib.cpp
 // (docs/model.md, "calib"):
 //   acc_i  = ImuCal(raw_i * 2^OffF - acc_off_i)        gyro_i = ImuCal(raw_i * 2^OffF - gyro_off_i)
 //   mag_i  = MagCal(b_i * 2^(SF - BF) + sum_j S_ij * raw_j)                    (in F(SF), one cast)

@@ -1,4 +1,4 @@
-// wf_flow_accum: optical-flow accumulation (DESIGN §5, eq 3.5). Operation sequence of
+// wf_flow_accum: optical-flow accumulation (eq 3.5). Operation sequence of
 // model/datapath/flow_accum.cpp (docs/model.md, "flow_accum"):
 //   contact c  = CamMask[c] & (squal_c >= SqualMin);  sum = sum of contact dx (CountSum, exact);  n = #contact
 //   n > 0:  mean = CountMean(sum * Recip(1/n));  D_mx = Dmx(mean * DxCoef)   (else D_mx = 0, no cast)

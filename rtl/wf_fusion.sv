@@ -1,4 +1,4 @@
-// wf_fusion: complementary fusion (DESIGN §5, MagnetOFuse). Operation sequence of
+// wf_fusion: complementary fusion (MagnetOFuse). Operation sequence of
 // model/datapath/fusion.cpp (docs/model.md, "fusion"):
 //   1. fix valid: dir = normalize(fix_moment) (zero moment: ZeroNorm, direction kept)
 //   2. D_i = Pos(D_mx * dir_i);  pred_i = Pos(P_i + D_i)          dir = heading or the latched direction

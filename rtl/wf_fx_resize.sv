@@ -1,4 +1,4 @@
-// wf_fx_resize: the one fixed-point cast of the datapath (DESIGN §6). Converts a two's-complement value
+// wf_fx_resize: the one fixed-point cast of the datapath. Converts a two's-complement value
 // with InF fraction bits and InW total bits into OutW bits with OutF fraction bits, with sc_fixed's
 // quantization (Quant) and overflow (Ovf) semantics. Combinational; ovf_o is high exactly when the value
 // did not fit and was saturated (or wrapped, for Ovf = OvfWrap).

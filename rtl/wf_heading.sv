@@ -1,4 +1,4 @@
-// wf_heading: h = R(q) * e_axis (DESIGN §5, eq 3.4), one column of the rotation matrix of q, without
+// wf_heading: h = R(q) * e_axis (eq 3.4), one column of the rotation matrix of q, without
 // trigonometry. Operation sequence of model/datapath/heading.cpp (docs/model.md, "heading"), the
 // homogeneous form: the diagonal component is w^2 +- x^2 +- y^2 +- z^2 (exact, cast from F(2 QuatF)),
 // the off-diagonal ones 2 * (a*b +- c*d) (the same integer cast from F(2 QuatF - 1)), so |h| = |q|^2.

@@ -1,5 +1,5 @@
 // wf_mul: the datapath's one shared signed multiplier. Every block drives its operands through wf_top's
-// operand mux while it is the active block, one product per cycle (DESIGN §6: iterative datapath).
+// operand mux while it is the active block, one product per cycle (an iterative datapath: docs/rtl.md).
 // Products are exact (MulW + MulW bits), as fixed-point products are before their cast.
 module wf_mul #(
   parameter int MulW = 34

@@ -1,5 +1,5 @@
 // wf_reg: one setting register. A bus write (32-bit signed raw value) outside [Lo, Hi] is clamped to
-// the nearer bound and reported on clamp_o (sticky RegClamp, DESIGN §6: saturate, never wrap).
+// the nearer bound and reported on clamp_o (sticky RegClamp: saturate, never wrap).
 module wf_reg #(
   parameter int            W      = 32,
   parameter bit            Signed = 1'b1,

@@ -1,4 +1,4 @@
-// wf_top: the capsule datapath chip (DESIGN §4, §6). Register interface for the settings, a valid/ready
+// wf_top: the capsule datapath chip (docs/rtl.md). Register interface for the settings, a valid/ready
 // input stream of chip I/O records (one port per record field, model/formats/fields.def), a valid/ready
 // output stream, sticky status bits. Blocks run one after another on one shared multiplier:
 //   calib -> ahrs -> heading -> flow_accum -> fusion   (the model's order, model/datapath/datapath.cpp)

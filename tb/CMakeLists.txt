@@ -1,2 +1,2 @@
-# Each subfolder with a CMakeLists.txt is one part with one job; see DESIGN §3.
+# Each subfolder with a CMakeLists.txt is one part with one job; see docs/architecture.md, "Layers".
 wf_add_present_subdirs()

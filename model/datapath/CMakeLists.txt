@@ -1,5 +1,5 @@
 # model/datapath (+ model/record, model/formats): the bit-accurate capsule datapath, the chip's
-# specification. Standard library only (DESIGN §3).
+# specification. Standard library only (docs/architecture.md, "Layers").
 add_library(wf_model STATIC
   normalize.cpp registers.cpp flow_accum.cpp calib.cpp ahrs.cpp heading.cpp fusion.cpp datapath.cpp
   ${PROJECT_SOURCE_DIR}/model/record/chip_record.cpp

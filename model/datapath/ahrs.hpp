@@ -1,5 +1,5 @@
 #pragma once
-// AHRS (DESIGN §5, hardware algorithm): quaternion complementary filter with cross-product feedback of
+// AHRS (the hardware algorithm, docs/method1.md): quaternion complementary filter with cross-product feedback of
 // the gravity and magnetic-west residuals (revised Madgwick filter of x-io Fusion, NWU earth frame),
 // start-up gain ramp-down, acceleration / magnetic rejection with recovery, restart on gyro over-range.
 // Gains are pre-multiplied by the sample period (registers Gain*, GyroScaleR), so the update loop holds

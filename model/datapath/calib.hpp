@@ -1,5 +1,5 @@
 #pragma once
-// Calibration (DESIGN §5, eq 3.3): accelerometer and gyroscope raw - offset, magnetometer S * raw + b.
+// Calibration (eq 3.3): accelerometer and gyroscope raw - offset, magnetometer S * raw + b.
 // Outputs stay in sensor LSB (the AHRS normalizes accel and mag; the gyro scale is a register there).
 #include "model/datapath/registers.hpp"
 

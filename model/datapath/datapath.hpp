@@ -1,6 +1,6 @@
 #pragma once
 // The whole capsule datapath (the chip): register file, calibration -> AHRS -> heading, flow
-// accumulation, fusion; one ChipInput in, one ChipOutput out per sample (DESIGN §4, §6).
+// accumulation, fusion; one ChipInput in, one ChipOutput out per sample (docs/architecture.md, "Data flow 2").
 #include "model/datapath/ahrs.hpp"
 #include "model/datapath/calib.hpp"
 #include "model/datapath/flow_accum.hpp"

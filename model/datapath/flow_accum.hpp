@@ -1,5 +1,5 @@
 #pragma once
-// Optical-flow accumulation (DESIGN §5 odometry, eq 3.5): per-camera int8 counts and surface quality in,
+// Optical-flow accumulation (odometry, eq 3.5): per-camera int8 counts and surface quality in,
 // the displacement D_mx of this sample and the total distance travelled out.
 #include "model/datapath/registers.hpp"
 #include "model/record/chip_record.hpp"

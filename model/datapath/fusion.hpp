@@ -1,5 +1,5 @@
 #pragma once
-// Complementary fusion (DESIGN §5, MagnetOFuse): D = D_mx * dir, and with a valid host fix
+// Complementary fusion (MagnetOFuse, docs/fusion.md): D = D_mx * dir, and with a valid host fix
 // P = alpha * P_mag + (1 - alpha) * (P_prev + D), alpha = min(alpha_min + slope * |D_mx|, alpha_max),
 // evaluated as P = pred + alpha * (P_mag - pred), pred = P_prev + D (one product per axis).
 // Without a fix it is pure odometry, P = P_prev + D (eq 3.6 / 5.12). FuseEnable 1 and 2 take the first valid

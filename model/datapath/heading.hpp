@@ -1,5 +1,5 @@
 #pragma once
-// Heading (DESIGN §5, eq 3.4): h = R(q) * a, the capsule long axis a (an IMU axis) turned into the earth
+// Heading (eq 3.4): h = R(q) * a, the capsule long axis a (an IMU axis) turned into the earth
 // frame, computed from the quaternion without trigonometry (homogeneous form: |h| = |q|^2).
 #include "model/datapath/registers.hpp"
 

@@ -1,9 +1,9 @@
 #pragma once
-// Bit-level inverse square root and vector normalization (DESIGN §6 "nonlinear operations").
-// Algorithm (docs/model.md, "Normalization"): argument scaled by an even power of two into [1/4, 1)
+// Bit-level inverse square root and vector normalization (docs/architecture.md, "Fixed-point contract").
+// Algorithm (docs/model.md, "Nonlinear step"): argument scaled by an even power of two into [1/4, 1)
 // (IsqrtMant, 26 bits, rounded half up, saturated below 1), 24-entry seed table on its top 5 bits, three Newton steps
 // y <- y * (3 - m*y^2) / 2 in IsqrtY with half-up rounding after every product.
-// Error bound, proven exhaustively over every IsqrtMant value (tests/model/test_normalize.cpp):
+// Error bound, proven exhaustively over every IsqrtMant value (tests/model/test_model_isqrt_exhaustive.cpp):
 //   |y * sqrt(m) - 1| <= kIsqrtRelErrorBound.
 #include "model/formats/cast.hpp"
 

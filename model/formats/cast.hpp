@@ -1,6 +1,6 @@
 #pragma once
 // The one quantization primitive of the datapath: re-quantize an exact integer intermediate to a named
-// format with that format's rounding and overflow, and report clipping (DESIGN §6). Products and sums
+// format with that format's rounding and overflow, and report clipping (docs/model.md). Products and sums
 // are exact (int64 / int128) until cast, as in sc_fixed. Also the float<->raw conversions used only at
 // the chip boundary (registers, host fix, reports).
 #include "model/formats/formats.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Every fixed-point format, register and status bit of the capsule datapath, generated from the single
-// definitions in formats.def, registers.def and status.def (DESIGN §6). Standard library only.
+// definitions in formats.def, registers.def and status.def. Standard library only.
 #include <cstdint>
 
 namespace wf::model {

@@ -1,5 +1,5 @@
 #pragma once
-// The chip I/O record (DESIGN §4): one sample's chip inputs and outputs as raw fixed-point integers.
+// The chip I/O record (docs/model.md): one sample's chip inputs and outputs as raw fixed-point integers.
 // Golden traces, co-simulation and test vectors all carry it. Field order and formats:
 // model/formats/fields.def. Bit-exactness between model and RTL is defined on this record.
 #include "model/formats/formats.hpp"

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# RTL check (DESIGN §7): the three tools agree on the RTL subset.
+# RTL check (docs/rtl.md, "Conventions"): the three tools agree on the RTL subset.
 #   1. Verilator 5.006 --lint-only -Wall: zero warnings (waivers only in rtl/lint.vlt), for wf_top and
 #      for every unit wrapper in tb/units/
 #   2. Yosys 0.23 synthesizes wf_top with no latches (scripts/syn/synth.sh)

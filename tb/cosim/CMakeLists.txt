@@ -1,5 +1,5 @@
 # tb/cosim: the verilated wf_top (with FST tracing) and the lock-step co-simulation harness against
-# the fixed-point model (DESIGN §8).
+# the fixed-point model (docs/architecture.md, "Verification").
 if(NOT verilator_FOUND)
   message(STATUS "tb/cosim: Verilator not found, RTL co-simulation skipped")
   return()

@@ -1,5 +1,5 @@
 #pragma once
-// Lock-step co-simulation (DESIGN §8): the RTL and a reference (the fixed model, or a trace of its
+// Lock-step co-simulation: the RTL and a reference (the fixed model, or a trace of its
 // outputs) see the same inputs and register writes; every output field of every sample must be equal.
 // The run stops at the first mismatch, reports sample, field, expected and actual (hex and real), and
 // re-runs the stream with an FST trace of the samples around it.

@@ -1,5 +1,5 @@
 #pragma once
-// Stimuli for the lock-step co-simulation (DESIGN §8): constrained-random record streams with register
+// Stimuli for the lock-step co-simulation: constrained-random record streams with register
 // writes mid-stream, directed corner cases, and the model as the reference side.
 #include "model/datapath/datapath.hpp"
 #include "model/record/chip_record.hpp"

@@ -1,4 +1,4 @@
-// Speed of the host magnetic solver (issue 5 goals): LM warm-start fix, PSO 150 x 150, a whole long
+// Speed of the host magnetic solver (goals: docs/magnetic.md): LM warm-start fix, PSO 150 x 150, a whole long
 // track. The scipy baseline (scripts/baseline_scipy_lm.py) is run on the same residuals and data from
 // BM_LmWarmStartFix's problem set; its per-fix time is read back to print the ratio.
 #include "golden/algorithms/magnetic/lm.hpp"
@@ -181,7 +181,7 @@ double scipy_median_us(const std::string& path, const std::string& extra) {
   return std::atof(out.c_str() + pos + 13);
 }
 
-// Issue 5 goal: LM warm-start fix >= 50x faster than scipy's least_squares(method='lm') on the same data.
+// Goal (docs/magnetic.md): LM warm-start fix >= 50x faster than scipy's least_squares(method='lm') on the same data.
 void report_baseline_ratio() {
   const std::string path =
       (std::filesystem::temp_directory_path() / ("wf_bench_magnetic_" + std::to_string(getpid()) + ".csv")).string();

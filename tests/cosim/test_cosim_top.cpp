@@ -1,4 +1,4 @@
-// Lock-step co-simulation of wf_top against the fixed model (DESIGN §8): every output field of every
+// Lock-step co-simulation of wf_top against the fixed model: every output field of every
 // sample must be equal. Default run: directed corner cases plus 100 000 constrained-random samples;
 // the slow binary (test_cosim_top_slow) runs 1 000 000.
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ using wf::tb::LockstepReport;
 #define WF_COSIM_RANDOM_SAMPLES 100000
 #endif
 
-/// Runs one stimulus against the model and prints the figures the issue asks for.
+/// Runs one stimulus against the model and prints the figures docs/rtl.md reports.
 LockstepReport run(const wf::tb::Stimulus& s, const char* name) {
   wf::model::Datapath dp;
   wf::tb::LockstepOptions opt;

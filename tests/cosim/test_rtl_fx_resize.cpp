@@ -1,4 +1,4 @@
-// wf_fx_resize (the RTL's one fixed-point cast) against SystemC's sc_fix, the semantics DESIGN §6 names:
+// wf_fx_resize (the RTL's one fixed-point cast) against SystemC's sc_fix, whose semantics the model's formats have:
 // every quantization and overflow mode, three shift geometries, random and edge inputs.
 #include <gtest/gtest.h>
 #include <systemc.h>

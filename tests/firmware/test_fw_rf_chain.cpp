@@ -1,4 +1,4 @@
-// The goal, end to end: the simulator's camera counts (scenario line_150mm) go through the
+// End to end: the simulator's camera counts (scenario line_150mm) go through the
 // capsule firmware, the world's Gilbert-Elliott RF link model at 20 % frame loss (thesis Table 4.1 at
 // 10 m, lost frames in bursts), the belt firmware and the host decoder; the odometry distance that
 // comes out equals the simulated one exactly, for every camera.

@@ -1,4 +1,4 @@
-// MagnetOFuse: dynamic alpha (DESIGN §5), the complementary update, odometry-mag, and the whole
+// MagnetOFuse: dynamic alpha (docs/fusion.md), the complementary update, odometry-mag, and the whole
 // Method 2 chain on synthetic dipole data with camera counts.
 #include "golden/algorithms/fusion/magnetofuse.hpp"
 #include "golden/algorithms/fusion/methods.hpp"

@@ -1,4 +1,4 @@
-// PSO global-minimum rate (issue 5 goal: >= 99 % of seeded trials), thesis settings 150 x 150.
+// PSO global-minimum rate (goal: >= 99 % of seeded trials, docs/magnetic.md), thesis settings 150 x 150.
 // Label "slow": 1200 full PSO runs; not repeated under the sanitizers.
 #include "golden/algorithms/magnetic/lm.hpp"
 #include "golden/algorithms/magnetic/problem.hpp"
@@ -21,7 +21,7 @@ using testing::synth_fields;
 constexpr double kPosGoal_m = 1e-4;     // position error < 0.1 mm
 constexpr double kAngleGoal_deg = 0.1;  // moment direction < 0.1 deg
 
-// Issue goal: from random seeds the PSO (thesis settings, 150 x 150) finds the global minimum in >= 99 %
+// Goal (docs/magnetic.md): from random seeds the PSO (thesis settings, 150 x 150) finds the global minimum in >= 99 %
 // of trials. "Found" = its answer lies in the global basin: LM polishing from it reaches the truth.
 struct RateCase {
   PairMode mode;

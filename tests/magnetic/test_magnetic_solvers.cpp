@@ -16,8 +16,8 @@ using testing::angle_deg;
 using testing::random_pose;
 using testing::synth_fields;
 
-constexpr double kPosGoal_m = 1e-4;   // issue goal: position error < 0.1 mm
-constexpr double kAngleGoal_deg = 0.1;  // issue goal: moment direction < 0.1 deg
+constexpr double kPosGoal_m = 1e-4;   // goal (docs/magnetic.md): position error < 0.1 mm
+constexpr double kAngleGoal_deg = 0.1;  // goal: moment direction < 0.1 deg
 
 MagnetPose perturbed(const MagnetPose& p, SplitMix64& rng, double dp_m, double dh) {
   MagnetPose q = p;

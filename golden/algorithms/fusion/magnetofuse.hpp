@@ -1,5 +1,5 @@
 #pragma once
-// MagnetOFuse (thesis §5.2.3, DESIGN §5): a complementary filter that mixes the absolute magnetic fix
+// MagnetOFuse (thesis §5.2.3, docs/fusion.md): a complementary filter that mixes the absolute magnetic fix
 // with side-wall camera odometry along the magnet's moment, with a dynamic mixing coefficient alpha.
 //   D = D_mx h                                                      (eq 5.11)
 //   P = alpha P_mag + (1 - alpha) (P_prev + D)                      (eq 5.12 + fusion; the thesis's
@@ -26,7 +26,7 @@ struct MagnetOFuseSettings {
   int min_squal = 1;              ///< a camera at or above this surface quality touches the wall
 };
 
-/// The mixing coefficient for an axial displacement of `d_mx_counts` in one sample (DESIGN §5).
+/// The mixing coefficient for an axial displacement of `d_mx_counts` in one sample (the alpha law above).
 double dynamic_alpha(const MagnetOFuseSettings& s, double d_mx_counts);
 
 /// Axial displacement of one sample in counts: mean dx of the cameras in wall contact (0 if none).

@@ -1,4 +1,4 @@
-// Hardware AHRS (DESIGN §5). The update is a fixed sequence of multiplies, adds, one normalisation
+// Hardware AHRS (docs/method1.md). The update is a fixed sequence of multiplies, adds, one normalisation
 // per residual and one for the quaternion; the fixed-point model repeats it step for step.
 #include "golden/algorithms/method1/hardware_ahrs.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// The hardware AHRS of DESIGN §5: a quaternion complementary filter with cross-product feedback of the
+// The hardware AHRS (docs/method1.md): a quaternion complementary filter with cross-product feedback of the
 // gravity and magnetic-west residuals (the revised Madgwick filter of x-io Fusion), a start-up gain
 // ramp-down, and acceleration / magnetic rejection with recovery. Earth frame: x magnetic north
 // (horizontal), y west, z up (NWU). The fixed-point model mirrors update() operation by operation.

@@ -56,7 +56,7 @@ struct CapsuleConfig {
   Triple imu_long_axis = {0, 0, 1};  ///< capsule long axis (direction of travel) in IMU axes (thesis: z)
 };
 
-/// [ahrs]: attitude filters (DESIGN §5). Hardware filter after x-io Fusion; Madgwick for comparison.
+/// [ahrs]: attitude filters (docs/method1.md). Hardware filter after x-io Fusion; Madgwick for comparison.
 struct AhrsConfig {
   std::string algorithm = "hardware";   ///< "hardware" (Fusion-like) or "madgwick"
   double gain = 0.5;                    ///< feedback gain after start-up, 1/s per unit residual

@@ -1,5 +1,5 @@
 #pragma once
-// A run directory (DESIGN §4): truth.csv, belt.csv, belt_ext.csv, capsule.csv, capsule_ext.csv,
+// A run directory: truth.csv, belt.csv, belt_ext.csv, capsule.csv, capsule_ext.csv,
 // scenario.toml and meta.json. docs/files.md describes every file.
 #include "golden/common/records/samples.hpp"
 #include "golden/common/io/read_options.hpp"

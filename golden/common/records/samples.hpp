@@ -1,6 +1,6 @@
 #pragma once
 // The sample records that flow between the simulator, the file readers/writers, the algorithms and the
-// evaluation (DESIGN §4). SI units inside: m, s, T, rad, m/s^2, rad/s. Raw sensor codes are kept as the
+// evaluation (docs/architecture.md). SI units inside: m, s, T, rad, m/s^2, rad/s. Raw sensor codes are kept as the
 // integers the sensors report; their scale lives in the sensor settings.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -43,7 +43,7 @@ struct CameraReport {
   std::uint8_t squal = 0;   ///< surface quality 0..255; 0 means no wall contact
 };
 
-/// One capsule sample: what the capsule's microcontroller reads (thesis 28-byte frame, DESIGN §11).
+/// One capsule sample: what the capsule's microcontroller reads (thesis 28-byte frame, docs/firmware.md).
 struct CapsuleSample {
   double t_s = 0.0;                      ///< sample time, s (not transmitted; for bookkeeping)
   std::uint16_t timer = 0;               ///< capsule internal timer, ticks (thesis columns A, B)
@@ -77,7 +77,7 @@ struct TrackSample {
   double alpha = std::numeric_limits<double>::quiet_NaN();  ///< fusion coefficient (magnetofuse only)
 };
 
-/// Everything one simulation produces: what a run directory holds (DESIGN §4).
+/// Everything one simulation produces: what a run directory holds (docs/files.md).
 struct RunData {
   std::vector<TruthSample> truth;
   std::vector<BeltSample> belt;

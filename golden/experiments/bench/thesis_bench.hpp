@@ -1,5 +1,5 @@
 #pragma once
-// The thesis's Method 2 experiments (DESIGN §13, thesis chapter 6) on the simulated testbed: simulate
+// The thesis's Method 2 experiments (thesis chapter 6, docs/results.md) on the simulated testbed: simulate
 // each scenario, localize with every method, compare with the lumen-frame truth, and tabulate next to
 // the thesis's numbers. Used by `wcefuse bench thesis`.
 #include "golden/common/records/samples.hpp"
@@ -26,7 +26,7 @@ struct BenchRow {
   std::map<std::string, std::string> value;  ///< per method column, formatted
 };
 
-/// The simulator's mismatch parameters chosen once (issue 5 item 7) so that magnetic-only lands near the
+/// The simulator's mismatch parameters chosen once so that magnetic-only lands near the
 /// thesis's 5.5 mm and odometry near 8.2 mm on the four tracks; applied on top of every scenario file.
 /// Calibrated on tracks_3d_1..4 with seed 1: magnetic 5.36 mm, odometry-mag 8.60 mm (scenario
 /// defaults: 1.59 / 3.36 mm). See docs/results.md.
