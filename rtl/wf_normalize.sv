@@ -1,5 +1,5 @@
 // wf_normalize: v / |v| with the bit-level inverse square root of model/datapath/normalize.cpp
-// (docs/model.md, "Normalization"); reused by the fusion (host moment) and, later, the AHRS.
+// (docs/model.md, "Nonlinear step"); reused by the fusion (host moment) and, later, the AHRS.
 //   x = sum v_i^2 (exact);  s = ceil(bitlen(x) / 2);  mant = RND(x / 4^s), saturated to IsqrtMant;
 //   y = seed[top SeedBits of mant] * 2^(YF - SeedF);  NewtonSteps times:
 //     s' = Y(m*y);  u = Y(s'*y);  h = Y((3 - u) / 2);  y = Y(y*h)

@@ -1,5 +1,5 @@
 #pragma once
-// Number formats shared by the run-directory files (docs/files.md, "Number format").
+// Number formats shared by the run-directory files (docs/files.md, "Common rules").
 #include <cstdint>
 
 namespace wf::golden::io::detail {
