@@ -1,6 +1,5 @@
 // `wcefuse trace RUN_DIR -o FILE [--method M] [--hex]`: runs the fixed-point chip model over a run and
-// writes its chip I/O record trace (CSV, or hex for $readmemh benches). Also registers the
-// `--arith fixed` localizers (host/chip_driver) with the localize registry.
+// writes its chip I/O record trace (CSV, or hex for $readmemh benches), through host/chip_driver.
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/chip_driver.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // Position estimators that run while `wcefuse capture` receives samples (--localize NAME). Built in:
-// "odometry", the distance along the capsule axis from camera 0's counts (DESIGN §5, eq 3.5 with the
+// "odometry", the distance along the capsule axis from camera 0's counts (eq 3.5 with the
 // heading left out). Other libraries add methods with register_live_localizer.
 #include "host/link/stream_codec.hpp"
 
