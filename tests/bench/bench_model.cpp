@@ -5,6 +5,7 @@
 #include "host/chip_driver/chip_driver.hpp"
 #include "golden/algorithms/method1/hardware_ahrs.hpp"
 #include "golden/algorithms/method1/heading.hpp"
+#include "golden/algorithms/method1/method1.hpp"
 #include "golden/algorithms/method1/odometry.hpp"
 #include "host/chip_driver/sim_run.hpp"
 
@@ -18,16 +19,18 @@ namespace {
 using namespace wf::golden;
 
 const RunData& bench_run() {
-  static const RunData run = fixed::simulate_file("golden/scenarios/l_shape.toml").run;
+  static const RunData run = wf::host::simulate_file("golden/scenarios/l_shape.toml").run;
   return run;
 }
 
 void BM_FixedDatapath(benchmark::State& state) {
   const RunData& run = bench_run();
   std::vector<wf::model::ChipInput> ins;
-  for (const auto& s : run.capsule) ins.push_back(fixed::chip_input(s));
+  for (const auto& s : run.capsule) ins.push_back(wf::host::chip_input(s));
   wf::model::Datapath chip;
-  fixed::configure_chip(chip, default_config(), run.imu_scale, fixed::ChipMethod::kOdometryImu);
+  const Config config = default_config();
+  wf::host::configure_chip(chip, config, run.imu_scale, method1::configured_calibration(config, run.imu_scale),
+                           wf::host::ChipMethod::kOdometryImu);
   std::size_t k = 0;
   for (auto _ : state) {
     benchmark::DoNotOptimize(chip.step(ins[k]));
@@ -42,7 +45,7 @@ void BM_FloatDatapath(benchmark::State& state) {
   const ImuScale& sc = run.imu_scale;
   method1::HardwareAhrs ahrs;
   method1::Odometry odo(Vec3::Zero());
-  const double m_per_count = config.fusion.dx_coef * 0.01;
+  const double m_per_count = method1::metres_per_count(config);
   std::size_t k = 0;
   for (auto _ : state) {
     const CapsuleSample& s = run.capsule[k];

@@ -31,7 +31,7 @@ TEST(ModelGoldenTraces, ModelReproducesEveryCheckedInTraceBitForBit) {
     for (const std::string& name : golden_trace_names()) {
       const std::string text = golden_trace_csv(name);
       std::ofstream(std::string(kDir) + name + ".csv", std::ios::binary) << text;
-      manifest << io::sha256_hex(text) << "  " << name << ".csv\n";
+      manifest << golden::io::sha256_hex(text) << "  " << name << ".csv\n";
     }
     std::ofstream(std::string(kDir) + "MANIFEST.sha256") << manifest.str();
   }
@@ -45,7 +45,7 @@ TEST(ModelGoldenTraces, ModelReproducesEveryCheckedInTraceBitForBit) {
     ss << in.rdbuf();
     const std::string text = ss.str();
     total += text.size();
-    EXPECT_EQ(io::sha256_hex(text), sum) << file << " does not match MANIFEST.sha256";
+    EXPECT_EQ(golden::io::sha256_hex(text), sum) << file << " does not match MANIFEST.sha256";
     std::istringstream is(text);
     const model::Trace t = model::read_trace_csv(is);
     model::Datapath chip;
