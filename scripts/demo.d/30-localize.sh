@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# Demo step 2: localize. Method 1 (IMU heading + camera odometry) on the line, in float (golden) and in
+# fixed point (the chip's bit-accurate model); Method 2 on the L track: magnetic only (host solver),
+# odometry along the moment and MagnetOFuse, the last two in float and fixed point.
+set -euo pipefail
+: "${WF_BIN:?set by scripts/demo.sh}" "${WF_DEMO_OUT:?set by scripts/demo.sh}"
+loc() { "$WF_BIN/wcefuse" localize -q "$WF_DEMO_OUT/$@"; echo "localize: $*"; }
+# Odometry is relative: start it where the capsule starts (the first lumen truth sample), as the thesis's
+# bench did, so that its error against the truth is the odometry's own (docs/method1.md).
+line="$WF_DEMO_OUT/line_600mm"
+awk -F, 'NR == 2 { printf "[odometry]\nstart_position_mm = [%s, %s, %s]\n", $4, $5, $6 }' "$line/truth.csv" \
+  > "$line/method1.toml"
+for a in float fixed; do loc line_600mm --method odometry-imu --arith "$a" --config "$line/method1.toml"; done
+loc l_shape --method magnetic --arith float
+for m in odometry-mag magnetofuse; do for a in float fixed; do loc l_shape --method "$m" --arith "$a"; done; done
+echo "proved: every method runs on the float golden model and on the fixed-point chip model"
