@@ -2,7 +2,7 @@
 #include "model/datapath/ahrs.hpp"
 
 #include "model/datapath/normalize.hpp"
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -16,9 +16,9 @@ static_assert(fmts::Quat::F == fmts::Unit::F && fmts::GainDt::F == kUF && fmts::
 
 /// a x b of two Unit vectors, exact in F60, cast to Unit.
 V3 cross_unit(const V3& a, const V3& b, std::uint32_t& st) {
-  return {cast<fmts::Unit, kPF>(i128{a[1]} * b[2] - i128{a[2]} * b[1], st, sticky::SatAhrs),
-          cast<fmts::Unit, kPF>(i128{a[2]} * b[0] - i128{a[0]} * b[2], st, sticky::SatAhrs),
-          cast<fmts::Unit, kPF>(i128{a[0]} * b[1] - i128{a[1]} * b[0], st, sticky::SatAhrs)};
+  return {site::AhrsUnit::apply(i128{a[1]} * b[2] - i128{a[2]} * b[1], st, sticky::SatAhrs),
+          site::AhrsUnit::apply(i128{a[2]} * b[0] - i128{a[0]} * b[2], st, sticky::SatAhrs),
+          site::AhrsUnit::apply(i128{a[0]} * b[1] - i128{a[1]} * b[0], st, sticky::SatAhrs)};
 }
 
 /// a . b of two Unit vectors, exact in F60.
@@ -94,7 +94,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   }
   // 2. Start-up ramp of gain * dt.
   if (initialising_) {
-    gain_ = cast<fmts::GainDt, kUF>(i128{gain_} - s.gain_step, st, sticky::SatAhrs);
+    gain_ = site::AhrsGain::apply(gain_ - s.gain_step, st, sticky::SatAhrs);
     if (gain_ < s.gain || s.gain == 0) {
       gain_ = s.gain;
       initialising_ = false;
@@ -105,9 +105,9 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   const i128 w = q_[0], x = q_[1], y = q_[2], z = q_[3];
   const i128 half = i128{1} << (kPF - 1);
   // 3. Half gravity in the sensor frame: third row of R(q) / 2.
-  const V3 hg = {cast<fmts::Unit, kPF>(x * z - w * y, st, sticky::SatAhrs),
-                 cast<fmts::Unit, kPF>(y * z + w * x, st, sticky::SatAhrs),
-                 cast<fmts::Unit, kPF>(w * w - half + z * z, st, sticky::SatAhrs)};
+  const V3 hg = {site::AhrsUnit::apply(x * z - w * y, st, sticky::SatAhrs),
+                 site::AhrsUnit::apply(y * z + w * x, st, sticky::SatAhrs),
+                 site::AhrsUnit::apply(w * w - half + z * z, st, sticky::SatAhrs)};
   std::uint32_t fl = 0;
   // 4. Accelerometer feedback.
   V3 fb_acc{};
@@ -126,13 +126,12 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   V3 fb_mag{};
   fl |= live::MagIgnored;
   if (!is_zero(mag)) {
-    const V3 hm = {cast<fmts::Unit, kPF>(x * y + w * z, st, sticky::SatAhrs),
-                   cast<fmts::Unit, kPF>(w * w - half + y * y, st, sticky::SatAhrs),
-                   cast<fmts::Unit, kPF>(y * z - w * x, st, sticky::SatAhrs)};
-    constexpr int kGmF = kUF + fmts::MagCal::F;
-    const V3 gm = {cast<fmts::CrossGM, kGmF>(i128{hg[1]} * mag[2] - i128{hg[2]} * mag[1], st, sticky::SatAhrs),
-                   cast<fmts::CrossGM, kGmF>(i128{hg[2]} * mag[0] - i128{hg[0]} * mag[2], st, sticky::SatAhrs),
-                   cast<fmts::CrossGM, kGmF>(i128{hg[0]} * mag[1] - i128{hg[1]} * mag[0], st, sticky::SatAhrs)};
+    const V3 hm = {site::AhrsUnit::apply(x * y + w * z, st, sticky::SatAhrs),
+                   site::AhrsUnit::apply(w * w - half + y * y, st, sticky::SatAhrs),
+                   site::AhrsUnit::apply(y * z - w * x, st, sticky::SatAhrs)};
+    const V3 gm = {site::AhrsCrossGM::apply(i128{hg[1]} * mag[2] - i128{hg[2]} * mag[1], st, sticky::SatAhrs),
+                   site::AhrsCrossGM::apply(i128{hg[2]} * mag[0] - i128{hg[0]} * mag[2], st, sticky::SatAhrs),
+                   site::AhrsCrossGM::apply(i128{hg[0]} * mag[1] - i128{hg[1]} * mag[0], st, sticky::SatAhrs)};
     const auto west = normalize<3>(gm);
     if (west.zero) {
       st |= sticky::ZeroNorm;  // magnetometer parallel to gravity: no west, magnetometer ignored
@@ -154,7 +153,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   for (int i = 0; i < 3; ++i) {
     const i128 sum = i128{gyro[i]} * s.gyro_scale * (i128{1} << (kPF - kGyroF)) +
                      (i128{fb_acc[i]} + fb_mag[i]) * gain_;
-    th[i] = cast<fmts::HalfAngle, kPF>(sum, st, sticky::SatAhrs);
+    th[i] = site::AhrsHalfAngle::apply(sum, st, sticky::SatAhrs);
   }
   // 7. q <- q + q (x) (0, theta), exact in F61, cast to Quat; then normalize.
   constexpr int kDqF = kQF + fmts::HalfAngle::F;  // 61
@@ -163,7 +162,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
                                   w * tz + x * ty - y * tx};
   std::array<std::int64_t, 4> qu{};
   for (int i = 0; i < 4; ++i) {
-    qu[i] = cast<fmts::Quat, kDqF>(i128{q_[i]} * (i128{1} << (kDqF - kQF)) + dq[i], st, sticky::SatAhrs);
+    qu[i] = site::AhrsQuat::apply(i128{q_[i]} * (i128{1} << (kDqF - kQF)) + dq[i], st, sticky::SatAhrs);
   }
   const auto nq = normalize<4>(qu);
   if (nq.zero) {

@@ -1,7 +1,7 @@
 // Calibration; operation sequence: docs/model.md, "calib".
 #include "model/datapath/calib.hpp"
 
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -23,16 +23,16 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
   CalibOut out;
   for (int i = 0; i < 3; ++i) {
     // raw - offset is exact in ImuCal (one more integer bit than either operand): never clips.
-    out.acc[i] = cast<fmts::ImuCal, kOffF>(i128{acc[i]} * (i128{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
-    out.gyro[i] = cast<fmts::ImuCal, kOffF>(i128{gyro[i]} * (i128{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
+    out.acc[i] = site::CalibImu::apply(acc[i] * (std::int64_t{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
+    out.gyro[i] = site::CalibImu::apply(gyro[i] * (std::int64_t{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
   }
   constexpr int kSF = fmts::MagScale::F;
   constexpr int kBShift = kSF - fmts::MagOffset::F;
   static_assert(kBShift >= 0);
   for (int i = 0; i < 3; ++i) {
-    i128 sum = i128{s.mag_b[i]} * (i128{1} << kBShift);
-    for (int j = 0; j < 3; ++j) sum += i128{s.mag_s[3 * i + j]} * mag[j];
-    out.mag[i] = cast<fmts::MagCal, kSF>(sum, status, sticky::SatCalib);  // eq 3.3
+    std::int64_t sum = s.mag_b[i] * (std::int64_t{1} << kBShift);  // 42 bits at most (site::CalibMag)
+    for (int j = 0; j < 3; ++j) sum += s.mag_s[3 * i + j] * mag[j];
+    out.mag[i] = site::CalibMag::apply(sum, status, sticky::SatCalib);  // eq 3.3
   }
   return out;
 }

@@ -1,7 +1,7 @@
 // Flow accumulation; operation sequence: docs/model.md, "flow_accum".
 #include "model/datapath/flow_accum.hpp"
 
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -20,15 +20,13 @@ FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSe
   }
   if (out.n_contact > 0) {
     // D_mx = (sum * (1/n)) * dx_coef: the mean in CountMean (never clips: |mean| <= 128), then metres.
-    const std::int64_t mean =
-        cast<fmts::CountMean, fmts::Recip::F>(i128{sum} * kRecip[out.n_contact], status, sticky::SatFlow);
-    out.d_mx = cast<fmts::Dmx, fmts::CountMean::F + fmts::DxCoef::F>(i128{mean} * s.dx_coef, status,
-                                                                       sticky::SatFlow);
+    const std::int64_t mean = site::FlowMean::apply(sum * kRecip[out.n_contact], status, sticky::SatFlow);
+    out.d_mx = site::FlowDmx::apply(mean * s.dx_coef, status, sticky::SatFlow);
   }
   const std::int64_t mag = out.d_mx < 0 ? -out.d_mx : out.d_mx;
   constexpr int kAlign = fmts::Dmx::F - fmts::Dist::F;  // Dmx has the finer LSB
   static_assert(kAlign >= 0);
-  dist_ = cast<fmts::Dist, fmts::Dmx::F>(i128{dist_} * (i128{1} << kAlign) + mag, status, sticky::SatFlow);
+  dist_ = site::FlowDist::apply(dist_ * (std::int64_t{1} << kAlign) + mag, status, sticky::SatFlow);
   out.dist = dist_;
   return out;
 }

@@ -2,7 +2,7 @@
 #include "model/datapath/fusion.hpp"
 
 #include "model/datapath/normalize.hpp"
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -44,15 +44,13 @@ FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>
   const std::array<std::int64_t, 3>& dir = s.dir_source == 0 ? heading : (have_dir_ ? dir_ : zero);
   std::array<std::int64_t, 3> pred{};
   for (int i = 0; i < 3; ++i) {
-    const std::int64_t d =
-        cast<fmts::Pos, fmts::Dmx::F + fmts::Unit::F>(i128{d_mx} * dir[i], status, sticky::SatFusion);
-    pred[i] = cast<fmts::Pos, kPosF>(i128{pos_[i]} + d, status, sticky::SatFusion);  // P_prev + D (eq 3.6)
+    const std::int64_t d = site::FusionStep::apply(d_mx * dir[i], status, sticky::SatFusion);
+    pred[i] = site::FusionPred::apply(pos_[i] + d, status, sticky::SatFusion);  // P_prev + D (eq 3.6)
   }
   // 3. alpha = min(alpha_min + slope * |D_mx|, alpha_max).
   const std::int64_t mag = d_mx < 0 ? -d_mx : d_mx;
-  const std::int64_t ramp =
-      cast<fmts::Alpha, fmts::AlphaSlope::F + fmts::Dmx::F>(i128{s.alpha_slope} * mag, status, sticky::SatFusion);
-  std::int64_t alpha = cast<fmts::Alpha, fmts::Alpha::F>(i128{s.alpha_min} + ramp, status, sticky::SatFusion);
+  const std::int64_t ramp = site::FusionRamp::apply(i128{s.alpha_slope} * mag, status, sticky::SatFusion);
+  std::int64_t alpha = site::FusionAlpha::apply(s.alpha_min + ramp, status, sticky::SatFusion);
   if (alpha > s.alpha_max) alpha = s.alpha_max;
   // 4. The first valid fix (modes 1, 2) is the position; mode 1 then fuses: P = pred + alpha*(P_mag - pred).
   const bool take_first = s.fuse_mode != 0 && fix && !have_fix_;
@@ -64,11 +62,11 @@ FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>
     out.fix_used = true;
   } else if (fuse) {
     for (int i = 0; i < 3; ++i) {
-      const i128 p_mag = i128{in.fix_pos[i]} * (i128{1} << kFixShift);
-      const std::int64_t innov = cast<fmts::Innov, kPosF>(p_mag - pred[i], status, sticky::SatFusion);
+      const std::int64_t p_mag = in.fix_pos[i] * (std::int64_t{1} << kFixShift);
+      const std::int64_t innov = site::FusionInnov::apply(p_mag - pred[i], status, sticky::SatFusion);
       constexpr int kProdF = fmts::Alpha::F + fmts::Innov::F;
       const i128 sum = i128{pred[i]} * (i128{1} << (kProdF - kPosF)) + i128{alpha} * innov;
-      pos_[i] = cast<fmts::Pos, kProdF>(sum, status, sticky::SatFusion);
+      pos_[i] = site::FusionFuse::apply(sum, status, sticky::SatFusion);
     }
     out.alpha = alpha;
     out.fix_used = true;

@@ -1,7 +1,7 @@
 // Heading from the quaternion; operation sequence: docs/model.md, "heading".
 #include "model/datapath/heading.hpp"
 
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -12,6 +12,7 @@ std::array<std::int64_t, 3> HeadingBlock::step(const std::array<std::int64_t, 4>
   // exactly and the heading inherits the quaternion's norm bound. Products are exact in F60; an
   // off-diagonal 2*(...) is the same integer read as F59.
   constexpr int kF = 2 * fmts::Quat::F;
+  static_assert(site::HeadingDiag::from_lo == kF && site::HeadingOff::from_lo == kF - 1);
   const i128 ww = w * w, xx = x * x, yy = y * y, zz = z * z;
   std::array<i128, 3> c{};
   int diag = 0;
@@ -31,8 +32,8 @@ std::array<std::int64_t, 3> HeadingBlock::step(const std::array<std::int64_t, 4>
   }
   std::array<std::int64_t, 3> h{};
   for (int i = 0; i < 3; ++i) {
-    h[i] = i == diag ? cast<fmts::Heading, kF>(c[i], status, sticky::SatHeading)
-                     : cast<fmts::Heading, kF - 1>(c[i], status, sticky::SatHeading);
+    h[i] = i == diag ? site::HeadingDiag::apply(c[i], status, sticky::SatHeading)
+                     : site::HeadingOff::apply(c[i], status, sticky::SatHeading);
   }
   return h;
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Bit-level inverse square root and vector normalization (DESIGN §6 "nonlinear operations").
+// Bit-level inverse square root and vector normalization (docs/model.md, "Nonlinear step").
 // Algorithm (docs/model.md, "Normalization"): argument scaled by an even power of two into [1/4, 1)
 // (IsqrtMant, 26 bits, rounded half up, saturated below 1), 24-entry seed table on its top 5 bits, three Newton steps
 // y <- y * (3 - m*y^2) / 2 in IsqrtY with half-up rounding after every product.

@@ -16,8 +16,9 @@ std::int64_t bound_raw(double bound, const FormatInfo& f, bool upper) {
   if (bound <= -1e29) return f.min_raw();
   const double scaled = std::ldexp(bound, f.f());
   const double r = upper ? std::floor(scaled) : std::ceil(scaled);
-  bool clipped = false;
-  return saturate(static_cast<i128>(r), f, clipped);
+  // r is an integer: the fx conversion in raw units (F = 0) only saturates it to the format.
+  const fx::Format raw_units{f.w, f.w, f.is_signed, fx::TRN, f.ovf == Ovf::SAT_SYM ? Ovf::SAT_SYM : Ovf::SAT};
+  return fx::from_double_raw<std::int64_t>(r, raw_units).raw;
 }
 }  // namespace
 

@@ -1,73 +1,68 @@
 #pragma once
 // The one quantization primitive of the datapath: re-quantize an exact integer intermediate to a named
-// format with that format's rounding and overflow, and report clipping (DESIGN §6). Products and sums
-// are exact (int64 / int128) until cast, as in sc_fixed. Also the float<->raw conversions used only at
-// the chip boundary (registers, host fix, reports).
+// format with that format's rounding and overflow, and report clipping (docs/model.md, "Arithmetic
+// rules"). Products and sums are exact (int64 / int128) until cast, as in sc_fixed. The rounding and the
+// saturation are fx::cast_raw's (model/fx/quantize.hpp, docs/fx.md), the implementation proven equal to
+// SystemC's sc_fixed; this header only binds the model's formats and sticky status bits to it. Also the
+// float <-> raw conversions used only at the chip boundary (registers, host fix, reports).
 #include "model/formats/formats.hpp"
+#include "model/fx/convert.hpp"
+#include "model/fx/quantize.hpp"
+#include "model/fx/wide.hpp"
 
+#include <cassert>
 #include <cmath>
+#include <concepts>
 #include <cstdint>
+#include <type_traits>
 
 namespace wf::model {
 
 /// Exact signed intermediate, wide enough for every product-sum of the datapath (RTL: <= 72 bits).
-__extension__ typedef __int128 i128;
-/// Exact unsigned intermediate (sums of squares).
-__extension__ typedef unsigned __int128 u128;
+using fx::i128;
+/// Exact unsigned intermediate.
+using fx::u128;
 
-/// Shifts `v` right by `s` > 0 bits with quantization `q` (TRN floors, RND half up, RND_CONV half even).
-constexpr i128 shift_round(i128 v, int s, Quant q) {
-  if (s <= 0) return v * (i128{1} << -s);
-  const i128 floor = v >> s;  // arithmetic shift: floor division by 2^s
-  if (q == Quant::TRN) return floor;
-  const i128 rem = v - floor * (i128{1} << s);  // 0 <= rem < 2^s
-  const i128 half = i128{1} << (s - 1);
-  if (rem > half) return floor + 1;
-  if (rem < half) return floor;
-  if (q == Quant::RND) return floor + 1;
-  return (floor & 1) != 0 ? floor + 1 : floor;  // RND_CONV: ties to even
-}
+/// Default bound on a cast's exact source, in bits: |v| < 2^(kExactBits - 1). Every intermediate of the
+/// datapath has at most 73 (its cast table, model/datapath/cast_sites.def); 126 leaves fx::cast_raw the
+/// headroom of its add-and-shift rounding in 128 bits.
+inline constexpr int kExactBits = 126;
 
-/// Clips `v` to format `f`'s range; sets `clipped` when it had to.
-constexpr std::int64_t saturate(i128 v, const FormatInfo& f, bool& clipped) {
-  const i128 hi = f.max_raw();
-  const i128 lo = f.min_raw();
-  if (v > hi) {
-    clipped = true;
-    return f.max_raw();
+/// Integer type that holds a source of `Bits` bits exactly: int64 up to 64 bits, else int128.
+template <int Bits>
+using exact_t = std::conditional_t<(Bits <= 64), std::int64_t, i128>;
+
+/// Casts exact value `v` (with `From` fraction bits, |v| < 2^(SrcBits-1)) to format `Fmt`: round per
+/// Fmt's quantization, then saturate per its overflow mode (fx::cast_raw); a clip ORs `bit` into the
+/// sticky `status`. V is int64 or int128; `from` overrides From when the source scale is data-dependent.
+template <class Fmt, int From, int SrcBits = kExactBits, class V>
+  requires(std::same_as<V, std::int64_t> || std::same_as<V, i128>)
+constexpr std::int64_t cast(V v, std::uint32_t& status, std::uint32_t bit, int from = From) {
+  static_assert(SrcBits >= 1 && SrcBits <= kExactBits, "cast: source bound out of range");
+  constexpr int kVBits = static_cast<int>(sizeof(V) * 8);
+  constexpr int kBound = SrcBits < kVBits ? SrcBits : kVBits;  // an int64 source is bounded by its type
+  if constexpr (kBound < kVBits) {
+    assert(v < (V{1} << (kBound - 1)) && v >= -(V{1} << (kBound - 1)));
   }
-  if (v < lo) {
-    clipped = true;
-    return f.min_raw();
-  }
-  return static_cast<std::int64_t>(v);
-}
-
-/// Casts exact value `v` (with `From` fraction bits) to format `Fmt`: round per Fmt's quantization, then
-/// saturate; a clip ORs `bit` into the sticky `status`.
-template <class Fmt, int From>
-constexpr std::int64_t cast(i128 v, std::uint32_t& status, std::uint32_t bit) {
-  bool clipped = false;
-  const std::int64_t r = saturate(shift_round(v, From - Fmt::F, Fmt::info.quant), Fmt::info, clipped);
-  if (clipped) status |= bit;
-  return r;
+  const auto out = fx::cast_raw<V>(v, from, Fmt::info.fx(), kBound);
+  status |= out.flags.overflowed ? bit : 0U;
+  return static_cast<std::int64_t>(out.raw);
 }
 
 /// True when raw value `v` lies in format `f`'s range.
 constexpr bool fits(i128 v, const FormatInfo& f) { return v >= f.min_raw() && v <= f.max_raw(); }
 
-/// Boundary conversion real -> raw: round to nearest (half away from zero) and saturate to `f`.
+/// Boundary conversion real -> raw: the exact double, rounded to nearest (ties away from zero, fx RND_INF)
+/// and saturated to `f` (fx::from_double_raw); NaN counts as beyond the maximum. Sets `clipped` on a clip.
 inline std::int64_t to_raw(double x, const FormatInfo& f, bool& clipped) {
-  const double scaled = std::ldexp(x, f.f());
-  if (!(scaled < 9.2e18)) {  // also catches NaN
+  if (std::isnan(x)) {
     clipped = true;
     return f.max_raw();
   }
-  if (scaled < -9.2e18) {
-    clipped = true;
-    return f.min_raw();
-  }
-  return saturate(static_cast<i128>(std::llround(scaled)), f, clipped);
+  const fx::Format nearest{f.w, f.i, f.is_signed, fx::RND_INF, f.ovf == Ovf::SAT_SYM ? Ovf::SAT_SYM : Ovf::SAT};
+  const auto out = fx::from_double_raw<std::int64_t>(x, nearest);
+  clipped = clipped || out.flags.overflowed;
+  return out.raw;
 }
 
 /// Boundary conversion raw -> real (reports only; never inside the datapath).

@@ -1,14 +1,18 @@
 #pragma once
 // Every fixed-point format, register and status bit of the capsule datapath, generated from the single
-// definitions in formats.def, registers.def and status.def (DESIGN §6). Standard library only.
+// definitions in formats.def, registers.def and status.def (docs/model.md). The quantization and overflow
+// modes are fx's (model/fx/modes.hpp): one enum, one set of numeric codes for the model, fx and the RTL.
+#include "model/fx/format.hpp"
+#include "model/fx/modes.hpp"
+
 #include <cstdint>
 
 namespace wf::model {
 
-/// Quantization mode of a cast (SystemC names): TRN floors, RND rounds half up, RND_CONV half to even.
-enum class Quant : std::uint8_t { TRN, RND, RND_CONV };
-/// Overflow mode of a cast (SystemC names). SAT clips to [min, max]; SAT_SYM to [-max, max].
-enum class Ovf : std::uint8_t { SAT, SAT_SYM, WRAP };
+/// Quantization mode of a cast (SystemC names and fx's numeric codes).
+using Quant = fx::Quant;
+/// Overflow mode of a cast (SystemC names and fx's numeric codes). SAT clips to [min, max]; SAT_SYM to [-max, max].
+using Ovf = fx::Ovf;
 
 /// One fixed-point format, sc_fixed<W, I, Q, O> (or sc_ufixed when not signed).
 struct FormatInfo {
@@ -31,6 +35,8 @@ struct FormatInfo {
     if (!is_signed) return 0;
     return ovf == Ovf::SAT_SYM ? -max_raw() : -(std::int64_t{1} << (w - 1));
   }
+  /// The same format as fx's runtime value, for fx::cast_raw.
+  constexpr fx::Format fx() const { return fx::Format{w, i, is_signed, quant, ovf}; }
 };
 
 /// One type per format, carrying its FormatInfo at compile time: fmts::Quat::info, fmts::Quat::F ...

@@ -1,5 +1,6 @@
-// SystemVerilog package text. Names: formats <Name>W/I/F/Signed and <snake>_t, registers
-// RegAddr<Name>/RegReset<Name>/RegLo<Name>/RegHi<Name>, status Sticky<Name>/Live<Name>, record Field*.
+// SystemVerilog package text. Names: mode codes Quant<Mode>/Ovf<Mode>, formats <Name>W/I/F/Signed/Quant/Ovf
+// and <snake>_t, registers RegAddr<Name>/RegReset<Name>/RegLo<Name>/RegHi<Name>, status
+// Sticky<Name>/Live<Name>, record Field*.
 #include "model/formats/sv_package.hpp"
 
 #include "model/datapath/flow_accum.hpp"
@@ -11,6 +12,7 @@
 
 #include <cctype>
 #include <cstdint>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -49,21 +51,16 @@ std::string literal(std::int64_t raw, int w) {
   return os.str();
 }
 
-const char* quant_name(Quant q) {
-  switch (q) {
-    case Quant::TRN: return "TRN";
-    case Quant::RND: return "RND";
-    default: return "RND_CONV";
-  }
+/// SV name of a mode code: prefix + CamelCase of the SystemC name, e.g. QuantRndConv, OvfSatSym.
+template <class Mode>
+std::string mode_sv_name(const char* prefix, Mode m) {
+  std::string lower;
+  for (const char ch : fx::name(m)) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return prefix + camel(lower.c_str());
 }
 
-const char* ovf_name(Ovf o) {
-  switch (o) {
-    case Ovf::SAT: return "SAT";
-    case Ovf::SAT_SYM: return "SAT_SYM";
-    default: return "WRAP";
-  }
-}
+std::string quant_sv(Quant q) { return mode_sv_name("Quant", q); }
+std::string ovf_sv(Ovf o) { return mode_sv_name("Ovf", o); }
 
 }  // namespace
 
@@ -74,14 +71,25 @@ std::string sv_package_text() {
         "// A package exports every name, so Verilator UNUSEDPARAM is waived for this file (rtl/lint.vlt).\n"
         "// Formats follow sc_fixed<W, I>: raw integer, real value = raw * 2^-F, F = W - I.\n"
         "package wf_formats_pkg;\n\n"
-        "  // ---- fixed-point formats -------------------------------------------------------------\n";
+        "  // ---- quantization and overflow mode codes (model/fx/modes.hpp; decoded by wf_fx_resize) ----\n";
+  for (const Quant q : fx::all_quant) {
+    os << "  localparam int " << quant_sv(q) << " = " << static_cast<int>(q) << ";  // SC_" << fx::name(q) << "\n";
+  }
+  os << "  localparam int QuantCount = " << std::size(fx::all_quant) << ";  // codes 0 .. QuantCount-1\n";
+  for (const Ovf o : fx::all_ovf) {
+    os << "  localparam int " << ovf_sv(o) << " = " << static_cast<int>(o) << ";  // SC_" << fx::name(o) << "\n";
+  }
+  os << "  localparam int OvfCount = " << std::size(fx::all_ovf) << ";  // codes 0 .. OvfCount-1\n";
+  os << "\n  // ---- fixed-point formats -------------------------------------------------------------\n";
   for (const FormatInfo& f : kFormats) {
     os << "  // " << f.name << ": " << f.what << " [" << f.unit << "], " << (f.is_signed ? "signed" : "unsigned")
-       << ", " << quant_name(f.quant) << ", " << ovf_name(f.ovf) << "\n";
+       << ", " << fx::name(f.quant) << ", " << fx::name(f.ovf) << "\n";
     os << "  localparam int " << f.name << "W = " << f.w << ";\n";
     os << "  localparam int " << f.name << "I = " << f.i << ";\n";
     os << "  localparam int " << f.name << "F = " << f.f() << ";\n";
     os << "  localparam bit " << f.name << "Signed = 1'b" << (f.is_signed ? 1 : 0) << ";\n";
+    os << "  localparam int " << f.name << "Quant = " << quant_sv(f.quant) << ";\n";
+    os << "  localparam int " << f.name << "Ovf = " << ovf_sv(f.ovf) << ";\n";
     os << "  typedef logic " << (f.is_signed ? "signed " : "") << "[" << f.w - 1 << ":0] " << snake(f.name)
        << "_t;\n";
     os << "  localparam logic [" << f.w - 1 << ":0] " << f.name << "Max = " << literal(f.max_raw(), f.w) << ";\n";

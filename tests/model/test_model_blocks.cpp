@@ -16,6 +16,9 @@ namespace {
 
 double real(std::int64_t raw, const FormatInfo& f) { return to_real(raw, f); }
 
+/// Independent reference of RND (half up) on a right shift by s > 0: floor((v + 2^(s-1)) / 2^s).
+i128 half_up(i128 v, int s) { return (v + (i128{1} << (s - 1))) >> s; }
+
 std::array<CameraIn, kCameras> cams(std::int64_t dx, std::int64_t squal = 100) {
   std::array<CameraIn, kCameras> c{};
   for (auto& x : c) x = {dx, 0, squal};
@@ -87,7 +90,7 @@ TEST(ModelFlow, DistanceSaturatesAndFlagsExactlyWhenFull) {
   std::int64_t prev = 0;
   for (int k = 0; k < 400000; ++k) {
     const FlowOut o = f.step(cams(-128), s, st);
-    const i128 exact = shift_round(i128{prev} * 4 - o.d_mx, 2, Quant::RND);
+    const i128 exact = half_up(i128{prev} * 4 - o.d_mx, 2);
     const bool clips = exact > fmts::Dist::info.max_raw();
     ASSERT_EQ(st != 0, clips) << k;
     if (clips) {
@@ -115,7 +118,7 @@ TEST(ModelCalib, MagnetometerFlagSetExactlyWhenClipping) {
     for (int i = 0; i < 3; ++i) {
       i128 sum = 0;
       for (int j = 0; j < 3; ++j) sum += i128{s.mag_s[3 * i + j]} * m[j];
-      const i128 r = shift_round(sum, fmts::MagScale::F - fmts::MagCal::F, Quant::RND);
+      const i128 r = half_up(sum, fmts::MagScale::F - fmts::MagCal::F);
       if (!fits(r, fmts::MagCal::info)) clip = true;
       else ASSERT_EQ(o.mag[i], static_cast<std::int64_t>(r));
     }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -13,17 +14,22 @@
 namespace wf::model {
 namespace {
 
-TEST(ModelFormats, ShiftRoundModes) {
-  // -2.5, -1.5, 1.5, 2.5 in F1 shifted to integers
-  EXPECT_EQ(shift_round(-5, 1, Quant::TRN), -3);
-  EXPECT_EQ(shift_round(-5, 1, Quant::RND), -2);
-  EXPECT_EQ(shift_round(-5, 1, Quant::RND_CONV), -2);
-  EXPECT_EQ(shift_round(-3, 1, Quant::RND_CONV), -2);
-  EXPECT_EQ(shift_round(3, 1, Quant::RND), 2);
-  EXPECT_EQ(shift_round(5, 1, Quant::RND_CONV), 2);
-  EXPECT_EQ(shift_round(7, 2, Quant::RND), 2);   // 1.75
-  EXPECT_EQ(shift_round(-7, 2, Quant::RND), -2);
-  EXPECT_EQ(shift_round(3, -2, Quant::RND), 12);  // widening is exact
+/// Independent reference of RND (half up) on a right shift by s > 0: floor((v + 2^(s-1)) / 2^s).
+i128 half_up(i128 v, int s) { return (v + (i128{1} << (s - 1))) >> s; }
+
+TEST(ModelFormats, CastRoundsWithTheTargetsMode) {
+  // Unit is RND: -2.5, -1.5, 1.5, 2.5 LSB (F31 sources) round half up; widening is exact.
+  std::uint32_t st = 0;
+  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{-5}, st, 1u)), -2);
+  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{-3}, st, 1u)), -1);
+  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{3}, st, 1u)), 2);
+  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{5}, st, 1u)), 3);
+  EXPECT_EQ((cast<fmts::Unit, 32>(std::int64_t{-7}, st, 1u)), -2);  // -1.75
+  EXPECT_EQ((cast<fmts::Unit, 28>(std::int64_t{3}, st, 1u)), 12);
+  // CountSum is TRN: floor.
+  EXPECT_EQ((cast<fmts::CountSum, 1>(std::int64_t{-5}, st, 1u)), -3);
+  EXPECT_EQ((cast<fmts::CountSum, 1>(std::int64_t{5}, st, 1u)), 2);
+  EXPECT_EQ(st, 0u);
 }
 
 TEST(ModelFormats, SaturationFlagExactlyWhenClipping) {
@@ -33,12 +39,36 @@ TEST(ModelFormats, SaturationFlagExactlyWhenClipping) {
     const i128 v = d(rng);  // F38 value, cast to Unit (F30, +-2)
     std::uint32_t st = 0;
     const std::int64_t r = cast<fmts::Unit, 38>(v, st, 1u);
-    const i128 rounded = shift_round(v, 8, Quant::RND);
+    const i128 rounded = half_up(v, 8);
     const bool clips = !fits(rounded, fmts::Unit::info);
     ASSERT_EQ(st != 0, clips) << static_cast<long long>(v);
     if (!clips) ASSERT_EQ(r, static_cast<std::int64_t>(rounded));
     else ASSERT_EQ(r, rounded > 0 ? fmts::Unit::info.max_raw() : fmts::Unit::info.min_raw());
   }
+}
+
+TEST(ModelFormats, StatusIsStickyAcrossCasts) {
+  std::uint32_t st = 4u;
+  EXPECT_EQ((cast<fmts::Unit, 30>(std::int64_t{1} << 40, st, 1u)), fmts::Unit::info.max_raw());
+  EXPECT_EQ(st, 5u);
+  EXPECT_EQ((cast<fmts::Unit, 30>(std::int64_t{1}, st, 2u)), 1);  // no clip: the bit stays clear
+  EXPECT_EQ(st, 5u);
+}
+
+TEST(ModelFormats, ToRawRoundsToNearestAwayFromZeroAndSaturates) {
+  bool clipped = false;
+  EXPECT_EQ(to_raw(2.5, fmts::ImuRaw::info, clipped), 3);
+  EXPECT_EQ(to_raw(-2.5, fmts::ImuRaw::info, clipped), -3);
+  EXPECT_EQ(to_raw(-2.4, fmts::ImuRaw::info, clipped), -2);
+  EXPECT_FALSE(clipped);
+  EXPECT_EQ(to_raw(1e30, fmts::ImuRaw::info, clipped), fmts::ImuRaw::info.max_raw());
+  EXPECT_TRUE(clipped);
+  clipped = false;
+  EXPECT_EQ(to_raw(-0.5, fmts::Squal::info, clipped), 0);  // -1 clips to the unsigned minimum
+  EXPECT_TRUE(clipped);
+  clipped = false;
+  EXPECT_EQ(to_raw(std::nan(""), fmts::Unit::info, clipped), fmts::Unit::info.max_raw());
+  EXPECT_TRUE(clipped);
 }
 
 TEST(ModelFormats, RegistersResetInsideTheirLegalRange) {
