@@ -16,24 +16,24 @@ module wf_ahrs #(
   parameter int MagF        = 14,
   parameter int UnitW       = 32,
   parameter int UnitF       = 30,
-  parameter int UnitQuant   = 1,
-  parameter int UnitOvf     = 1,
+  parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
+  parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
   parameter int GmW         = 32,   // CrossGM
   parameter int GmF         = 14,
-  parameter int GmQuant     = 1,
-  parameter int GmOvf       = 1,
+  parameter int GmQuant     = wf_formats_pkg::CrossGMQuant,
+  parameter int GmOvf       = wf_formats_pkg::CrossGMOvf,
   parameter int ThW         = 32,   // HalfAngle
   parameter int ThF         = 31,
-  parameter int ThQuant     = 1,
-  parameter int ThOvf       = 1,
+  parameter int ThQuant     = wf_formats_pkg::HalfAngleQuant,
+  parameter int ThOvf       = wf_formats_pkg::HalfAngleOvf,
   parameter int QuatW       = 32,
   parameter int QuatF       = 30,
-  parameter int QuatQuant   = 1,
-  parameter int QuatOvf     = 1,
+  parameter int QuatQuant   = wf_formats_pkg::QuatQuant,
+  parameter int QuatOvf     = wf_formats_pkg::QuatOvf,
   parameter int GainW       = 32,   // GainDt
   parameter int GainF       = 30,
-  parameter int GainQuant   = 1,
-  parameter int GainOvf     = 1,
+  parameter int GainQuant   = wf_formats_pkg::GainDtQuant,
+  parameter int GainOvf     = wf_formats_pkg::GainDtOvf,
   parameter int ThrW        = 32,   // Threshold
   parameter int ThrF        = 30,
   parameter int GScaleW     = 32,   // GyroScale
@@ -49,7 +49,8 @@ module wf_ahrs #(
   parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,
   parameter int YW          = 32,
   parameter int YF          = 29,
-  parameter int YQuant      = 1,
+  parameter int YQuant      = wf_formats_pkg::IsqrtYQuant,
+  parameter int YOvf        = wf_formats_pkg::IsqrtYOvf,
   parameter int NewtonSteps = 3,
   parameter int MulW        = 34
 ) (
@@ -323,8 +324,8 @@ module wf_ahrs #(
   end
   wf_normalize #(
     .N(4), .VW(32), .MantW(MantW), .SeedBits(SeedBits), .SeedW(SeedW), .SeedF(SeedF),
-    .SeedFirst(SeedFirst), .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW), .YF(YF), .YQuant(YQuant), .UnitW(UnitW), .UnitF(UnitF),
-    .UnitQuant(UnitQuant), .NewtonSteps(NewtonSteps), .MulW(MulW)
+    .SeedFirst(SeedFirst), .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW), .YF(YF), .YQuant(YQuant), .YOvf(YOvf), .UnitW(UnitW), .UnitF(UnitF),
+    .UnitQuant(UnitQuant), .UnitOvf(UnitOvf), .NewtonSteps(NewtonSteps), .MulW(MulW)
   ) u_norm (
     .clk_i, .rst_ni,
     .start_i (norm_start),

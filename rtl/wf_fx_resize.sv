@@ -1,18 +1,19 @@
-// wf_fx_resize: the one fixed-point cast of the datapath (DESIGN §6). Converts a two's-complement value
-// with InF fraction bits and InW total bits into OutW bits with OutF fraction bits, with sc_fixed's
-// quantization (Quant) and overflow (Ovf) semantics. Combinational; ovf_o is high exactly when the value
-// did not fit and was saturated (or wrapped, for Ovf = OvfWrap).
+// wf_fx_resize: the one fixed-point cast of the datapath (docs/rtl.md, docs/fx.md). Converts a
+// two's-complement value with InF fraction bits and InW total bits into OutW bits with OutF fraction bits,
+// with sc_fixed's quantization (Quant) and overflow (Ovf) semantics. Combinational; ovf_o is high exactly
+// when the value did not fit and was saturated, zeroed or wrapped.
 //
-// Quant codes: 0 TRN (floor), 1 RND (half toward +inf), 2 RND_CONV (half to even), 3 TRN_ZERO,
-//              4 RND_ZERO (half toward 0), 5 RND_MIN_INF (half toward -inf), 6 RND_INF (half away from 0).
-// Ovf codes:   0 WRAP, 1 SAT, 2 SAT_SYM (range +-max, the most negative code also clips).
+// Mode codes are wf_formats_pkg's (generated from model/fx/modes.hpp, the model's own enum):
+//   Quant: QuantTrn (floor), QuantRnd (half toward +inf), QuantRndConv (half to even), QuantTrnZero,
+//          QuantRndZero (half toward 0), QuantRndMinInf (half toward -inf), QuantRndInf (half away from 0).
+//   Ovf:   OvfWrap, OvfSat, OvfSatSym (range +-max, the most negative code also clips), OvfSatZero (0).
 module wf_fx_resize #(
   parameter int InW   = 32,
   parameter int InF   = 16,
   parameter int OutW  = 16,
   parameter int OutF  = 8,
-  parameter int Quant = 0,
-  parameter int Ovf   = 1
+  parameter int Quant = wf_formats_pkg::QuantTrn,
+  parameter int Ovf   = wf_formats_pkg::OvfSat
 ) (
   input  logic signed [InW-1:0]  in_i,
   output logic signed [OutW-1:0] out_o,
@@ -47,13 +48,13 @@ module wf_fx_resize #(
     assign rem_eq = (rem == half);
 
     // One rounding decision per quantization mode; Quant is a parameter, so this folds to one term.
-    assign round_up = (Quant == 1) ? (rem_gt | rem_eq) :
-                      (Quant == 2) ? (rem_gt | (rem_eq & aligned[0])) :
-                      (Quant == 3) ? (neg & rem_nz) :
-                      (Quant == 4) ? (rem_gt | (rem_eq & neg)) :
-                      (Quant == 5) ? rem_gt :
-                      (Quant == 6) ? (rem_gt | (rem_eq & ~neg)) :
-                      1'b0;
+    assign round_up = (Quant == wf_formats_pkg::QuantRnd)       ? (rem_gt | rem_eq) :
+                      (Quant == wf_formats_pkg::QuantRndConv)   ? (rem_gt | (rem_eq & aligned[0])) :
+                      (Quant == wf_formats_pkg::QuantTrnZero)   ? (neg & rem_nz) :
+                      (Quant == wf_formats_pkg::QuantRndZero)   ? (rem_gt | (rem_eq & neg)) :
+                      (Quant == wf_formats_pkg::QuantRndMinInf) ? rem_gt :
+                      (Quant == wf_formats_pkg::QuantRndInf)    ? (rem_gt | (rem_eq & ~neg)) :
+                      1'b0;  // QuantTrn
   end else begin : g_left
     assign aligned  = WideW'(in_i) <<< ShiftL;
     assign round_up = 1'b0;
@@ -71,13 +72,14 @@ module wf_fx_resize #(
   logic                    too_big;
   logic                    too_small;
 
-  assign lo        = (Ovf == 2) ? MinSym : MinSat;
+  assign lo        = (Ovf == wf_formats_pkg::OvfSatSym) ? MinSym : MinSat;
   assign too_big   = (rounded > Max);
   assign too_small = (rounded < lo);
 
   assign ovf_o = too_big | too_small;
-  assign out_o = (Ovf == 0) ? rounded[OutW-1:0] :
-                 too_big    ? Max[OutW-1:0] :
-                 too_small  ? lo[OutW-1:0] :
+  assign out_o = (Ovf == wf_formats_pkg::OvfWrap)    ? rounded[OutW-1:0] :
+                 (Ovf == wf_formats_pkg::OvfSatZero) ? (ovf_o ? '0 : rounded[OutW-1:0]) :
+                 too_big                             ? Max[OutW-1:0] :
+                 too_small                           ? lo[OutW-1:0] :
                  rounded[OutW-1:0];
 endmodule

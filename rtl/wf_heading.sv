@@ -8,8 +8,8 @@ module wf_heading #(
   parameter int QuatF     = 30,
   parameter int HeadW     = 32,
   parameter int HeadF     = 30,
-  parameter int HeadQuant = 1,
-  parameter int HeadOvf   = 1,
+  parameter int HeadQuant = wf_formats_pkg::HeadingQuant,
+  parameter int HeadOvf   = wf_formats_pkg::HeadingOvf,
   parameter int MulW      = 34
 ) (
   input  logic                          clk_i,

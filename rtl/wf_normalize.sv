@@ -19,10 +19,12 @@ module wf_normalize #(
   parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,  // entry k at [SeedW*k +: SeedW]
   parameter int YW          = 32,
   parameter int YF          = 29,
-  parameter int YQuant      = 1,
+  parameter int YQuant      = wf_formats_pkg::IsqrtYQuant,
+  parameter int YOvf        = wf_formats_pkg::IsqrtYOvf,
   parameter int UnitW       = 32,
   parameter int UnitF       = 30,
-  parameter int UnitQuant   = 1,
+  parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
+  parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
   parameter int NewtonSteps = 3,
   parameter int MulW        = 34
 ) (
@@ -106,16 +108,16 @@ module wf_normalize #(
   logic signed [UnitW-1:0] c_u;
   logic                 unused_ovf0, unused_ovf1, unused_ovf2, unused_ovf3, unused_ovf4;
   logic signed [YW+1:0] three_minus_u;
-  wf_fx_resize #(.InW(2*MulW), .InF(MantW + YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+  wf_fx_resize #(.InW(2*MulW), .InF(MantW + YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(YOvf))
     u_cast_my (.in_i (mul_p_i), .out_o (c_my), .ovf_o (unused_ovf0));
-  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(YOvf))
     u_cast_sy (.in_i (mul_p_i), .out_o (c_sy), .ovf_o (unused_ovf1));
   assign three_minus_u = ((YW + 2)'(3) <<< YF) - (YW + 2)'(c_sy);
-  wf_fx_resize #(.InW(YW + 2), .InF(YF + 1), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+  wf_fx_resize #(.InW(YW + 2), .InF(YF + 1), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(YOvf))
     u_cast_h (.in_i (three_minus_u), .out_o (c_h), .ovf_o (unused_ovf2));
-  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(1))
+  wf_fx_resize #(.InW(2*MulW), .InF(2 * YF), .OutW(YW), .OutF(YF), .Quant(YQuant), .Ovf(YOvf))
     u_cast_yh (.in_i (mul_p_i), .out_o (c_yh), .ovf_o (unused_ovf3));
-  wf_fx_resize #(.InW(2*MulW), .InF(UnitF + YF), .OutW(UnitW), .OutF(UnitF), .Quant(UnitQuant), .Ovf(1))
+  wf_fx_resize #(.InW(2*MulW), .InF(UnitF + YF), .OutW(UnitW), .OutF(UnitF), .Quant(UnitQuant), .Ovf(UnitOvf))
     u_cast_u (.in_i (mul_p_i), .out_o (c_u), .ovf_o (unused_ovf4));
 
   // Bit length of x, s = ceil(p / 2), the mantissa x / 4^s truncated to MantW bits, the seed.

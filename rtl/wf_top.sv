@@ -71,10 +71,6 @@ module wf_top (
   localparam int MulW      = 34;
   localparam logic [wf_formats_pkg::RegAddrW-1:0] StatusAddr = wf_formats_pkg::RegAddrW'(NumRegs);
   localparam logic [wf_formats_pkg::RegAddrW-1:0] CtrlAddr   = wf_formats_pkg::RegAddrW'(NumRegs + 1);
-  // Quantization / overflow codes of wf_fx_resize: every datapath format is RND / SAT except the
-  // truncated inputs (see docs/rtl.md; the package does not carry the mode as a number yet).
-  localparam int QRnd = 1;
-  localparam int OSat = 1;
 
   // ---- control --------------------------------------------------------------------------------
   typedef enum logic [3:0] {
@@ -482,10 +478,12 @@ module wf_top (
   logic [3*wf_formats_pkg::MagCalW-1:0] cal_mag;
   wf_calib #(
     .RawW(wf_formats_pkg::ImuRawW), .OffW(wf_formats_pkg::ImuOffsetW), .OffF(wf_formats_pkg::ImuOffsetF),
-    .CalW(wf_formats_pkg::ImuCalW), .CalF(wf_formats_pkg::ImuCalF), .CalQuant(QRnd), .CalOvf(OSat),
+    .CalW(wf_formats_pkg::ImuCalW), .CalF(wf_formats_pkg::ImuCalF),
+      .CalQuant(wf_formats_pkg::ImuCalQuant), .CalOvf(wf_formats_pkg::ImuCalOvf),
     .SW(wf_formats_pkg::MagScaleW), .SF(wf_formats_pkg::MagScaleF),
     .BW(wf_formats_pkg::MagOffsetW), .BF(wf_formats_pkg::MagOffsetF),
-    .MagW(wf_formats_pkg::MagCalW), .MagF(wf_formats_pkg::MagCalF), .MagQuant(QRnd), .MagOvf(OSat),
+    .MagW(wf_formats_pkg::MagCalW), .MagF(wf_formats_pkg::MagCalF),
+      .MagQuant(wf_formats_pkg::MagCalQuant), .MagOvf(wf_formats_pkg::MagCalOvf),
     .MulW(MulW)
   ) u_calib (
     .clk_i, .rst_ni,
@@ -514,11 +512,16 @@ module wf_top (
   wf_ahrs #(
     .CalW(wf_formats_pkg::ImuCalW), .CalF(wf_formats_pkg::ImuCalF),
     .MagW(wf_formats_pkg::MagCalW), .MagF(wf_formats_pkg::MagCalF),
-    .UnitW(wf_formats_pkg::UnitW), .UnitF(wf_formats_pkg::UnitF), .UnitQuant(QRnd), .UnitOvf(OSat),
-    .GmW(wf_formats_pkg::CrossGMW), .GmF(wf_formats_pkg::CrossGMF), .GmQuant(QRnd), .GmOvf(OSat),
-    .ThW(wf_formats_pkg::HalfAngleW), .ThF(wf_formats_pkg::HalfAngleF), .ThQuant(QRnd), .ThOvf(OSat),
-    .QuatW(wf_formats_pkg::QuatW), .QuatF(wf_formats_pkg::QuatF), .QuatQuant(QRnd), .QuatOvf(OSat),
-    .GainW(wf_formats_pkg::GainDtW), .GainF(wf_formats_pkg::GainDtF), .GainQuant(QRnd), .GainOvf(OSat),
+    .UnitW(wf_formats_pkg::UnitW), .UnitF(wf_formats_pkg::UnitF),
+      .UnitQuant(wf_formats_pkg::UnitQuant), .UnitOvf(wf_formats_pkg::UnitOvf),
+    .GmW(wf_formats_pkg::CrossGMW), .GmF(wf_formats_pkg::CrossGMF),
+      .GmQuant(wf_formats_pkg::CrossGMQuant), .GmOvf(wf_formats_pkg::CrossGMOvf),
+    .ThW(wf_formats_pkg::HalfAngleW), .ThF(wf_formats_pkg::HalfAngleF),
+      .ThQuant(wf_formats_pkg::HalfAngleQuant), .ThOvf(wf_formats_pkg::HalfAngleOvf),
+    .QuatW(wf_formats_pkg::QuatW), .QuatF(wf_formats_pkg::QuatF),
+      .QuatQuant(wf_formats_pkg::QuatQuant), .QuatOvf(wf_formats_pkg::QuatOvf),
+    .GainW(wf_formats_pkg::GainDtW), .GainF(wf_formats_pkg::GainDtF),
+      .GainQuant(wf_formats_pkg::GainDtQuant), .GainOvf(wf_formats_pkg::GainDtOvf),
     .ThrW(wf_formats_pkg::ThresholdW), .ThrF(wf_formats_pkg::ThresholdF),
     .GScaleW(wf_formats_pkg::GyroScaleW), .GScaleF(wf_formats_pkg::GyroScaleF),
     .PeriodW(wf_formats_pkg::Count16W),
@@ -526,7 +529,8 @@ module wf_top (
     .SeedW(wf_formats_pkg::IsqrtSeedW), .SeedF(wf_formats_pkg::IsqrtSeedF),
     .SeedFirst(wf_formats_pkg::IsqrtSeedFirst), .SeedCount(wf_formats_pkg::IsqrtSeedCount),
     .SeedTable(wf_formats_pkg::IsqrtSeedTable),
-    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF), .YQuant(QRnd),
+    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF),
+      .YQuant(wf_formats_pkg::IsqrtYQuant), .YOvf(wf_formats_pkg::IsqrtYOvf),
     .NewtonSteps(wf_formats_pkg::IsqrtNewtonSteps), .MulW(MulW)
   ) u_ahrs (
     .clk_i, .rst_ni,
@@ -560,7 +564,8 @@ module wf_top (
   assign axis = (reg_heading_axis >= wf_formats_pkg::SelectW'(2)) ? 2'd2 : reg_heading_axis[1:0];
   wf_heading #(
     .QuatW(wf_formats_pkg::QuatW), .QuatF(wf_formats_pkg::QuatF),
-    .HeadW(wf_formats_pkg::HeadingW), .HeadF(wf_formats_pkg::HeadingF), .HeadQuant(QRnd), .HeadOvf(OSat),
+    .HeadW(wf_formats_pkg::HeadingW), .HeadF(wf_formats_pkg::HeadingF),
+      .HeadQuant(wf_formats_pkg::HeadingQuant), .HeadOvf(wf_formats_pkg::HeadingOvf),
     .MulW(MulW)
   ) u_heading (
     .clk_i, .rst_ni,
@@ -582,9 +587,12 @@ module wf_top (
     .NumCams(NumCams), .CountW(wf_formats_pkg::CamCountW), .SqualW(wf_formats_pkg::SqualW),
     .SumW(wf_formats_pkg::CountSumW), .CoefW(wf_formats_pkg::DxCoefW), .CoefF(wf_formats_pkg::DxCoefF),
     .RecipW(wf_formats_pkg::RecipW), .RecipF(wf_formats_pkg::RecipF),
-    .MeanW(wf_formats_pkg::CountMeanW), .MeanF(wf_formats_pkg::CountMeanF), .MeanQuant(QRnd), .MeanOvf(OSat),
-    .DmxW(wf_formats_pkg::DmxW), .DmxF(wf_formats_pkg::DmxF), .DmxQuant(QRnd), .DmxOvf(OSat),
-    .DistW(wf_formats_pkg::DistW), .DistF(wf_formats_pkg::DistF), .DistQuant(QRnd), .DistOvf(OSat),
+    .MeanW(wf_formats_pkg::CountMeanW), .MeanF(wf_formats_pkg::CountMeanF),
+      .MeanQuant(wf_formats_pkg::CountMeanQuant), .MeanOvf(wf_formats_pkg::CountMeanOvf),
+    .DmxW(wf_formats_pkg::DmxW), .DmxF(wf_formats_pkg::DmxF),
+      .DmxQuant(wf_formats_pkg::DmxQuant), .DmxOvf(wf_formats_pkg::DmxOvf),
+    .DistW(wf_formats_pkg::DistW), .DistF(wf_formats_pkg::DistF),
+      .DistQuant(wf_formats_pkg::DistQuant), .DistOvf(wf_formats_pkg::DistOvf),
     .MulW(MulW)
   ) u_flow (
     .clk_i, .rst_ni,
@@ -610,16 +618,21 @@ module wf_top (
   wf_fusion #(
     .DmxW(wf_formats_pkg::DmxW), .DmxF(wf_formats_pkg::DmxF),
     .UnitW(wf_formats_pkg::UnitW), .UnitF(wf_formats_pkg::UnitF),
-    .PosW(wf_formats_pkg::PosW), .PosF(wf_formats_pkg::PosF), .PosQuant(QRnd), .PosOvf(OSat),
+    .PosW(wf_formats_pkg::PosW), .PosF(wf_formats_pkg::PosF),
+      .PosQuant(wf_formats_pkg::PosQuant), .PosOvf(wf_formats_pkg::PosOvf),
     .FixW(wf_formats_pkg::FixPosW), .FixF(wf_formats_pkg::FixPosF), .MomW(wf_formats_pkg::FixMomentW),
-    .AlphaW(wf_formats_pkg::AlphaW), .AlphaF(wf_formats_pkg::AlphaF), .AlphaQuant(QRnd), .AlphaOvf(OSat),
+    .AlphaW(wf_formats_pkg::AlphaW), .AlphaF(wf_formats_pkg::AlphaF),
+      .AlphaQuant(wf_formats_pkg::AlphaQuant), .AlphaOvf(wf_formats_pkg::AlphaOvf),
     .SlopeW(wf_formats_pkg::AlphaSlopeW), .SlopeF(wf_formats_pkg::AlphaSlopeF),
-    .InnovW(wf_formats_pkg::InnovW), .InnovF(wf_formats_pkg::InnovF), .InnovQuant(QRnd), .InnovOvf(OSat),
+    .InnovW(wf_formats_pkg::InnovW), .InnovF(wf_formats_pkg::InnovF),
+      .InnovQuant(wf_formats_pkg::InnovQuant), .InnovOvf(wf_formats_pkg::InnovOvf),
     .MantW(wf_formats_pkg::IsqrtMantW), .SeedBits(wf_formats_pkg::IsqrtSeedBits),
     .SeedW(wf_formats_pkg::IsqrtSeedW), .SeedF(wf_formats_pkg::IsqrtSeedF),
     .SeedFirst(wf_formats_pkg::IsqrtSeedFirst), .SeedCount(wf_formats_pkg::IsqrtSeedCount),
     .SeedTable(wf_formats_pkg::IsqrtSeedTable),
-    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF), .YQuant(QRnd), .UnitQuant(QRnd),
+    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF),
+      .YQuant(wf_formats_pkg::IsqrtYQuant), .YOvf(wf_formats_pkg::IsqrtYOvf),
+    .UnitQuant(wf_formats_pkg::UnitQuant), .UnitOvf(wf_formats_pkg::UnitOvf),
     .NewtonSteps(wf_formats_pkg::IsqrtNewtonSteps), .MulW(MulW)
   ) u_fusion (
     .clk_i, .rst_ni,

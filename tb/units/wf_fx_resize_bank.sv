@@ -1,6 +1,7 @@
 // wf_fx_resize_bank: unit-test wrapper instantiating wf_fx_resize in every quantization and overflow
 // mode for a few shift directions, so one verilated model checks all of them against sc_fixed.
-// cfg_i selects the instance: cfg = Geom * 21 + Ovf * 7 + Quant.
+// cfg_i selects the instance: cfg = Geom * NumModes + Ovf * QuantCount + Quant, where Quant and Ovf are
+// the mode codes of wf_formats_pkg (0 .. QuantCount-1, 0 .. OvfCount-1).
 module wf_fx_resize_bank (
   input  logic               [6:0]  cfg_i,
   input  logic signed        [23:0] in_i,
@@ -9,16 +10,17 @@ module wf_fx_resize_bank (
 );
   // Geometry 0: 24.12 -> 10.4 (right shift by 8, clips); 1: 24.12 -> 16.11 (shift by 1);
   // 2: 12.2 in the low bits -> 16.6 (left shift by 4).
-  localparam int NumGeom = 3;
-  localparam int NumCfg  = NumGeom * 21;
+  localparam int NumGeom  = 3;
+  localparam int NumModes = wf_formats_pkg::QuantCount * wf_formats_pkg::OvfCount;
+  localparam int NumCfg   = NumGeom * NumModes;
 
   logic signed [15:0] outs [NumCfg];
   logic               ovfs [NumCfg];
 
   for (genvar g = 0; g < NumGeom; g++) begin : g_geom
-    for (genvar o = 0; o < 3; o++) begin : g_ovf
-      for (genvar q = 0; q < 7; q++) begin : g_quant
-        localparam int Idx  = g * 21 + o * 7 + q;
+    for (genvar o = 0; o < wf_formats_pkg::OvfCount; o++) begin : g_ovf
+      for (genvar q = 0; q < wf_formats_pkg::QuantCount; q++) begin : g_quant
+        localparam int Idx  = g * NumModes + o * wf_formats_pkg::QuantCount + q;
         localparam int InW  = (g == 2) ? 12 : 24;
         localparam int InF  = (g == 2) ? 2 : 12;
         localparam int OutW = (g == 0) ? 10 : 16;

@@ -7,7 +7,7 @@ endif()
 # SystemC-linked binaries run GoogleTest from sc_main (libsystemc.so owns main()).
 wf_add_gtest(NAME test_rtl_fx_resize MAIN none LABELS cosim
   SOURCES test_rtl_fx_resize.cpp sc_gtest_main.cpp
-  LIBS wf_vfx_resize_bank wf::systemc)
+  LIBS wf_vfx_resize_bank wf::systemc wf::fx)
 
 if(TARGET wf_tb_cosim)
   # wf_top against the fixed model: corner cases and 100 000 random samples (label cosim) ...

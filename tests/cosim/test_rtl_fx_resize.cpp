@@ -1,12 +1,15 @@
-// wf_fx_resize (the RTL's one fixed-point cast) against SystemC's sc_fix, the semantics DESIGN §6 names:
-// every quantization and overflow mode, three shift geometries, random and edge inputs.
+// wf_fx_resize (the RTL's one fixed-point cast) against SystemC's sc_fix, the semantics docs/fx.md and
+// docs/rtl.md name: every quantization and overflow mode, three shift geometries, random and edge inputs.
 #include <gtest/gtest.h>
 #include <systemc.h>
 
 #include "Vwf_fx_resize_bank.h"
 #include "verilated.h"
 
+#include "model/fx/modes.hpp"
+
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -23,7 +26,13 @@ constexpr std::array<sc_dt::sc_q_mode, 7> kQuant{sc_dt::SC_TRN,      sc_dt::SC_R
                                                  sc_dt::SC_RND_CONV, sc_dt::SC_TRN_ZERO,
                                                  sc_dt::SC_RND_ZERO, sc_dt::SC_RND_MIN_INF,
                                                  sc_dt::SC_RND_INF};
-constexpr std::array<sc_dt::sc_o_mode, 3> kOvf{sc_dt::SC_WRAP, sc_dt::SC_SAT, sc_dt::SC_SAT_SYM};
+constexpr std::array<sc_dt::sc_o_mode, 4> kOvf{sc_dt::SC_WRAP, sc_dt::SC_SAT, sc_dt::SC_SAT_SYM,
+                                               sc_dt::SC_SAT_ZERO};
+// Index k of kQuant / kOvf is the mode with code k (model/fx/modes.hpp, exported as wf_formats_pkg codes).
+static_assert(static_cast<int>(wf::fx::Quant::RND_CONV) == 2 && static_cast<int>(wf::fx::Quant::RND_INF) == 6 &&
+              static_cast<int>(wf::fx::Ovf::SAT_SYM) == 2 && static_cast<int>(wf::fx::Ovf::SAT_ZERO) == 3);
+static_assert(std::size(wf::fx::all_quant) == kQuant.size() && std::size(wf::fx::all_ovf) == kOvf.size());
+constexpr int kModes = static_cast<int>(kQuant.size() * kOvf.size());
 
 /// Sign-extends the low `width` bits of `v`.
 std::int64_t sext(std::uint64_t v, int width) {
@@ -56,7 +65,7 @@ class FxResizeBank : public ::testing::Test {
   void check(int geom, int q, int o, std::int64_t raw) {
     const Geometry& g = kGeometries[static_cast<std::size_t>(geom)];
     const auto [want, want_ovf] = reference(g, q, o, raw);
-    const auto [got, got_ovf] = rtl(geom * 21 + o * 7 + q, raw);
+    const auto [got, got_ovf] = rtl(geom * kModes + o * static_cast<int>(kQuant.size()) + q, raw);
     ASSERT_EQ(got, want) << "geom " << geom << " quant " << q << " ovf " << o << " in " << raw;
     ASSERT_EQ(got_ovf, want_ovf) << "flag: geom " << geom << " quant " << q << " ovf " << o
                                  << " in " << raw;
@@ -71,8 +80,8 @@ TEST_F(FxResizeBank, EdgeCodesEveryMode) {
     const int w = kGeometries[static_cast<std::size_t>(geom)].in_w;
     const std::int64_t lo = -(std::int64_t{1} << (w - 1));
     const std::int64_t hi = (std::int64_t{1} << (w - 1)) - 1;
-    for (int q = 0; q < 7; ++q) {
-      for (int o = 0; o < 3; ++o) {
+    for (int q = 0; q < static_cast<int>(kQuant.size()); ++q) {
+      for (int o = 0; o < static_cast<int>(kOvf.size()); ++o) {
         for (std::int64_t d = 0; d < 600; ++d) {
           check(geom, q, o, lo + d);
           check(geom, q, o, hi - d);
@@ -89,8 +98,8 @@ TEST_F(FxResizeBank, RandomCodesEveryMode) {
     const int w = kGeometries[static_cast<std::size_t>(geom)].in_w;
     for (int i = 0; i < 20000; ++i) {
       const std::int64_t raw = sext(rng(), w);
-      for (int q = 0; q < 7; ++q) {
-        for (int o = 0; o < 3; ++o) {
+      for (int q = 0; q < static_cast<int>(kQuant.size()); ++q) {
+        for (int o = 0; o < static_cast<int>(kOvf.size()); ++o) {
           check(geom, q, o, raw);
         }
       }
