@@ -1,5 +1,8 @@
 # tests/model: the bit-accurate datapath model (formats, nonlinear steps, record, blocks) and its bench.
 wf_add_gtest(NAME test_model_formats SOURCES test_model_formats.cpp LIBS wf::model LABELS unit)
+# Every datapath cast (model/datapath/cast_sites.def) and to_raw against sc_fixed; runs from sc_main.
+wf_add_gtest(NAME test_model_casts_systemc SOURCES test_model_casts_systemc.cpp LIBS wf::model wf::systemc
+  MAIN none LABELS unit)
 wf_add_gtest(NAME test_model_normalize SOURCES test_model_normalize.cpp LIBS wf::model LABELS unit)
 wf_add_gtest(NAME test_model_isqrt_exhaustive SOURCES test_model_isqrt_exhaustive.cpp LIBS wf::model LABELS slow)
 wf_add_gtest(NAME test_model_record SOURCES test_model_record.cpp LIBS wf::model LABELS unit)
