@@ -32,6 +32,10 @@ inline constexpr int kNormInW = 32;
 /// normalize(): largest scale exponent s, from x = sum v_i^2 < 2^(2 kNormMaxShift).
 inline constexpr int kNormMaxShift = (sum_bits(prod_bits(kNormInW, kNormInW), 0, kNormMaxN) + 1) / 2;
 
+/// normalize(): a sum of squares below 2^(kNormSmallBits-1) is cast in 64 bits (site NormMantSmall); its
+/// scale 2s is then at most kNormSmallBits.
+inline constexpr int kNormSmallBits = 62;
+
 /// One cast of the datapath: an exact source of at most SrcBits bits (two's complement) with FromLo..FromHi
 /// fraction bits, cast into To with To's modes (cast<To, From, SrcBits>).
 template <class To, int FromLo, int FromHi, int SrcBits>

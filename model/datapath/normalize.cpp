@@ -45,7 +45,10 @@ Normalized<N> normalize(const std::array<std::int64_t, N>& v) {
   const int s = (p + 1) / 2;  // x / 4^s in [1/4, 1)
   // mant = x / 4^s in IsqrtMant, rounded half up; saturates to 1 - 2^-26 when x / 4^s rounds up to 1.
   std::uint32_t st = 0;  // neither the saturation nor the casts below are chip status bits
-  const auto mant = static_cast<std::uint32_t>(site::NormMant::apply(static_cast<i128>(x), 2 * s, st, 0));
+  constexpr u128 kSmall = u128{1} << (kNormSmallBits - 1);
+  const auto mant = static_cast<std::uint32_t>(
+      x < kSmall ? site::NormMantSmall::apply(static_cast<std::int64_t>(x), 2 * s, st, 0)
+                 : site::NormMant::apply(static_cast<i128>(x), 2 * s, st, 0));
   const std::int64_t y = isqrt_mant(mant);
   // |v_i| <= |v| < 2^s, so no cast below can clip.
   for (int i = 0; i < N; ++i) {

@@ -141,6 +141,14 @@ template <class R>
       }
       q = static_cast<R>((r + bias) >> s);
       out.flags.rounded = (r & mask) != 0;
+      if constexpr (!std::is_same_v<R, std::int64_t>) {
+        // |q| <= 2^(src_bits-1-s) + 1: when that fits 64 bits, the overflow handling is the int64 cast of
+        // q (no further shift), which the compiler cannot narrow by itself (it does not know src_bits).
+        if (src_bits - s <= nb / 2 - 2 && dst.fits64()) {
+          const auto n = cast_raw<std::int64_t>(static_cast<std::int64_t>(q), dst.frac(), dst, src_bits - s + 1);
+          return cast_out<R>{static_cast<R>(n.raw), cast_flags{n.flags.overflowed, out.flags.rounded, false}};
+        }
+      }
     } else {
       int cmp;
       bool sticky;
