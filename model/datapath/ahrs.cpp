@@ -82,7 +82,9 @@ void AhrsBlock::reset(const AhrsSettings& s) {
   flags_ = 0;
 }
 
-void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSettings& s, std::uint32_t& st) {
+void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSettings& s, std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t st = 0;
   // 1. Gyroscope over-range: restart (keeping the attitude) and flag the recovery.
   for (const std::int64_t g : gyro) {
     if (g > s.gyro_range || -g > s.gyro_range) {
@@ -173,6 +175,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   if (initialising_) fl |= live::Initialising;
   if (rate_recovery_) fl |= live::RateRecovery;
   flags_ = fl;
+  status_out |= st;
 }
 
 }  // namespace wf::model

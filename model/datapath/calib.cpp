@@ -17,7 +17,9 @@ CalibSettings CalibSettings::from(const RegisterFile& r) {
 }
 
 CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::array<std::int64_t, 3>& gyro,
-                          const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status) {
+                          const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t status = 0;
   constexpr int kOffF = fmts::ImuOffset::F;
   static_assert(fmts::ImuCal::F == kOffF && fmts::ImuRaw::F == 0);
   CalibOut out;
@@ -34,6 +36,7 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
     for (int j = 0; j < 3; ++j) sum += s.mag_s[3 * i + j] * mag[j];
     out.mag[i] = site::CalibMag::apply(sum, status, sticky::SatCalib);  // eq 3.3
   }
+  status_out |= status;
   return out;
 }
 

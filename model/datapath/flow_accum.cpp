@@ -9,7 +9,9 @@ FlowSettings FlowSettings::from(const RegisterFile& r) {
   return {r.get(Reg::SqualMin), r.get(Reg::CamMask), r.get(Reg::DxCoefR)};
 }
 
-FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSettings& s, std::uint32_t& status) {
+FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSettings& s, std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t status = 0;
   FlowOut out;
   std::int64_t sum = 0;  // CountSum: |sum| <= 4 * 128, exact
   for (int c = 0; c < kCameras; ++c) {
@@ -28,6 +30,7 @@ FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSe
   static_assert(kAlign >= 0);
   dist_ = site::FlowDist::apply(dist_ * (std::int64_t{1} << kAlign) + mag, status, sticky::SatFlow);
   out.dist = dist_;
+  status_out |= status;
   return out;
 }
 

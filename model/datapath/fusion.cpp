@@ -26,7 +26,9 @@ void FusionBlock::reset(const FusionSettings& s) {
 }
 
 FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>& heading, const ChipInput& in,
-                            const FusionSettings& s, std::uint32_t& status) {
+                            const FusionSettings& s, std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t status = 0;
   FusionOut out;
   const bool fix = in.fix_valid != 0;
   // 1. Latch the host moment direction.
@@ -75,6 +77,7 @@ FusionOut FusionBlock::step(std::int64_t d_mx, const std::array<std::int64_t, 3>
   }
   out.pos = pos_;
   out.have_direction = have_dir_;
+  status_out |= status;
   return out;
 }
 

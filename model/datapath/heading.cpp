@@ -6,7 +6,9 @@
 namespace wf::model {
 
 std::array<std::int64_t, 3> HeadingBlock::step(const std::array<std::int64_t, 4>& q, std::int64_t axis,
-                                               std::uint32_t& status) {
+                                               std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t status = 0;
   const i128 w = q[0], x = q[1], y = q[2], z = q[3];
   // Homogeneous form: the diagonal term is w^2 + x^2 - y^2 - z^2 (not 1 - 2(y^2 + z^2)), so |h| = |q|^2
   // exactly and the heading inherits the quaternion's norm bound. Products are exact in F60; an
@@ -35,6 +37,7 @@ std::array<std::int64_t, 3> HeadingBlock::step(const std::array<std::int64_t, 4>
     h[i] = i == diag ? site::HeadingDiag::apply(c[i], status, sticky::SatHeading)
                      : site::HeadingOff::apply(c[i], status, sticky::SatHeading);
   }
+  status_out |= status;
   return h;
 }
 
