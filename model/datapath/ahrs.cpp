@@ -111,11 +111,25 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
                  site::AhrsUnit::apply(y * z + w * x, st, sticky::SatAhrs),
                  site::AhrsUnit::apply(w * w - half + z * z, st, sticky::SatAhrs)};
   std::uint32_t fl = 0;
+  const bool have_acc = !is_zero(acc);
+  const bool have_mag = !is_zero(mag);
+  // 5 (first half, needs only hg): half west of R(q) and half gravity x magnetometer.
+  V3 hm{}, gm{};
+  if (have_mag) {
+    hm = {site::AhrsUnit::apply(x * y + w * z, st, sticky::SatAhrs),
+          site::AhrsUnit::apply(w * w - half + y * y, st, sticky::SatAhrs),
+          site::AhrsUnit::apply(y * z - w * x, st, sticky::SatAhrs)};
+    gm = {site::AhrsCrossGM::apply(i128{hg[1]} * mag[2] - i128{hg[2]} * mag[1], st, sticky::SatAhrs),
+          site::AhrsCrossGM::apply(i128{hg[2]} * mag[0] - i128{hg[0]} * mag[2], st, sticky::SatAhrs),
+          site::AhrsCrossGM::apply(i128{hg[0]} * mag[1] - i128{hg[1]} * mag[0], st, sticky::SatAhrs)};
+  }
+  // normalize(acc) of step 4 and west = normalize(gm) of step 5 are independent: one call runs both.
+  const auto [acc_n, west] = normalize_pair<3>(have_acc ? acc : V3{}, gm);
   // 4. Accelerometer feedback.
   V3 fb_acc{};
   fl |= live::AccIgnored;
-  if (!is_zero(acc)) {
-    const V3 fb = feedback(normalize<3>(acc).v, hg, st);
+  if (have_acc) {
+    const V3 fb = feedback(acc_n.v, hg, st);
     bool recovered = false;
     if (accept(fb, s.acc_reject, reject_off, initialising_, s.recovery_period, acc_trigger_, acc_timeout_,
                recovered)) {
@@ -127,14 +141,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   // 5. Magnetometer feedback: west = normalize(half gravity x mag) against the half west of R(q).
   V3 fb_mag{};
   fl |= live::MagIgnored;
-  if (!is_zero(mag)) {
-    const V3 hm = {site::AhrsUnit::apply(x * y + w * z, st, sticky::SatAhrs),
-                   site::AhrsUnit::apply(w * w - half + y * y, st, sticky::SatAhrs),
-                   site::AhrsUnit::apply(y * z - w * x, st, sticky::SatAhrs)};
-    const V3 gm = {site::AhrsCrossGM::apply(i128{hg[1]} * mag[2] - i128{hg[2]} * mag[1], st, sticky::SatAhrs),
-                   site::AhrsCrossGM::apply(i128{hg[2]} * mag[0] - i128{hg[0]} * mag[2], st, sticky::SatAhrs),
-                   site::AhrsCrossGM::apply(i128{hg[0]} * mag[1] - i128{hg[1]} * mag[0], st, sticky::SatAhrs)};
-    const auto west = normalize<3>(gm);
+  if (have_mag) {
     if (west.zero) {
       st |= sticky::ZeroNorm;  // magnetometer parallel to gravity: no west, magnetometer ignored
     } else {

@@ -45,7 +45,14 @@ struct Normalized {
 template <int N>
 Normalized<N> normalize(const std::array<std::int64_t, N>& v);
 
+/// normalize(a) and normalize(b) at once, bit for bit the same results; their Newton steps interleave,
+/// which roughly halves the latency of two independent normalizations.
+template <int N>
+std::array<Normalized<N>, 2> normalize_pair(const std::array<std::int64_t, N>& a, const std::array<std::int64_t, N>& b);
+
 extern template Normalized<3> normalize<3>(const std::array<std::int64_t, 3>& v);
 extern template Normalized<4> normalize<4>(const std::array<std::int64_t, 4>& v);
+extern template std::array<Normalized<3>, 2> normalize_pair<3>(const std::array<std::int64_t, 3>& a,
+                                                               const std::array<std::int64_t, 3>& b);
 
 }  // namespace wf::model
