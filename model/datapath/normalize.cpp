@@ -7,6 +7,8 @@
 
 namespace wf::model {
 
+// The helpers below are forced inline: as calls they would serialize the two Newton chains of
+// normalize_pair (the compiler's heuristics keep them out of line).
 namespace {
 constexpr int kMantF = fmts::IsqrtMant::F;  // 26
 constexpr int kYF = fmts::IsqrtY::F;        // 29
@@ -14,14 +16,14 @@ constexpr int kYF = fmts::IsqrtY::F;        // 29
 constexpr std::uint32_t kIdleMant = 1u << (kMantF - 2);
 
 /// Seed of step 4: the table entry for the mantissa's top bits, in IsqrtY.
-std::int64_t seed_of(std::uint32_t mant) {
+[[gnu::always_inline]] inline std::int64_t seed_of(std::uint32_t mant) {
   const unsigned idx = (mant >> (kMantF - kIsqrtSeedBits)) - kIsqrtSeedFirst;
   return std::int64_t{kIsqrtSeeds[idx % kIsqrtSeeds.size()]} << (kYF - fmts::IsqrtSeed::F);
 }
 
 /// One Newton step of step 5, y <- y (3 - m y^2) / 2. Every temporary lies in (0, 4) (IsqrtY), so these
 /// casts never clip (the exhaustive test compares with plain half-up shifts); no chip status bit.
-std::int64_t newton(std::int64_t m, std::int64_t y) {
+[[gnu::always_inline]] inline std::int64_t newton(std::int64_t m, std::int64_t y) {
   std::uint32_t st = 0;
   const std::int64_t s = site::IsqrtMy::apply(m * y, st, 0);                                // m*y ~ sqrt(m)
   const std::int64_t u = site::IsqrtYY::apply(s * y, st, 0);                                // m*y^2 ~ 1
@@ -37,7 +39,7 @@ struct Scale {
 };
 
 template <int N>
-Scale scale_of(const std::array<std::int64_t, N>& v) {
+[[gnu::always_inline]] inline Scale scale_of(const std::array<std::int64_t, N>& v) {
   static_assert(N <= kNormMaxN);
   // Each square of a 32-bit component is exact in int64; four of them can reach 2^64, so sum in 128 bits.
   u128 x = 0;
@@ -60,7 +62,7 @@ Scale scale_of(const std::array<std::int64_t, N>& v) {
 
 /// Step 6: n_i = (v_i / 2^s in Unit) * y, or the zero result.
 template <int N>
-Normalized<N> finish(const std::array<std::int64_t, N>& v, const Scale& sc, std::int64_t y) {
+[[gnu::always_inline]] inline Normalized<N> finish(const std::array<std::int64_t, N>& v, const Scale& sc, std::int64_t y) {
   Normalized<N> out;
   out.zero = sc.zero;
   if (sc.zero) return out;
