@@ -47,9 +47,12 @@ ChipOutput Datapath::step(const ChipInput& in) {
   ChipOutput out;
   const CalibOut cal = CalibBlock::step(in.accel, in.gyro, in.mag, calib_s_, status_);
   ahrs_.step(cal.gyro, cal.acc, cal.mag, ahrs_s_, status_);
+  // flow_accum does not depend on the attitude: stepping it before heading (docs/model.md's order is
+  // calib, ahrs, heading, flow_accum, fusion; the results are the same) lets the CPU run it while the
+  // quaternion's normalization, at the end of ahrs, is still in flight.
+  const FlowOut fl = flow_.step(in.cam, flow_s_, status_);
   out.quat = ahrs_.quat();
   out.heading = HeadingBlock::step(out.quat, heading_axis_, status_);
-  const FlowOut fl = flow_.step(in.cam, flow_s_, status_);
   out.d_mx = fl.d_mx;
   out.dist = fl.dist;
   const FusionOut fu = fusion_.step(fl.d_mx, out.heading, in, fusion_s_, status_);
