@@ -31,6 +31,25 @@ constexpr std::uint32_t kIdleMant = 1u << (kMantF - 2);
   return site::IsqrtYY::apply(y * h, st, 0);                                                // y (3 - m y^2) / 2
 }
 
+/// IsqrtY's quantization into 64 bits: the same RND rounding as IsqrtY with no saturation in reach.
+constexpr fx::Format kYWide{64, 64 - kYF, true, fx::RND, fx::SAT};
+
+/// newton() without IsqrtY's saturation on the critical path: the same roundings into kYWide, and `ok`
+/// cleared when a temporary lies outside IsqrtY, i.e. when the saturating cast would have clipped. While
+/// ok stays set every cast of newton() would have returned the same value, so the results are equal.
+[[gnu::always_inline]] inline std::int64_t newton_fast(std::int64_t m, std::int64_t y, bool& ok) {
+  constexpr std::int64_t kLo = fmts::IsqrtY::info.min_raw();
+  constexpr std::int64_t kHi = fmts::IsqrtY::info.max_raw();
+  const auto in_y = [](std::int64_t v) { return v >= kLo && v <= kHi; };
+  const std::int64_t s = fx::cast_raw<std::int64_t>(m * y, site::IsqrtMy::from_lo, kYWide, site::IsqrtMy::src_bits).raw;
+  const std::int64_t u = fx::cast_raw<std::int64_t>(s * y, site::IsqrtYY::from_lo, kYWide, site::IsqrtYY::src_bits).raw;
+  const std::int64_t h = fx::cast_raw<std::int64_t>(3 * (std::int64_t{1} << kYF) - u, site::IsqrtHalf::from_lo, kYWide,
+                                                    site::IsqrtHalf::src_bits).raw;
+  const std::int64_t yn = fx::cast_raw<std::int64_t>(y * h, site::IsqrtYY::from_lo, kYWide, site::IsqrtYY::src_bits).raw;
+  ok = ok & in_y(s) & in_y(u) & in_y(h) & in_y(yn);  // no branches: the check is off the critical path
+  return yn;
+}
+
 /// Steps 1-3 of normalize: the scale exponent s and the IsqrtMant mantissa of x = |v|^2.
 struct Scale {
   std::uint32_t mant = kIdleMant;  ///< x / 4^s in IsqrtMant (kIdleMant for the zero vector)
@@ -76,8 +95,14 @@ template <int N>
 }  // namespace
 
 std::int64_t isqrt_mant(std::uint32_t mant) {
-  std::int64_t y = seed_of(mant);
-  for (int k = 0; k < kIsqrtNewtonSteps; ++k) y = newton(mant, y);
+  const std::int64_t seed = seed_of(mant);
+  bool ok = true;
+  std::int64_t y = seed;
+  for (int k = 0; k < kIsqrtNewtonSteps; ++k) y = newton_fast(mant, y, ok);
+  if (!ok) {  // a temporary would have clipped (no mantissa does, see the exhaustive test): the exact steps
+    y = seed;
+    for (int k = 0; k < kIsqrtNewtonSteps; ++k) y = newton(mant, y);
+  }
   return y;
 }
 
@@ -94,9 +119,14 @@ std::array<Normalized<N>, 2> normalize_pair(const std::array<std::int64_t, N>& a
   // The two Newton chains are independent; one loop lets the CPU overlap their multiply latencies.
   std::int64_t ya = seed_of(sa.mant);
   std::int64_t yb = seed_of(sb.mant);
+  bool ok = true;
   for (int k = 0; k < kIsqrtNewtonSteps; ++k) {
-    ya = newton(sa.mant, ya);
-    yb = newton(sb.mant, yb);
+    ya = newton_fast(sa.mant, ya, ok);
+    yb = newton_fast(sb.mant, yb, ok);
+  }
+  if (!ok) {  // as in isqrt_mant: redo with the saturating steps
+    ya = isqrt_mant(sa.mant);
+    yb = isqrt_mant(sb.mant);
   }
   return {finish<N>(a, sa, ya), finish<N>(b, sb, yb)};
 }
