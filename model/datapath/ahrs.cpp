@@ -160,8 +160,8 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   static_assert(kPF >= kGyroF);
   V3 th{};
   for (int i = 0; i < 3; ++i) {
-    const i128 sum = i128{gyro[i]} * s.gyro_scale * (i128{1} << (kPF - kGyroF)) +
-                     (i128{fb_acc[i]} + fb_mag[i]) * gain_;
+    const std::int64_t fb = fb_acc[i] + fb_mag[i];  // two Unit values: 33 bits, exact in int64
+    const i128 sum = i128{gyro[i]} * s.gyro_scale * (i128{1} << (kPF - kGyroF)) + i128{fb} * gain_;
     th[i] = site::AhrsHalfAngle::apply(sum, st, sticky::SatAhrs);
   }
   // 7. q <- q + q (x) (0, theta), exact in F61, cast to Quat; then normalize.
