@@ -6,6 +6,7 @@
 #include "model/formats/formats.hpp"
 
 #include <bit>
+#include <cassert>
 #include <concepts>
 #include <cstdint>
 
