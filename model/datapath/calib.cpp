@@ -1,7 +1,7 @@
 // Calibration; operation sequence: docs/model.md, "calib".
 #include "model/datapath/calib.hpp"
 
-#include "model/formats/cast.hpp"
+#include "model/datapath/cast_sites.hpp"
 
 namespace wf::model {
 
@@ -18,14 +18,16 @@ CalibSettings CalibSettings::from(const RegisterFile& r) {
 }
 
 CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::array<std::int64_t, 3>& gyro,
-                          const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status) {
+                          const std::array<std::int64_t, 3>& mag, const CalibSettings& s, std::uint32_t& status_out) {
+  // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
+  std::uint32_t status = 0;
   constexpr int kOffF = fmts::ImuOffset::F;
   static_assert(fmts::ImuCal::F == kOffF && fmts::ImuRaw::F == 0);
   CalibOut out;
   for (int i = 0; i < 3; ++i) {
     // raw - offset is exact in ImuCal (one more integer bit than either operand): never clips.
-    out.acc[i] = cast<fmts::ImuCal, kOffF>(i128{acc[i]} * (i128{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
-    out.gyro[i] = cast<fmts::ImuCal, kOffF>(i128{gyro[i]} * (i128{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
+    out.acc[i] = site::CalibImu::apply(acc[i] * (std::int64_t{1} << kOffF) - s.acc_off[i], status, sticky::SatCalib);
+    out.gyro[i] = site::CalibImu::apply(gyro[i] * (std::int64_t{1} << kOffF) - s.gyro_off[i], status, sticky::SatCalib);
   }
   // A saturated axis (the capsule's own magnet does this) leaves no usable direction.
   bool clipped = false;
@@ -35,10 +37,11 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
   constexpr int kBShift = kSF - fmts::MagOffset::F;
   static_assert(kBShift >= 0);
   for (int i = 0; i < 3; ++i) {
-    i128 sum = i128{s.mag_b[i]} * (i128{1} << kBShift);
-    for (int j = 0; j < 3; ++j) sum += i128{s.mag_s[3 * i + j]} * mag[j];
-    out.mag[i] = cast<fmts::MagCal, kSF>(sum, status, sticky::SatCalib);  // eq 3.3
+    std::int64_t sum = s.mag_b[i] * (std::int64_t{1} << kBShift);  // 42 bits at most (site::CalibMag)
+    for (int j = 0; j < 3; ++j) sum += s.mag_s[3 * i + j] * mag[j];
+    out.mag[i] = site::CalibMag::apply(sum, status, sticky::SatCalib);  // eq 3.3
   }
+  status_out |= status;
   return out;
 }
 
