@@ -32,7 +32,10 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
   // A saturated axis (the capsule's own magnet does this) leaves no usable direction.
   bool clipped = false;
   for (const std::int64_t m : mag) clipped = clipped || m >= s.mag_clip || -m >= s.mag_clip;
-  if (clipped) return out;  // out.mag stays the zero vector
+  if (clipped) {
+    status_out |= status;
+    return out;  // out.mag stays the zero vector
+  }
   constexpr int kSF = fmts::MagScale::F;
   constexpr int kBShift = kSF - fmts::MagOffset::F;
   static_assert(kBShift >= 0);
