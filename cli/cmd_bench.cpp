@@ -2,6 +2,7 @@
 // thesis's Method 2 experiments on the simulated testbed (simulate, localize with every method,
 // compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
 #include "cli/command.hpp"
+#include "golden/common/records/units.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
 
 #include <fmt/core.h>
@@ -24,24 +25,38 @@ struct BenchOptions {
   bool no_plots = false;
 };
 
-const char* const kPreamble =
-    "# Results: the thesis's Method 2 experiments on the simulated testbed\n\n"
-    "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
-    "Every scenario of golden/scenarios is simulated with its seed, localized with every method in the belt\n"
-    "frame and compared with the lumen-frame truth, sample by sample. Thesis values: the thesis column\n"
-    "(each row names its figure or table).\n\n"
-    "Simulator calibration (`SimCalibration`, applied on top of each scenario): belt\n"
-    "magnetometer placement error 4 mm RMS per axis, field noise 20 µT RMS (sensor + lab environment),\n"
-    "gain error 2 %, axis misalignment 2°; cameras as in the scenarios (3 % scale error, 1 % slip).\n"
-    "Chosen so that magnetic-only lands near 5.5 mm and odometry near 8.2 mm on the four tracks; the\n"
-    "MagnetOFuse column is then a prediction. `--no-calibration` uses the scenario files' values.\n\n"
-    "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
-    "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png in the output folder (default out/bench/).\n\n"
-    "Reading the table: in the calibrated simulator the magnetic error is mostly a static bias from the\n"
-    "belt's placement and gain errors, which a complementary filter cannot remove; MagnetOFuse removes the\n"
-    "jitter (compare the sd at rest). odometry-mag starts at the first magnetic fix and keeps its bias. In\n"
-    "the gut-motion row the lumen does not move, so any shift of the estimate is error (0 is ideal). One\n"
-    "seed per scenario (its own); the seed-to-seed spread has not been measured.\n";
+constexpr double kPercent = 100.0;
+
+// The header of docs/results.md. The calibration numbers are printed from the structs the bench
+// applies, so the prose cannot drift from the simulation.
+std::string preamble(const wf::golden::fusion::SimCalibration& cal, const wf::golden::CameraSettings& camera) {
+  namespace u = wf::golden::units;
+  const std::string calibration =
+      cal.apply
+          ? fmt::format("Simulator calibration (`SimCalibration`, applied on top of each scenario): belt\n"
+                        "magnetometer placement error {:.3g} mm RMS per axis, field noise {:.3g} µT RMS (sensor + lab "
+                        "environment),\ngain error {:.3g} %, axis misalignment {:.3g}°; ",
+                        cal.belt_position_error_m * u::kMmPerM, cal.belt_noise_rms_T * u::kUtPerT,
+                        cal.belt_gain_error * kPercent, cal.belt_misalignment_rad * u::kRadToDeg)
+          : std::string("Simulator calibration: none (`--no-calibration`), the scenario files' own belt values; ");
+  return "# Results: the thesis's Method 2 experiments on the simulated testbed\n\n"
+         "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
+         "Every scenario of golden/scenarios is simulated with its seed, localized with every method in the belt\n"
+         "frame and compared with the lumen-frame truth, sample by sample. Thesis values: the thesis column\n"
+         "(each row names its figure or table).\n\n" +
+         calibration +
+         fmt::format("cameras as in the scenarios ({:.3g} % scale error, {:.3g} % slip).\n", camera.scale_error_rms * kPercent,
+                     camera.slip_mean * kPercent) +
+         "Chosen so that magnetic-only lands near 5.5 mm and odometry near 8.2 mm on the four tracks; the\n"
+         "MagnetOFuse column is then a prediction. `--no-calibration` uses the scenario files' values.\n\n"
+         "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
+         "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png in the output folder (default out/bench/).\n\n"
+         "Reading the table: in the calibrated simulator the magnetic error is mostly a static bias from the\n"
+         "belt's placement and gain errors, which a complementary filter cannot remove; MagnetOFuse removes the\n"
+         "jitter (compare the sd at rest). odometry-mag starts at the first magnetic fix and keeps its bias. In\n"
+         "the gut-motion row the lumen does not move, so any shift of the estimate is error (0 is ideal). One\n"
+         "seed per scenario (its own); the seed-to-seed spread has not been measured.\n";
+}
 
 void run_bench(const BenchOptions& o) {
   wf::golden::fusion::BenchOptions b;
@@ -52,7 +67,7 @@ void run_bench(const BenchOptions& o) {
   b.progress = [tty](double f, const std::string& what) {
     const int filled = static_cast<int>(f * kBarWidth);
     fmt::print(stderr, "{}bench thesis [{:<{}}] {:3d}% {:<24}{}", tty ? "\r" : "",
-               std::string(static_cast<std::size_t>(filled), '#'), kBarWidth, static_cast<int>(f * 100), what,
+               std::string(static_cast<std::size_t>(filled), '#'), kBarWidth, static_cast<int>(f * kPercent), what,
                tty && f < 1.0 ? "" : "\n");
   };
   wf::golden::fusion::BenchResult r;
@@ -65,7 +80,7 @@ void run_bench(const BenchOptions& o) {
   if (!o.results.empty()) {
     std::ofstream f(o.results);
     if (!f) throw wf::cli::UserError("cannot write " + o.results);
-    f << wf::golden::fusion::results_markdown(r, kPreamble);
+    f << wf::golden::fusion::results_markdown(r, preamble(b.calibration, r.camera));
     fmt::print("wrote {}\n", o.results);
   }
   if (!o.no_plots) {

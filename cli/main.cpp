@@ -9,7 +9,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"wcefuse: capsule endoscope localization reference design (simulate, localize, "
-               "evaluate, co-simulate, sweep, export vectors)",
+               "evaluate, co-simulate)",
                "wcefuse"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(WF_VERSION));

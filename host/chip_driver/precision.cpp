@@ -6,12 +6,12 @@
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/magnetic/tracker.hpp"
 #include "golden/algorithms/method1/method1.hpp"
+#include "golden/experiments/eval/evaluate.hpp"
 #include "model/formats/cast.hpp"
 
 #include <algorithm>
 #include <limits>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 namespace wf::host {
@@ -20,29 +20,26 @@ using namespace wf::golden;  // this file converts golden run data for the chip
 
 namespace {
 
-constexpr double kMmPerM = 1000.0;
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 constexpr std::size_t kTruthFixEvery = 5;  // OPT_AVG_SAMPLE_NUM: one host fix per 5 belt samples
 
+// The numbers come from golden/experiments/eval (compare_tracks): one matching rule, one set of
+// statistics and one heading-error formula for every report. Both tracks are stamped at the same
+// sample times, so the time match pairs row i with row i.
 MethodPrecision compare(const std::string& method, const std::vector<TrackSample>& flt, const FixedRun& fx) {
   MethodPrecision m;
   m.method = method;
-  m.rows = std::min(flt.size(), fx.track.size());
-  double sum_p = 0.0, sum_h = 0.0;
-  for (std::size_t i = 0; i < m.rows; ++i) {
-    const double dp = (fx.track[i].p_m - flt[i].p_m).norm() * kMmPerM;
-    const Vec3 a = fx.track[i].heading.normalized(), b = flt[i].heading.normalized();
-    const double dh = std::atan2(a.cross(b).norm(), a.dot(b)) * kRadToDeg;
-    sum_p += dp;
-    sum_h += dh;
-    m.pos_max_mm = std::max(m.pos_max_mm, dp);
-    m.heading_max_deg = std::max(m.heading_max_deg, dh);
-  }
-  if (m.rows > 0) {
-    m.pos_mean_mm = sum_p / static_cast<double>(m.rows);
-    m.heading_mean_deg = sum_h / static_cast<double>(m.rows);
-  }
   for (const auto& r : fx.trace.records) m.status |= static_cast<std::uint32_t>(r.out.status);
+  if (flt.empty()) return m;  // nothing to compare: zero rows, zero error
+  const golden::eval::TrackDifference d = golden::eval::compare_tracks(flt, fx.track);
+  m.rows = d.matched;
+  if (d.position.n > 0) {
+    m.pos_mean_mm = d.position.mean_mm;
+    m.pos_max_mm = d.position.max_mm;
+  }
+  if (d.heading.n > 0) {
+    m.heading_mean_deg = d.heading.mean_deg;
+    m.heading_max_deg = d.heading.max_deg;
+  }
   return m;
 }
 

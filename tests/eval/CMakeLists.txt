@@ -10,3 +10,9 @@ add_test(NAME test_cli_evaluate
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(test_cli_evaluate PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "odometry-imu/float +lumen +5 +\\| +0\\.600 ")
+
+# The thesis bench's table arithmetic (golden/experiments/bench) on the same hand-made run.
+wf_add_gtest(NAME test_bench_table
+  SOURCES test_bench_table.cpp
+  LIBS wf_golden_thesis_bench wf::golden_eval wf::golden_io
+  LABELS unit)

@@ -1,5 +1,8 @@
 #include "golden/experiments/bench/thesis_bench.hpp"
 
+#include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/common/records/units.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
 
@@ -16,40 +19,33 @@ namespace wf::golden::fusion {
 
 namespace {
 
-constexpr double kMm = 1e3;  // m -> mm
+constexpr double kMm = units::kMmPerM;
+constexpr double kPercent = 100.0;
+constexpr double kSameTime_s = 1e-9;  // CSV rows: a track sample this close to a truth time is "at" it
+constexpr const char* kArith = "float";
 const char* const kMagnetic = "magnetic";
 const char* const kFused = "magnetofuse";
-const char* const kOdometry = "odometry-mag";
 
-std::string fmt2(double v) {
-  if (!std::isfinite(v)) return "n/a";
-  char b[32];
-  std::snprintf(b, sizeof b, "%.2f", v);
-  return b;
-}
-std::string fmt_pm(const ErrorStats& e) { return fmt2(e.mean_mm) + " ± " + fmt2(e.sd_mm); }
+// All methods' tracks on one run, by column name.
+using MethodTracks = std::map<std::string, std::vector<TrackSample>>;
 
-// Truth sample index of a track time (tracks are stamped at belt sample times).
-std::size_t index_of(const RunData& run, double t_s) {
-  const double k = std::round(t_s / run.sample_period_s);
-  return k < 0 ? 0 : static_cast<std::size_t>(k);
+const LocalizerEntry& localizer(const std::string& method) {
+  const LocalizerEntry* e = find_localizer(method, kArith);
+  if (e == nullptr) throw std::runtime_error("bench thesis: no localizer registered for " + method + "/" + kArith);
+  return *e;
 }
 
-// All methods on one run.
-struct MethodTracks {
-  std::map<std::string, std::vector<TrackSample>> track;
-};
+std::vector<TrackSample> localize(const std::string& method, const RunData& run, const Config& config) {
+  LocalizeOptions lo;
+  lo.method = method;
+  lo.arith = kArith;
+  lo.quiet = true;  // the bench tabulates errors; sensor warnings would bury the progress bar
+  return localizer(method).fn(run, config, lo);
+}
 
-MethodTracks run_methods(const RunData& run, const BenchOptions& o) {
+MethodTracks run_methods(const RunData& run, const std::vector<std::string>& methods, const Config& config) {
   MethodTracks m;
-  const auto fixes = magnetic::localize_magnetic(run.belt, o.settings.magnetic, nullptr, nullptr);
-  m.track[kMagnetic] = magnetic::fixes_to_track(fixes);
-  std::vector<MagFix> mf;
-  std::vector<std::size_t> at;
-  fixes_for_fusion(fixes, &mf, &at);
-  m.track[kFused] = fuse_track(run.belt, mf, at, o.settings.fusion, TrackKind::kMagnetOFuse);
-  m.track[kOdometry] = fuse_track(run.belt, mf, at, o.settings.fusion, TrackKind::kOdometryMag);
-  for (const auto& e : o.extra) m.track[e.name] = e.run(run);
+  for (const auto& name : methods) m[name] = localize(name, run, config);
   return m;
 }
 
@@ -57,16 +53,16 @@ MethodTracks run_methods(const RunData& run, const BenchOptions& o) {
 void write_tracks_csv(const std::string& path, const RunData& run, const MethodTracks& m) {
   std::ofstream f(path);
   f << "t_s,truth_x_mm,truth_y_mm,truth_z_mm";
-  for (const auto& [name, tr] : m.track) f << ',' << name << "_x_mm," << name << "_y_mm," << name << "_z_mm";
+  for (const auto& [name, tr] : m) f << ',' << name << "_x_mm," << name << "_y_mm," << name << "_z_mm";
   f << '\n';
   std::map<std::string, std::size_t> cursor;
   for (std::size_t k = 0; k < run.truth.size(); ++k) {
     const auto& t = run.truth[k];
     f << t.t_s << ',' << t.p_lumen_m.x() * kMm << ',' << t.p_lumen_m.y() * kMm << ',' << t.p_lumen_m.z() * kMm;
-    for (const auto& [name, tr] : m.track) {
+    for (const auto& [name, tr] : m) {
       std::size_t& c = cursor[name];
-      while (c + 1 < tr.size() && tr[c + 1].t_s <= t.t_s + 1e-9) ++c;
-      if (tr.empty() || tr[c].t_s > t.t_s + 1e-9) {
+      while (c + 1 < tr.size() && tr[c + 1].t_s <= t.t_s + kSameTime_s) ++c;
+      if (tr.empty() || tr[c].t_s > t.t_s + kSameTime_s) {
         f << ",,,";
       } else {
         f << ',' << tr[c].p_m.x() * kMm << ',' << tr[c].p_m.y() * kMm << ',' << tr[c].p_m.z() * kMm;
@@ -76,10 +72,14 @@ void write_tracks_csv(const std::string& path, const RunData& run, const MethodT
   }
 }
 
-RunData simulate_file(const BenchOptions& o, const std::string& name) {
+Scenario load_file(const BenchOptions& o, const std::string& name) {
   const std::filesystem::path p = std::filesystem::path(o.scenarios_dir) / (name + ".toml");
   if (!std::filesystem::exists(p)) throw std::runtime_error("bench thesis: scenario file missing: " + p.string());
-  Scenario sc = load_scenario(p);
+  return load_scenario(p);
+}
+
+RunData simulate_file(const BenchOptions& o, const std::string& name) {
+  Scenario sc = load_file(o, name);
   if (o.calibration.apply) {
     sc.belt.position_error_m = o.calibration.belt_position_error_m;
     sc.belt.noise_rms_T = o.calibration.belt_noise_rms_T;
@@ -89,34 +89,82 @@ RunData simulate_file(const BenchOptions& o, const std::string& name) {
   return simulate(sc);
 }
 
+std::string mean_sd_text(const eval::ErrorStats& e) { return table_number(e.mean_mm) + " ± " + table_number(e.std_mm); }
+
 }  // namespace
 
-ErrorStats track_error(const std::vector<TrackSample>& track, const RunData& run, double t_from_s) {
-  ErrorStats e;
-  double s = 0.0, s2 = 0.0;
+std::string table_number(double v) {
+  if (!std::isfinite(v)) return "n/a";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", v);
+  return b;
+}
+
+MethodErrors method_errors(const std::vector<TruthSample>& truth, const MethodTracks& tracks) {
+  MethodErrors out;
+  // Only the lumen statistics are used, which do not depend on the frame.
+  for (const auto& [name, tr] : tracks) out[name] = eval::evaluate_track(truth, tr, eval::TrackFrame::belt, nullptr).lumen;
+  return out;
+}
+
+BenchRow mean_sd_row(BenchRow row, const MethodErrors& errors) {
+  for (const auto& [name, e] : errors) row.value[name] = mean_sd_text(e);
+  return row;
+}
+
+BenchRow mean_row(BenchRow row, const MethodErrors& errors) {
+  for (const auto& [name, e] : errors) row.value[name] = table_number(e.mean_mm);
+  return row;
+}
+
+BenchRow pooled_mean_row(BenchRow row, const std::vector<MethodErrors>& runs) {
+  std::map<std::string, double> sum;
+  std::map<std::string, std::size_t> n;
+  for (const auto& run : runs) {
+    for (const auto& [name, e] : run) {
+      n[name] += e.n;
+      if (e.n > 0) sum[name] += e.mean_mm * static_cast<double>(e.n);
+    }
+  }
+  for (const auto& [name, count] : n) {
+    row.value[name] = table_number(count > 0 ? sum[name] / static_cast<double>(count) : eval::kNaN);
+  }
+  return row;
+}
+
+BenchRow reduction_row(BenchRow row, const std::vector<MethodErrors>& runs, const std::string& reference) {
+  std::map<std::string, double> sum;
+  for (const auto& run : runs) {
+    for (const auto& [name, e] : run) sum[name] += e.mean_mm;
+  }
+  const double ref = sum.count(reference) != 0 ? sum[reference] : eval::kNaN;
+  for (const auto& [name, e] : sum) {
+    const double reduction = kPercent * (1.0 - e / ref);
+    row.value[name] = table_number(e / static_cast<double>(runs.size())) + " (" + table_number(reduction) + " %)";
+  }
+  return row;
+}
+
+ZShift z_shift(const std::vector<TrackSample>& track, double before_s, double after_s) {
+  double z0 = eval::kNaN;
+  ZShift z;
+  z.net_mm = eval::kNaN;
   for (const auto& t : track) {
-    if (t.t_s < t_from_s) continue;
-    const std::size_t k = index_of(run, t.t_s);
-    if (k >= run.truth.size()) continue;
-    const double d = (t.p_m - run.truth[k].p_lumen_m).norm() * kMm;
-    s += d;
-    s2 += d * d;
-    e.max_mm = std::max(e.max_mm, d);
-    ++e.n;
+    if (t.t_s <= before_s) z0 = t.p_m.z();
+    if (t.t_s > before_s && t.t_s <= after_s && std::isfinite(z0)) {
+      z.peak_mm = std::max(z.peak_mm, std::abs(t.p_m.z() - z0) * kMm);
+      z.net_mm = (t.p_m.z() - z0) * kMm;
+    }
   }
-  if (e.n == 0) {
-    e.mean_mm = e.sd_mm = std::numeric_limits<double>::quiet_NaN();
-    return e;
-  }
-  e.mean_mm = s / e.n;
-  e.sd_mm = std::sqrt(std::max(0.0, s2 / e.n - e.mean_mm * e.mean_mm));
-  return e;
+  return z;
 }
 
 BenchResult run_thesis_bench(const BenchOptions& o) {
+  register_method2_localizers();  // idempotent: the bench's own columns are always there
   BenchResult r;
-  r.methods = {kMagnetic, kFused, kOdometry};
-  for (const auto& e : o.extra) r.methods.push_back(e.name);
+  r.methods = kMethod2Columns;
+  for (const auto& e : o.extra_methods) r.methods.push_back(e);
+  for (const auto& m : r.methods) (void)localizer(m);  // fail before the first simulation
   std::filesystem::create_directories(o.out_dir);
   const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
   const std::vector<int> speeds_mm_s = {5, 10, 20, 30, 40, 50, 60, 70};
@@ -127,110 +175,84 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     if (o.progress) o.progress(done / steps, what);
     done += 1;
   };
+  r.camera = load_file(o, tracks.front()).camera;
 
   // Stationary 60 s (Fig 6.4).
   {
     tick("stationary_60s");
     const RunData run = simulate_file(o, "stationary_60s");
-    const MethodTracks m = run_methods(run, o);
+    const MethodTracks m = run_methods(run, r.methods, o.config);
     write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
-    BenchRow row{"stationary 60 s (Fig 6.4)", "error mean ± sd, mm", "magnetic 1.82 ± 0.86; MagnetOFuse 0.84 ± 0.25", {}};
-    for (const auto& [name, tr] : m.track) row.value[name] = fmt_pm(track_error(tr, run));
-    r.rows.push_back(row);
+    r.rows.push_back(mean_sd_row({"stationary 60 s (Fig 6.4)", "error mean ± sd, mm",
+                                  "magnetic 1.82 ± 0.86; MagnetOFuse 0.84 ± 0.25", {}},
+                                 method_errors(run.truth, m)));
   }
   // Tracks (Fig 6.5, 6.6); the first one also carries the alpha study (Fig 6.1-6.3).
-  std::map<std::string, double> sum;
-  std::map<std::string, int> cnt;
+  std::vector<MethodErrors> track_errors;
   RunData first_track;
   for (const auto& name : tracks) {
     tick(name);
     RunData run = simulate_file(o, name);
-    const MethodTracks m = run_methods(run, o);
+    const MethodTracks m = run_methods(run, r.methods, o.config);
     write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
-    BenchRow row{"track " + name.substr(7), "mean error, mm", "", {}};
-    for (const auto& [mn, tr] : m.track) {
-      const ErrorStats e = track_error(tr, run);
-      row.value[mn] = fmt2(e.mean_mm);
-      sum[mn] += e.mean_mm * e.n;
-      cnt[mn] += e.n;
-    }
-    r.rows.push_back(row);
+    track_errors.push_back(method_errors(run.truth, m));
+    r.rows.push_back(mean_row({"track " + name.substr(7), "mean error, mm", "", {}}, track_errors.back()));
     if (name == tracks.front()) first_track = std::move(run);
   }
-  {
-    BenchRow row{"tracks, all four (Fig 6.6)", "mean error, mm", "magnetic 5.5; odometry 8.2; MagnetOFuse 3.5", {}};
-    for (const auto& [mn, s] : sum) row.value[mn] = fmt2(s / std::max(1, cnt[mn]));
-    r.rows.push_back(row);
-  }
+  r.rows.push_back(pooled_mean_row(
+      {"tracks, all four (Fig 6.6)", "mean error, mm", "magnetic 5.5; odometry 8.2; MagnetOFuse 3.5", {}}, track_errors));
   // Speed against error (Table 6.1).
   {
     std::ofstream sp(o.out_dir + "/speed.csv");
     sp << "speed_mm_s,method,mean_mm\n";
-    BenchRow lo{"speed 0.5 cm/s (Table 6.1)", "mean error, mm", "magnetic 3.8; MagnetOFuse 1.2", {}};
-    BenchRow hi{"speed 7 cm/s (Table 6.1)", "mean error, mm", "magnetic 5.5; MagnetOFuse 3.5", {}};
+    MethodErrors lo;
+    MethodErrors hi;
     for (int v : speeds_mm_s) {
       const std::string name = "speed_" + std::to_string(v) + "mm_s";
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodTracks m = run_methods(run, o);
-      for (const auto& [mn, tr] : m.track) {
-        const ErrorStats e = track_error(tr, run);
-        sp << v << ',' << mn << ',' << e.mean_mm << '\n';
-        if (v == speeds_mm_s.front()) lo.value[mn] = fmt2(e.mean_mm);
-        if (v == speeds_mm_s.back()) hi.value[mn] = fmt2(e.mean_mm);
-      }
+      const MethodErrors e = method_errors(run.truth, run_methods(run, r.methods, o.config));
+      for (const auto& [mn, s] : e) sp << v << ',' << mn << ',' << s.mean_mm << '\n';
+      if (v == speeds_mm_s.front()) lo = e;
+      if (v == speeds_mm_s.back()) hi = e;
     }
-    r.rows.push_back(lo);
-    r.rows.push_back(hi);
+    r.rows.push_back(mean_row({"speed 0.5 cm/s (Table 6.1)", "mean error, mm", "magnetic 3.8; MagnetOFuse 1.2", {}}, lo));
+    r.rows.push_back(mean_row({"speed 7 cm/s (Table 6.1)", "mean error, mm", "magnetic 5.5; MagnetOFuse 3.5", {}}, hi));
   }
   // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
   // body-frame shift is error. Peak and final estimated z offset from the start, mm.
   {
     tick("gut_motion_shift");
     const RunData run = simulate_file(o, "gut_motion_shift");
-    const MethodTracks m = run_methods(run, o);
+    const MethodTracks m = run_methods(run, r.methods, o.config);
     write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
     BenchRow row{"gut moves 4 cm up, 2 cm down (Fig 6.7)", "peak / net z shift of the estimate, mm",
                  "MagnetOFuse keeps only the net 2 cm (≈ 20 mm net)", {}};
     constexpr double kBefore_s = 3.5, kAfter_s = 15.5;  // gut shift from 4 s to 16 s, stationary capsule
-    for (const auto& [mn, tr] : m.track) {
-      double z0 = std::numeric_limits<double>::quiet_NaN(), zn = z0, peak = 0.0;
-      for (const auto& t : tr) {
-        if (t.t_s <= kBefore_s) z0 = t.p_m.z();
-        if (t.t_s > kBefore_s && t.t_s <= kAfter_s && std::isfinite(z0)) {
-          peak = std::max(peak, std::abs(t.p_m.z() - z0));
-          zn = t.p_m.z() - z0;
-        }
-      }
-      row.value[mn] = fmt2(peak * kMm) + " / " + fmt2(zn * kMm);
+    for (const auto& [mn, tr] : m) {
+      const ZShift z = z_shift(tr, kBefore_s, kAfter_s);
+      row.value[mn] = table_number(z.peak_mm) + " / " + table_number(z.net_mm);
     }
     r.rows.push_back(row);
   }
   // Belt moves on the abdomen (Fig 6.8): error reduction of each method against magnetic only.
   {
-    std::map<std::string, double> err;
+    std::vector<MethodErrors> errors;
     for (const auto& name : belts) {
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodTracks m = run_methods(run, o);
+      const MethodTracks m = run_methods(run, r.methods, o.config);
       if (name == belts.front()) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
-      for (const auto& [mn, tr] : m.track) err[mn] += track_error(tr, run).mean_mm;
+      errors.push_back(method_errors(run.truth, m));
     }
-    BenchRow row{"belt moves on the abdomen (Fig 6.8)", "mean error, mm (reduction vs magnetic)",
-                 "MagnetOFuse ≈ 70 % lower than magnetic", {}};
-    for (const auto& [mn, e] : err) {
-      const double red = 100.0 * (1.0 - e / err[kMagnetic]);
-      row.value[mn] = fmt2(e / static_cast<double>(belts.size())) + " (" + fmt2(red) + " %)";
-    }
-    r.rows.push_back(row);
+    r.rows.push_back(reduction_row({"belt moves on the abdomen (Fig 6.8)", "mean error, mm (reduction vs magnetic)",
+                                    "MagnetOFuse ≈ 70 % lower than magnetic", {}},
+                                   errors, kMagnetic));
   }
-  // Alpha study on the first track (Fig 6.1-6.3).
+  // Alpha study on the first track (Fig 6.1-6.3). A fixed alpha is alpha_min = alpha_max in [fusion],
+  // so every case is the registry's magnetofuse under its own configuration.
   {
     tick("alpha study");
-    const auto fixes = magnetic::localize_magnetic(first_track.belt, o.settings.magnetic, nullptr, nullptr);
-    std::vector<MagFix> mf;
-    std::vector<std::size_t> at;
-    fixes_for_fusion(fixes, &mf, &at);
     struct Case {
       std::string label;
       double lo, hi;
@@ -246,13 +268,13 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
                  "alpha_min matters little in normal motion", {}};
     std::string fixed_txt, dyn_txt;
     for (const auto& c : cases) {
-      MagnetOFuseSettings fs = o.settings.fusion;
-      fs.alpha_min = c.lo;
-      fs.alpha_max = c.hi;
-      const double e = track_error(fuse_track(first_track.belt, mf, at, fs, TrackKind::kMagnetOFuse), first_track).mean_mm;
+      Config cfg = o.config;
+      cfg.fusion.alpha_min = c.lo;
+      cfg.fusion.alpha_max = c.hi;
+      const double e = method_errors(first_track.truth, {{kFused, localize(kFused, first_track, cfg)}}).at(kFused).mean_mm;
       al << c.label << ',' << c.lo << ',' << c.hi << ',' << e << '\n';
       std::string& txt = c.lo == c.hi ? fixed_txt : dyn_txt;
-      txt += (txt.empty() ? "" : " / ") + fmt2(e);
+      txt += (txt.empty() ? "" : " / ") + table_number(e);
     }
     fixed.value[kFused] = fixed_txt;
     dyn.value[kFused] = dyn_txt;

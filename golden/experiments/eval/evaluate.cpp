@@ -5,6 +5,7 @@
 #include "golden/common/io/run_dir.hpp"
 #include "golden/common/io/track_csv.hpp"
 #include "golden/common/io/truth_csv.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <fmt/format.h>
 
@@ -18,9 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr double kMilli = 1e3;                    // m -> mm
+constexpr double kMilli = units::kMmPerM;
 constexpr double kPercent = 100.0;
-constexpr double kRadToDeg = 57.29577951308232;   // 180 / pi
 constexpr double kMinNorm = 1e-9;                 // shorter heading vectors carry no direction
 constexpr double kMinDistance_mm = 1e-6;          // no drift ratio below this distance travelled
 constexpr double kHalf = 0.5;
@@ -50,32 +50,44 @@ struct Accumulator {
     s.max_mm = max;
     return s;
   }
+  [[nodiscard]] AngleStats angle_stats() const {
+    const ErrorStats e = stats();
+    AngleStats a;
+    a.n = e.n;
+    a.mean_deg = e.mean_mm;
+    a.rms_deg = e.rms_mm;
+    a.max_deg = e.max_mm;
+    return a;
+  }
 };
 
 // Index of the truth sample matched to time t, or npos.
 constexpr std::size_t npos = static_cast<std::size_t>(-1);
 
-std::size_t match(const std::vector<TruthSample>& truth, double t, double tol) {
-  const auto it = std::lower_bound(truth.begin(), truth.end(), t,
-                                   [](const TruthSample& s, double v) { return s.t_s < v; });
+// Index of the sample of `ref` (times increasing) nearest to t within tol, or npos. Truth and
+// reference tracks share this one matching rule.
+template <typename Sample>
+std::size_t match(const std::vector<Sample>& ref, double t, double tol) {
+  const auto it = std::lower_bound(ref.begin(), ref.end(), t, [](const Sample& s, double v) { return s.t_s < v; });
   std::size_t best = npos;
   double best_dt = tol;
-  const auto consider = [&](std::vector<TruthSample>::const_iterator c) {
+  const auto consider = [&](typename std::vector<Sample>::const_iterator c) {
     const double dt = std::fabs(c->t_s - t);
     if (dt <= best_dt) {
       best_dt = dt;
-      best = static_cast<std::size_t>(c - truth.begin());
+      best = static_cast<std::size_t>(c - ref.begin());
     }
   };
-  if (it != truth.end()) consider(it);
-  if (it != truth.begin()) consider(std::prev(it));
+  if (it != ref.end()) consider(it);
+  if (it != ref.begin()) consider(std::prev(it));
   return best;
 }
 
-double tolerance(const std::vector<TruthSample>& truth, const EvalOptions& o) {
+template <typename Sample>
+double tolerance(const std::vector<Sample>& ref, const EvalOptions& o) {
   if (o.time_tolerance_s > 0.0) return o.time_tolerance_s;
-  if (truth.size() < 2) return kSingleSampleTolerance_s;
-  return kHalf * (truth.back().t_s - truth.front().t_s) / static_cast<double>(truth.size() - 1);
+  if (ref.size() < 2) return kSingleSampleTolerance_s;
+  return kHalf * (ref.back().t_s - ref.front().t_s) / static_cast<double>(ref.size() - 1);
 }
 
 // Maximal runs [first, last] of truth samples whose flag is set.
@@ -146,25 +158,49 @@ Disturbance disturbance(const std::vector<TruthSample>& truth, const std::map<st
   return d;
 }
 
-double angle_deg(const Vec3& a, const Vec3& b) {
-  const double na = a.norm();
-  const double nb = b.norm();
-  if (!(na > kMinNorm) || !(nb > kMinNorm) || !std::isfinite(na) || !std::isfinite(nb)) return kNaN;
-  const double c = std::clamp(a.dot(b) / (na * nb), -1.0, 1.0);
-  return std::acos(c) * kRadToDeg;
-}
-
-void check_truth(const std::vector<TruthSample>& truth) {
-  if (truth.empty()) throw std::invalid_argument("evaluate: the run has no truth samples (truth.csv)");
-  for (std::size_t i = 1; i < truth.size(); ++i) {
-    if (!(truth[i].t_s > truth[i - 1].t_s)) {
-      throw std::invalid_argument(fmt::format("evaluate: truth times not increasing at sample {} (t = {} s)", i,
-                                              truth[i].t_s));
+// `what` names the reference in the message ("truth", "reference track").
+template <typename Sample>
+void check_times(const std::vector<Sample>& ref, const char* what) {
+  if (ref.empty()) throw std::invalid_argument(fmt::format("evaluate: the {} has no samples", what));
+  for (std::size_t i = 1; i < ref.size(); ++i) {
+    if (!(ref[i].t_s > ref[i - 1].t_s)) {
+      throw std::invalid_argument(
+          fmt::format("evaluate: {} times not increasing at sample {} (t = {} s)", what, i, ref[i].t_s));
     }
   }
 }
 
 }  // namespace
+
+double heading_error_deg(const Vec3& a, const Vec3& b) {
+  const double na = a.norm();
+  const double nb = b.norm();
+  if (!(na > kMinNorm) || !(nb > kMinNorm) || !std::isfinite(na) || !std::isfinite(nb)) return kNaN;
+  // atan2 rather than acos of the normalized dot product: acos loses half the digits near 0 deg, where
+  // fixed-against-float differences live.
+  return std::atan2(a.cross(b).norm(), a.dot(b)) * units::kRadToDeg;
+}
+
+TrackDifference compare_tracks(const std::vector<TrackSample>& reference, const std::vector<TrackSample>& track,
+                               const EvalOptions& options) {
+  check_times(reference, "reference track");
+  const double tol = tolerance(reference, options);
+  TrackDifference d;
+  d.samples = track.size();
+  Accumulator position;
+  Accumulator heading;
+  for (const TrackSample& s : track) {
+    const std::size_t k = match(reference, s.t_s, tol);
+    if (k == npos) continue;
+    ++d.matched;
+    position.add((s.p_m - reference[k].p_m).norm() * kMilli);
+    const double a = heading_error_deg(s.heading, reference[k].heading);
+    if (std::isfinite(a)) heading.add(a);
+  }
+  d.position = position.stats();
+  d.heading = heading.angle_stats();
+  return d;
+}
 
 std::string_view frame_name(TrackFrame f) { return f == TrackFrame::lumen ? "lumen" : "belt"; }
 
@@ -174,7 +210,7 @@ TrackFrame default_frame(std::string_view method) {
 
 TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track,
                            TrackFrame frame, const std::vector<TrackSample>* magnetic, const EvalOptions& options) {
-  check_truth(truth);
+  check_times(truth, "truth (truth.csv)");
   const double tol = tolerance(truth, options);
   TrackReport r;
   r.frame = frame;
@@ -196,7 +232,7 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
     body.add((s.p_m - t.p_body_m).norm() * kMilli);
     if (frame == TrackFrame::belt) belt.add((s.p_m - t.p_belt_m).norm() * kMilli);
     const Vec3& ref = frame == TrackFrame::belt ? t.moment_belt_Am2 : t.heading_body;
-    const double a = angle_deg(s.heading, ref);
+    const double a = heading_error_deg(s.heading, ref);
     if (std::isfinite(a)) heading_sum.add(a);
     if (first == npos || k < first) first = k;
     if (last == npos || k >= last) {
@@ -207,11 +243,7 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
   r.lumen = lumen.stats();
   r.body = body.stats();
   r.belt = belt.stats();
-  const ErrorStats h = heading_sum.stats();
-  r.heading.n = h.n;
-  r.heading.mean_deg = h.mean_mm;
-  r.heading.rms_deg = h.rms_mm;
-  r.heading.max_deg = h.max_mm;
+  r.heading = heading_sum.angle_stats();
   if (first != npos) {
     r.distance_travelled_mm = (truth[last].path_length_m - truth[first].path_length_m) * kMilli;
     r.final_error_mm = last_error;

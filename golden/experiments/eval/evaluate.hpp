@@ -93,6 +93,25 @@ struct EvalOptions {
 TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track,
                            TrackFrame frame, const std::vector<TrackSample>* magnetic, const EvalOptions& options = {});
 
+/// Angle between two directions (need not be unit length), deg: atan2(|a x b|, a . b), accurate near 0
+/// and 180 deg. NaN when either vector is not finite or shorter than 1e-9. The one heading-error formula of
+/// every report (evaluate, bench, precision).
+double heading_error_deg(const Vec3& a, const Vec3& b);
+
+/// Difference of a track from a reference track of the same run (e.g. fixed point against float).
+struct TrackDifference {
+  std::size_t samples = 0;  ///< rows in the track
+  std::size_t matched = 0;  ///< rows matched to a reference row
+  ErrorStats position;      ///< |p - p_reference|, mm
+  AngleStats heading;       ///< heading_error_deg(heading, reference heading), deg
+};
+
+/// Compares `track` with `reference` row by row, matched by time with evaluate_track's rule: the nearest
+/// reference row within EvalOptions::time_tolerance_s (<= 0: half the reference's mean sample period).
+/// Throws std::invalid_argument if the reference is empty or its times are not increasing.
+TrackDifference compare_tracks(const std::vector<TrackSample>& reference, const std::vector<TrackSample>& track,
+                               const EvalOptions& options = {});
+
 /// The evaluation of a run directory.
 struct RunReport {
   std::string run_dir;
