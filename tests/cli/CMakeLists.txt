@@ -3,8 +3,8 @@
 if(TARGET wcefuse)
   wf_add_gtest(NAME test_cli_doc_examples
     SOURCES test_doc_examples.cpp
-    LABELS cosim
-    TIMEOUT 300)
+    LABELS unit
+    TIMEOUT 120)
   target_compile_definitions(test_cli_doc_examples PRIVATE
     WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>" WF_DOCS_DIR="${PROJECT_SOURCE_DIR}/docs")
   add_dependencies(test_cli_doc_examples wcefuse)

@@ -109,7 +109,7 @@ std::string capture(const std::string& command, int* status) {
   return out;
 }
 
-/// The subcommands `wcefuse --help` lists (CLI11: the lines under "SUBCOMMANDS:").
+/// The subcommands `wcefuse --help` lists (CLI11: the lines under "Subcommands:", upper case in some versions).
 std::set<std::string> listed_subcommands() {
   int status = 0;
   const std::string help = capture(std::string(WF_WCEFUSE_DIR) + "/" + kTool + " --help", &status);
@@ -119,7 +119,7 @@ std::set<std::string> listed_subcommands() {
   std::string line;
   bool in_list = false;
   while (std::getline(lines, line)) {
-    if (line.rfind("SUBCOMMANDS:", 0) == 0) {
+    if (line.rfind("Subcommands:", 0) == 0 || line.rfind("SUBCOMMANDS:", 0) == 0) {
       in_list = true;
       continue;
     }
@@ -134,7 +134,7 @@ std::set<std::string> listed_subcommands() {
 
 TEST(CliDocExamples, EverySubcommandHasAnExampleAndNoExampleIsStale) {
   const std::set<std::string> listed = listed_subcommands();
-  ASSERT_FALSE(listed.empty()) << "no SUBCOMMANDS section in wcefuse --help";
+  ASSERT_FALSE(listed.empty()) << "no subcommand list in wcefuse --help";
   std::map<std::string, std::string> documented;  // subcommand -> first example
   for (const Example& e : read_examples()) {
     for (const std::string& s : subcommands_used(e.script)) {
