@@ -25,7 +25,7 @@ struct BenchOptions {
   bool no_plots = false;
 };
 
-constexpr double kPercent = 100.0;
+constexpr double kPercent = wf::golden::units::kPercent;
 
 // The header of docs/results.md. The calibration numbers are printed from the structs the bench
 // applies, so the prose cannot drift from the simulation.

@@ -35,7 +35,7 @@ void run_calibrate(const CalibrateArgs& a) {
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv to calibrate from");
   if (a.belt_samples == 0) run.belt.clear();
   wf::golden::method1::EllipsoidFit fit;
-  wf::golden::CalibrationSettings cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
+  wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
   if (a.belt_samples > 0) cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(run.belt, a.belt_samples);
 
   std::ofstream out(a.output, std::ios::binary);

@@ -1,6 +1,7 @@
 // `wcefuse localize RUN_DIR --method M [--arith A] [--config FILE] [--calibration FILE] [-o FILE]`:
 // runs a registered localization method on a run directory and writes its track.
 #include "cli/command.hpp"
+#include "golden/common/records/units.hpp"
 #include "cli/localizers.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -76,7 +77,7 @@ void run_localize(const LocalizeArgs& a) {
   }
   const auto& first = track.front();
   const auto& last = track.back();
-  constexpr double kMmPerM = 1000.0;
+  using wf::golden::units::kMmPerM;
   fmt::print("{} ({}): {} samples, {:.2f} s\n", a.method, a.arith, track.size(), last.t_s - first.t_s);
   fmt::print("  start  [{:.2f}, {:.2f}, {:.2f}] mm\n", first.p_m.x() * kMmPerM, first.p_m.y() * kMmPerM,
              first.p_m.z() * kMmPerM);

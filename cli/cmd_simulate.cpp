@@ -31,7 +31,7 @@ struct SimulateOptions {
 wf::golden::ProgressFn make_progress(bool tty) {
   auto last = std::make_shared<int>(-1);
   return [tty, last](double f) {
-    const int percent = static_cast<int>(std::floor(f * 100.0));
+    const int percent = static_cast<int>(std::floor(f * wf::golden::units::kPercent));
     if (tty) {
       if (percent == *last) return;
       const int filled = static_cast<int>(f * kBarWidth);

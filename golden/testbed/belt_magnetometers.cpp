@@ -1,5 +1,7 @@
 // Belt magnetometer array measurement model.
 #include "golden/testbed/belt_magnetometers.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,10 +9,10 @@
 namespace wf::golden {
 
 std::vector<Vec3> thesis_belt_positions_m() {
-  constexpr double kCm = 0.01;
-  const double grid[9][2] = {{10, 10}, {10, 5}, {10, 0}, {5, 10}, {5, 5}, {5, 0}, {0, 10}, {0, 5}, {0, 0}};
+  // The thesis's belt is the configuration's default belt (Fig 5.12), stated once in golden/common/config.
   std::vector<Vec3> out;
-  for (const auto& g : grid) out.emplace_back(g[0] * kCm, g[1] * kCm, 0.0);
+  for (const auto& p : BeltConfig{}.sensor_positions_cm)
+    out.emplace_back(p[0] * units::kMPerCm, p[1] * units::kMPerCm, p[2] * units::kMPerCm);
   return out;
 }
 

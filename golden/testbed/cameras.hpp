@@ -1,4 +1,6 @@
 #pragma once
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/units.hpp"
 // Side-wall optical-flow cameras (YS8008B-like): wall contact per camera from the lumen and capsule
 // diameters, counts = wall displacement / dx_coef with per-camera scale error and slip, sub-count
 // accumulation inside the chip, clipping of each report to +-127 (counts above it are lost), dy from
@@ -14,7 +16,7 @@ namespace wf::golden {
 struct CameraSettings {
   int count = 4;                     ///< cameras around the circumference (4 Method 1, 1 Method 2)
   double first_angle_rad = 0.0;      ///< angle of camera 0 from the capsule's -z (down) side, about +x
-  double count_m = 0.0035e-2;        ///< metres per count: thesis dx_coef = 0.0035 cm (Fig 5.12)
+  double count_m = FusionConfig{}.dx_coef * units::kMPerCm;  ///< metres per count: the thesis's dx_coef (Fig 5.12)
   double scale_error_rms = 0.03;     ///< per-camera relative scale error (surface, focus), drawn once
   double scale_bias = 0.0;           ///< common relative scale error of all cameras
   double slip_mean = 0.01;           ///< mean fraction of the motion lost to slip on mucus

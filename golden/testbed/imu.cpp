@@ -1,5 +1,6 @@
 // MPU-9250 measurement model.
 #include "golden/testbed/imu.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ Eigen::Matrix3d thesis_imu_mounting() {
 namespace {
 Vec3 normal3(Rng& rng, double sigma) { return Vec3(rng.normal(sigma), rng.normal(sigma), rng.normal(sigma)); }
 constexpr double kInt16Span = 32768.0;  // codes per full scale
-constexpr double kDegToRad = 0.017453292519943295;
+using units::kDegToRad;
 }  // namespace
 
 Imu::Imu(const ImuSettings& s, const Vec3& magnet_field_T, double sample_period_s, Rng& rng)

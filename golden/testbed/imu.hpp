@@ -3,6 +3,7 @@
 // accelerometer (noise density, bias, scale error) and AK8963 magnetometer (noise, hard and soft
 // iron; the capsule's own magnet is a hard iron), each quantized to int16 at its full scale.
 #include "golden/common/records/samples.hpp"
+#include "golden/common/records/units.hpp"
 #include "golden/testbed/rng.hpp"
 
 #include <array>
@@ -21,7 +22,7 @@ struct ImuSettings {
   double accel_full_scale_g = 2.0;            ///< +-2, 4, 8 or 16 g
   double gyro_full_scale_dps = 250.0;         ///< +-250, 500, 1000 or 2000 deg/s
   double bandwidth_hz = 20.0;                 ///< DLPF noise bandwidth (DLPF_CFG = 4 at 50 Hz sampling)
-  double gyro_noise_density = 0.01 * 0.017453292519943295;  ///< rad/s/sqrt(Hz) (0.01 deg/s/sqrt(Hz))
+  double gyro_noise_density = 0.01 * units::kDegToRad;  ///< rad/s/sqrt(Hz) (0.01 deg/s/sqrt(Hz))
   double gyro_bias_rms = 5.0 / 3.0 * 0.017453292519943295;  ///< rad/s; datasheet ZRO tolerance +-5 deg/s as 3 sigma
   double gyro_bias_walk = 0.0005 * 0.017453292519943295;    ///< rad/s/sqrt(s): bias random walk
   double gyro_scale_error_rms = 0.01;         ///< datasheet sensitivity tolerance +-3 % as 3 sigma

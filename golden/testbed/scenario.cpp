@@ -1,5 +1,6 @@
 // Strict scenario loading: every key typed and range-checked, unknown keys rejected (docs/testbed.md).
 #include "golden/testbed/scenario.hpp"
+#include "golden/common/records/units.hpp"
 
 #include "golden/testbed/toml_reader.hpp"
 
@@ -13,8 +14,6 @@
 namespace wf::golden {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kMicro = 1e-6;
 constexpr double kBig = 1e9;             // generic upper bound for positive quantities
 constexpr double kMaxCoord = 100.0;      // m: scenario coordinates stay within +-100 m
 constexpr double kMaxDuration = 1e6;     // s: about 11.6 days
@@ -53,7 +52,7 @@ void read_path(TomlReader r, PathSettings& p) {
     p.radius_m = r.number("radius_m", p.radius_m, 1e-4, kMaxCoord);
     p.pitch_m = r.number("pitch_m", p.pitch_m, -kMaxCoord, kMaxCoord);
     p.turns = r.number("turns", p.turns, 1e-3, 1e4);
-    p.start_angle_rad = r.number("start_angle_deg", 0.0, -360.0, 360.0) * kDeg;
+    p.start_angle_rad = r.number("start_angle_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
   }
   try {
     (void)make_path(p);
@@ -71,7 +70,7 @@ void read_capsule(TomlReader r, CapsuleSettings& c) {
   c.magnet.length_m = r.number("magnet_length_m", c.magnet.length_m, 1e-4, 0.1);
   c.magnet.remanence_T = r.number("remanence_T", c.magnet.remanence_T, 0.0, 2.0);
   c.start_arc_m = r.number("start_arc_m", c.start_arc_m, 0.0, kMaxCoord);
-  c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * kDeg;
+  c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
   c.timer_hz = r.number("timer_hz", c.timer_hz, 1.0, 1e7);
   r.finish();
 }
@@ -80,7 +79,7 @@ MotionSegment read_segment(TomlReader r) {
   MotionSegment m;
   const std::string type =
       r.choice("type", "", {"stationary", "constant", "peristalsis", "surge", "scripted", "bursts"});
-  m.roll_rate_rad_s = r.number("roll_rate_dps", 0.0, -3600.0, 3600.0) * kDeg;
+  m.roll_rate_rad_s = r.number("roll_rate_dps", 0.0, -3600.0, 3600.0) * units::kDegToRad;
   m.squeeze = r.boolean("squeeze", type == "peristalsis" || type == "surge");
   const auto speed = [&] { m.speed_mps = r.number("speed_mps", m.speed_mps, 1e-6, 10.0); };
   const auto ramp = [&] { m.ramp_s = r.number("ramp_s", m.ramp_s, 0.0, 1e3); };
@@ -144,11 +143,11 @@ RigidEvent read_event(TomlReader r) {
   e.pivot_m = r.vec3("pivot_m", e.pivot_m, -kMaxCoord, kMaxCoord);
   if (type == "tumble") {
     e.kind = RigidKind::tumble;
-    e.rates_rad_s = r.vec3("rates_dps", Vec3::Zero(), -3600.0, 3600.0) * kDeg;
+    e.rates_rad_s = r.vec3("rates_dps", Vec3::Zero(), -3600.0, 3600.0) * units::kDegToRad;
     e.duration_s = r.number("duration_s", -1.0, -1.0, kMaxDuration);
   } else {
     e.translation_m = r.vec3("translation_m", Vec3::Zero(), -kMaxCoord, kMaxCoord);
-    e.rotation_rad = r.vec3("rotation_deg", Vec3::Zero(), -360.0, 360.0) * kDeg;
+    e.rotation_rad = r.vec3("rotation_deg", Vec3::Zero(), -360.0, 360.0) * units::kDegToRad;
     if (type == "shift") {
       e.kind = RigidKind::shift;
       e.rise_s = r.number("rise_s", e.rise_s, 0.0, kMaxDuration);
@@ -168,13 +167,13 @@ RigidEvent read_event(TomlReader r) {
 void read_belt(TomlReader r, BeltMagnetometerSettings& b) {
   b.positions_m = r.vec3_list("positions_m", b.positions_m, -kMaxCoord, kMaxCoord);
   if (b.positions_m.size() < 2 || b.positions_m.size() > 64) r.fail("positions_m", "needs 2 to 64 sensors");
-  b.noise_rms_T = r.number("noise_rms_uT", b.noise_rms_T / kMicro, 0.0, 1e4) * kMicro;
-  b.lsb_T = r.number("lsb_uT", b.lsb_T / kMicro, 1e-6, 1e3) * kMicro;
-  b.full_scale_T = r.number("full_scale_uT", b.full_scale_T / kMicro, 1.0, 1e6) * kMicro;
+  b.noise_rms_T = r.number("noise_rms_uT", b.noise_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  b.lsb_T = r.number("lsb_uT", b.lsb_T / units::kTPerUt, 1e-6, 1e3) * units::kTPerUt;
+  b.full_scale_T = r.number("full_scale_uT", b.full_scale_T / units::kTPerUt, 1.0, 1e6) * units::kTPerUt;
   b.position_error_m = r.number("position_error_m", b.position_error_m, 0.0, 0.1);
-  b.misalignment_rad = r.number("misalignment_deg", b.misalignment_rad / kDeg, 0.0, 45.0) * kDeg;
+  b.misalignment_rad = r.number("misalignment_deg", b.misalignment_rad / units::kDegToRad, 0.0, 45.0) * units::kDegToRad;
   b.gain_error = r.number("gain_error", b.gain_error, 0.0, 0.5);
-  b.offset_rms_T = r.number("offset_rms_uT", b.offset_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  b.offset_rms_T = r.number("offset_rms_uT", b.offset_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   r.finish();
 }
 
@@ -191,17 +190,17 @@ void read_imu(TomlReader r, ImuSettings& s) {
   s.accel_full_scale_g = pick("accel_full_scale_g", s.accel_full_scale_g, {2.0, 4.0, 8.0, 16.0});
   s.gyro_full_scale_dps = pick("gyro_full_scale_dps", s.gyro_full_scale_dps, {250.0, 500.0, 1000.0, 2000.0});
   s.bandwidth_hz = r.number("bandwidth_hz", s.bandwidth_hz, 0.1, 4000.0);
-  s.gyro_noise_density = r.number("gyro_noise_density_dps_rthz", s.gyro_noise_density / kDeg, 0.0, 10.0) * kDeg;
-  s.gyro_bias_rms = r.number("gyro_bias_rms_dps", s.gyro_bias_rms / kDeg, 0.0, 100.0) * kDeg;
-  s.gyro_bias_walk = r.number("gyro_bias_walk_dps_rts", s.gyro_bias_walk / kDeg, 0.0, 10.0) * kDeg;
+  s.gyro_noise_density = r.number("gyro_noise_density_dps_rthz", s.gyro_noise_density / units::kDegToRad, 0.0, 10.0) * units::kDegToRad;
+  s.gyro_bias_rms = r.number("gyro_bias_rms_dps", s.gyro_bias_rms / units::kDegToRad, 0.0, 100.0) * units::kDegToRad;
+  s.gyro_bias_walk = r.number("gyro_bias_walk_dps_rts", s.gyro_bias_walk / units::kDegToRad, 0.0, 10.0) * units::kDegToRad;
   s.gyro_scale_error_rms = r.number("gyro_scale_error_rms", s.gyro_scale_error_rms, 0.0, 0.5);
-  s.accel_noise_density = r.number("accel_noise_density_ug_rthz", s.accel_noise_density / (kMicro * s.gravity_mps2),
-                                   0.0, 1e5) * kMicro * s.gravity_mps2;
-  s.accel_bias_rms = r.number("accel_bias_rms_mg", s.accel_bias_rms / (1e-3 * s.gravity_mps2), 0.0, 1e4) * 1e-3 *
+  s.accel_noise_density = r.number("accel_noise_density_ug_rthz", s.accel_noise_density / (units::kMicro * s.gravity_mps2),
+                                   0.0, 1e5) * units::kMicro * s.gravity_mps2;
+  s.accel_bias_rms = r.number("accel_bias_rms_mg", s.accel_bias_rms / (units::kMilli * s.gravity_mps2), 0.0, 1e4) * units::kMilli *
                      s.gravity_mps2;
   s.accel_scale_error_rms = r.number("accel_scale_error_rms", s.accel_scale_error_rms, 0.0, 0.5);
-  s.mag_noise_rms_T = r.number("mag_noise_rms_uT", s.mag_noise_rms_T / kMicro, 0.0, 1e4) * kMicro;
-  s.mag_hard_iron_rms_T = r.number("mag_hard_iron_rms_uT", s.mag_hard_iron_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  s.mag_noise_rms_T = r.number("mag_noise_rms_uT", s.mag_noise_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  s.mag_hard_iron_rms_T = r.number("mag_hard_iron_rms_uT", s.mag_hard_iron_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   s.mag_soft_iron_rms = r.number("mag_soft_iron_rms", s.mag_soft_iron_rms, 0.0, 0.5);
   s.mag_offset_from_magnet_m = r.vec3("mag_offset_from_magnet_m", s.mag_offset_from_magnet_m, -1.0, 1.0);
   r.finish();
@@ -209,8 +208,8 @@ void read_imu(TomlReader r, ImuSettings& s) {
 
 void read_camera(TomlReader r, CameraSettings& c) {
   c.count = static_cast<int>(r.integer("count", c.count, 1, 8));
-  c.first_angle_rad = r.number("first_angle_deg", 0.0, -360.0, 360.0) * kDeg;
-  c.count_m = r.number("dx_coef_cm", c.count_m * 100.0, 1e-6, 1.0) / 100.0;
+  c.first_angle_rad = r.number("first_angle_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
+  c.count_m = r.number("dx_coef_cm", c.count_m * units::kCmPerM, 1e-6, 1.0) / units::kCmPerM;
   c.scale_error_rms = r.number("scale_error_rms", c.scale_error_rms, 0.0, 0.5);
   c.scale_bias = r.number("scale_bias", c.scale_bias, -0.5, 0.5);
   c.slip_mean = r.number("slip_mean", c.slip_mean, 0.0, 1.0);
@@ -227,11 +226,11 @@ void read_camera(TomlReader r, CameraSettings& c) {
 }
 
 void read_ambient(TomlReader r, AmbientFieldSettings& a) {
-  a.intensity_T = r.number("intensity_uT", a.intensity_T / kMicro, 0.0, 1e4) * kMicro;
-  a.inclination_rad = r.number("inclination_deg", a.inclination_rad / kDeg, -90.0, 90.0) * kDeg;
-  a.declination_rad = r.number("declination_deg", a.declination_rad / kDeg, -180.0, 180.0) * kDeg;
-  a.gradient_T_per_m = r.number("gradient_uT_per_m", a.gradient_T_per_m / kMicro, 0.0, 1e4) * kMicro;
-  a.interference_rms_T = r.number("interference_rms_uT", a.interference_rms_T / kMicro, 0.0, 1e4) * kMicro;
+  a.intensity_T = r.number("intensity_uT", a.intensity_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  a.inclination_rad = r.number("inclination_deg", a.inclination_rad / units::kDegToRad, -90.0, 90.0) * units::kDegToRad;
+  a.declination_rad = r.number("declination_deg", a.declination_rad / units::kDegToRad, -180.0, 180.0) * units::kDegToRad;
+  a.gradient_T_per_m = r.number("gradient_uT_per_m", a.gradient_T_per_m / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  a.interference_rms_T = r.number("interference_rms_uT", a.interference_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   a.interference_period_min_s = r.number("interference_period_min_s", a.interference_period_min_s, 0.01, 1e6);
   a.interference_period_max_s =
       r.number("interference_period_max_s", a.interference_period_max_s, a.interference_period_min_s, 1e6);

@@ -53,7 +53,7 @@ void OdometryLocalizer::update(const DecodedBelt& sample) {
 }
 
 std::string OdometryLocalizer::describe() const {
-  return fmt::format("odometry {:.1f} mm ({} counts)", distance_m() * 1e3, counts_);
+  return fmt::format("odometry {:.1f} mm ({} counts)", distance_m() * golden::units::kMmPerM, counts_);
 }
 
 }  // namespace wf::fw

@@ -3,6 +3,8 @@
 // "odometry", the distance along the capsule axis from camera 0's counts (eq 3.5 with the
 // heading left out). Other libraries add methods with register_live_localizer.
 #include "host/link/stream_codec.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <functional>
 #include <memory>
@@ -35,7 +37,7 @@ std::vector<std::string> live_localizer_names();
 
 /// Settings of the built-in odometry estimator.
 struct OdometrySettings {
-  double dx_coef_m = 0.0035e-2;  ///< distance per camera count, m (thesis dx_coef = 0.0035 cm)
+  double dx_coef_m = golden::FusionConfig{}.dx_coef * golden::units::kMPerCm;  ///< distance per camera count, m (the thesis's dx_coef)
   std::size_t camera = 0;        ///< camera whose counts are used
 };
 

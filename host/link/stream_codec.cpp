@@ -1,5 +1,6 @@
 // Belt stream decoding and encoding on the host.
 #include "host/link/stream_codec.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,7 +133,7 @@ std::vector<std::uint8_t> BeltStreamEncoder::encode(const golden::BeltSample& s)
   wf_belt_frame f{};
   f.version = WF_BELT_VERSION;
   f.seq = seq_++;
-  f.time_ms = static_cast<std::uint32_t>(std::llround(s.t_s * 1000.0));
+  f.time_ms = static_cast<std::uint32_t>(std::llround(s.t_s * golden::units::kMsPerS));
   f.nmag = static_cast<std::uint8_t>(std::min<std::size_t>(s.b_T.size(), WF_MAX_MAGS));
   for (std::size_t m = 0; m < f.nmag; ++m) {
     for (int k = 0; k < 3; ++k) f.mag[m][k] = to_code(s.b_T[m][k], settings_.mag_T_per_lsb);

@@ -152,7 +152,7 @@ TEST(Config, MissingFile) {
 }
 
 TEST(Config, CalibrationRoundTrip) {
-  CalibrationSettings cal;
+  CalibrationConfig cal;
   cal.imu_mag_s = {{{1.1, 0.01, -0.02}, {0.01, 0.95, 0.003}, {-0.02, 0.003, 1.0 / 3.0}}};
   cal.imu_mag_b_uT = {12.5, -3.25, 40.125};
   cal.imu_gyro_bias_dps = {0.1, -0.2, 0.3};

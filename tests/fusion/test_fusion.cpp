@@ -13,12 +13,13 @@ namespace wf::golden::fusion {
 namespace {
 
 constexpr double kDt = 0.02;
-constexpr int kCountsPerSample = 10;  // 10 counts * 0.0035 cm = 0.35 mm per 20 ms = 1.75 cm/s
+constexpr int kCountsPerSample = 10;  // 10 counts * dx_coef (0.035 mm) = 0.35 mm per 20 ms = 1.75 cm/s
+const double kMPerCount = MagnetOFuseSettings{}.dx_coef_cm * units::kMPerCm;
 const Vec3 kDir = Vec3(1, 0.3, 0.1).normalized();
 const Vec3 kStart(0.0, 0.03, 0.06);
 
 Vec3 truth_at(double t) {
-  return kStart + kDir * (t / kDt) * kCountsPerSample * 0.0035 * 0.01;
+  return kStart + kDir * (t / kDt) * kCountsPerSample * kMPerCount;
 }
 
 std::vector<BeltSample> camera_run(int n, double noise_T = 0.0) {
@@ -66,9 +67,9 @@ TEST(MagnetOFuse, ComplementaryUpdate) {
   MagnetOFuse f(s);
   EXPECT_FALSE(f.step(10, std::nullopt));
   ASSERT_TRUE(f.step(0, MagFix{0, Vec3(0, 0, 0), Vec3::UnitX()}));
-  // P = a P_mag + (1 - a)(P_prev + D): D = 100 counts * 0.0035 cm = 3.5 mm along x.
+  // P = a P_mag + (1 - a)(P_prev + D): D = 100 counts * dx_coef = 3.5 mm along x.
   f.step(100, MagFix{0, Vec3(0.01, 0, 0), Vec3::UnitX()});
-  EXPECT_NEAR(f.position().x(), 0.25 * 0.01 + 0.75 * 0.0035, 1e-15);
+  EXPECT_NEAR(f.position().x(), 0.25 * 0.01 + 0.75 * 100 * kMPerCount, 1e-15);
   EXPECT_DOUBLE_EQ(f.alpha(), 0.25);
 }
 

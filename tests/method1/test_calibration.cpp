@@ -28,7 +28,7 @@ TEST(Calibration, EllipsoidFitRecoversSoftAndHardIron) {
   w.mag_offset_uT = Vec3(25, -12, 40);                                         // hard iron
   const RunData run = sweep(w);
   method1::EllipsoidFit fit;
-  const CalibrationSettings cal = method1::calibrate_run(run, w.field_uT, &fit);
+  const CalibrationConfig cal = method1::calibrate_run(run, w.field_uT, &fit);
   ASSERT_TRUE(fit.ok);
   // Truth: corrected = D^-1 (raw - o)  =>  S = D^-1, b = -D^-1 o.
   const Eigen::Matrix3d S_true = w.mag_distortion.inverse();

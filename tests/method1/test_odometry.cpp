@@ -51,7 +51,7 @@ RunData line_run(const Vec3& dir, double length_m, double speed_mps, double scal
   w.gyro_noise_dps = 0.05;
   w.accel_noise_mps2 = 0.01;
   w.mag_noise_uT = 0.2;
-  const double m_per_count = 0.0035 * 0.01;
+  const double m_per_count = FusionConfig{}.dx_coef * units::kMPerCm;
   // Attitude: IMU z axis (the long axis, thesis mounting) along dir, IMU x horizontal.
   const Vec3 a = dir.normalized();
   const Vec3 b = Vec3::UnitZ().cross(a).normalized();

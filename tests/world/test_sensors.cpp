@@ -151,7 +151,7 @@ TEST(Cameras, CountDisplacementOverDxCoef) {
     EXPECT_GT(out[0].squal, 0);
     EXPECT_EQ(out[2].squal, 0);  // the camera facing up does not touch the wall
   }
-  EXPECT_NEAR(total * 0.0035e-2, 500 * in.axial_m, 0.0035e-2);
+  EXPECT_NEAR(total * CameraSettings{}.count_m, 500 * in.axial_m, CameraSettings{}.count_m);
 }
 
 TEST(Cameras, ClipAtInt8AndLoseTheRest) {
@@ -181,7 +181,7 @@ TEST(Cameras, SqueezeTouchesEveryCameraAndRollGivesDy) {
     for (std::size_t i = 0; i < out.size(); ++i) EXPECT_TRUE(cams.in_contact(i));
     dy += out[1].dy;
   }
-  EXPECT_NEAR(dy * 0.0035e-2, -100 * 0.008 * 0.01, 0.0035e-2);
+  EXPECT_NEAR(dy * CameraSettings{}.count_m, -100 * 0.008 * 0.01, CameraSettings{}.count_m);
 }
 
 TEST(RfLink, TableLossAndBursts) {

@@ -9,7 +9,6 @@
 namespace wf::golden::fusion {
 
 namespace {
-constexpr double kMetrePerCm = units::kMPerCm;
 }  // namespace
 
 double dynamic_alpha(const MagnetOFuseSettings& s, double d_mx_counts) {
@@ -38,7 +37,7 @@ bool MagnetOFuse::step(double d_mx_counts, const std::optional<MagFix>& fix) {
     return true;
   }
   if (fix) h_ = fix->h;  // the newest moment is the best direction of this sample's displacement
-  const Vec3 predicted = p_m_ + d_mx_counts * s_.dx_coef_cm * kMetrePerCm * h_;  // P_prev + D, eq 5.11-5.12
+  const Vec3 predicted = p_m_ + d_mx_counts * s_.dx_coef_cm * units::kMPerCm * h_;  // P_prev + D, eq 5.11-5.12
   alpha_ = fix ? dynamic_alpha(s_, d_mx_counts) : 0.0;
   p_m_ = fix ? Vec3(alpha_ * fix->p_m + (1.0 - alpha_) * predicted) : predicted;
   return true;
@@ -46,7 +45,7 @@ bool MagnetOFuse::step(double d_mx_counts, const std::optional<MagFix>& fix) {
 
 AgedFix::AgedFix(const std::vector<BeltSample>& belt, const std::vector<MagFix>& fixes,
                  const std::vector<std::size_t>& available_at, const MagnetOFuseSettings& s)
-    : belt_(belt), fixes_(fixes), available_at_(available_at), s_(s), m_per_count_(s.dx_coef_cm * kMetrePerCm) {
+    : belt_(belt), fixes_(fixes), available_at_(available_at), s_(s), m_per_count_(s.dx_coef_cm * units::kMPerCm) {
   if (fixes.size() != available_at.size()) throw std::invalid_argument("fixes/available_at sizes differ");
 }
 
@@ -68,7 +67,7 @@ const std::optional<MagFix>& AgedFix::advance(std::size_t k) {
 std::vector<TrackSample> fuse_track(const std::vector<BeltSample>& belt, const std::vector<MagFix>& fixes,
                                     const std::vector<std::size_t>& available_at, const MagnetOFuseSettings& s,
                                     TrackKind kind) {
-  const double m_per_count = s.dx_coef_cm * kMetrePerCm;
+  const double m_per_count = s.dx_coef_cm * units::kMPerCm;
   std::vector<TrackSample> out;
   out.reserve(belt.size());
   MagnetOFuse filter(s);

@@ -9,6 +9,7 @@
 // is the latest magnetic fix, aged to the current sample by the odometry since the fix's time, so a fix
 // computed from an averaged window does not pull the track back by the window's lag.
 #include "golden/common/records/samples.hpp"
+#include "golden/common/config/config.hpp"
 
 #include <optional>
 #include <vector>
@@ -20,7 +21,7 @@ struct MagnetOFuseSettings {
   double alpha_min = 0.01;        ///< alpha at rest, unitless
   double alpha_max = 0.1;         ///< alpha at |D_mx| >= disp_alpha_max, unitless
   double disp_alpha_max = 70.0;   ///< |D_mx| where alpha reaches alpha_max, camera counts per sample
-  double dx_coef_cm = 0.0035;     ///< camera scale, cm per count
+  double dx_coef_cm = FusionConfig{}.dx_coef;  ///< camera scale, cm per count
   std::optional<double> fixed_alpha;  ///< set: alpha is this constant (the thesis's alpha study, Fig 6.1)
   bool age_fix_by_odometry = true;    ///< add the odometry since the fix's time to P_mag
   int min_squal = 1;              ///< a camera at or above this surface quality touches the wall

@@ -3,6 +3,7 @@
 
 #include "golden/algorithms/localize/registry.hpp"
 #include "golden/algorithms/magnetic/settings.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <cstdio>
 #include <stdexcept>
@@ -11,8 +12,6 @@
 namespace wf::golden {
 
 namespace {
-constexpr double kSecondPerMs = 1e-3;
-constexpr double kTeslaPerMicrotesla = 1e-6;
 constexpr std::size_t kMaxPrintedWarnings = 20;  // the rest are counted, not printed
 
 std::vector<TrackSample> run(const RunData& data, const Config& config, const LocalizeOptions& options,
@@ -45,7 +44,7 @@ fusion::Method2Settings method2_settings_from(const Config& c) {
   m.pso.upper = magnetic::bounds_from_thesis_units(c.optimizer.bounds_upper);
   m.policy.max_opt_cycle = c.optimizer.max_opt_cycle;
   m.policy.opt_avg_sample_num = c.optimizer.opt_avg_sample_num;
-  m.policy.update_loc_interval_s = c.optimizer.update_loc_interval_ms * kSecondPerMs;
+  m.policy.update_loc_interval_s = c.optimizer.update_loc_interval_ms * units::kSPerMs;
   s.fusion.alpha_min = c.fusion.alpha_min;
   s.fusion.alpha_max = c.fusion.alpha_max;
   s.fusion.disp_alpha_max = c.fusion.disp_alpha_max;
@@ -54,7 +53,7 @@ fusion::Method2Settings method2_settings_from(const Config& c) {
   return s;
 }
 
-std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationSettings& cal) {
+std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
   std::vector<BeltSample> out = belt;
   if (cal.belt_offsets_uT.empty()) return out;
   for (auto& b : out) {
@@ -64,7 +63,7 @@ std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, cons
     for (std::size_t i = 0; i < b.b_T.size(); ++i) {
       const auto& o = cal.belt_offsets_uT[i];
       if (b.b_T[i].isZero(0.0)) continue;  // a dead sensor stays recognizably dead
-      b.b_T[i] += kTeslaPerMicrotesla * Vec3(o[0], o[1], o[2]);
+      b.b_T[i] += units::kTPerUt * Vec3(o[0], o[1], o[2]);
     }
   }
   return out;

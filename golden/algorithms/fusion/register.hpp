@@ -14,6 +14,6 @@ void register_method2_localizers();
 fusion::Method2Settings method2_settings_from(const Config& config);
 
 /// Applies [calibration] belt_offsets_uT (the offset equalizer, added per sensor) to a copy of `belt`.
-std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationSettings& calibration);
+std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& calibration);
 
 }  // namespace wf::golden

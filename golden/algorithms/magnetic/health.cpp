@@ -1,4 +1,5 @@
 #include "golden/algorithms/magnetic/health.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <cmath>
 #include <string>
@@ -7,7 +8,6 @@ namespace wf::golden::magnetic {
 
 namespace {
 constexpr std::size_t kHeaderLines = 1;  // belt.csv: one header line, then one line per sample
-constexpr double kUT = 1e6;              // T -> uT for messages
 constexpr int kMaxWarningsPerSensor = 5;  // a flapping sensor must not flood the log
 }  // namespace
 
@@ -77,7 +77,7 @@ const std::vector<bool>& SensorHealth::update(const BeltSample& sample, std::siz
       } else {
         msg += std::string(fault_name(f)) + ", excluded";
         if (f == SensorFault::kSaturated)
-          msg += " (|B| axis >= " + std::to_string(saturation_T_ * kUT) + " uT)";
+          msg += " (|B| axis >= " + std::to_string(saturation_T_ * units::kUtPerT) + " uT)";
       }
       msg += " at belt sample " + std::to_string(index) + " (t = " + std::to_string(sample.t_s) + " s)";
       if (warn_count_[i] > kMaxWarningsPerSensor) msg += "; further changes of this sensor are not reported";

@@ -1,7 +1,9 @@
 #pragma once
 // Settings of the host magnetic solver (thesis chapter 5, Fig 5.12). SI units inside (m, T, s); the
 // thesis's file units (cm, ms) are converted by `thesis_*` helpers so the loader never scales by hand.
+#include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <array>
 #include <cstdint>
@@ -15,6 +17,9 @@ enum class PairMode {
   kAdjacent,  ///< only pairs at the grid pitch (12 pairs on a 3x3 grid); less sensitive to field gradients
 };
 
+/// Converts OPT_BOUNDS (position in cm, moment unitless) to PsoSettings bounds (m, unitless).
+std::array<double, 6> bounds_from_thesis_units(const std::array<double, 6>& cm_and_unitless);
+
 /// Belt geometry: where the magnetometers sit in the belt frame.
 struct BeltGeometry {
   std::vector<Vec3> sensor_positions_m;  ///< sensor centres, belt frame, m (Fig 5.12 order)
@@ -23,20 +28,21 @@ struct BeltGeometry {
 
 /// The magnet in the capsule.
 struct MagnetSettings {
-  double moment_Am2 = 1.0;        ///< dipole moment |m|, A*m^2 (thesis magnet: Br*V/mu0 ~ 1)
+  double moment_Am2 = MagnetConfig{}.moment_Am2;  ///< dipole moment |m|, A*m^2 (thesis magnet: Br*V/mu0 ~ 1)
   bool estimate_strength = false;  ///< true: |m| is a free parameter of the fit (eq 5.1's M_T unknown)
 };
 
 /// Global-best particle swarm (the thesis's PSO_OPTIONS / PSO_PARTICLES / PSO_ITERATION / OPT_BOUNDS).
+/// The thesis's values are stated once, in [optimizer] (OptimizerConfig); these defaults are those.
 struct PsoSettings {
-  double c1 = 0.5;          ///< cognitive coefficient (pull to the particle's best), unitless
-  double c2 = 0.3;          ///< social coefficient (pull to the swarm's best), unitless
-  double w = 0.9;           ///< inertia weight, unitless
-  int particles = 150;      ///< swarm size
-  int iterations = 150;     ///< velocity updates per run
+  double c1 = OptimizerConfig{}.pso_c1;          ///< cognitive coefficient (pull to the particle's best), unitless
+  double c2 = OptimizerConfig{}.pso_c2;          ///< social coefficient (pull to the swarm's best), unitless
+  double w = OptimizerConfig{}.pso_w;            ///< inertia weight, unitless
+  int particles = OptimizerConfig{}.pso_particles;    ///< swarm size
+  int iterations = OptimizerConfig{}.pso_iterations;  ///< velocity updates per run
   /// Bounds of (x, y, z, m, n, p): position in m, moment components unitless (OPT_BOUNDS).
-  std::array<double, 6> lower{-0.03, -0.03, -0.03, -1.0, -1.0, -1.0};
-  std::array<double, 6> upper{0.15, 0.15, 0.15, 1.0, 1.0, 1.0};
+  std::array<double, 6> lower = bounds_from_thesis_units(OptimizerConfig{}.bounds_lower);
+  std::array<double, 6> upper = bounds_from_thesis_units(OptimizerConfig{}.bounds_upper);
   double init_velocity_fraction = 0.1;  ///< initial |v| per axis as a fraction of the bound span, unitless
   /// Search E_L minimized over the strength (closed form) even when the strength is known: that cost has
   /// no false basins from a wrong distance/strength balance (measured: misses 1 % -> 0 %); the LM polish
@@ -55,11 +61,11 @@ struct LmSettings {
   double max_jump_m = 0.03;           ///< a fix that moves more than this from the last one fails, m
 };
 
-/// When fixes are made (MAX_OPT_CYCLE, OPT_AVG_SAMPLE_NUM, UPDATE_LOC_INTERVAL).
+/// When fixes are made (MAX_OPT_CYCLE, OPT_AVG_SAMPLE_NUM, UPDATE_LOC_INTERVAL); defaults from [optimizer].
 struct FixPolicy {
-  int max_opt_cycle = 50;             ///< LM fixes between two PSO runs
-  int opt_avg_sample_num = 5;         ///< belt samples averaged into one fix
-  double update_loc_interval_s = 0.1;  ///< time between fixes, s
+  int max_opt_cycle = OptimizerConfig{}.max_opt_cycle;            ///< LM fixes between two PSO runs
+  int opt_avg_sample_num = OptimizerConfig{}.opt_avg_sample_num;  ///< belt samples averaged into one fix
+  double update_loc_interval_s = OptimizerConfig{}.update_loc_interval_ms * units::kSPerMs;  ///< time between fixes, s
 };
 
 /// Detection of broken magnetometers (excluded with a warning, never a crash).
@@ -86,9 +92,6 @@ std::vector<Vec3> thesis_sensor_positions_m();
 
 /// Converts a Fig 5.12-style list of [x, y, z] in cm to m.
 std::vector<Vec3> sensor_positions_from_cm(const std::vector<std::array<double, 3>>& cm);
-
-/// Converts OPT_BOUNDS (position in cm, moment unitless) to PsoSettings bounds (m, unitless).
-std::array<double, 6> bounds_from_thesis_units(const std::array<double, 6>& cm_and_unitless);
 
 /// Settings with every thesis default (Fig 5.12), belt included.
 MagneticSettings thesis_magnetic_settings();

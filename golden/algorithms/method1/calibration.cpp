@@ -1,5 +1,6 @@
 // Ellipsoid fit, belt offset equalizer and gyro bias (eq 3.3, 5.10).
 #include "golden/algorithms/method1/calibration.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -86,9 +87,8 @@ std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, s
   std::vector<Vec3> sum(sensors, Vec3::Zero());
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t k = 0; k < sensors && k < belt[i].b_T.size(); ++k) sum[k] += belt[i].b_T[k];
-  constexpr double kUtPerT = 1e6;
   for (const auto& s : sum) {
-    const Vec3 mean_uT = s * (kUtPerT / static_cast<double>(n));
+    const Vec3 mean_uT = s * (units::kUtPerT / static_cast<double>(n));
     out.push_back({-mean_uT.x(), -mean_uT.y(), -mean_uT.z()});
   }
   return out;
@@ -96,7 +96,6 @@ std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, s
 
 Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, const ImuScale& scale,
                                   double seconds, double max_std_dps) {
-  constexpr double kDpsPerRadps = 180.0 / std::numbers::pi;
   if (capsule.empty()) return {0, 0, 0};
   const double t0 = capsule.front().t_s;
   Vec3 sum = Vec3::Zero();
@@ -104,7 +103,7 @@ Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, con
   std::size_t n = 0;
   for (const auto& s : capsule) {
     if (s.t_s - t0 > seconds) break;
-    const Vec3 g = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * (scale.gyro_radps_per_lsb * kDpsPerRadps);
+    const Vec3 g = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * (scale.gyro_radps_per_lsb * units::kRadToDeg);
     sum += g;
     sum_sq += g.cwiseProduct(g);
     ++n;
@@ -116,10 +115,9 @@ Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, con
   return {mean.x(), mean.y(), mean.z()};
 }
 
-CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out, double still_s,
+CalibrationConfig calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out, double still_s,
                                   double gravity_mps2) {
-  CalibrationSettings cal;
-  constexpr double kUtPerT = 1e6;
+  CalibrationConfig cal;
   // A calibration needs only the shape of the data cloud, so frames marked lost are used too when
   // the link delivered too few (the samples are what the capsule measured either way).
   std::size_t delivered = 0;
@@ -129,7 +127,7 @@ CalibrationSettings calibrate_run(const RunData& run, double field_uT, Ellipsoid
   mag_uT.reserve(run.capsule.size());
   for (const auto& s : run.capsule) {
     if (!s.delivered && !use_all) continue;
-    mag_uT.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * (run.imu_scale.mag_T_per_lsb * kUtPerT));
+    mag_uT.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * (run.imu_scale.mag_T_per_lsb * units::kUtPerT));
   }
   const EllipsoidFit fit = fit_ellipsoid(mag_uT, field_uT);
   if (fit.ok) {

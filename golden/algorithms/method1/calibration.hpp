@@ -40,7 +40,7 @@ Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, con
 /// the [calibration] section: magnetometer and accelerometer ellipsoid fits, gyro bias from the first
 /// `still_s` seconds, belt offsets from the first 50 belt samples. `field_uT` > 0 fixes the corrected
 /// magnetometer magnitude (see fit_ellipsoid); the accelerometer is scaled to `gravity_mps2`.
-CalibrationSettings calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out = nullptr,
+CalibrationConfig calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out = nullptr,
                                   double still_s = 5.0, double gravity_mps2 = 9.80665);
 
 }  // namespace wf::golden::method1

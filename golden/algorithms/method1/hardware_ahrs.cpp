@@ -1,6 +1,7 @@
 // Hardware AHRS (docs/method1.md). The update is a fixed sequence of multiplies, adds, one normalisation
 // per residual and one for the quaternion; the fixed-point model repeats it step for step.
 #include "golden/algorithms/method1/hardware_ahrs.hpp"
+#include "golden/common/records/units.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,7 @@
 namespace wf::golden::method1 {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
+using units::kDegToRad;
 /// Fraction of the gyro full scale above which readings are treated as clipped.
 constexpr double kGyroRangeMargin = 0.98;
 /// The rejection counter falls this many steps per accepted sample (rises 1 per rejected one), so

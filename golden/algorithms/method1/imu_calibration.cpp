@@ -42,7 +42,7 @@ int mag_clip_code(const Config& config, const ImuScale& scale) {
 }
 
 ImuCalibration configured_calibration(const Config& config, const ImuScale& scale) {
-  const CalibrationSettings& c = config.calibration;
+  const CalibrationConfig& c = config.calibration;
   ImuCalibration cal;
   cal.accel_s = to_mat(c.imu_accel_s);
   cal.accel_b_mps2 = to_vec(c.imu_accel_b_mps2);

@@ -81,7 +81,7 @@ struct OdometryConfig {
 };
 
 /// [calibration]: sensor corrections; `wcefuse calibrate` writes this section.
-struct CalibrationSettings {
+struct CalibrationConfig {
   Matrix3 imu_mag_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< soft-iron matrix S (eq 3.3), unitless
   Triple imu_mag_b_uT = {0, 0, 0};   ///< hard-iron bias B (eq 3.3), uT
   Triple imu_gyro_bias_dps = {0, 0, 0};  ///< subtracted from the gyroscope, deg/s
@@ -99,7 +99,7 @@ struct Config {
   CapsuleConfig capsule;
   AhrsConfig ahrs;
   OdometryConfig odometry;
-  CalibrationSettings calibration;
+  CalibrationConfig calibration;
 };
 
 }  // namespace wf::golden

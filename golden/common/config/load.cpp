@@ -247,7 +247,7 @@ Config load_config(const std::string& config_path, const std::string& calibratio
   return c;
 }
 
-std::string calibration_to_toml(const CalibrationSettings& cal) {
+std::string calibration_to_toml(const CalibrationConfig& cal) {
   std::ostringstream o;
   o << std::setprecision(17);
   auto triple = [&](const Triple& t) { o << "[" << t[0] << ", " << t[1] << ", " << t[2] << "]"; };

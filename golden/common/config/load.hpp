@@ -32,6 +32,6 @@ void apply_config_file(Config& config, const std::string& path);
 Config load_config(const std::string& config_path, const std::string& calibration_path);
 
 /// The [calibration] section as TOML text, loadable by apply_config_text (what `calibrate` writes).
-std::string calibration_to_toml(const CalibrationSettings& calibration);
+std::string calibration_to_toml(const CalibrationConfig& calibration);
 
 }  // namespace wf::golden

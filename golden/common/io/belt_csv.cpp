@@ -69,7 +69,7 @@ std::string write_belt_csv(const std::filesystem::path& file, const std::vector<
   for (const BeltSample& s : belt) {
     std::size_t col = 0;
     for (const Vec3& b : s.b_T) {
-      for (int a = 0; a < 3; ++a) w.fixed(b[a] * detail::kMicro, detail::kBeltFieldDecimals, names[col++]);
+      for (int a = 0; a < 3; ++a) w.fixed(b[a] * units::kUtPerT, detail::kBeltFieldDecimals, names[col++]);
     }
     for (const CameraReport& c : s.cameras) {
       w.integer(c.dx);
@@ -89,7 +89,7 @@ std::vector<BeltSample> read_belt_csv(const std::filesystem::path& file, const R
     s.t_s = static_cast<double>(out.size()) * options.sample_period_s;
     s.b_T.resize(mags);
     for (std::size_t m = 0; m < mags; ++m) {
-      for (std::size_t a = 0; a < 3; ++a) s.b_T[m][static_cast<Eigen::Index>(a)] = r.real(3 * m + a) / detail::kMicro;
+      for (std::size_t a = 0; a < 3; ++a) s.b_T[m][static_cast<Eigen::Index>(a)] = r.real(3 * m + a) / units::kUtPerT;
     }
     s.cameras.resize(cams);
     for (std::size_t c = 0; c < cams; ++c) {

@@ -38,7 +38,7 @@ std::vector<std::string> capsule_ext_header(std::size_t cams) {
 
 // The SI unit per LSB of the three IMU quantities, as written (accel m/s^2, gyro rad/s, mag uT).
 std::array<double, 3> written_lsb(const ImuScale& s) {
-  return {s.accel_mps2_per_lsb, s.gyro_radps_per_lsb, s.mag_T_per_lsb * detail::kMicro};
+  return {s.accel_mps2_per_lsb, s.gyro_radps_per_lsb, s.mag_T_per_lsb * units::kUtPerT};
 }
 
 void check_capsule_shape(const std::filesystem::path& file, const std::vector<CapsuleSample>& capsule) {

@@ -50,7 +50,7 @@ std::string write_track_csv(const std::filesystem::path& file, const std::vector
   w.header(h);
   for (const TrackSample& s : track) {
     w.fixed(s.t_s, detail::kTimeDecimals, h[0]);
-    for (int a = 0; a < 3; ++a) w.fixed(s.p_m[a] * detail::kMilli, detail::kLengthDecimals, h[1 + static_cast<std::size_t>(a)]);
+    for (int a = 0; a < 3; ++a) w.fixed(s.p_m[a] * units::kMmPerM, detail::kLengthDecimals, h[1 + static_cast<std::size_t>(a)]);
     for (int a = 0; a < 3; ++a) w.fixed(s.heading[a], detail::kUnitDecimals, h[4 + static_cast<std::size_t>(a)]);
     if (alpha) {
       if (std::isfinite(s.alpha)) {
@@ -72,7 +72,7 @@ std::vector<TrackSample> read_track_csv(const std::filesystem::path& file, const
   while (r.next()) {
     TrackSample s;
     s.t_s = r.real(0);
-    for (int a = 0; a < 3; ++a) s.p_m[a] = r.real(1 + static_cast<std::size_t>(a)) / detail::kMilli;
+    for (int a = 0; a < 3; ++a) s.p_m[a] = r.real(1 + static_cast<std::size_t>(a)) / units::kMmPerM;
     for (int a = 0; a < 3; ++a) s.heading[a] = r.real(4 + static_cast<std::size_t>(a));
     if (alpha) s.alpha = r.real_or_nan(7);
     out.push_back(s);

@@ -27,10 +27,10 @@ std::string write_truth_csv(const std::filesystem::path& file, const std::vector
     std::size_t col = 0;
     const auto put = [&](double v, int decimals) { w.fixed(v, decimals, h[col++]); };
     put(s.t_s, detail::kTimeDecimals);
-    put(s.arc_length_m * detail::kMilli, detail::kLengthDecimals);
-    put(s.path_length_m * detail::kMilli, detail::kLengthDecimals);
+    put(s.arc_length_m * units::kMmPerM, detail::kLengthDecimals);
+    put(s.path_length_m * units::kMmPerM, detail::kLengthDecimals);
     for (const Vec3* p : {&s.p_lumen_m, &s.p_body_m, &s.p_belt_m}) {
-      for (int a = 0; a < 3; ++a) put((*p)[a] * detail::kMilli, detail::kLengthDecimals);
+      for (int a = 0; a < 3; ++a) put((*p)[a] * units::kMmPerM, detail::kLengthDecimals);
     }
     for (double q : {s.q_body.w(), s.q_body.x(), s.q_body.y(), s.q_body.z()}) put(q, detail::kUnitDecimals);
     for (int a = 0; a < 3; ++a) put(s.heading_body[a], detail::kUnitDecimals);
@@ -49,7 +49,7 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& file, const
   while (r.next()) {
     TruthSample s;
     std::size_t col = 0;
-    const auto mm = [&] { return r.real(col++) / detail::kMilli; };
+    const auto mm = [&] { return r.real(col++) / units::kMmPerM; };
     const auto vec_mm = [&] {
       Vec3 v;
       for (int a = 0; a < 3; ++a) v[a] = mm();

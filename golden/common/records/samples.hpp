@@ -2,6 +2,8 @@
 // The sample records that flow between the simulator, the file readers/writers, the algorithms and the
 // evaluation (docs/architecture.md). SI units inside: m, s, T, rad, m/s^2, rad/s. Raw sensor codes are kept as the
 // integers the sensors report; their scale lives in the sensor settings.
+#include "golden/common/records/units.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -65,7 +67,7 @@ struct BeltSample {
 /// Scale of the MPU-9250's raw codes at its configured full scales (SI per LSB).
 struct ImuScale {
   double accel_mps2_per_lsb = 9.80665 / 16384.0;  ///< +-2 g full scale
-  double gyro_radps_per_lsb = 0.017453292519943295 / 131.0;  ///< +-250 deg/s full scale
+  double gyro_radps_per_lsb = units::kDegToRad / 131.0;  ///< +-250 deg/s full scale
   double mag_T_per_lsb = 0.15e-6;  ///< AK8963 16-bit mode, 0.15 uT/LSB
 };
 

@@ -11,5 +11,12 @@ inline constexpr double kMPerCm = 0.01;                         ///< m per cm
 inline constexpr double kMPerMm = 0.001;                        ///< m per mm
 inline constexpr double kMmPerM = 1000.0;                       ///< mm per m
 inline constexpr double kUtPerT = 1e6;                          ///< uT per T
+inline constexpr double kTPerUt = 1e-6;                         ///< T per uT
+inline constexpr double kCmPerM = 100.0;                        ///< cm per m
+inline constexpr double kSPerMs = 1e-3;                         ///< s per ms
+inline constexpr double kMsPerS = 1000.0;                       ///< ms per s
+inline constexpr double kPercent = 100.0;                       ///< percent per unit fraction
+inline constexpr double kMilli = 1e-3;                          ///< the SI prefix milli (e.g. g per mg)
+inline constexpr double kMicro = 1e-6;                          ///< the SI prefix micro (e.g. g per ug)
 
 }  // namespace wf::golden::units

@@ -20,7 +20,7 @@ namespace wf::golden::fusion {
 namespace {
 
 constexpr double kMm = units::kMmPerM;
-constexpr double kPercent = 100.0;
+constexpr double kPercent = units::kPercent;
 constexpr double kSameTime_s = 1e-9;  // CSV rows: a track sample this close to a truth time is "at" it
 constexpr const char* kArith = "float";
 const char* const kMagnetic = "magnetic";

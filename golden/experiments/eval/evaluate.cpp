@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr double kMilli = units::kMmPerM;
-constexpr double kPercent = 100.0;
+constexpr double kPercent = units::kPercent;
 constexpr double kMinNorm = 1e-9;                 // shorter heading vectors carry no direction
 constexpr double kMinDistance_mm = 1e-6;          // no drift ratio below this distance travelled
 constexpr double kHalf = 0.5;

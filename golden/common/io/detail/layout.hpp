@@ -1,11 +1,11 @@
 #pragma once
 // Number formats shared by the run-directory files (docs/files.md, "Common rules").
 #include <cstdint>
+#include "golden/common/records/units.hpp"
+
 
 namespace wf::golden::io::detail {
 
-inline constexpr double kMicro = 1e6;        ///< T -> uT
-inline constexpr double kMilli = 1e3;        ///< m -> mm
 inline constexpr int kBeltFieldDecimals = 4;  ///< belt.csv uT, as in thesis Fig 5.13 (13.8448)
 inline constexpr int kTimeDecimals = 6;       ///< t_s: 1 us
 inline constexpr int kLengthDecimals = 4;     ///< *_mm: 0.1 um
