@@ -34,6 +34,12 @@ constexpr std::uint32_t kIdleMant = 1u << (kMantF - 2);
 /// IsqrtY's quantization into 64 bits: the same RND rounding as IsqrtY with no saturation in reach.
 constexpr fx::Format kYWide{64, 64 - kYF, true, fx::RND, fx::SAT};
 
+/// The cast of table site Site with IsqrtY's rounding into kYWide (no saturation).
+template <class Site>
+[[gnu::always_inline]] inline std::int64_t wide(std::int64_t v) {
+  return fx::cast_raw<std::int64_t>(v, Site::from_lo, kYWide, Site::src_bits).raw;
+}
+
 /// newton() without IsqrtY's saturation on the critical path: the same roundings into kYWide, and `ok`
 /// cleared when a temporary lies outside IsqrtY, i.e. when the saturating cast would have clipped. While
 /// ok stays set every cast of newton() would have returned the same value, so the results are equal.
@@ -41,11 +47,10 @@ constexpr fx::Format kYWide{64, 64 - kYF, true, fx::RND, fx::SAT};
   constexpr std::int64_t kLo = fmts::IsqrtY::info.min_raw();
   constexpr std::int64_t kHi = fmts::IsqrtY::info.max_raw();
   const auto in_y = [](std::int64_t v) { return v >= kLo && v <= kHi; };
-  const std::int64_t s = fx::cast_raw<std::int64_t>(m * y, site::IsqrtMy::from_lo, kYWide, site::IsqrtMy::src_bits).raw;
-  const std::int64_t u = fx::cast_raw<std::int64_t>(s * y, site::IsqrtYY::from_lo, kYWide, site::IsqrtYY::src_bits).raw;
-  const std::int64_t h = fx::cast_raw<std::int64_t>(3 * (std::int64_t{1} << kYF) - u, site::IsqrtHalf::from_lo, kYWide,
-                                                    site::IsqrtHalf::src_bits).raw;
-  const std::int64_t yn = fx::cast_raw<std::int64_t>(y * h, site::IsqrtYY::from_lo, kYWide, site::IsqrtYY::src_bits).raw;
+  const std::int64_t s = wide<site::IsqrtMy>(m * y);
+  const std::int64_t u = wide<site::IsqrtYY>(s * y);
+  const std::int64_t h = wide<site::IsqrtHalf>(3 * (std::int64_t{1} << kYF) - u);
+  const std::int64_t yn = wide<site::IsqrtYY>(y * h);
   ok = ok & in_y(s) & in_y(u) & in_y(h) & in_y(yn);  // no branches: the check is off the critical path
   return yn;
 }
@@ -81,7 +86,8 @@ template <int N>
 
 /// Step 6: n_i = (v_i / 2^s in Unit) * y, or the zero result.
 template <int N>
-[[gnu::always_inline]] inline Normalized<N> finish(const std::array<std::int64_t, N>& v, const Scale& sc, std::int64_t y) {
+[[gnu::always_inline]] inline Normalized<N> finish(const std::array<std::int64_t, N>& v, const Scale& sc,
+                                                   std::int64_t y) {
   Normalized<N> out;
   out.zero = sc.zero;
   if (sc.zero) return out;
@@ -113,7 +119,8 @@ Normalized<N> normalize(const std::array<std::int64_t, N>& v) {
 }
 
 template <int N>
-std::array<Normalized<N>, 2> normalize_pair(const std::array<std::int64_t, N>& a, const std::array<std::int64_t, N>& b) {
+std::array<Normalized<N>, 2> normalize_pair(const std::array<std::int64_t, N>& a,
+                                            const std::array<std::int64_t, N>& b) {
   const Scale sa = scale_of<N>(a);
   const Scale sb = scale_of<N>(b);
   // The two Newton chains are independent; one loop lets the CPU overlap their multiply latencies.

@@ -64,9 +64,10 @@ constexpr sc_dt::sc_o_mode sc_ovf(fx::Ovf o) {
 
 /// sc_fixed (signed) or sc_ufixed of format Fmt with its modes.
 template <class Fmt>
-using sc_of = std::conditional_t<Fmt::info.is_signed,
-                                 sc_dt::sc_fixed<Fmt::info.w, Fmt::info.i, sc_quant(Fmt::info.quant), sc_ovf(Fmt::info.ovf)>,
-                                 sc_dt::sc_ufixed<Fmt::info.w, Fmt::info.i, sc_quant(Fmt::info.quant), sc_ovf(Fmt::info.ovf)>>;
+using sc_of =
+    std::conditional_t<Fmt::info.is_signed,
+                       sc_dt::sc_fixed<Fmt::info.w, Fmt::info.i, sc_quant(Fmt::info.quant), sc_ovf(Fmt::info.ovf)>,
+                       sc_dt::sc_ufixed<Fmt::info.w, Fmt::info.i, sc_quant(Fmt::info.quant), sc_ovf(Fmt::info.ovf)>>;
 
 /// Low w bits of a raw value.
 std::uint64_t low_bits(std::int64_t raw, int w) {
@@ -162,8 +163,10 @@ TEST(ModelCastsVsSystemC, TheTableIsTheDatapathsListOfCasts) {
     const std::string text = source(f);
     ASSERT_FALSE(text.empty()) << "model/datapath/" << f << ": run from the repository root";
     for (std::size_t at = text.find("cast<"); at != std::string::npos; at = text.find("cast<", at + 1)) {
-      const bool other = at > 0 && (std::isalnum(static_cast<unsigned char>(text[at - 1])) != 0 || text[at - 1] == '_');
-      EXPECT_TRUE(other) << f << " casts outside model/datapath/cast_sites.def at offset " << at;  // static_cast is fine
+      // static_cast<, fx::cast_raw-like names are fine; a bare cast<...> bypasses the table.
+      const char before = at > 0 ? text[at - 1] : ' ';
+      const bool other = std::isalnum(static_cast<unsigned char>(before)) != 0 || before == '_';
+      EXPECT_TRUE(other) << f << " casts outside model/datapath/cast_sites.def at offset " << at;
     }
     all += text;
   }
