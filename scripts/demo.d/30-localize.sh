@@ -8,8 +8,9 @@ loc() { "$WF_BIN/wcefuse" localize -q "$WF_DEMO_OUT/$@"; echo "localize: $*"; }
 # Odometry is relative: start it where the capsule starts (the first lumen truth sample), as the thesis's
 # bench did, so that its error against the truth is the odometry's own (docs/method1.md).
 line="$WF_DEMO_OUT/line_600mm"
-awk -F, 'NR == 2 { printf "[odometry]\nstart_position_mm = [%s, %s, %s]\n", $4, $5, $6 }' "$line/truth.csv" \
-  > "$line/method1.toml"
+awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) col[$i] = i }
+         NR == 2 { printf "[odometry]\nstart_position_mm = [%s, %s, %s]\n", $col["lumen_x_mm"], $col["lumen_y_mm"], $col["lumen_z_mm"] }' \
+  "$line/truth.csv" > "$line/method1.toml"
 for a in float fixed; do loc line_600mm --method odometry-imu --arith "$a" --config "$line/method1.toml"; done
 loc l_shape --method magnetic --arith float
 for m in odometry-mag magnetofuse; do for a in float fixed; do loc l_shape --method "$m" --arith "$a"; done; done

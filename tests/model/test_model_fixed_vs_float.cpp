@@ -11,6 +11,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 
 namespace wf::host {
@@ -79,6 +81,13 @@ TEST(ModelFixedVsFloat, UnsupportedSettingsAreRejected) {
   EXPECT_FALSE(configure_chip(chip, c, imu, golden::method1::configured_calibration(c, imu), ChipMethod::kMagnetOFuse));
 }
 
+TEST(ModelFixedVsFloat, BrokenMagnetometerScaleIsRejected) {
+  golden::ImuScale imu;
+  imu.mag_T_per_lsb = 0.0;
+  EXPECT_THROW(golden::method1::mag_clip_code(default_config(), imu), std::invalid_argument);
+  EXPECT_EQ(golden::method1::ImuCalibration{}.mag_clip_code, std::numeric_limits<int>::max());  // never clips
+}
+
 TEST(ModelFixedVsFloat, ProgrammedCalibrationIsWhatTheRegistersHold) {
   const golden::ImuScale imu;
   const Config c = default_config();
@@ -89,9 +98,12 @@ TEST(ModelFixedVsFloat, ProgrammedCalibrationIsWhatTheRegistersHold) {
   model::Datapath chip;
   configure_chip(chip, c, imu, cal, ChipMethod::kOdometryImu);
   const auto programmed = programmed_calibration(chip, imu, cal);
-  // Within one register LSB of what was asked, and programming it again changes nothing.
-  EXPECT_NEAR(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x(), imu.gyro_radps_per_lsb / 256.0);
-  EXPECT_NEAR(programmed.mag_b_uT.x(), cal.mag_b_uT.x(), 0.15 / 16384.0);
+  // Within half a register LSB of what was asked, and programming it again changes nothing.
+  const double gyro_reg_lsb = std::ldexp(imu.gyro_radps_per_lsb, -model::fmts::ImuOffset::F);
+  const double mag_reg_lsb = std::ldexp(imu.mag_T_per_lsb * 1e6, -model::fmts::MagOffset::F);
+  EXPECT_NEAR(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x(), 0.5 * gyro_reg_lsb);
+  EXPECT_NEAR(programmed.mag_b_uT.x(), cal.mag_b_uT.x(), 0.5 * mag_reg_lsb);
+  EXPECT_NE(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x());  // it was rounded: the test sees the registers
   EXPECT_EQ(programmed.mag_clip_code, golden::method1::mag_clip_code(c, imu));
   model::Datapath again;
   configure_chip(again, c, imu, programmed, ChipMethod::kOdometryImu);

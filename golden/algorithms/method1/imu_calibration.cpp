@@ -4,6 +4,10 @@
 #include "golden/common/records/units.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace wf::golden::method1 {
 namespace {
@@ -38,7 +42,12 @@ int max_abs_code(const std::array<std::int16_t, 3>& v) {
 
 int mag_clip_code(const Config& config, const ImuScale& scale) {
   const double lsb_uT = scale.mag_T_per_lsb * kUtPerT;
-  return static_cast<int>(std::ceil(config.capsule.mag_full_scale_uT / lsb_uT - 1.0));
+  const double codes = config.capsule.mag_full_scale_uT / lsb_uT;
+  // A 16-bit sensor has at most 2^15 codes per sign; anything else is a broken scale.
+  if (!(lsb_uT > 0.0) || !(codes >= 1.0 && codes <= std::numeric_limits<std::int32_t>::max()))
+    throw std::invalid_argument("magnetometer scale: [capsule] mag_full_scale_uT / (uT per LSB) must be a positive "
+                                "code count, got " + std::to_string(codes));
+  return static_cast<int>(std::ceil(codes - 1.0));
 }
 
 ImuCalibration configured_calibration(const Config& config, const ImuScale& scale) {

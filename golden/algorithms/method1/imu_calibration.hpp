@@ -8,6 +8,7 @@
 #include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
 
+#include <limits>
 #include <vector>
 
 namespace wf::golden::method1 {
@@ -21,7 +22,7 @@ struct ImuCalibration {
   Vec3 mag_b_uT = Vec3::Zero();                           ///< hard-iron bias b of eq 3.3, added, uT
   /// A magnetometer sample with |raw code| >= this on any axis is clipped and carries no direction
   /// (the Method 2 capsule's own magnet saturates its IMU magnetometer), LSB.
-  int mag_clip_code = 0;
+  int mag_clip_code = std::numeric_limits<int>::max();
 };
 
 /// One capsule sample in SI units after calibration.
@@ -34,7 +35,8 @@ struct ImuReading {
 };
 
 /// Smallest |raw code| the magnetometer reports only when clipped: one LSB below full scale counts as
-/// clipped (the sensor saturates at its last code), LSB.
+/// clipped (the sensor saturates at its last code), LSB. Throws std::invalid_argument for a scale or full
+/// scale that is not positive and finite.
 int mag_clip_code(const Config& config, const ImuScale& scale);
 
 /// The calibration the configuration states ([calibration] and [capsule] mag_full_scale_uT).
