@@ -186,7 +186,9 @@ template <class R>
   out.flags.overflowed = over || under;
   switch (dst.o) {
     case Ovf::WRAP: out.raw = detail::wrap_bits(val, dst.w, dst.is_signed); break;
-    case Ovf::SAT: out.raw = over ? hi : (under ? lo : val); break;
+    // Overflow is the rare case in a datapath sized for its signals: one predicted branch is cheaper than
+    // two conditional moves on the critical path.
+    case Ovf::SAT: out.raw = __builtin_expect(over || under, 0) ? (over ? hi : lo) : val; break;
     case Ovf::SAT_ZERO: out.raw = (over || under) ? R(0) : val; break;
     case Ovf::SAT_SYM: out.raw = over ? hi : (under ? (dst.is_signed ? static_cast<R>(-hi) : R(0)) : val); break;
   }

@@ -1,7 +1,7 @@
 // Benchmark of the fx fixed-point type: the magnetometer calibration step y = M x + b (3x3 matrix times
 // vector plus bias), cast after every operation, in double, fx::fixed and SystemC sc_fixed with the same
 // formats. Prints fx's speed relative to sc_fixed and to double measured in the same run (stderr, and
-// as counters on the sc_fixed entry).
+// as counters on the sc_fixed entry). Ratios are of CPU time per iteration.
 #include <benchmark/benchmark.h>
 #include <systemc.h>
 
@@ -167,7 +167,9 @@ class RatioReporter : public benchmark::BenchmarkReporter {
       if (r.run_type != Run::RT_Iteration || r.iterations == 0) continue;
       const std::string name = r.benchmark_name();
       const std::string variant = name.substr(name.rfind('/') + 1);
-      seconds_[variant] = r.real_accumulated_time / static_cast<double>(r.iterations);
+      // CPU time, not wall time: the kernel is single-threaded, and on a shared machine wall time
+      // mostly measures the other processes.
+      seconds_[variant] = r.cpu_accumulated_time / static_cast<double>(r.iterations);
       if (variant == "sc_fixed" && have_all()) {
         r.counters["fx_speedup_vs_sc_fixed"] = benchmark::Counter(ratio("sc_fixed", "fx"));
         r.counters["fx_slowdown_vs_double"] = benchmark::Counter(ratio("fx", "double"));
@@ -178,7 +180,7 @@ class RatioReporter : public benchmark::BenchmarkReporter {
   void Finalize() override {
     inner_->Finalize();
     if (have_all()) {
-      std::fprintf(stderr, "bench_fx summary: fx is %.1fx faster than sc_fixed (goal >= 50x), %.2fx the time of double (goal <= 3x)\n",
+      std::fprintf(stderr, "bench_fx summary: fx is %.1fx faster than sc_fixed (goal >= 50x), %.2fx the time of double (goal <= 2x)\n",
                    ratio("sc_fixed", "fx"), ratio("fx", "double"));
     }
   }
