@@ -16,6 +16,16 @@ struct MagnetPose {
   double bt_Tm3 = 1e-7;           ///< B_T = mu_r mu0 M_T / (4 pi) of eq 5.1, T*m^3
 };
 
+/// The same field with a positive dipole constant: eq 5.3 is linear in bt h, so (-bt, h) and (bt, -h) are
+/// one magnet; solvers report the positive form.
+inline MagnetPose with_positive_strength(MagnetPose pose) {
+  if (pose.bt_Tm3 < 0.0) {
+    pose.bt_Tm3 = -pose.bt_Tm3;
+    pose.h = -pose.h;
+  }
+  return pose;
+}
+
 /// Field of the dipole at `sensor_m` (eq 5.3), T. `h` must be unit; bt in T*m^3.
 inline Vec3 dipole_field(const Vec3& sensor_m, const Vec3& magnet_m, const Vec3& h, double bt_Tm3) {
   const Vec3 P = sensor_m - magnet_m;  // eq 5.2: from the magnet to the sensor

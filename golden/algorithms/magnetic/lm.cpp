@@ -112,10 +112,7 @@ LmResult run_lm(const Problem& problem, const MagnetPose& start, const LmSetting
       break;
     }
   }
-  if (out.pose.bt_Tm3 < 0.0) {
-    out.pose.bt_Tm3 = -out.pose.bt_Tm3;
-    out.pose.h = -out.pose.h;
-  }
+  out.pose = with_positive_strength(out.pose);
   out.cost_T2 = cost;
   out.iterations = it;
   return out;

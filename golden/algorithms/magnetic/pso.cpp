@@ -102,10 +102,7 @@ PsoResult run_pso(const Problem& problem, const PsoSettings& s, bool estimate_st
   out.pose.p_m = Vec3(gbest[0], gbest[1], gbest[2]);
   out.pose.h = mom.norm() > kMinMomentNorm ? Vec3(mom.normalized()) : Vec3(Vec3::UnitZ());
   out.pose.bt_Tm3 = gbest_bt;
-  if (out.pose.bt_Tm3 < 0.0) {  // profiled strength: a negative bt is the same field as -h with |bt|
-    out.pose.bt_Tm3 = -out.pose.bt_Tm3;
-    out.pose.h = -out.pose.h;
-  }
+  out.pose = with_positive_strength(out.pose);  // profiled strength may come out negative
   out.cost_T2 = gbest_cost;
   out.evaluations = evals;
   return out;
