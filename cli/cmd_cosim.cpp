@@ -1,8 +1,12 @@
-// `wcefuse cosim RUN_DIR|TRACE [--reference model|trace] [--fst FILE]`: lock-step co-simulation of the
-// RTL (verilated wf_top) against the fixed model on a chip I/O trace; prints samples compared,
-// mismatches, cycles per sample and simulation speed, and the first mismatch with its FST waveform.
-// A RUN_DIR is read as RUN_DIR/trace.csv (write it with `wcefuse trace RUN_DIR -o RUN_DIR/trace.csv`).
+// `wcefuse cosim RUN_DIR|TRACE [--method M] [--config FILE] [--reference model|trace] [--fst FILE]`:
+// lock-step co-simulation of the RTL (verilated wf_top) against the fixed model on a chip I/O trace;
+// prints samples compared, mismatches, cycles per sample and simulation speed, and the first mismatch
+// with its FST waveform. A RUN_DIR is read as RUN_DIR/trace.csv when it has one and no --method is
+// given; otherwise the chip driver makes the run's trace for --method (default odometry-imu) first,
+// exactly as `wcefuse trace` would write it.
 #include "cli/command.hpp"
+#include "golden/common/config/load.hpp"
+#include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/stimulus.hpp"
 
@@ -11,27 +15,26 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 
 namespace {
 
 struct CosimArgs {
   std::string input;
+  std::string method;
+  std::string config;
   std::string reference = "model";
   std::string fst = "cosim_mismatch.fst";
 };
 
-/// Reads a trace file (CSV, or hex when the name ends in .hex) or RUN_DIR/trace.csv.
-wf::model::Trace load_trace(const std::string& input) {
-  std::filesystem::path p(input);
-  if (std::filesystem::is_directory(p)) p /= "trace.csv";
+/// The trace file a run directory may hold (`wcefuse trace RUN -o RUN/trace.csv`).
+constexpr const char* kRunTraceFile = "trace.csv";
+
+/// Reads a trace file (CSV, or hex when the name ends in .hex).
+wf::model::Trace read_trace_file(const std::filesystem::path& p) {
   std::ifstream in(p);
-  if (!in) {
-    throw wf::cli::UserError("cannot read " + p.string() +
-                             (std::filesystem::is_directory(input) ? " (run `wcefuse trace " + input + " -o " +
-                                                                         p.string() + "` first)"
-                                                                   : ""));
-  }
+  if (!in) throw wf::cli::UserError("cannot read " + p.string());
   try {
     return p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
   } catch (const std::runtime_error& e) {
@@ -39,17 +42,39 @@ wf::model::Trace load_trace(const std::string& input) {
   }
 }
 
+/// The trace to co-simulate: a trace file, RUN_DIR/trace.csv, or the run's trace made by the chip driver.
+wf::model::Trace load_trace(const CosimArgs& a) {
+  const std::filesystem::path p(a.input);
+  if (!std::filesystem::is_directory(p)) {
+    if (!a.method.empty()) throw wf::cli::UserError("--method applies to a run directory, not to a trace file");
+    return read_trace_file(p);
+  }
+  if (a.method.empty() && std::filesystem::exists(p / kRunTraceFile)) return read_trace_file(p / kRunTraceFile);
+  const std::string method = a.method.empty() ? "odometry-imu" : a.method;
+  try {
+    const wf::golden::Config config = wf::golden::load_config(a.config, "");
+    wf::model::Trace t = wf::host::make_run_trace(a.input, config, wf::host::parse_chip_method(method));
+    fmt::print("trace              made by the chip model ({}), {} records\n", method, t.records.size());
+    return t;
+  } catch (const wf::golden::ConfigError& e) {
+    throw wf::cli::UserError(e.what());
+  } catch (const std::invalid_argument& e) {
+    throw wf::cli::UserError(e.what());
+  }
+}
+
 void run_cosim(const CosimArgs& a) {
-  const wf::model::Trace trace = load_trace(a.input);
   if (a.reference != "model" && a.reference != "trace") {
     throw wf::cli::UserError("--reference must be model or trace, not " + a.reference);
   }
+  const wf::model::Trace trace = load_trace(a);
   wf::tb::LockstepOptions opt;
   opt.fst_path = a.fst;
   const auto ref = a.reference == "model" ? wf::tb::TraceReference::kModel : wf::tb::TraceReference::kTrace;
   const wf::tb::LockstepReport r = wf::tb::cosim_trace(trace, ref, opt);
   fmt::print("samples compared   {}\n", r.samples);
   fmt::print("mismatches         {}\n", r.mismatches);
+  fmt::print("cycles compared    {}\n", r.cycles);
   fmt::print("cycles per sample  {:.1f} (max {})\n", r.cycles_per_sample(), r.max_sample_cycles);
   fmt::print("simulation speed   {:.0f} samples/s ({:.2f} s)\n", r.samples_per_second(), r.seconds);
   if (r.first) {
@@ -61,7 +86,13 @@ void run_cosim(const CosimArgs& a) {
 void setup_cosim(CLI::App& app) {
   auto args = std::make_shared<CosimArgs>();
   auto* sub = app.add_subcommand("cosim", "Co-simulate the RTL against the fixed model on a chip trace");
-  sub->add_option("input", args->input, "Run directory (with trace.csv) or trace file (.csv / .hex)")->required();
+  sub->add_option("input", args->input, "Run directory (its trace.csv, or the trace made for --method) or "
+                                        "trace file (.csv / .hex)")->required();
+  sub->add_option("--method,-m", args->method,
+                  "Run directory only: make the trace of this chip method (odometry-imu, odometry-mag, "
+                  "magnetofuse); default: RUN_DIR/trace.csv if present, else odometry-imu");
+  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (made traces)")
+      ->check(CLI::ExistingFile);
   sub->add_option("--reference", args->reference, "Expected outputs: model (re-run) or trace (recorded)");
   sub->add_option("--fst", args->fst, "FST waveform written around the first mismatch");
   sub->callback([args] { run_cosim(*args); });

@@ -3,7 +3,7 @@
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/chip_driver.hpp"
-#include "golden/common/io/run_dir.hpp"
+#include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
 
 #include <fmt/core.h>
@@ -29,26 +29,20 @@ void run_trace(const TraceArgs& a) {
   } catch (const wf::golden::ConfigError& e) {
     throw wf::cli::UserError(e.what());
   }
-  wf::golden::io::ReadOptions read;
-  read.sample_period_s = config.belt.sample_period_s;
-  read.capsule_timer_hz = config.capsule.timer_hz;
-  const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
-  wf::host::FixedRun fx;
+  wf::model::Trace trace;
   try {
-    fx = wf::host::run_fixed(run, config, wf::host::parse_chip_method(a.method));
+    trace = wf::host::make_run_trace(a.run_dir, config, wf::host::parse_chip_method(a.method));
   } catch (const std::invalid_argument& e) {
     throw wf::cli::UserError(e.what());
   }
-  fx.trace.meta.emplace_back("scenario", run.scenario_name);
-  fx.trace.meta.emplace_back("seed", std::to_string(run.seed));
   std::ofstream out(a.output);
   if (!out) throw wf::cli::UserError("cannot write " + a.output);
   if (a.hex) {
-    wf::model::write_trace_hex(out, fx.trace);
+    wf::model::write_trace_hex(out, trace);
   } else {
-    wf::model::write_trace_csv(out, fx.trace);
+    wf::model::write_trace_csv(out, trace);
   }
-  fmt::print("wrote {} records ({}) to {}\n", fx.trace.records.size(), a.method, a.output);
+  fmt::print("wrote {} records ({}) to {}\n", trace.records.size(), a.method, a.output);
 }
 
 void setup_trace(CLI::App& app) {

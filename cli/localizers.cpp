@@ -8,6 +8,7 @@
 #include "host/chip_driver/chip_driver.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/method1/register.hpp"
+#include "tb/cosim/rtl_host_chip.hpp"
 
 namespace wf::cli {
 
@@ -16,6 +17,7 @@ void register_all_localizers() {
     wf::golden::register_method1_localizers();
     wf::golden::register_method2_localizers();
     wf::host::register_fixed_localizers();
+    wf::tb::register_rtl_localizers();
     return true;
   }();
   (void)done;

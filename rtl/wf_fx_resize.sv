@@ -23,24 +23,33 @@ module wf_fx_resize #(
   localparam int Shift  = InF - OutF;
   localparam int ShiftR = (Shift > 0) ? Shift : 0;
   localparam int ShiftL = (Shift < 0) ? -Shift : 0;
-  // Wide enough for the aligned value plus one rounding carry bit and the full output range.
-  localparam int WideW  = InW + ShiftL + OutW + 2;
+  // Bits of the aligned value before rounding: the integer part that survives a right shift (at least
+  // the sign), or the whole input plus the zeros of a left shift.
+  localparam int AlignW = (ShiftR > 0) ? ((ShiftR < InW) ? (InW - ShiftR) : 1) : (InW + ShiftL);
+  // Internal width: the aligned value plus one rounding carry bit, or the output range plus a sign bit,
+  // whichever is wider, plus one. No wider: a simulator evaluates every bit of it on every cycle, and
+  // the casts of the datapath's wide accumulators then stay within 64 bits.
+  localparam int WideW  = ((AlignW + 1 > OutW + 1) ? (AlignW + 1) : (OutW + 1)) + 1;
 
   logic signed [WideW-1:0] aligned;  // value with OutF fraction bits, before rounding
   logic                    round_up; // add one LSB after the shift
 
   if (ShiftR > 0) begin : g_right
-    logic signed [WideW+ShiftR-1:0] ext;
-    logic [ShiftR-1:0]              rem;
-    logic [ShiftR-1:0]              half;
-    logic                           neg;
-    logic                           rem_nz;
-    logic                           rem_gt;
-    logic                           rem_eq;
+    logic [ShiftR-1:0] rem;
+    logic [ShiftR-1:0] half;
+    logic              neg;
+    logic              rem_nz;
+    logic              rem_gt;
+    logic              rem_eq;
 
-    assign ext    = (WideW + ShiftR)'(in_i);
-    assign aligned = ext[WideW+ShiftR-1:ShiftR];
-    assign rem    = ext[ShiftR-1:0];
+    if (ShiftR < InW) begin : g_sel
+      assign aligned = WideW'($signed(in_i[InW-1:ShiftR]));
+      assign rem     = in_i[ShiftR-1:0];
+    end else begin : g_sign
+      // Every integer bit is shifted out: the value floors to 0 or -1, the input is the remainder.
+      assign aligned = in_i[InW-1] ? '1 : '0;
+      assign rem     = ShiftR'(in_i);
+    end
     assign half   = ShiftR'(1) << (ShiftR - 1);
     assign neg    = in_i[InW-1];
     assign rem_nz = (rem != '0);

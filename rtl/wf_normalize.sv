@@ -127,13 +127,19 @@ module wf_normalize #(
   logic [MantW-1:0]   mant_new;
   logic [SeedBits-1:0] top;
   logic [SeedBits-1:0] idx;
+  // Bit length by binary search (PW halving steps instead of one test per bit of x): a simulator
+  // evaluates this on every cycle, and the search is also the shallower circuit.
+  logic [XW-1:0] len_rest;
   always_comb begin
-    p_len = '0;
-    for (int b = 0; b < XW; b++) begin
-      if (x_q[b]) begin
-        p_len = PW'(b + 1);
+    p_len    = '0;
+    len_rest = x_q;
+    for (int lvl = PW - 1; lvl >= 0; lvl--) begin
+      if ((len_rest >> (1 << lvl)) != '0) begin
+        p_len    = p_len + PW'(1 << lvl);
+        len_rest = len_rest >> (1 << lvl);
       end
     end
+    p_len = p_len + PW'(len_rest[0]);
     s_new    = SW'((p_len + PW'(1)) >> 1);
     // x / 4^s in IsqrtMant, rounded half up (exact when 2s <= MantW), saturated below 1.
     x_ext    = {x_q, MantW'(0)} + ((s_new == '0) ? '0 : ((XW + MantW)'(1) << (2 * s_new - 1)));

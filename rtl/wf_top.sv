@@ -478,8 +478,19 @@ module wf_top (
   assign flow_go   = (state_q == StFlowGo);
   assign fusion_go = (state_q == StFusionGo);
 
-  logic init;                   // block state reset: after chip reset and on a CtrlAddr write
-  assign init = (state_q == StInit) || ctrl_init;
+  // Block state reset: after chip reset, and the cycle after a CtrlAddr write. The write is registered
+  // first so that no block's next-state logic depends combinationally on the bus (simulators then do
+  // not re-evaluate the block logic on every input change); the blocks are idle in that cycle, because
+  // a write is taken only in StIdle and the first block to run (wf_calib) has no state to reset.
+  logic init, ctrl_init_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      ctrl_init_q <= 1'b0;
+    end else begin
+      ctrl_init_q <= ctrl_init;
+    end
+  end
+  assign init = (state_q == StInit) || ctrl_init_q;
 
   logic calib_done, calib_sat;
   logic [3*wf_formats_pkg::ImuCalW-1:0] cal_acc, cal_gyro;

@@ -30,7 +30,12 @@ constexpr double kNever = 1e30;
 /// Threshold register value that never rejects (|half feedback|^2 <= 1 < this).
 constexpr double kNeverReject = 1.5;
 
-bool put(model::Datapath& chip, Reg r, double v) { return chip.write_reg_real(r, v); }
+bool put(Chip& chip, Reg r, double v) { return chip.write_reg_real(r, v); }
+
+/// The chip of one run: `make_chip`'s, or a view of `dp` when none is given.
+std::unique_ptr<Chip> run_chip(const ChipMaker& make_chip, model::Datapath& dp) {
+  return make_chip ? make_chip() : std::make_unique<ModelChip>(dp);
+}
 
 double reg_real(const model::Datapath& chip, Reg r) {
   return model::to_real(chip.regs().get(r), *model::kRegs[static_cast<int>(r)].format);
@@ -57,10 +62,10 @@ Vec3 heading_of(const model::ChipOutput& o) {
           real_of(o.heading[2], model::fmts::Heading::info)};
 }
 
-model::Trace empty_trace(const model::Datapath& chip, const std::string& method) {
+model::Trace empty_trace(Chip& chip, const std::string& method) {
   model::Trace t;
   t.meta = {{"model", "wcefuse fixed datapath"}, {"method", method}};
-  for (int k = 0; k < model::kRegCount; ++k) t.regs[k] = chip.regs().get(static_cast<Reg>(k));
+  t.regs = chip.regs();
   return t;
 }
 
@@ -101,6 +106,12 @@ std::string method_name(ChipMethod m) {
 }
 
 bool configure_chip(model::Datapath& chip, const golden::Config& c, const golden::ImuScale& imu,
+                    const method1::ImuCalibration& cal, ChipMethod method) {
+  ModelChip model_chip(chip);
+  return configure_chip(model_chip, c, imu, cal, method);
+}
+
+bool configure_chip(Chip& chip, const golden::Config& c, const golden::ImuScale& imu,
                     const method1::ImuCalibration& cal, ChipMethod method) {
   if (c.odometry.combine != "mean")
     throw std::invalid_argument("the chip combines cameras by their mean; [odometry] combine = '" + c.odometry.combine + "'");
@@ -195,13 +206,15 @@ model::ChipInput chip_input(const std::vector<golden::CameraReport>& cameras, co
   return in;
 }
 
-FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config) {
-  return run_fixed_method1(run, config, method1::host_calibration(run, config));
+FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config, const ChipMaker& make_chip) {
+  return run_fixed_method1(run, config, method1::host_calibration(run, config), make_chip);
 }
 
 FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config,
-                           const method1::ImuCalibration& cal) {
-  model::Datapath chip;
+                           const method1::ImuCalibration& cal, const ChipMaker& make_chip) {
+  model::Datapath dp;
+  const std::unique_ptr<Chip> owned = run_chip(make_chip, dp);
+  Chip& chip = *owned;
   configure_chip(chip, config, run.imu_scale, cal, ChipMethod::kOdometryImu);
   FixedRun out;
   out.trace = empty_trace(chip, "odometry-imu");
@@ -233,8 +246,10 @@ FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& con
 
 FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const std::vector<fusion::MagFix>& fixes,
                            const std::vector<std::size_t>& available_at, const golden::Config& config,
-                           const golden::ImuScale& imu, ChipMethod method) {
-  model::Datapath chip;
+                           const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip) {
+  model::Datapath dp;
+  const std::unique_ptr<Chip> owned = run_chip(make_chip, dp);
+  Chip& chip = *owned;
   configure_chip(chip, config, imu, method1::configured_calibration(config, imu), method);
   FixedRun out;
   out.trace = empty_trace(chip, method_name(method));
@@ -258,15 +273,16 @@ FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const st
   return out;
 }
 
-FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method) {
-  if (method == ChipMethod::kOdometryImu) return run_fixed_method1(run, config);
+FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method,
+                   const ChipMaker& make_chip) {
+  if (method == ChipMethod::kOdometryImu) return run_fixed_method1(run, config, make_chip);
   const fusion::Method2Settings s = golden::method2_settings_from(config);
   const std::vector<golden::BeltSample> belt = golden::equalized_belt(run.belt, config.calibration);
   const auto fixes = golden::magnetic::localize_magnetic(belt, s.magnetic, nullptr);
   std::vector<fusion::MagFix> mf;
   std::vector<std::size_t> at;
   fusion::fixes_for_fusion(fixes, &mf, &at);
-  return run_fixed_method2(belt, mf, at, config, run.imu_scale, method);
+  return run_fixed_method2(belt, mf, at, config, run.imu_scale, method, make_chip);
 }
 
 void register_fixed_localizers() {

@@ -10,6 +10,7 @@
 #include "golden/algorithms/method1/imu_calibration.hpp"
 #include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
+#include "host/chip_driver/chip.hpp"
 #include "model/datapath/datapath.hpp"
 #include "model/record/trace_io.hpp"
 
@@ -30,6 +31,9 @@ std::string method_name(ChipMethod m);
 /// `method`; throws std::invalid_argument for settings the chip does not implement (median/best
 /// combine, Madgwick, a long axis that is not an IMU axis, more than 4 cameras, an accelerometer matrix
 /// that is not a multiple of the identity). Returns true if a value was clamped.
+bool configure_chip(Chip& chip, const golden::Config& config, const golden::ImuScale& imu,
+                    const golden::method1::ImuCalibration& cal, ChipMethod method);
+/// configure_chip on the fixed-point model.
 bool configure_chip(model::Datapath& chip, const golden::Config& config, const golden::ImuScale& imu,
                     const golden::method1::ImuCalibration& cal, ChipMethod method);
 
@@ -52,20 +56,22 @@ struct FixedRun {
 
 /// Method 1 on the chip with calibration `cal`: every capsule sample goes through the chip (it lives in
 /// the capsule); a track row is written for each delivered sample, at the float method's time, in the
-/// output frame of golden's output_frame().
+/// output frame of golden's output_frame(). `make_chip` makes the chip (empty: the fixed-point model).
 FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config,
-                           const golden::method1::ImuCalibration& cal);
+                           const golden::method1::ImuCalibration& cal, const ChipMaker& make_chip = {});
 /// Method 1 on the chip with the host calibration of golden::method1::host_calibration().
-FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config);
+FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& config,
+                           const ChipMaker& make_chip = {});
 
 /// Method 2 on the chip from the magnetic fixes (float host solver): the host sends golden's aged fix
 /// (fusion::AgedFix) with every belt sample from the first fix on.
 FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const std::vector<golden::fusion::MagFix>& fixes,
                            const std::vector<std::size_t>& available_at, const golden::Config& config,
-                           const golden::ImuScale& imu, ChipMethod method);
+                           const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip = {});
 
 /// Whole method from run data (Method 2 runs the float magnetic solver first).
-FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method);
+FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method,
+                   const ChipMaker& make_chip = {});
 
 /// Registers odometry-imu, odometry-mag and magnetofuse with --arith fixed in the localize registry.
 void register_fixed_localizers();

@@ -1,5 +1,8 @@
-# wf_verilate_library(NAME lib TOP module SOURCES f.sv ... [TRACE_FST] [SYSTEMC] [ARGS ...])
-# A static library holding one verilated model. Verilator's generated C++ is third-party code: it is
+# wf_verilate_library(NAME lib TOP module SOURCES f.sv ... [PREFIX Vclass] [TRACE_FST] [SYSTEMC] [ARGS ...])
+# A static library holding one verilated model (C++ class PREFIX, default V<module>; two builds of one
+# module in one program need two prefixes). Verilator's -O3 and the fast X handling optimize the model;
+# its per-cycle code is compiled with -O3 as well (the build type's -O2 would leave it slower). Tracing
+# is compiled into every evaluation, so only a build made for waveforms should pass TRACE_FST. Verilator's generated C++ is third-party code: it is
 # compiled without wf_warnings (it would not pass -Wold-style-cast/-Wshadow), and its headers reach the
 # project's own targets as SYSTEM includes so they do not trip our -Werror either.
 # Verilator 5.006's verilate() knows TRACE and TRACE_FST only (TRACE_VCD is silently ignored).
@@ -17,7 +20,10 @@ function(wf_rtl_sources out_var)
 endfunction()
 
 function(wf_verilate_library)
-  cmake_parse_arguments(V "TRACE_FST;SYSTEMC" "NAME;TOP" "SOURCES;ARGS" ${ARGN})
+  cmake_parse_arguments(V "TRACE_FST;SYSTEMC" "NAME;TOP;PREFIX" "SOURCES;ARGS" ${ARGN})
+  if(NOT V_PREFIX)
+    set(V_PREFIX V${V_TOP})
+  endif()
   add_library(${V_NAME} STATIC)
   set(flags "")
   if(V_TRACE_FST)
@@ -29,8 +35,9 @@ function(wf_verilate_library)
   endif()
   verilate(${V_NAME} ${flags}
     TOP_MODULE ${V_TOP}
-    PREFIX V${V_TOP}
+    PREFIX ${V_PREFIX}
     SOURCES ${PROJECT_SOURCE_DIR}/rtl/lint.vlt ${V_SOURCES}
+    OPT_FAST -O3
     VERILATOR_ARGS -O3 --x-assign fast --x-initial fast -Wno-fatal ${V_ARGS})
   set_target_properties(${V_NAME} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   get_target_property(dirs ${V_NAME} INCLUDE_DIRECTORIES)

@@ -33,7 +33,7 @@ void drive(RtlChip& chip, const std::vector<model::ChipInput>& inputs, const std
 std::string write_window(const std::vector<model::ChipInput>& inputs, const std::vector<RegWrite>& writes,
                          std::size_t mismatch, const LockstepOptions& options) {
   if (options.fst_path.empty()) return {};
-  RtlChip chip;
+  RtlChip chip(RtlChip::Build::kTraced);
   chip.trace_open(options.fst_path);
   const std::size_t first = mismatch > options.window_before ? mismatch - options.window_before : 0;
   drive(chip, inputs, writes, mismatch + 1,

@@ -1,9 +1,9 @@
 #pragma once
 // RtlChip: the verilated wf_top driven by chip I/O records (model/record/chip_record.hpp). One call to
 // step() is one sample: the input record goes in through the valid/ready input stream, the output
-// record comes back through the output stream; the cycles in between are counted. An FST trace can be
-// switched on and off at sample granularity (the lock-step harness dumps only the cycles around a
-// mismatch).
+// record comes back through the output stream; the cycles in between are counted. The fast build
+// (default) has no tracing compiled in; the traced build can switch an FST trace on and off at sample
+// granularity (the lock-step harness re-runs the samples around a mismatch on it).
 #include "model/formats/formats.hpp"
 #include "model/record/chip_record.hpp"
 
@@ -11,17 +11,20 @@
 #include <memory>
 #include <string>
 
-class VerilatedContext;
-class VerilatedFstC;
-class Vwf_top;
-
 namespace wf::tb {
+
+class RtlBackend;
 
 /// The verilated chip, sample by sample.
 class RtlChip {
  public:
+  /// Which verilated build of wf_top runs.
+  enum class Build {
+    kFast,    ///< no tracing compiled in (every co-simulation)
+    kTraced,  ///< FST tracing compiled in (waveforms; slower on every cycle)
+  };
   /// Builds the model and applies reset (all registers at their reset values).
-  RtlChip();
+  explicit RtlChip(Build build = Build::kFast);
   ~RtlChip();
   RtlChip(const RtlChip&) = delete;
   RtlChip& operator=(const RtlChip&) = delete;
@@ -39,26 +42,20 @@ class RtlChip {
   model::ChipOutput step(const model::ChipInput& in);
 
   /// Clock cycles since construction.
-  std::uint64_t cycles() const { return cycles_; }
+  std::uint64_t cycles() const;
   /// Cycles from input acceptance to output valid, for the last sample.
-  std::uint64_t last_sample_cycles() const { return last_sample_cycles_; }
+  std::uint64_t last_sample_cycles() const;
 
-  /// Opens an FST file; dumping starts paused (see set_trace_active).
+  /// Opens an FST file; dumping starts paused (see set_trace_active). Traced build only (throws
+  /// std::logic_error in the fast build).
   void trace_open(const std::string& path);
   /// Starts or pauses dumping cycles to the open trace.
-  void set_trace_active(bool on) { trace_active_ = on; }
+  void set_trace_active(bool on);
   /// Flushes and closes the trace.
   void trace_close();
 
  private:
-  void tick();  // one clock cycle: rising edge, falling edge, optional dump
-
-  std::unique_ptr<VerilatedContext> ctx_;
-  std::unique_ptr<Vwf_top> top_;
-  std::unique_ptr<VerilatedFstC> fst_;
-  bool trace_active_ = false;
-  std::uint64_t cycles_ = 0;
-  std::uint64_t last_sample_cycles_ = 0;
+  std::unique_ptr<RtlBackend> backend_;
 };
 
 /// Sign-extends the low `width` bits of `bits` (verilated ports carry signed values as unsigned words).

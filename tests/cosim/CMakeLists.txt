@@ -15,4 +15,15 @@ if(TARGET wf_tb_cosim)
   # ... and 1 000 000 random samples (label slow).
   wf_add_gtest(NAME test_cosim_top_slow LABELS slow TIMEOUT 3600 SOURCES test_cosim_top.cpp LIBS wf_tb_cosim)
   target_compile_definitions(test_cosim_top_slow PRIVATE WF_COSIM_RANDOM_SAMPLES=1000000)
+  # Every scenario of golden/scenarios/ x every chip method, RTL against the recorded model outputs
+  # (label cosim; exam_8h alone under label slow).
+  wf_add_gtest(NAME test_cosim_scenarios LABELS cosim TIMEOUT 1200 SOURCES test_cosim_scenarios.cpp
+    LIBS wf_tb_cosim wf::host_chip_driver)
+  wf_add_gtest(NAME test_cosim_scenarios_slow LABELS slow TIMEOUT 3600 SOURCES test_cosim_scenarios.cpp
+    LIBS wf_tb_cosim wf::host_chip_driver)
+  target_compile_definitions(test_cosim_scenarios_slow PRIVATE WF_COSIM_SCENARIOS_SLOW=1)
+  # --arith rtl tracks identical to --arith fixed for the three methods (label cosim).
+  wf_add_gtest(NAME test_rtl_arith LABELS cosim SOURCES test_rtl_arith.cpp LIBS wf_tb_cosim wf::host_chip_driver)
+  # Samples/s of the lock-step co-simulation, the verilated chip alone and the model on one golden trace.
+  wf_add_bench(NAME bench_cosim SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/bench_cosim.cpp LIBS wf_tb_cosim)
 endif()

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 #include <cstdlib>
+#include <stdexcept>
 
 namespace {
 
@@ -116,6 +117,39 @@ TEST(CosimTop, TraceRoundTripAgainstModelAndRecordedOutputs) {
     EXPECT_EQ(r.samples, s.inputs.size());
     EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
   }
+}
+
+TEST(CosimTop, MismatchStopsAndWritesWaveformFromTracedBuild) {
+  // A reference that is wrong at one sample: the run must stop there, name the field and write the FST
+  // of the samples around it (re-run on the traced build; the fast build has no tracing).
+  const wf::tb::Stimulus s = wf::tb::random_stimulus(7, 40);
+  constexpr std::size_t kWrongSample = 12;
+  wf::model::Datapath dp;
+  const wf::tb::Reference model = wf::tb::model_reference(dp);
+  std::size_t k = 0;
+  wf::tb::Reference wrong = model;
+  wrong.step = [&](const wf::model::ChipInput& in) {
+    wf::model::ChipOutput out = model.step(in);
+    if (k++ == kWrongSample) out.dist ^= 1;
+    return out;
+  };
+  wf::tb::LockstepOptions opt;
+  opt.fst_path = (std::filesystem::temp_directory_path() / "wf_cosim_mismatch_test.fst").string();
+  std::filesystem::remove(opt.fst_path);
+  const LockstepReport r = wf::tb::run_lockstep(s.inputs, s.writes, wrong, opt);
+  ASSERT_TRUE(r.first.has_value());
+  EXPECT_EQ(r.first->sample, kWrongSample);
+  EXPECT_EQ(r.first->field, "dist");
+  EXPECT_EQ(r.samples, kWrongSample + 1);
+  EXPECT_EQ(r.first->fst_path, opt.fst_path);
+  ASSERT_TRUE(std::filesystem::exists(opt.fst_path));
+  EXPECT_GT(std::filesystem::file_size(opt.fst_path), 0u);
+  std::filesystem::remove(opt.fst_path);
+}
+
+TEST(CosimTop, FastBuildHasNoTracing) {
+  wf::tb::RtlChip chip;
+  EXPECT_THROW(chip.trace_open("unused.fst"), std::logic_error);
 }
 
 TEST(CosimTop, ConstrainedRandom) {

@@ -1,0 +1,18 @@
+#pragma once
+// The chip I/O record trace of a run directory: read the run, run one method on the fixed-point chip
+// model through the chip driver, keep the trace with the run's provenance. The one implementation behind
+// `wcefuse trace` and `wcefuse cosim RUN_DIR` (which makes the trace itself when the run has none).
+#include "golden/common/config/config.hpp"
+#include "host/chip_driver/chip_driver.hpp"
+#include "model/record/trace_io.hpp"
+
+#include <string>
+
+namespace wf::host {
+
+/// Reads `run_dir` (sample periods from `config`), runs `method` on the chip model and returns its trace
+/// with the scenario name and seed added to the header. Throws std::invalid_argument for settings the
+/// chip does not implement.
+model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method);
+
+}  // namespace wf::host

@@ -1,0 +1,31 @@
+#pragma once
+// The verilated chip (RtlChip, fast build) as the host's chip (host/chip_driver/chip.hpp), and the
+// `--arith rtl` localizers: the chip driver's host steps unchanged, every sample through the RTL.
+#include "host/chip_driver/chip.hpp"
+#include "tb/cosim/rtl_chip.hpp"
+
+namespace wf::tb {
+
+/// RtlChip behind host::Chip: register writes go over the 32-bit register bus, the state reset is a
+/// CTRL write. The RTL clamps and flags a write outside the register's range as the model does; a value
+/// beyond the register's format is converted by the host first (model::to_raw), so the bus only
+/// carries the converted raw and the RTL cannot see that conversion's clip (the model's RegClamp for
+/// it has no bus equivalent; positions, headings and alpha are unaffected).
+class RtlHostChip final : public host::Chip {
+ public:
+  bool write_reg_real(model::Reg r, double value) override;
+  void reset_state() override;
+  std::array<std::int64_t, model::kRegCount> regs() override;
+  model::ChipOutput step(const model::ChipInput& in) override { return chip_.step(in); }
+
+ private:
+  RtlChip chip_;
+};
+
+/// Makes an RtlHostChip per run (the chip driver's ChipMaker for `--arith rtl`).
+host::ChipMaker rtl_chip_maker();
+
+/// Registers odometry-imu, odometry-mag and magnetofuse with --arith rtl in the localize registry.
+void register_rtl_localizers();
+
+}  // namespace wf::tb

@@ -1,0 +1,106 @@
+// Speed of the RTL co-simulation on one golden trace (golden/traces/l_shape.csv, magnetofuse): the
+// lock-step run against the fixed model, the verilated chip alone, and the fixed model alone as the
+// baseline, all measured in the same run. Prints samples/s of each and their ratios. Run from the
+// source tree (the trace path is relative): build/bin/bench_cosim.
+#include "model/datapath/datapath.hpp"
+#include "model/record/trace_io.hpp"
+#include "tb/cosim/rtl_chip.hpp"
+#include "tb/cosim/stimulus.hpp"
+
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+/// The trace every benchmark runs (checked in, so before/after figures use the same records).
+constexpr const char* kTracePath = "golden/traces/l_shape.csv";
+
+const wf::model::Trace& bench_trace() {
+  static const wf::model::Trace trace = [] {
+    std::ifstream in(kTracePath);
+    if (!in) throw std::runtime_error(std::string("cannot read ") + kTracePath + " (run from the source tree)");
+    return wf::model::read_trace_csv(in);
+  }();
+  return trace;
+}
+
+/// Lock-step co-simulation as `wcefuse cosim` runs it: RTL and model, every output field compared.
+void BM_CosimLockstep(benchmark::State& state) {
+  const wf::model::Trace& t = bench_trace();
+  wf::tb::LockstepOptions opt;
+  opt.fst_path.clear();
+  std::uint64_t cycles = 0;
+  for (auto _ : state) {
+    const wf::tb::LockstepReport r = wf::tb::cosim_trace(t, wf::tb::TraceReference::kModel, opt);
+    if (r.mismatches != 0) state.SkipWithError("RTL and model disagree");
+    cycles += r.cycles;
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(t.records.size()));
+  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+}
+
+/// The verilated chip alone: the trace's registers, then every record's inputs through wf_top.
+void BM_RtlChipAlone(benchmark::State& state) {
+  const wf::model::Trace& t = bench_trace();
+  const std::vector<wf::tb::RegWrite> writes = wf::tb::trace_writes(t);
+  for (auto _ : state) {
+    wf::tb::RtlChip chip;
+    for (const wf::tb::RegWrite& w : writes) chip.write_reg(w.addr, w.raw);
+    for (const wf::model::ChipRecord& r : t.records) benchmark::DoNotOptimize(chip.step(r.in));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(t.records.size()));
+}
+
+/// Baseline: the fixed-point model alone on the same records.
+void BM_ModelAlone(benchmark::State& state) {
+  const wf::model::Trace& t = bench_trace();
+  const std::vector<wf::tb::RegWrite> writes = wf::tb::trace_writes(t);
+  for (auto _ : state) {
+    wf::model::Datapath dp;
+    const wf::tb::Reference ref = wf::tb::model_reference(dp);
+    for (const wf::tb::RegWrite& w : writes) ref.write(w.addr, w.raw);
+    for (const wf::model::ChipRecord& r : t.records) benchmark::DoNotOptimize(dp.step(r.in));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(t.records.size()));
+}
+
+BENCHMARK(BM_CosimLockstep)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RtlChipAlone)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModelAlone)->Unit(benchmark::kMillisecond);
+
+/// Console output plus the items/s of every run, for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs) {
+      const auto it = r.counters.find("items_per_second");
+      if (it != r.counters.end()) rate[r.benchmark_name()] = it->second;
+    }
+    ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> rate;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto l = reporter.rate.find("BM_CosimLockstep");
+  const auto c = reporter.rate.find("BM_RtlChipAlone");
+  const auto m = reporter.rate.find("BM_ModelAlone");
+  if (l != reporter.rate.end() && c != reporter.rate.end() && m != reporter.rate.end()) {
+    std::printf("%s (%zu samples): lock-step %.0f samples/s, RTL chip alone %.0f samples/s, model alone %.0f "
+                "samples/s; lock-step/chip = %.2f, chip/model = %.4f\n",
+                kTracePath, bench_trace().records.size(), l->second, c->second, m->second, l->second / c->second,
+                c->second / m->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
