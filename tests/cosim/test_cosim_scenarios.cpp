@@ -47,6 +47,7 @@ TEST(CosimScenarios, EveryScenarioEveryMethodBitExact) {
   std::size_t samples = 0;
   std::uint64_t cycles = 0;
   std::size_t runs = 0;
+  std::size_t mismatches = 0;
   const std::vector<std::string> names = scenarios();
   ASSERT_FALSE(names.empty());
   for (const std::string& name : names) {
@@ -64,13 +65,14 @@ TEST(CosimScenarios, EveryScenarioEveryMethodBitExact) {
                   r.mismatches, r.samples_per_second());
       EXPECT_EQ(r.samples, trace.records.size()) << name << " " << wf::host::method_name(m);
       EXPECT_EQ(r.mismatches, 0u) << name << " " << wf::host::method_name(m) << ": " << r.first->describe();
+      mismatches += r.mismatches;
       samples += r.samples;
       cycles += r.cycles;
       ++runs;
     }
   }
-  std::printf("co-simulated %zu scenario runs: %zu samples, %llu cycles, 0 mismatches expected\n", runs, samples,
-              static_cast<unsigned long long>(cycles));
+  std::printf("co-simulated %zu scenario runs: %zu samples, %llu cycles, %zu mismatches\n", runs, samples,
+              static_cast<unsigned long long>(cycles), mismatches);
 }
 
 }  // namespace

@@ -60,8 +60,8 @@ TEST_P(RtlArith, TrackIdenticalToFixed) {
 INSTANTIATE_TEST_SUITE_P(EveryChipMethod, RtlArith,
                          ::testing::Values(wf::host::ChipMethod::kOdometryImu, wf::host::ChipMethod::kOdometryMag,
                                            wf::host::ChipMethod::kMagnetOFuse),
-                         [](const auto& info) {
-                           std::string n = wf::host::method_name(info.param);
+                         [](const ::testing::TestParamInfo<wf::host::ChipMethod>& p) {
+                           std::string n = wf::host::method_name(p.param);
                            for (char& c : n) if (c == '-') c = '_';
                            return n;
                          });
