@@ -14,8 +14,8 @@ module wf_ahrs #(
   parameter int CalF        = 8,
   parameter int MagW        = 32,   // MagCal
   parameter int MagF        = 14,
-  parameter int UnitW       = 32,
-  parameter int UnitF       = 30,
+  parameter int UnitW       = wf_formats_pkg::UnitW,
+  parameter int UnitF       = wf_formats_pkg::UnitF,
   parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
   parameter int GmW         = 32,   // CrossGM
@@ -40,18 +40,18 @@ module wf_ahrs #(
   parameter int GScaleF     = 40,
   parameter int PeriodW     = 16,   // Count16
   // wf_normalize formats
-  parameter int MantW       = 24,
-  parameter int SeedBits    = 5,
-  parameter int SeedW       = 16,
-  parameter int SeedF       = 14,
-  parameter int SeedFirst   = 8,
-  parameter int SeedCount   = 24,
-  parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,
-  parameter int YW          = 32,
-  parameter int YF          = 29,
+  parameter int MantW       = wf_formats_pkg::IsqrtMantW,
+  parameter int SeedBits    = wf_formats_pkg::IsqrtSeedBits,
+  parameter int SeedW       = wf_formats_pkg::IsqrtSeedW,
+  parameter int SeedF       = wf_formats_pkg::IsqrtSeedF,
+  parameter int SeedFirst   = wf_formats_pkg::IsqrtSeedFirst,
+  parameter int SeedCount   = wf_formats_pkg::IsqrtSeedCount,
+  parameter logic [SeedCount*SeedW-1:0] SeedTable = wf_formats_pkg::IsqrtSeedTable,
+  parameter int YW          = wf_formats_pkg::IsqrtYW,
+  parameter int YF          = wf_formats_pkg::IsqrtYF,
   parameter int YQuant      = wf_formats_pkg::IsqrtYQuant,
   parameter int YOvf        = wf_formats_pkg::IsqrtYOvf,
-  parameter int NewtonSteps = 3,
+  parameter int NewtonSteps = wf_formats_pkg::IsqrtNewtonSteps,
   parameter int MulW        = 34
 ) (
   input  logic                        clk_i,

@@ -30,8 +30,8 @@ def main() -> int:
     .W(wf_formats_pkg::{fmt}W), .Signed(wf_formats_pkg::{fmt}Signed), .Reset(wf_formats_pkg::RegReset{n}),
     .Lo(wf_formats_pkg::RegLo{n}), .Hi(wf_formats_pkg::RegHi{n})
   ) u_reg_{snake(n)} (
-    .clk_i, .rst_ni, .we_i (reg_write && reg_addr_i == wf_formats_pkg::RegAddr{n}),
-    .wdata_i (reg_wdata_i), .q_o (reg_{snake(n)}), .clamp_o (reg_clamp[{k}]), .rdata_o (reg_rdata[32*{k} +: 32])
+    .clk_i, .rst_ni, .we_i (reg_wr_q && reg_waddr_q == wf_formats_pkg::RegAddr{n}),
+    .wdata_i (reg_wdata_q), .q_o (reg_{snake(n)}), .clamp_o (reg_clamp[{k}]), .rdata_o (reg_rdata[32*{k} +: 32])
   );""")
     top = ROOT / "rtl/wf_top.sv"
     text = top.read_text()

@@ -60,9 +60,10 @@ class VerilatedBackend final : public RtlBackend {
     top_->reg_wdata_i = static_cast<std::uint32_t>(to_port(raw, 32));
     top_->eval();
     const bool err = top_->reg_err_o != 0;
-    tick();
+    tick();  // the write is taken ...
     top_->reg_req_i = 0;
     top_->reg_we_i = 0;
+    tick();  // ... and applied at the next edge
     return err;
   }
 
