@@ -20,6 +20,7 @@ namespace wf::tb {
 /// Stand-in for VerilatedFstC in the fast build (no tracing compiled in).
 struct NoTrace {};
 
+/// RtlBackend over verilated class V; Fst is VerilatedFstC (traced build) or NoTrace (fast build).
 template <class V, class Fst>
 class VerilatedBackend final : public RtlBackend {
   static constexpr bool kTraced = !std::is_same_v<Fst, NoTrace>;
