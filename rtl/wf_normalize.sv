@@ -10,22 +10,22 @@
 module wf_normalize #(
   parameter int N           = 3,
   parameter int VW          = 32,
-  parameter int MantW       = 24,
-  parameter int SeedBits    = 5,
-  parameter int SeedW       = 16,
-  parameter int SeedF       = 14,
-  parameter int SeedFirst   = 8,     // table index = top SeedBits of mant - SeedFirst
-  parameter int SeedCount   = 24,
-  parameter logic [SeedCount*SeedW-1:0] SeedTable = '0,  // entry k at [SeedW*k +: SeedW]
-  parameter int YW          = 32,
-  parameter int YF          = 29,
+  parameter int MantW       = wf_formats_pkg::IsqrtMantW,
+  parameter int SeedBits    = wf_formats_pkg::IsqrtSeedBits,
+  parameter int SeedW       = wf_formats_pkg::IsqrtSeedW,
+  parameter int SeedF       = wf_formats_pkg::IsqrtSeedF,
+  parameter int SeedFirst   = wf_formats_pkg::IsqrtSeedFirst,     // table index = top SeedBits of mant - SeedFirst
+  parameter int SeedCount   = wf_formats_pkg::IsqrtSeedCount,
+  parameter logic [SeedCount*SeedW-1:0] SeedTable = wf_formats_pkg::IsqrtSeedTable,  // entry k at [SeedW*k +: SeedW]
+  parameter int YW          = wf_formats_pkg::IsqrtYW,
+  parameter int YF          = wf_formats_pkg::IsqrtYF,
   parameter int YQuant      = wf_formats_pkg::IsqrtYQuant,
   parameter int YOvf        = wf_formats_pkg::IsqrtYOvf,
-  parameter int UnitW       = 32,
-  parameter int UnitF       = 30,
+  parameter int UnitW       = wf_formats_pkg::UnitW,
+  parameter int UnitF       = wf_formats_pkg::UnitF,
   parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
-  parameter int NewtonSteps = 3,
+  parameter int NewtonSteps = wf_formats_pkg::IsqrtNewtonSteps,
   parameter int MulW        = 34
 ) (
   input  logic                      clk_i,
@@ -127,13 +127,19 @@ module wf_normalize #(
   logic [MantW-1:0]   mant_new;
   logic [SeedBits-1:0] top;
   logic [SeedBits-1:0] idx;
+  // Bit length by binary search (PW halving steps instead of one test per bit of x): a simulator
+  // evaluates this on every cycle, and the search is also the shallower circuit.
+  logic [XW-1:0] len_rest;
   always_comb begin
-    p_len = '0;
-    for (int b = 0; b < XW; b++) begin
-      if (x_q[b]) begin
-        p_len = PW'(b + 1);
+    p_len    = '0;
+    len_rest = x_q;
+    for (int lvl = PW - 1; lvl >= 0; lvl--) begin
+      if ((len_rest >> (1 << lvl)) != '0) begin
+        p_len    = p_len + PW'(1 << lvl);
+        len_rest = len_rest >> (1 << lvl);
       end
     end
+    p_len = p_len + PW'(len_rest[0]);
     s_new    = SW'((p_len + PW'(1)) >> 1);
     // x / 4^s in IsqrtMant, rounded half up (exact when 2s <= MantW), saturated below 1.
     x_ext    = {x_q, MantW'(0)} + ((s_new == '0) ? '0 : ((XW + MantW)'(1) << (2 * s_new - 1)));
