@@ -1,28 +1,40 @@
-// wf_gen_formats OUT.sv: writes the SystemVerilog format package; leaves the file untouched when its
-// content is already current (so parallel build trees do not fight over it).
+// wf_gen_formats OUT.sv [OUT.md]: writes the SystemVerilog format package (and, when given, the generated
+// docs table of the chip's SPI record layout); leaves a file untouched when its content is already
+// current (so parallel build trees do not fight over it).
 #include "model/formats/sv_package.hpp"
 
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <string>
 
-int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::cerr << "usage: wf_gen_formats OUT.sv\n";
-    return 2;
-  }
-  const std::string text = wf::model::sv_package_text();
+namespace {
+
+/// Writes text to path unless the file already holds it; false when it cannot be written.
+bool write_if_changed(const char* path, const std::string& text) {
   {
-    std::ifstream in(argv[1]);
+    std::ifstream in(path);
     std::stringstream old;
     old << in.rdbuf();
-    if (in && old.str() == text) return 0;
+    if (in && old.str() == text) return true;
   }
-  std::ofstream out(argv[1]);
+  std::ofstream out(path);
   out << text;
   if (!out) {
-    std::cerr << "wf_gen_formats: cannot write " << argv[1] << "\n";
-    return 1;
+    std::cerr << "wf_gen_formats: cannot write " << path << "\n";
+    return false;
   }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2 && argc != 3) {
+    std::cerr << "usage: wf_gen_formats OUT.sv [OUT.md]\n";
+    return 2;
+  }
+  if (!write_if_changed(argv[1], wf::model::sv_package_text())) return 1;
+  if (argc == 3 && !write_if_changed(argv[2], wf::model::chip_record_markdown())) return 1;
   return 0;
 }

@@ -7,5 +7,7 @@ namespace wf::model {
 
 /// The full text of rtl/wf_formats_pkg.sv.
 std::string sv_package_text();
+/// The generated docs table of the chip's SPI commands, status byte and record layout (docs/chip-record.md).
+std::string chip_record_markdown();
 
 }  // namespace wf::model
