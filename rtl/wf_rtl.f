@@ -12,3 +12,4 @@ rtl/wf_heading.sv
 rtl/wf_flow_accum.sv
 rtl/wf_fusion.sv
 rtl/wf_top.sv
+rtl/wf_chip.sv

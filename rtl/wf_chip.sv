@@ -1,0 +1,372 @@
+// Pin-level chip (docs/chip-pins.md): wf_top behind an SPI slave (mode 0, chip select active low) and
+// an interrupt pin, so the whole datapath is reached through 7 signal pins. Every command is a byte
+// stream starting with the command byte (model/formats/chip_pins.def); MISO carries the chip-status byte
+// during the command byte and the read data after it. The record byte layout is wf_formats_pkg's
+// Field<Name>Byte/Bytes (generated from model/formats/fields.def). SCK, CS and MOSI are oversampled with
+// clk_i (two-flip-flop synchronizers), so everything runs in the clk_i domain; SCK must stay at least
+// wf_formats_pkg::ClkPerSckHalf clk cycles in each phase.
+module wf_chip (
+  input  logic clk_i,
+  input  logic rst_ni,
+  input  logic spi_sck_i,
+  input  logic spi_csn_i,
+  input  logic spi_mosi_i,
+  output logic spi_miso_o,
+  output logic irq_o
+);
+  localparam int InBytes  = wf_formats_pkg::InRecordBytes;
+  localparam int OutBytes = wf_formats_pkg::OutRecordBytes;
+  localparam int InBits   = 8 * InBytes;
+  localparam int OutBits  = 8 * OutBytes;
+  localparam int CntW     = 8;  // bytes of a transaction, saturating; the longest has 1 + OutBytes
+  localparam int RegBytes = wf_formats_pkg::RegValueBytes;
+  localparam logic [CntW-1:0] CntMax      = '1;
+  localparam logic [CntW-1:0] RegLastByte = CntW'(1 + RegBytes);  // index of the last value byte
+  localparam logic [CntW-1:0] RegCmdLen   = CntW'(2 + RegBytes);  // command, address, value
+  localparam logic [CntW-1:0] InCmdLen    = CntW'(1 + InBytes);
+  localparam logic [CntW-1:0] OutCmdLen   = CntW'(1 + OutBytes);
+
+  // ---- synchronizers and edge detection (clk_i domain) -------------------------------------------
+  logic [2:0] sck_q, csn_q;
+  logic [1:0] mosi_q;
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      sck_q  <= '0;
+      csn_q  <= '1;
+      mosi_q <= '0;
+    end else begin
+      sck_q  <= {sck_q[1:0], spi_sck_i};
+      csn_q  <= {csn_q[1:0], spi_csn_i};
+      mosi_q <= {mosi_q[0], spi_mosi_i};
+    end
+  end
+  logic active, cs_fall, cs_rise, sck_rise, sck_fall, mosi;
+  assign active   = !csn_q[2] && !csn_q[1];
+  assign cs_fall  = csn_q[2] && !csn_q[1];
+  assign cs_rise  = !csn_q[2] && csn_q[1];
+  assign sck_rise = active && sck_q[1] && !sck_q[2];
+  assign sck_fall = active && !sck_q[1] && sck_q[2];
+  assign mosi     = mosi_q[1];
+
+  // ---- wf_top ------------------------------------------------------------------------------------
+  logic reg_req, reg_we, reg_ready, reg_err;
+  logic [wf_formats_pkg::RegAddrW-1:0] reg_addr;
+  logic [31:0] reg_rdata;
+  logic in_valid, in_ready, out_valid, out_ready;
+  logic signed [wf_formats_pkg::FieldQWW-1:0] top_q_w;
+  logic signed [wf_formats_pkg::FieldQXW-1:0] top_q_x;
+  logic signed [wf_formats_pkg::FieldQYW-1:0] top_q_y;
+  logic signed [wf_formats_pkg::FieldQZW-1:0] top_q_z;
+  logic signed [wf_formats_pkg::FieldHXW-1:0] top_h_x;
+  logic signed [wf_formats_pkg::FieldHYW-1:0] top_h_y;
+  logic signed [wf_formats_pkg::FieldHZW-1:0] top_h_z;
+  logic signed [wf_formats_pkg::FieldDMxW-1:0] top_d_mx;
+  logic signed [wf_formats_pkg::FieldDistW-1:0] top_dist;
+  logic signed [wf_formats_pkg::FieldPXW-1:0] top_p_x;
+  logic signed [wf_formats_pkg::FieldPYW-1:0] top_p_y;
+  logic signed [wf_formats_pkg::FieldPZW-1:0] top_p_z;
+  logic signed [wf_formats_pkg::FieldAlphaW-1:0] top_alpha;
+  logic [wf_formats_pkg::FieldStatusW-1:0] top_status;
+  logic [wf_formats_pkg::FieldFlagsW-1:0] top_flags;
+
+  // ---- SPI byte engine state ---------------------------------------------------------------------
+  logic [2:0]      bit_q, bit_d;        // bits of the current byte received
+  logic [7:0]      rx_q, rx_d;          // byte being received, MSB first
+  logic [CntW-1:0] cnt_q, cnt_d;        // whole bytes received in this transaction
+  logic [7:0]      cmd_q, cmd_d;        // command byte of this transaction
+  logic [7:0]      tx_q, tx_d;          // byte being sent; MISO is its MSB
+  logic            refused_q, refused_d; // a byte of this transaction could not be taken
+  // ---- buffers and requests ----------------------------------------------------------------------
+  logic [wf_formats_pkg::RegAddrW-1:0] addr_q, addr_d;    // register write address
+  logic [31:0]     wdata_q, wdata_d;    // register write value
+  logic            wpend_q, wpend_d;    // register write waiting for the datapath to be idle
+  logic [wf_formats_pkg::RegAddrW-1:0] raddr_q, raddr_d;  // register read address
+  logic            rlatch_q, rlatch_d;  // read the register file this cycle
+  logic [31:0]     rdata_q, rdata_d;    // register value being clocked out
+  logic [InBits-1:0]  in_q, in_d;       // input record, byte 0 in the top byte
+  logic            in_pend_q, in_pend_d; // input record offered to wf_top
+  logic [OutBits-1:0] out_q, out_d;     // output record, byte 0 in the top byte
+  logic            out_full_q, out_full_d; // out_q holds a record not yet read
+  logic            err_q, err_d;        // sticky protocol error (chip-status ProtoErr)
+
+  logic [7:0] byte_in, status_byte, tx_next;
+  logic [OutBits-1:0] out_rec;
+  assign byte_in = {rx_q[6:0], mosi};
+
+  always_comb begin
+    status_byte = '0;
+    status_byte[wf_formats_pkg::ChipInFree]   = !in_pend_q;
+    status_byte[wf_formats_pkg::ChipOutAvail] = out_full_q;
+    status_byte[wf_formats_pkg::ChipRegIdle]  = reg_ready && !wpend_q;
+    status_byte[wf_formats_pkg::ChipProtoErr] = err_q;
+  end
+
+  // Next byte to send after cnt_q whole bytes: register value bytes or output record bytes, else 0.
+  always_comb begin
+    tx_next = '0;
+    if (cmd_q == wf_formats_pkg::CmdReadReg && cnt_q >= CntW'(2) && cnt_q <= RegLastByte) begin
+      tx_next = rdata_q[8 * (32'(RegLastByte) - 32'(cnt_q)) +: 8];
+    end else if (cmd_q == wf_formats_pkg::CmdReadOut && cnt_q >= CntW'(1) && cnt_q <= CntW'(OutBytes)) begin
+      tx_next = out_q[8 * (OutBytes - 32'(cnt_q)) +: 8];
+    end
+  end
+
+  always_comb begin
+    out_rec = '0;
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldQWByte-wf_formats_pkg::FieldQWBytes) +: 8*wf_formats_pkg::FieldQWBytes] =
+        (8*wf_formats_pkg::FieldQWBytes)'($signed(top_q_w));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldQXByte-wf_formats_pkg::FieldQXBytes) +: 8*wf_formats_pkg::FieldQXBytes] =
+        (8*wf_formats_pkg::FieldQXBytes)'($signed(top_q_x));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldQYByte-wf_formats_pkg::FieldQYBytes) +: 8*wf_formats_pkg::FieldQYBytes] =
+        (8*wf_formats_pkg::FieldQYBytes)'($signed(top_q_y));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldQZByte-wf_formats_pkg::FieldQZBytes) +: 8*wf_formats_pkg::FieldQZBytes] =
+        (8*wf_formats_pkg::FieldQZBytes)'($signed(top_q_z));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldHXByte-wf_formats_pkg::FieldHXBytes) +: 8*wf_formats_pkg::FieldHXBytes] =
+        (8*wf_formats_pkg::FieldHXBytes)'($signed(top_h_x));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldHYByte-wf_formats_pkg::FieldHYBytes) +: 8*wf_formats_pkg::FieldHYBytes] =
+        (8*wf_formats_pkg::FieldHYBytes)'($signed(top_h_y));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldHZByte-wf_formats_pkg::FieldHZBytes) +: 8*wf_formats_pkg::FieldHZBytes] =
+        (8*wf_formats_pkg::FieldHZBytes)'($signed(top_h_z));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldDMxByte-wf_formats_pkg::FieldDMxBytes) +: 8*wf_formats_pkg::FieldDMxBytes] =
+        (8*wf_formats_pkg::FieldDMxBytes)'($signed(top_d_mx));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldDistByte-wf_formats_pkg::FieldDistBytes) +: 8*wf_formats_pkg::FieldDistBytes] =
+        (8*wf_formats_pkg::FieldDistBytes)'($signed(top_dist));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldPXByte-wf_formats_pkg::FieldPXBytes) +: 8*wf_formats_pkg::FieldPXBytes] =
+        (8*wf_formats_pkg::FieldPXBytes)'($signed(top_p_x));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldPYByte-wf_formats_pkg::FieldPYBytes) +: 8*wf_formats_pkg::FieldPYBytes] =
+        (8*wf_formats_pkg::FieldPYBytes)'($signed(top_p_y));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldPZByte-wf_formats_pkg::FieldPZBytes) +: 8*wf_formats_pkg::FieldPZBytes] =
+        (8*wf_formats_pkg::FieldPZBytes)'($signed(top_p_z));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldAlphaByte-wf_formats_pkg::FieldAlphaBytes) +: 8*wf_formats_pkg::FieldAlphaBytes] =
+        (8*wf_formats_pkg::FieldAlphaBytes)'($signed(top_alpha));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldStatusByte-wf_formats_pkg::FieldStatusBytes) +: 8*wf_formats_pkg::FieldStatusBytes] =
+        (8*wf_formats_pkg::FieldStatusBytes)'($unsigned(top_status));
+    out_rec[8*(OutBytes-wf_formats_pkg::FieldFlagsByte-wf_formats_pkg::FieldFlagsBytes) +: 8*wf_formats_pkg::FieldFlagsBytes] =
+        (8*wf_formats_pkg::FieldFlagsBytes)'($unsigned(top_flags));
+
+  end
+
+  // Register bus: a read latch takes the bus for one cycle; a pending write waits for it and for idle.
+  assign reg_req   = rlatch_q || wpend_q;
+  assign reg_we    = wpend_q && !rlatch_q;
+  assign reg_addr  = rlatch_q ? raddr_q : addr_q;
+  assign in_valid  = in_pend_q;
+  assign out_ready = out_valid && !out_full_q;
+
+  always_comb begin
+    bit_d      = bit_q;
+    rx_d       = rx_q;
+    cnt_d      = cnt_q;
+    cmd_d      = cmd_q;
+    tx_d       = tx_q;
+    refused_d  = refused_q;
+    addr_d     = addr_q;
+    wdata_d    = wdata_q;
+    wpend_d    = wpend_q;
+    raddr_d    = raddr_q;
+    rlatch_d   = 1'b0;
+    rdata_d    = rdata_q;
+    in_d       = in_q;
+    in_pend_d  = in_pend_q;
+    out_d      = out_q;
+    out_full_d = out_full_q;
+    err_d      = err_q;
+
+    // datapath side
+    if (rlatch_q) begin
+      rdata_d = reg_rdata;
+      if (reg_err) err_d = 1'b1;
+    end
+    if (reg_we && reg_ready) begin
+      wpend_d = 1'b0;
+      if (reg_err) err_d = 1'b1;
+    end
+    if (in_valid && in_ready) in_pend_d = 1'b0;
+    if (out_ready) begin
+      out_d      = out_rec;
+      out_full_d = 1'b1;
+    end
+
+    // SPI side
+    if (cs_fall) begin
+      bit_d     = '0;
+      cnt_d     = '0;
+      cmd_d     = wf_formats_pkg::CmdNop;
+      tx_d      = status_byte;
+      refused_d = 1'b0;
+      err_d     = 1'b0;  // reported in this status byte
+    end
+    if (sck_rise) begin
+      rx_d  = byte_in;
+      bit_d = bit_q + 3'd1;
+      if (bit_q == 3'd7) begin
+        if (cnt_q != CntMax) cnt_d = cnt_q + CntW'(1);
+        if (cnt_q == '0) begin
+          cmd_d = byte_in;
+        end else begin
+          case (cmd_q)
+            wf_formats_pkg::CmdWriteReg: begin
+              if (wpend_q) begin
+                refused_d = 1'b1;
+              end else if (cnt_q == CntW'(1)) begin
+                addr_d = byte_in;
+              end else if (cnt_q <= RegLastByte) begin
+                wdata_d = {wdata_q[23:0], byte_in};
+              end
+            end
+            wf_formats_pkg::CmdReadReg: begin
+              if (cnt_q == CntW'(1)) begin
+                raddr_d  = byte_in;
+                rlatch_d = 1'b1;
+              end
+            end
+            wf_formats_pkg::CmdWriteIn: begin
+              if (in_pend_q) begin
+                refused_d = 1'b1;
+              end else if (cnt_q <= CntW'(InBytes)) begin
+                in_d = {in_q[InBits-9:0], byte_in};
+              end
+            end
+            default: ;
+          endcase
+        end
+      end
+    end
+    if (sck_fall) begin
+      tx_d = (bit_q == '0) ? tx_next : {tx_q[6:0], 1'b0};
+    end
+    if (cs_rise) begin
+      if (bit_q != '0 || refused_q) begin
+        err_d = 1'b1;
+      end else begin
+        case (cmd_q)
+          wf_formats_pkg::CmdNop: ;
+          wf_formats_pkg::CmdWriteReg: begin
+            if (cnt_q == RegCmdLen) wpend_d = 1'b1;
+            else err_d = 1'b1;
+          end
+          wf_formats_pkg::CmdReadReg: begin
+            if (cnt_q != RegCmdLen) err_d = 1'b1;
+          end
+          wf_formats_pkg::CmdWriteIn: begin
+            if (cnt_q == InCmdLen) in_pend_d = 1'b1;
+            else err_d = 1'b1;
+          end
+          wf_formats_pkg::CmdReadOut: begin
+            if (cnt_q == OutCmdLen && out_full_q) out_full_d = 1'b0;
+            else err_d = 1'b1;
+          end
+          default: err_d = 1'b1;
+        endcase
+      end
+    end
+  end
+
+  always_ff @(posedge clk_i or negedge rst_ni) begin
+    if (!rst_ni) begin
+      bit_q      <= '0;
+      rx_q       <= '0;
+      cnt_q      <= '0;
+      cmd_q      <= '0;
+      tx_q       <= '0;
+      refused_q  <= 1'b0;
+      addr_q     <= '0;
+      wdata_q    <= '0;
+      wpend_q    <= 1'b0;
+      raddr_q    <= '0;
+      rlatch_q   <= 1'b0;
+      rdata_q    <= '0;
+      in_q       <= '0;
+      in_pend_q  <= 1'b0;
+      out_q      <= '0;
+      out_full_q <= 1'b0;
+      err_q      <= 1'b0;
+    end else begin
+      bit_q      <= bit_d;
+      rx_q       <= rx_d;
+      cnt_q      <= cnt_d;
+      cmd_q      <= cmd_d;
+      tx_q       <= tx_d;
+      refused_q  <= refused_d;
+      addr_q     <= addr_d;
+      wdata_q    <= wdata_d;
+      wpend_q    <= wpend_d;
+      raddr_q    <= raddr_d;
+      rlatch_q   <= rlatch_d;
+      rdata_q    <= rdata_d;
+      in_q       <= in_d;
+      in_pend_q  <= in_pend_d;
+      out_q      <= out_d;
+      out_full_q <= out_full_d;
+      err_q      <= err_d;
+    end
+  end
+
+  assign spi_miso_o = active && tx_q[7];
+  assign irq_o      = out_full_q;
+
+  // The pad bits above a field narrower than its byte slot (fix_valid) carry no information.
+  logic unused_in_pad;
+  assign unused_in_pad = ^in_q[8*(InBytes-wf_formats_pkg::FieldFixValidByte-wf_formats_pkg::FieldFixValidBytes)+wf_formats_pkg::FieldFixValidW +:
+                               8*wf_formats_pkg::FieldFixValidBytes-wf_formats_pkg::FieldFixValidW];
+
+  wf_top u_top (
+    .clk_i,
+    .rst_ni,
+    .reg_req_i     (reg_req),
+    .reg_we_i      (reg_we),
+    .reg_addr_i    (reg_addr),
+    .reg_wdata_i   (wdata_q),
+    .reg_ready_o   (reg_ready),
+    .reg_rdata_o   (reg_rdata),
+    .reg_err_o     (reg_err),
+    .in_valid_i    (in_valid),
+    .in_ready_o    (in_ready),
+    .out_valid_o   (out_valid),
+    .out_ready_i   (out_ready),
+    .accel_x_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldAccelXByte-wf_formats_pkg::FieldAccelXBytes) +: wf_formats_pkg::FieldAccelXW])),
+    .accel_y_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldAccelYByte-wf_formats_pkg::FieldAccelYBytes) +: wf_formats_pkg::FieldAccelYW])),
+    .accel_z_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldAccelZByte-wf_formats_pkg::FieldAccelZBytes) +: wf_formats_pkg::FieldAccelZW])),
+    .gyro_x_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldGyroXByte-wf_formats_pkg::FieldGyroXBytes) +: wf_formats_pkg::FieldGyroXW])),
+    .gyro_y_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldGyroYByte-wf_formats_pkg::FieldGyroYBytes) +: wf_formats_pkg::FieldGyroYW])),
+    .gyro_z_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldGyroZByte-wf_formats_pkg::FieldGyroZBytes) +: wf_formats_pkg::FieldGyroZW])),
+    .mag_x_i       ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldMagXByte-wf_formats_pkg::FieldMagXBytes) +: wf_formats_pkg::FieldMagXW])),
+    .mag_y_i       ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldMagYByte-wf_formats_pkg::FieldMagYBytes) +: wf_formats_pkg::FieldMagYW])),
+    .mag_z_i       ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldMagZByte-wf_formats_pkg::FieldMagZBytes) +: wf_formats_pkg::FieldMagZW])),
+    .cam0_dx_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam0DxByte-wf_formats_pkg::FieldCam0DxBytes) +: wf_formats_pkg::FieldCam0DxW])),
+    .cam0_dy_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam0DyByte-wf_formats_pkg::FieldCam0DyBytes) +: wf_formats_pkg::FieldCam0DyW])),
+    .cam0_squal_i  (in_q[8*(InBytes-wf_formats_pkg::FieldCam0SqualByte-wf_formats_pkg::FieldCam0SqualBytes) +: wf_formats_pkg::FieldCam0SqualW]),
+    .cam1_dx_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam1DxByte-wf_formats_pkg::FieldCam1DxBytes) +: wf_formats_pkg::FieldCam1DxW])),
+    .cam1_dy_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam1DyByte-wf_formats_pkg::FieldCam1DyBytes) +: wf_formats_pkg::FieldCam1DyW])),
+    .cam1_squal_i  (in_q[8*(InBytes-wf_formats_pkg::FieldCam1SqualByte-wf_formats_pkg::FieldCam1SqualBytes) +: wf_formats_pkg::FieldCam1SqualW]),
+    .cam2_dx_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam2DxByte-wf_formats_pkg::FieldCam2DxBytes) +: wf_formats_pkg::FieldCam2DxW])),
+    .cam2_dy_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam2DyByte-wf_formats_pkg::FieldCam2DyBytes) +: wf_formats_pkg::FieldCam2DyW])),
+    .cam2_squal_i  (in_q[8*(InBytes-wf_formats_pkg::FieldCam2SqualByte-wf_formats_pkg::FieldCam2SqualBytes) +: wf_formats_pkg::FieldCam2SqualW]),
+    .cam3_dx_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam3DxByte-wf_formats_pkg::FieldCam3DxBytes) +: wf_formats_pkg::FieldCam3DxW])),
+    .cam3_dy_i     ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldCam3DyByte-wf_formats_pkg::FieldCam3DyBytes) +: wf_formats_pkg::FieldCam3DyW])),
+    .cam3_squal_i  (in_q[8*(InBytes-wf_formats_pkg::FieldCam3SqualByte-wf_formats_pkg::FieldCam3SqualBytes) +: wf_formats_pkg::FieldCam3SqualW]),
+    .fix_valid_i   (in_q[8*(InBytes-wf_formats_pkg::FieldFixValidByte-wf_formats_pkg::FieldFixValidBytes) +: wf_formats_pkg::FieldFixValidW]),
+    .fix_px_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixPxByte-wf_formats_pkg::FieldFixPxBytes) +: wf_formats_pkg::FieldFixPxW])),
+    .fix_py_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixPyByte-wf_formats_pkg::FieldFixPyBytes) +: wf_formats_pkg::FieldFixPyW])),
+    .fix_pz_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixPzByte-wf_formats_pkg::FieldFixPzBytes) +: wf_formats_pkg::FieldFixPzW])),
+    .fix_mx_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixMxByte-wf_formats_pkg::FieldFixMxBytes) +: wf_formats_pkg::FieldFixMxW])),
+    .fix_my_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixMyByte-wf_formats_pkg::FieldFixMyBytes) +: wf_formats_pkg::FieldFixMyW])),
+    .fix_mz_i      ($signed(in_q[8*(InBytes-wf_formats_pkg::FieldFixMzByte-wf_formats_pkg::FieldFixMzBytes) +: wf_formats_pkg::FieldFixMzW])),
+    .q_w_o         (top_q_w),
+    .q_x_o         (top_q_x),
+    .q_y_o         (top_q_y),
+    .q_z_o         (top_q_z),
+    .h_x_o         (top_h_x),
+    .h_y_o         (top_h_y),
+    .h_z_o         (top_h_z),
+    .d_mx_o        (top_d_mx),
+    .dist_o        (top_dist),
+    .p_x_o         (top_p_x),
+    .p_y_o         (top_p_y),
+    .p_z_o         (top_p_z),
+    .alpha_o       (top_alpha),
+    .status_o      (top_status),
+    .flags_o       (top_flags)
+  );
+
+endmodule
