@@ -4,6 +4,6 @@ file(GLOB WF_CLI_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/c
 add_executable(wcefuse main.cpp command.cpp localizers.cpp ${WF_CLI_COMMAND_SOURCES})
 wf_warnings(wcefuse)
 target_include_directories(wcefuse PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(wcefuse PRIVATE WF_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(wcefuse PRIVATE WF_VERSION="${PROJECT_VERSION}" WF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 get_property(WF_CLI_LIBS GLOBAL PROPERTY WF_CLI_LIBS)
 target_link_libraries(wcefuse PRIVATE CLI11::CLI11 fmt::fmt ${WF_CLI_LIBS})
