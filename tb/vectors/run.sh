@@ -35,4 +35,5 @@ case "$sim" in
     exit 2
     ;;
 esac
+if grep -q "^mismatch at" "$log"; then exit 1; fi
 grep -Eq "^$n vectors, 0 mismatches$" "$log"

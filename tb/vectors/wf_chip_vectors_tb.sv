@@ -31,7 +31,24 @@ module wf_chip_vectors_tb #(
   assign got = {irq, miso};
 
   string dir;
-  int n, mismatches;
+  int n;
+  int mismatches = 0;
+  int cycle = 0;
+  logic strobe = 1'b0;
+
+  // The compare runs in its own process, triggered at the strobe, so it holds no timing control.
+  always @(posedge strobe) begin
+    for (int k = 0; k < OutPins; k++) begin
+      if (mask_mem[cycle][k] && got[k] !== exp_mem[cycle][k]) begin
+        mismatches = mismatches + 1;
+        if (mismatches <= MaxReports) begin
+          $display("mismatch at cycle %0d pin %s: expected %b, got %b", cycle, k == 0 ? "spi_miso_o" : "irq_o",
+                   exp_mem[cycle][k], got[k]);
+        end
+      end
+    end
+  end
+
   initial begin
     if (!$value$plusargs("dir=%s", dir)) dir = ".";
     if (!$value$plusargs("n=%d", n)) n = 0;
@@ -44,25 +61,18 @@ module wf_chip_vectors_tb #(
       $readmemh({dir, "/expect.hex"}, exp_mem, 0, n - 1);
       $readmemh({dir, "/mask.hex"}, mask_mem, 0, n - 1);
     end
-    mismatches = 0;
     clk = 1'b0;
     {mosi, csn, sck, rst_n} = 4'b0100;
     for (int i = 0; i < n; i++) begin
       {mosi, csn, sck, rst_n} = in_mem[i][InPins-1:0];
       #50 clk = 1'b1;
       #25 clk = 1'b0;
-      #15;
-      for (int k = 0; k < OutPins; k++) begin
-        if (mask_mem[i][k] && got[k] !== exp_mem[i][k]) begin
-          mismatches++;
-          if (mismatches <= MaxReports) begin
-            $display("mismatch at cycle %0d pin %s: expected %b, got %b", i, k == 0 ? "spi_miso_o" : "irq_o",
-                     exp_mem[i][k], got[k]);
-          end
-        end
-      end
-      #10;
+      #15 cycle = i;
+      strobe = 1'b1;
+      #5 strobe = 1'b0;
+      #5;
     end
+    #1;
     $display("%0d vectors, %0d mismatches", n, mismatches);
     if (mismatches != 0) $fatal(1);
     $finish;

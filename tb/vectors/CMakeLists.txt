@@ -1,0 +1,24 @@
+# tb/vectors: the pin-level vector flow (docs/chip-pins.md, "Vector files"): `wcefuse vectors` on the
+# first 3 records of golden/traces/corners.csv (55 020 clk cycles: reset, 39 register writes and
+# read-backs, 3 samples), the self-checking bench on Verilator (0 mismatches), one flipped expected bit
+# and one flipped input bit (both must fail naming cycle and pin), a truncated file (refused by the
+# manifest). Cost: one Verilator build of wf_chip + bench (about 1 min on the shared machine) and three
+# runs of a few seconds.
+find_program(WF_VERILATOR verilator)
+find_program(WF_PYTHON3 python3)
+if(WF_VERILATOR AND WF_PYTHON3)
+  add_test(NAME test_vectors_verilator
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
+      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/verilator verilator
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_vectors_verilator PROPERTIES LABELS cosim TIMEOUT 900
+    PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+  # Icarus 11 does not get past time 0 on wf_top (a zero-delay loop, wf_top alone with all inputs 0
+  # hangs as well), so the Icarus run stays registered but disabled until the RTL simulates there.
+  add_test(NAME test_vectors_icarus
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
+      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_vectors_icarus PROPERTIES LABELS cosim TIMEOUT 900 DISABLED TRUE
+    PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+endif()

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# tb/vectors/test_vectors.sh WCEFUSE TRACE SAMPLES OUT SIM...: the vector flow end to end (ctest
+# test_vectors_<sim>): generates vectors of the first SAMPLES records of TRACE, runs them on every SIM
+# (0 mismatches), then the negative cases: one expected bit flipped and one input bit flipped must fail
+# naming a cycle and a pin, and a truncated file must be refused by the manifest check.
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+wcefuse=$1 trace=$2 samples=$3 out=$4
+shift 4
+rm -rf "$out"
+mkdir -p "$out"
+"$wcefuse" vectors "$trace" -o "$out/good" --samples "$samples"
+export WF_VEC_BUILD="${WF_VEC_BUILD:-$out/vbuild}"
+for sim in "$@"; do
+  echo "== $sim: golden vectors"
+  "$here/run.sh" "$out/good" "$sim"
+  for kind in expect input; do
+    echo "== $sim: one $kind bit flipped"
+    python3 "$here/mutate.py" "$out/good" "$out/$kind" "$kind"
+    if "$here/run.sh" "$out/$kind" "$sim" > "$out/$kind.log" 2>&1; then
+      echo "FAIL: the bench accepted a flipped $kind bit"; exit 1
+    fi
+    grep -E "^mismatch at cycle [0-9]+ pin (spi_miso_o|irq_o)" "$out/$kind.log" | head -3
+    grep -Eq "^mismatch at cycle [0-9]+ pin (spi_miso_o|irq_o)" "$out/$kind.log" \
+      || { echo "FAIL: no cycle and pin named"; cat "$out/$kind.log"; exit 1; }
+  done
+  if [ "$(python3 "$here/mutate.py" "$out/good" "$out/expect" expect)" != \
+       "$(grep -Eo "^mismatch at cycle [0-9]+ pin [a-z_]+" "$out/expect.log" | head -1 | sed 's/^mismatch at //')" ]; then
+    echo "FAIL: the flipped expected bit was not the first mismatch named"; exit 1
+  fi
+done
+echo "== manifest: a truncated file is refused"
+python3 "$here/mutate.py" "$out/good" "$out/truncated" truncate
+if python3 "$here/check_manifest.py" "$out/truncated" 2> "$out/truncated.log"; then
+  echo "FAIL: truncated file accepted"; exit 1
+fi
+cat "$out/truncated.log"
+echo "test_vectors: all cases passed"
