@@ -2,6 +2,7 @@
 // when the name ends in .hex): hex files, vectors.stil and manifest.json, through host/vectors.
 #include "cli/command.hpp"
 #include "golden/common/io/sha256.hpp"
+#include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 #include "host/vectors/vector_files.hpp"
 #include "model/record/trace_io.hpp"
@@ -45,9 +46,11 @@ void run_vectors(const VectorArgs& a) {
   for (const auto& [k, val] : trace.meta) {
     if (k == "model") p.model = val;
   }
+  p.coverage = wf::host::status_coverage(trace, v.samples);
   const auto manifest = wf::host::write_vector_files(a.output, v, a.settings, p);
   fmt::print("wrote {} vectors ({} samples, {} transactions) to {} ({})\n", v.cycles.size(), v.samples,
              v.transactions, a.output, manifest.string());
+  fmt::print("coverage: {}\n", wf::host::coverage_line(p.coverage));
 }
 
 void setup_vectors(CLI::App& app) {

@@ -152,6 +152,11 @@ fs::path write_vector_files(const fs::path& dir, const VectorSet& v, const Vecto
   std::size_t compared = 0;
   for (const PinCycle& c : v.cycles) compared += c.mask != 0;
   m["compare_cycles"] = compared;
+  m["coverage"] = {{"line", coverage_line(p.coverage)},
+                   {"sticky_seen", p.coverage.sticky_seen},
+                   {"sticky_missed", p.coverage.sticky_missed},
+                   {"live_seen", p.coverage.live_seen},
+                   {"live_missed", p.coverage.live_missed}};
   m["input_pins"] = std::vector<std::string>(std::begin(kInPinNames), std::end(kInPinNames));
   m["output_pins"] = std::vector<std::string>(std::begin(kOutPinNames), std::end(kOutPinNames));
   for (const auto& [name, text] : files) {

@@ -2,6 +2,7 @@
 // Writes a vector set as files a bench and a tester read (docs/chip-pins.md, "Vector files"):
 // inputs.hex / expect.hex / mask.hex ($readmemh, one hex digit per clk cycle), vectors.stil
 // (IEEE 1450 STIL 1.0) and manifest.json (versions, hashes, counts, period).
+#include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 
 #include <filesystem>
@@ -16,6 +17,7 @@ struct VectorProvenance {
   std::string tool_version;  ///< wcefuse version
   std::string rtl_sha256;    ///< SHA-256 over the RTL files in rtl/wf_rtl.f order, or "unknown"
   std::string model;         ///< trace's "model" header line
+  StatusCoverage coverage;   ///< status bits and live flags the compared records show
 };
 
 /// SHA-256 of the generated SV package text: changes whenever a format, register, field or command does.
