@@ -434,9 +434,11 @@ module wf_ahrs #(
     end else begin
       tout_out = period_s;
     end
-    trig_out = trig_step;
-    if (trig_out < 0) trig_out = '0;
-    if (trig_out > period_s) trig_out = period_s;
+    // Clamp to [0, period] without reading trig_out back: Icarus 11 makes an always_comb sensitive to a
+    // variable it both writes and reads, and re-runs it for ever at time 0.
+    if (trig_step < 0) trig_out = '0;
+    else if (trig_step > period_s) trig_out = period_s;
+    else trig_out = trig_step;
   end
 
   // ---- sequencer -------------------------------------------------------------------------------
