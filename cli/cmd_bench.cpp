@@ -3,6 +3,7 @@
 // compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
 #include "cli/command.hpp"
 #include "golden/common/records/units.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
 
 #include <fmt/core.h>
@@ -78,9 +79,7 @@ void run_bench(const BenchOptions& o) {
   }
   fmt::print("{}", wf::golden::fusion::results_text(r));
   if (!o.results.empty()) {
-    std::ofstream f(o.results);
-    if (!f) throw wf::cli::UserError("cannot write " + o.results);
-    f << wf::golden::fusion::results_markdown(r, preamble(b.calibration, r.camera));
+    wf::golden::io::write_file_atomic(o.results, wf::golden::fusion::results_markdown(r, preamble(b.calibration, r.camera)));
     fmt::print("wrote {}\n", o.results);
   }
   if (!o.no_plots) {

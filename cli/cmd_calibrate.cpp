@@ -2,12 +2,12 @@
 // the belt's offset equalizer from a calibration run (scenario calib_rotation).
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/algorithms/method1/calibration.hpp"
 
 #include <fmt/core.h>
 
-#include <fstream>
 #include <memory>
 
 namespace {
@@ -18,6 +18,7 @@ struct CalibrateArgs {
   std::string config;
   double field_uT = 0.0;
   std::size_t belt_samples = 50;
+  bool no_verify = false;
 };
 
 void run_calibrate(const CalibrateArgs& a) {
@@ -30,6 +31,9 @@ void run_calibrate(const CalibrateArgs& a) {
   wf::golden::io::ReadOptions read;
   read.sample_period_s = config.belt.sample_period_s;
   read.capsule_timer_hz = config.capsule.timer_hz;
+  read.verify_checksums = !a.no_verify;
+  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, read.verify_checksums); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
   if (run.capsule.empty() && run.belt.empty())
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv to calibrate from");
@@ -38,10 +42,7 @@ void run_calibrate(const CalibrateArgs& a) {
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
   if (a.belt_samples > 0) cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(run.belt, a.belt_samples);
 
-  std::ofstream out(a.output, std::ios::binary);
-  if (!out) throw wf::cli::UserError("cannot write " + a.output);
-  out << wf::golden::calibration_to_toml(cal);
-  if (!out) throw wf::cli::UserError("error writing " + a.output);
+  wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal));
 
   if (!run.capsule.empty()) {
     if (fit.ok) {
@@ -77,6 +78,7 @@ void setup_calibrate(CLI::App& app) {
   sub->add_option("--belt-samples", args->belt_samples,
                   "Belt samples (no magnet near) for the offset equalizer; 0 = none")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
   sub->callback([args] { run_calibrate(*args); });
 }
 

@@ -3,13 +3,15 @@
 // mismatches, cycles per sample and simulation speed, and the first mismatch with its FST waveform.
 // A RUN_DIR is read as RUN_DIR/trace.csv (write it with `wcefuse trace RUN_DIR -o RUN_DIR/trace.csv`).
 #include "cli/command.hpp"
+#include "golden/common/io/format_error.hpp"
+#include "golden/common/io/limits.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/stimulus.hpp"
 
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <memory>
 #include <string>
 
@@ -25,18 +27,27 @@ struct CosimArgs {
 wf::model::Trace load_trace(const std::string& input) {
   std::filesystem::path p(input);
   if (std::filesystem::is_directory(p)) p /= "trace.csv";
-  std::ifstream in(p);
-  if (!in) {
+  if (!std::filesystem::exists(p)) {
     throw wf::cli::UserError("cannot read " + p.string() +
                              (std::filesystem::is_directory(input) ? " (run `wcefuse trace " + input + " -o " +
                                                                          p.string() + "` first)"
                                                                    : ""));
   }
+  std::istringstream in;
   try {
-    return p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
-  } catch (const std::runtime_error& e) {
-    throw wf::cli::UserError(p.string() + ": " + e.what());
+    in.str(wf::golden::io::read_file_bounded(p, wf::golden::io::kMaxTraceFileBytes, "chip trace"));
+  } catch (const wf::golden::io::IoError& e) {
+    throw wf::cli::UserError(e.what());
   }
+  wf::model::Trace trace;
+  try {
+    trace = p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
+  } catch (const wf::model::TraceError& e) {
+    throw wf::cli::UserError(e.line > 0 ? p.string() + ":" + std::to_string(e.line) + ": " + e.reason
+                                        : p.string() + ": " + e.reason);
+  }
+  if (trace.records.empty()) throw wf::cli::UserError(p.string() + ": no records (empty or header-only trace)");
+  return trace;
 }
 
 void run_cosim(const CosimArgs& a) {

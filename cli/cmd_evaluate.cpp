@@ -2,7 +2,9 @@
 // every track against the run's truth (docs/evaluation.md); a table on stdout and RUN_DIR/report.json.
 #include "cli/command.hpp"
 #include "golden/experiments/eval/evaluate.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/format_error.hpp"
+#include "golden/common/io/run_dir.hpp"
 
 #include <fmt/core.h>
 
@@ -19,25 +21,22 @@ struct EvaluateArgs {
   std::string frame = "auto";
   std::string report;
   double tolerance_s = 0.0;
+  bool no_verify = false;
 };
-
-void write_file(const std::filesystem::path& file, const std::string& text) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "wb"), &std::fclose);
-  if (!f || std::fwrite(text.data(), 1, text.size(), f.get()) != text.size()) {
-    throw wf::cli::UserError("cannot write " + file.string());
-  }
-}
 
 void run_evaluate(const EvaluateArgs& a) {
   namespace eval = wf::golden::eval;
   eval::EvalOptions options;
   options.time_tolerance_s = a.tolerance_s;
+  options.verify = !a.no_verify;
   if (a.frame == "lumen") options.frame = eval::TrackFrame::lumen;
   if (a.frame == "belt") options.frame = eval::TrackFrame::belt;
   std::vector<std::filesystem::path> tracks(a.tracks.begin(), a.tracks.end());
   if (tracks.empty() && eval::find_tracks(a.run_dir).empty()) {
     throw wf::cli::UserError(a.run_dir + ": no track_*.csv to evaluate (run `wcefuse localize` first)");
   }
+  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, options.verify); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   eval::RunReport report;
   try {
     report = eval::evaluate_run(a.run_dir, tracks, options);
@@ -49,7 +48,7 @@ void run_evaluate(const EvaluateArgs& a) {
   fmt::print("{}", eval::format_table(report));
   const std::filesystem::path out =
       a.report.empty() ? std::filesystem::path(a.run_dir) / "report.json" : std::filesystem::path(a.report);
-  write_file(out, eval::report_json(report));
+  wf::golden::io::write_file_atomic(out, eval::report_json(report));
   fmt::print("wrote {}\n", out.string());
 }
 
@@ -65,6 +64,7 @@ void setup_evaluate(CLI::App& app) {
   sub->add_option("--report", args->report, "JSON report file (default RUN_DIR/report.json)");
   sub->add_option("--tolerance", args->tolerance_s,
                   "Largest track-truth time difference for a match, s (default half a truth sample period)");
+  sub->add_flag("--no-verify", args->no_verify, "Read truth.csv even if it differs from meta.json");
   sub->callback([args] { run_evaluate(*args); });
 }
 

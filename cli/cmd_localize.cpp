@@ -24,6 +24,7 @@ struct LocalizeArgs {
   std::string calibration;
   std::string output;
   bool quiet = false;
+  bool no_verify = false;
 };
 
 /// "odometry-imu/float, magnetic/float, ..." for error messages.
@@ -58,7 +59,12 @@ void run_localize(const LocalizeArgs& a) {
   wf::golden::io::ReadOptions read;
   read.sample_period_s = config.belt.sample_period_s;
   read.capsule_timer_hz = config.capsule.timer_hz;
+  read.verify_checksums = !a.no_verify;
+  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, read.verify_checksums); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+  if (run.capsule.empty() && run.belt.empty())
+    throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv with samples to localize from");
 
   wf::golden::LocalizeOptions options;
   options.method = a.method;
@@ -70,11 +76,10 @@ void run_localize(const LocalizeArgs& a) {
   const std::filesystem::path out =
       a.output.empty() ? std::filesystem::path(a.run_dir) / wf::golden::io::track_file_name(a.method, a.arith)
                        : std::filesystem::path(a.output);
+  if (track.empty())
+    throw wf::cli::UserError(fmt::format("{} ({}) gave no samples on {}; {} not written", a.method, a.arith,
+                                         a.run_dir, out.string()));
   wf::golden::io::write_track_csv(out, track);
-  if (track.empty()) {
-    fmt::print("{} {}: no samples; wrote {}\n", a.method, a.arith, out.string());
-    return;
-  }
   const auto& first = track.front();
   const auto& last = track.back();
   using wf::golden::units::kMmPerM;
@@ -105,6 +110,7 @@ void setup_localize(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("-o,--output", args->output, "Track file (default RUN_DIR/track_<method>_<arith>.csv)");
   sub->add_flag("--quiet,-q", args->quiet, "No progress output");
+  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
   sub->callback([args] { run_localize(*args); });
 }
 

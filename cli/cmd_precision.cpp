@@ -3,6 +3,7 @@
 // (docs/precision.md by default). Thin: the measurement lives in host/chip_driver/precision.
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "host/chip_driver/precision.hpp"
 #include "host/chip_driver/sim_run.hpp"
 
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace {
@@ -29,6 +29,10 @@ void run_precision(const PrecisionArgs& a) {
   for (const auto& e : fs::directory_iterator(a.scenarios))
     if (e.path().extension() == ".toml") files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  for (const auto& name : a.only) {
+    if (std::none_of(files.begin(), files.end(), [&](const fs::path& f) { return f.stem() == name; }))
+      throw wf::cli::UserError("--only " + name + ": no " + name + ".toml in " + a.scenarios);
+  }
   const wf::golden::Config config = wf::golden::default_config();
   std::vector<wf::host::ScenarioPrecision> results;
   for (const auto& f : files) {
@@ -42,11 +46,12 @@ void run_precision(const PrecisionArgs& a) {
       fmt::print("{:24} {:13} mean {:.6f} mm  max {:.6f} mm  heading max {:.6f} deg  ({:.1f} s)\n", name, m.method,
                  m.pos_mean_mm, m.pos_max_mm, m.heading_max_deg, s);
   }
+  if (results.empty()) {
+    throw wf::cli::UserError("no scenario (.toml file) in " + a.scenarios + "; " + a.output + " not written");
+  }
   std::string command = "wcefuse precision";
   for (const auto& o : a.only) command += " --only " + o;
-  std::ofstream out(a.output);
-  if (!out) throw wf::cli::UserError("cannot write " + a.output);
-  out << wf::host::precision_markdown(results, command);
+  wf::golden::io::write_file_atomic(a.output, wf::host::precision_markdown(results, command));
   fmt::print("wrote {}\n", a.output);
 }
 

@@ -25,6 +25,7 @@ struct SimulateOptions {
   std::string output;
   std::optional<std::uint64_t> seed;
   bool quiet = false;
+  bool force = false;
 };
 
 /// A progress bar on stderr: redrawn in place on a TTY, one line per 10 % otherwise.
@@ -59,7 +60,7 @@ void run_simulate(const SimulateOptions& o) {
   wf::golden::ProgressFn progress;
   if (!o.quiet && (tty || samples >= kLongRunSamples)) progress = make_progress(tty);
   const wf::golden::RunData run = wf::golden::simulate(sc, seed, progress);
-  wf::golden::io::write_run_directory(o.output, run);
+  wf::golden::io::write_run_directory(o.output, run, {.force = o.force});
   if (!o.quiet) {
     fmt::print("simulated '{}' (seed {}): {} samples -> {}\n", sc.info.name, seed, run.truth.size(), o.output);
   }
@@ -69,7 +70,9 @@ void setup_simulate(CLI::App& app) {
   auto opts = std::make_shared<SimulateOptions>();
   auto* sub = app.add_subcommand("simulate", "Simulate a scenario on the virtual testbed and write a run directory");
   sub->add_option("SCENARIO", opts->scenario, "scenario TOML file (see docs/testbed.md)")->required();
-  sub->add_option("-o,--output", opts->output, "run directory to write (created if needed)")->required();
+  sub->add_option("-o,--output", opts->output, "run directory to write (created if needed; must be empty)")
+      ->required();
+  sub->add_flag("--force", opts->force, "replace a non-empty run directory (its old tracks and reports go)");
   sub->add_option("--seed", opts->seed, "random seed (default: [scenario] seed)");
   sub->add_flag("-q,--quiet", opts->quiet, "no progress bar and no summary line");
   sub->callback([opts] { run_simulate(*opts); });

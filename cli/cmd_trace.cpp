@@ -3,12 +3,13 @@
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/chip_driver.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "model/record/trace_io.hpp"
 
 #include <fmt/core.h>
 
-#include <fstream>
+#include <sstream>
 #include <memory>
 #include <stdexcept>
 
@@ -20,6 +21,7 @@ struct TraceArgs {
   std::string method = "odometry-imu";
   std::string config;
   bool hex = false;
+  bool no_verify = false;
 };
 
 void run_trace(const TraceArgs& a) {
@@ -32,6 +34,9 @@ void run_trace(const TraceArgs& a) {
   wf::golden::io::ReadOptions read;
   read.sample_period_s = config.belt.sample_period_s;
   read.capsule_timer_hz = config.capsule.timer_hz;
+  read.verify_checksums = !a.no_verify;
+  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, read.verify_checksums); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
   wf::host::FixedRun fx;
   try {
@@ -41,13 +46,14 @@ void run_trace(const TraceArgs& a) {
   }
   fx.trace.meta.emplace_back("scenario", run.scenario_name);
   fx.trace.meta.emplace_back("seed", std::to_string(run.seed));
-  std::ofstream out(a.output);
-  if (!out) throw wf::cli::UserError("cannot write " + a.output);
+  if (fx.trace.records.empty()) throw wf::cli::UserError(a.run_dir + ": no samples to trace; " + a.output + " not written");
+  std::ostringstream out;
   if (a.hex) {
     wf::model::write_trace_hex(out, fx.trace);
   } else {
     wf::model::write_trace_csv(out, fx.trace);
   }
+  wf::golden::io::write_file_atomic(a.output, out.str());
   fmt::print("wrote {} records ({}) to {}\n", fx.trace.records.size(), a.method, a.output);
 }
 
@@ -59,6 +65,7 @@ void setup_trace(CLI::App& app) {
   sub->add_option("--method,-m", args->method, "Chip method: odometry-imu, odometry-mag, magnetofuse");
   sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml");
   sub->add_flag("--hex", args->hex, "Hex ($readmemh) instead of CSV");
+  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
   sub->callback([args] { run_trace(*args); });
 }
 

@@ -17,5 +17,5 @@ add_library(wf_golden_world STATIC
 add_library(wf::golden_world ALIAS wf_golden_world)
 wf_warnings(wf_golden_world)
 target_include_directories(wf_golden_world PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wf_golden_world PUBLIC wf::golden_core tomlplusplus::tomlplusplus)
+target_link_libraries(wf_golden_world PUBLIC wf::golden_core tomlplusplus::tomlplusplus PRIVATE wf::golden_io fmt::fmt)
 wf_cli_uses(wf_golden_world)

@@ -4,6 +4,9 @@
 
 #include "golden/testbed/toml_reader.hpp"
 
+#include "golden/common/io/format_error.hpp"
+#include "golden/common/io/limits.hpp"
+
 #include <fstream>
 #include <limits>
 #include <memory>
@@ -296,11 +299,13 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string() + ": cannot open scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario(text.str(), file.string());
+  std::string text;
+  try {
+    text = io::read_file_bounded(file, io::kMaxSettingsFileBytes, "scenario file");
+  } catch (const io::IoError& e) {
+    throw ScenarioError(e.what());
+  }
+  return parse_scenario(text, file.string());
 }
 
 }  // namespace wf::golden

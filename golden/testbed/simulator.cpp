@@ -3,6 +3,10 @@
 
 #include "golden/testbed/kinematics.hpp"
 
+#include "golden/common/io/limits.hpp"
+
+#include <fmt/format.h>
+
 #include <cmath>
 #include <optional>
 
@@ -12,6 +16,14 @@ namespace {
 constexpr double kDiffStep_s = 0.005;   // finite-difference step for acceleration and rate, s
 constexpr int kProgressSteps = 200;     // progress callbacks per run
 constexpr double kTimerWrap = 65536.0;  // the capsule timer is 16 bits
+constexpr std::size_t kHeapBlockOverhead = 32;  // bytes the allocator adds to each vector's block (estimate)
+constexpr int kVectorsPerSample = 3;            // belt fields, belt cameras, capsule cameras
+
+/// Memory one simulated sample takes in RunData, bytes: the three records and their vectors.
+std::size_t bytes_per_sample(std::size_t magnetometers, std::size_t cameras) {
+  return sizeof(TruthSample) + sizeof(BeltSample) + sizeof(CapsuleSample) + magnetometers * sizeof(Vec3) +
+         2 * cameras * sizeof(CameraReport) + kVectorsPerSample * kHeapBlockOverhead;
+}
 
 /// Angular rate (capsule frame) from attitudes h before and after, rad/s.
 Vec3 body_rate(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after, double h) {
@@ -57,6 +69,10 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   run.capsule_timer_hz = sc.capsule.timer_hz;
   run.imu_scale = imu.scale();
   const auto n = static_cast<std::size_t>(std::llround(sc.info.duration_s * sc.info.sample_rate_hz));
+  const std::size_t per_sample = bytes_per_sample(sc.belt.positions_m.size(), static_cast<std::size_t>(sc.camera.count));
+  io::check_memory(static_cast<std::uintmax_t>(n) * per_sample,
+                   fmt::format("simulating '{}' ({} samples of {} bytes: {} s at {} Hz)", sc.info.name, n, per_sample,
+                               sc.info.duration_s, sc.info.sample_rate_hz));
   run.truth.reserve(n);
   run.belt.reserve(n);
   run.capsule.reserve(n);

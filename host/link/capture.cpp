@@ -3,7 +3,9 @@
 
 #include "host/link/live_localizer.hpp"
 #include "host/link/serial_port.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/belt_csv.hpp"
+#include "golden/common/io/run_dir.hpp"
 
 #include <fmt/core.h>
 #include <fmt/ostream.h>
@@ -115,7 +117,7 @@ CaptureResult run_capture(const CaptureOptions& options, std::ostream& log, cons
     golden::io::write_belt_csv(options.out_dir / "belt.csv", rows);
     golden::io::write_belt_ext_csv(options.out_dir / "belt_ext.csv", rows);
   }
-  std::ofstream(options.out_dir / "capture.json") << stats_json(r).dump(2) << "\n";
+  golden::io::write_file_atomic(options.out_dir / "capture.json", stats_json(r).dump(2) + "\n");
   fmt::print(log, "capture ended ({}): {}\n", r.reason,
              status_line(r, rows.size(), loc.get(), rows.empty() ? 0.0 : rows.back().t_s));
   return r;
@@ -124,10 +126,14 @@ CaptureResult run_capture(const CaptureOptions& options, std::ostream& log, cons
 std::uint64_t run_replay(const ReplayOptions& options, std::ostream& log) {
   golden::io::ReadOptions ro;
   ro.sample_period_s = options.codec.sample_period_s;
+  if (options.verify && std::filesystem::exists(options.run_dir / "meta.json")) {
+    golden::io::check_run_files(options.run_dir, {"belt.csv", "belt_ext.csv"});
+  }
   auto samples = golden::io::read_belt_csv(options.run_dir / "belt.csv", ro);
   if (std::filesystem::exists(options.run_dir / "belt_ext.csv")) {
     golden::io::read_belt_ext_csv(options.run_dir / "belt_ext.csv", samples, ro);
   }
+  if (samples.empty()) throw std::runtime_error((options.run_dir / "belt.csv").string() + ": no samples to replay");
   SerialPort port(options.port, options.baud);
   BeltStreamEncoder enc(options.codec);
   const auto start = std::chrono::steady_clock::now();

@@ -45,6 +45,7 @@ struct ReplayOptions {
   std::uint32_t baud = 115200;     ///< line rate, baud
   double speed = 1.0;              ///< 1 = real time (20 ms per sample), 2 = twice as fast, 0 = no pacing
   CodecSettings codec{};           ///< scales (sample period comes from here)
+  bool verify = true;              ///< check belt.csv / belt_ext.csv against meta.json when it is present
 };
 
 /// Sends every sample of the run as the belt would; returns the number of samples sent.

@@ -11,8 +11,16 @@ namespace wf::model {
 
 namespace {
 
-[[noreturn]] void fail(int line, const std::string& what) {
-  throw std::runtime_error("trace line " + std::to_string(line) + ": " + what);
+[[noreturn]] void fail(int line, const std::string& what) { throw TraceError(line, what); }
+
+/// Which registers the header has set so far (a missing one must not silently read as 0).
+using RegsSeen = std::array<bool, kRegCount>;
+
+/// Fails unless every register had its header line.
+void check_all_regs(const RegsSeen& seen) {
+  for (int r = 0; r < kRegCount; ++r) {
+    if (!seen[static_cast<std::size_t>(r)]) fail(0, std::string("no header line for register ") + kRegs[r].name);
+  }
 }
 
 void write_header(std::ostream& os, const Trace& t, const char* lead) {
@@ -21,7 +29,7 @@ void write_header(std::ostream& os, const Trace& t, const char* lead) {
 }
 
 /// Parses one header line body ("key = value" or "reg Name = raw") into the trace.
-void read_header(const std::string& body, Trace& t, int line) {
+void read_header(const std::string& body, Trace& t, RegsSeen& seen, int line) {
   const auto eq = body.find(" = ");
   if (eq == std::string::npos) fail(line, "header line without ' = '");
   const std::string key = body.substr(0, eq);
@@ -30,7 +38,14 @@ void read_header(const std::string& body, Trace& t, int line) {
     const std::string name = key.substr(4);
     for (int r = 0; r < kRegCount; ++r) {
       if (name == kRegs[r].name) {
-        t.regs[r] = std::stoll(value);
+        std::int64_t v = 0;
+        const auto res = std::from_chars(value.data(), value.data() + value.size(), v);
+        if (res.ec != std::errc() || res.ptr != value.data() + value.size()) {
+          fail(line, "register " + name + ": '" + value + "' is not an integer");
+        }
+        if (seen[static_cast<std::size_t>(r)]) fail(line, "register " + name + " given twice");
+        seen[static_cast<std::size_t>(r)] = true;
+        t.regs[r] = v;
         return;
       }
     }
@@ -62,6 +77,7 @@ void write_trace_csv(std::ostream& os, const Trace& t) {
 
 Trace read_trace_csv(std::istream& is) {
   Trace t;
+  RegsSeen seen{};
   std::string s;
   int line = 0;
   bool have_columns = false;
@@ -69,7 +85,7 @@ Trace read_trace_csv(std::istream& is) {
     ++line;
     if (s.empty()) continue;
     if (s[0] == '#') {
-      read_header(trim_lead(s, 1), t, line);
+      read_header(trim_lead(s, 1), t, seen, line);
       continue;
     }
     if (!have_columns) {
@@ -97,6 +113,7 @@ Trace read_trace_csv(std::istream& is) {
       fail(line, e.what());
     }
   }
+  check_all_regs(seen);
   return t;
 }
 
@@ -118,13 +135,14 @@ void write_trace_hex(std::ostream& os, const Trace& t) {
 
 Trace read_trace_hex(std::istream& is) {
   Trace t;
+  RegsSeen seen{};
   std::string s;
   int line = 0;
   while (std::getline(is, s)) {
     ++line;
     if (s.empty()) continue;
     if (s.rfind("//", 0) == 0) {
-      read_header(trim_lead(s, 2), t, line);
+      read_header(trim_lead(s, 2), t, seen, line);
       continue;
     }
     std::array<std::int64_t, kFieldCount> v{};
@@ -155,6 +173,7 @@ Trace read_trace_hex(std::istream& is) {
       fail(line, e.what());
     }
   }
+  check_all_regs(seen);
   return t;
 }
 

@@ -7,6 +7,7 @@
 
 #include <array>
 #include <iosfwd>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -20,14 +21,22 @@ struct Trace {
   std::vector<ChipRecord> records;                        ///< one per sample
 };
 
+/// Bad trace input: `line` (1-based) and the reason; what() is "line N: reason".
+struct TraceError : std::runtime_error {
+  TraceError(int line_number, const std::string& why)
+      : std::runtime_error("line " + std::to_string(line_number) + ": " + why), line(line_number), reason(why) {}
+  int line;            ///< 1-based line of the trace text (0: the trace as a whole)
+  std::string reason;  ///< what is wrong, without the line
+};
+
 /// Writes CSV: '#' header lines, a column-name row (fields.def), one row of decimal raw values per record.
 void write_trace_csv(std::ostream& os, const Trace& t);
-/// Reads what write_trace_csv wrote; throws std::runtime_error naming the line on bad input.
+/// Reads what write_trace_csv wrote; every register must have its header line. Throws TraceError.
 Trace read_trace_csv(std::istream& is);
 /// Writes hex: '//' header lines, then one line per record, each field as two's-complement hex of its
 /// width (ceil(w/4) digits), fields separated by '_' so the line is one $readmemh word.
 void write_trace_hex(std::ostream& os, const Trace& t);
-/// Reads what write_trace_hex wrote; throws std::runtime_error naming the line on bad input.
+/// Reads what write_trace_hex wrote; every register must have its header line. Throws TraceError.
 Trace read_trace_hex(std::istream& is);
 
 }  // namespace wf::model

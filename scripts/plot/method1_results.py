@@ -158,7 +158,7 @@ def main():
     os.makedirs(figdir, exist_ok=True)
 
     calib_run = os.path.join(a.out, "calib_rotation")
-    run([sim, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run])
+    run([sim, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run, "--force"])
     cal = os.path.join(a.out, "calibration.toml")
     cal_text = run([exe, "calibrate", calib_run, "-o", cal, "--belt-samples", "0"])
 
@@ -166,7 +166,7 @@ def main():
     for name, kind, thesis_text, thesis_num in SCENARIOS:
         scen = os.path.join(REPO, "golden", "scenarios", name + ".toml")
         rd = os.path.join(a.out, name)
-        run([sim, "simulate", scen, "-o", rd])
+        run([sim, "simulate", scen, "-o", rd, "--force"])
         truth = read_csv(os.path.join(rd, "truth.csv"))
         start = [truth[f"lumen_{c}_mm"][0] for c in "xyz"]
         decl, has_magnet = scenario_facts(scen)

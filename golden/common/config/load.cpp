@@ -1,16 +1,28 @@
 // TOML -> Config with toml++. One SectionReader per section binds keys to struct members, checks
-// types, and reports keys it does not know; every message carries file and line.
+// types, and reports keys it does not know; every message carries file and line. The block of each
+// section in apply_table is that section's validation table: every key's range (numbers must be finite)
+// and the order between keys (lower < upper), checked where the file is loaded, not in the solvers.
 #include "golden/common/config/load.hpp"
+
+#include "golden/common/io/format_error.hpp"
+#include "golden/common/io/limits.hpp"
 
 #include <toml++/toml.h>
 
-#include <fstream>
+#include <cmath>
 #include <iomanip>
 #include <set>
 #include <sstream>
 
 namespace wf::golden {
 namespace {
+
+/// A bound as it appears in a message (no trailing zeros).
+std::string fmt_number(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 /// "FILE:LINE" of a node (line 0 when toml++ has no position for it).
 std::string where(const std::string& file, const toml::source_region& src) {
@@ -42,8 +54,18 @@ class SectionReader {
     }
     T value = out;
     read(*node, key, value);
-    if (const char* error = check(value)) fail(node->source(), key, error);
+    if (const std::string error = as_error(check(value)); !error.empty()) fail(node->source(), key, error);
     out = std::move(value);
+  }
+
+  /// A rule between keys (e.g. alpha_min <= alpha_max) on the values after this file: when `ok` is false,
+  /// fails at whichever of the keys this file sets (the second when both), or the section.
+  void order(bool ok, const char* first, const char* second, const std::string& what) const {
+    if (ok) return;
+    const toml::node* b = table_ ? table_->get(second) : nullptr;
+    const toml::node* a = table_ ? table_->get(first) : nullptr;
+    const toml::node* at = b ? b : a;
+    fail(at ? at->source() : section_src_, at == a && a ? first : second, what);
   }
 
   /// Fails on any key of the table that no get() asked for.
@@ -61,9 +83,13 @@ class SectionReader {
     throw ConfigError(where(file_, src) + ": [" + section_ + "] " + key + ": " + what);
   }
 
+  static std::string as_error(const char* e) { return e ? e : ""; }
+  static std::string as_error(std::string e) { return e; }
+
   void read(const toml::node& n, const std::string& key, double& out) const {
     if (!n.is_number()) fail(n.source(), key, "expected a number");
     out = n.value<double>().value_or(0.0);
+    if (!std::isfinite(out)) fail(n.source(), key, "must be a finite number (not nan or inf)");
   }
   void read(const toml::node& n, const std::string& key, int& out) const {
     if (!n.is_integer()) fail(n.source(), key, "expected an integer");
@@ -107,6 +133,64 @@ class SectionReader {
 const char* positive(double v) { return v > 0 ? nullptr : "must be > 0"; }
 const char* non_negative(double v) { return v >= 0 ? nullptr : "must be >= 0"; }
 
+/// Every number of a value (a number, an array, a matrix or a list of triples), for range checks.
+template <class F>
+void each_number(double v, F f) { f(v); }
+template <class T, std::size_t N, class F>
+void each_number(const std::array<T, N>& a, F f) { for (const T& x : a) each_number(x, f); }
+template <class T, class F>
+void each_number(const std::vector<T>& a, F f) { for (const T& x : a) each_number(x, f); }
+template <class F>
+void each_number(int v, F f) { f(static_cast<double>(v)); }
+
+/// A check: every number of the value lies in [lo, hi].
+auto within(double lo, double hi) {
+  return [lo, hi](const auto& value) {
+    bool ok = true;
+    each_number(value, [&](double x) { ok = ok && x >= lo && x <= hi; });
+    return ok ? std::string() : "must be in [" + fmt_number(lo) + ", " + fmt_number(hi) + "]";
+  };
+}
+
+/// A check: the value lies in (0, hi].
+auto positive_up_to(double hi) {
+  return [hi](double v) { return v > 0 && v <= hi ? std::string() : "must be in (0, " + fmt_number(hi) + "]"; };
+}
+
+/// A check: a list with `lo` to `hi` entries.
+template <class T>
+auto entries(std::size_t lo, std::size_t hi) {
+  return [lo, hi](const std::vector<T>& v) {
+    return v.size() >= lo && v.size() <= hi
+               ? std::string()
+               : "must have " + std::to_string(lo) + " to " + std::to_string(hi) + " entries";
+  };
+}
+
+// The bounds of the validation tables: generous physical or run-time limits, far outside any sensible value
+// and tight enough that a typo cannot make a run allocate without bound or never end.
+constexpr double kMaxBeltCoordCm = 1000.0;      // a belt 20 m across is not a belt
+constexpr double kMaxPeriodS = 10.0;            // sample periods
+constexpr double kMaxMomentAm2 = 1000.0;        // far above any capsule magnet (thesis: ~0.1 A m^2)
+constexpr double kMaxPsoCoefficient = 10.0;     // c1, c2
+constexpr double kMaxPsoInertia = 2.0;          // w
+constexpr double kMaxPsoParticles = 100000.0;   // particles
+constexpr double kMaxPsoIterations = 100000.0;  // iterations
+constexpr double kMaxBoundCm = 1000.0;          // search box position bounds, cm
+constexpr double kMaxCycle = 1e6;               // LM fixes per PSO, samples averaged
+constexpr double kMaxAveraged = 10000.0;        // samples averaged per fix
+constexpr double kMaxIntervalMs = 1e6;          // between fixes
+constexpr double kMaxTimerHz = 1e9;             // capsule timer
+constexpr double kMaxFieldUt = 1e5;             // magnetometer ranges and biases, uT
+constexpr double kMaxGain = 1e3;                // AHRS gains
+constexpr double kMaxAngleDeg = 360.0;          // rejection angles, yaw
+constexpr double kMaxRateDps = 2000.0;          // MPU-9250's largest gyroscope range
+constexpr double kMaxDurationS = 1e6;           // AHRS time constants
+constexpr double kMaxPositionMm = 1e6;          // odometry start position
+constexpr double kMaxUnit = 1e3;                // correction matrices, headings (any scale)
+constexpr double kMaxAccelMps2 = 1e3;           // accelerometer bias
+constexpr std::size_t kMaxBeltSensors = 1024;   // belt magnetometers
+
 /// Applies one parsed document onto the config.
 void apply_table(Config& c, const toml::table& root, const std::string& file, bool require_all) {
   static const std::set<std::string> sections = {"fusion",  "belt", "magnet",   "optimizer",
@@ -126,44 +210,57 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
   };
   {
     auto s = section("fusion");
-    s.get("alpha_min", c.fusion.alpha_min);
-    s.get("alpha_max", c.fusion.alpha_max);
+    s.get("alpha_min", c.fusion.alpha_min, within(0.0, 1.0));
+    s.get("alpha_max", c.fusion.alpha_max, within(0.0, 1.0));
     s.get("disp_alpha_max", c.fusion.disp_alpha_max, positive);
     s.get("dx_coef", c.fusion.dx_coef, positive);
+    s.order(c.fusion.alpha_min <= c.fusion.alpha_max, "alpha_min", "alpha_max", "alpha_min must be <= alpha_max");
     s.finish();
   }
   {
     auto s = section("belt");
-    s.get("sensor_positions_cm", c.belt.sensor_positions_cm);
-    s.get("sample_period_s", c.belt.sample_period_s, positive);
+    s.get("sensor_positions_cm", c.belt.sensor_positions_cm, [](const std::vector<Triple>& v) {
+      const std::string n = entries<Triple>(1, kMaxBeltSensors)(v);
+      return n.empty() ? within(-kMaxBeltCoordCm, kMaxBeltCoordCm)(v) : n;
+    });
+    s.get("sample_period_s", c.belt.sample_period_s, positive_up_to(kMaxPeriodS));
     s.finish();
   }
   {
     auto s = section("magnet");
-    s.get("moment_Am2", c.magnet.moment_Am2);
+    s.get("moment_Am2", c.magnet.moment_Am2, positive_up_to(kMaxMomentAm2));
     s.finish();
   }
   {
     auto s = section("optimizer");
-    s.get("pso_c1", c.optimizer.pso_c1);
-    s.get("pso_c2", c.optimizer.pso_c2);
-    s.get("pso_w", c.optimizer.pso_w);
-    s.get("pso_particles", c.optimizer.pso_particles);
-    s.get("pso_iterations", c.optimizer.pso_iterations);
-    s.get("bounds_lower", c.optimizer.bounds_lower);
-    s.get("bounds_upper", c.optimizer.bounds_upper);
-    s.get("max_opt_cycle", c.optimizer.max_opt_cycle);
-    s.get("opt_avg_sample_num", c.optimizer.opt_avg_sample_num);
-    s.get("update_loc_interval_ms", c.optimizer.update_loc_interval_ms);
+    s.get("pso_c1", c.optimizer.pso_c1, within(0.0, kMaxPsoCoefficient));
+    s.get("pso_c2", c.optimizer.pso_c2, within(0.0, kMaxPsoCoefficient));
+    s.get("pso_w", c.optimizer.pso_w, within(0.0, kMaxPsoInertia));
+    s.get("pso_particles", c.optimizer.pso_particles, within(1.0, kMaxPsoParticles));
+    s.get("pso_iterations", c.optimizer.pso_iterations, within(1.0, kMaxPsoIterations));
+    // a, b, c in cm; m, n, p are direction components in [-1, 1]
+    const auto box = [](const std::array<double, 6>& b) {
+      const std::string p = within(-kMaxBoundCm, kMaxBoundCm)(std::array<double, 3>{b[0], b[1], b[2]});
+      return p.empty() ? within(-1.0, 1.0)(std::array<double, 3>{b[3], b[4], b[5]}) : p;
+    };
+    s.get("bounds_lower", c.optimizer.bounds_lower, box);
+    s.get("bounds_upper", c.optimizer.bounds_upper, box);
+    bool ordered = true;
+    for (std::size_t i = 0; i < c.optimizer.bounds_lower.size(); ++i)
+      ordered = ordered && c.optimizer.bounds_lower[i] < c.optimizer.bounds_upper[i];
+    s.order(ordered, "bounds_lower", "bounds_upper", "every bounds_lower component must be < its bounds_upper");
+    s.get("max_opt_cycle", c.optimizer.max_opt_cycle, within(1.0, kMaxCycle));
+    s.get("opt_avg_sample_num", c.optimizer.opt_avg_sample_num, within(1.0, kMaxAveraged));
+    s.get("update_loc_interval_ms", c.optimizer.update_loc_interval_ms, positive_up_to(kMaxIntervalMs));
     s.finish();
   }
   {
     auto s = section("capsule");
     s.get("optic_sensor_num", c.capsule.optic_sensor_num,
           [](int v) -> const char* { return v >= 1 && v <= 16 ? nullptr : "must be 1..16"; });
-    s.get("timer_hz", c.capsule.timer_hz, positive);
-    s.get("sample_period_s", c.capsule.sample_period_s, positive);
-    s.get("mag_full_scale_uT", c.capsule.mag_full_scale_uT, positive);
+    s.get("timer_hz", c.capsule.timer_hz, positive_up_to(kMaxTimerHz));
+    s.get("sample_period_s", c.capsule.sample_period_s, positive_up_to(kMaxPeriodS));
+    s.get("mag_full_scale_uT", c.capsule.mag_full_scale_uT, positive_up_to(kMaxFieldUt));
     s.get("imu_long_axis", c.capsule.imu_long_axis, [](const Triple& a) -> const char* {
       return a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 1e-12 ? nullptr : "must be a non-zero vector";
     });
@@ -174,16 +271,16 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("algorithm", c.ahrs.algorithm, [](const std::string& v) -> const char* {
       return v == "hardware" || v == "madgwick" ? nullptr : "must be \"hardware\" or \"madgwick\"";
     });
-    s.get("gain", c.ahrs.gain, non_negative);
-    s.get("initial_gain", c.ahrs.initial_gain, non_negative);
-    s.get("initialisation_period_s", c.ahrs.initialisation_period_s, non_negative);
-    s.get("gyroscope_range_dps", c.ahrs.gyroscope_range_dps, non_negative);
-    s.get("acceleration_rejection_deg", c.ahrs.acceleration_rejection_deg, non_negative);
-    s.get("magnetic_rejection_deg", c.ahrs.magnetic_rejection_deg, non_negative);
-    s.get("recovery_trigger_period_s", c.ahrs.recovery_trigger_period_s, non_negative);
-    s.get("madgwick_beta", c.ahrs.madgwick_beta, non_negative);
-    s.get("gyro_bias_still_s", c.ahrs.gyro_bias_still_s, non_negative);
-    s.get("gyro_bias_still_max_std_dps", c.ahrs.gyro_bias_still_max_std_dps, non_negative);
+    s.get("gain", c.ahrs.gain, within(0.0, kMaxGain));
+    s.get("initial_gain", c.ahrs.initial_gain, within(0.0, kMaxGain));
+    s.get("initialisation_period_s", c.ahrs.initialisation_period_s, within(0.0, kMaxDurationS));
+    s.get("gyroscope_range_dps", c.ahrs.gyroscope_range_dps, positive_up_to(kMaxRateDps));
+    s.get("acceleration_rejection_deg", c.ahrs.acceleration_rejection_deg, within(0.0, kMaxAngleDeg));
+    s.get("magnetic_rejection_deg", c.ahrs.magnetic_rejection_deg, within(0.0, kMaxAngleDeg));
+    s.get("recovery_trigger_period_s", c.ahrs.recovery_trigger_period_s, within(0.0, kMaxDurationS));
+    s.get("madgwick_beta", c.ahrs.madgwick_beta, within(0.0, kMaxGain));
+    s.get("gyro_bias_still_s", c.ahrs.gyro_bias_still_s, within(0.0, kMaxDurationS));
+    s.get("gyro_bias_still_max_std_dps", c.ahrs.gyro_bias_still_max_std_dps, within(0.0, kMaxRateDps));
     s.finish();
   }
   {
@@ -194,19 +291,19 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
       return v == "mean" || v == "median" || v == "best" ? nullptr
                                                          : "must be \"mean\", \"median\" or \"best\"";
     });
-    s.get("start_position_mm", c.odometry.start_position_mm);
-    s.get("start_heading", c.odometry.start_heading);
-    s.get("frame_yaw_deg", c.odometry.frame_yaw_deg);
+    s.get("start_position_mm", c.odometry.start_position_mm, within(-kMaxPositionMm, kMaxPositionMm));
+    s.get("start_heading", c.odometry.start_heading, within(-kMaxUnit, kMaxUnit));
+    s.get("frame_yaw_deg", c.odometry.frame_yaw_deg, within(-kMaxAngleDeg, kMaxAngleDeg));
     s.finish();
   }
   {
     auto s = section("calibration");
-    s.get("imu_mag_s", c.calibration.imu_mag_s);
-    s.get("imu_mag_b_uT", c.calibration.imu_mag_b_uT);
-    s.get("imu_gyro_bias_dps", c.calibration.imu_gyro_bias_dps);
-    s.get("imu_accel_s", c.calibration.imu_accel_s);
-    s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2);
-    s.get("belt_offsets_uT", c.calibration.belt_offsets_uT);
+    s.get("imu_mag_s", c.calibration.imu_mag_s, within(-kMaxUnit, kMaxUnit));
+    s.get("imu_mag_b_uT", c.calibration.imu_mag_b_uT, within(-kMaxFieldUt, kMaxFieldUt));
+    s.get("imu_gyro_bias_dps", c.calibration.imu_gyro_bias_dps, within(-kMaxRateDps, kMaxRateDps));
+    s.get("imu_accel_s", c.calibration.imu_accel_s, within(-kMaxUnit, kMaxUnit));
+    s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2, within(-kMaxAccelMps2, kMaxAccelMps2));
+    s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
     s.finish();
   }
 }
@@ -227,11 +324,13 @@ void apply_config_text(Config& config, std::string_view text, const std::string&
 }
 
 void apply_config_file(Config& config, const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ":0: cannot open configuration file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  apply_config_text(config, ss.str(), path);
+  std::string text;
+  try {
+    text = io::read_file_bounded(path, io::kMaxSettingsFileBytes, "configuration file");
+  } catch (const io::IoError& e) {
+    throw ConfigError(std::string(e.what()));
+  }
+  apply_config_text(config, text, path);
 }
 
 Config default_config() {

@@ -1,11 +1,13 @@
 # golden/common/io: readers and writers of every file of a run directory (docs/files.md).
 add_library(wf_golden_io STATIC
+  atomic_file.cpp
   belt_csv.cpp
   capsule_csv.cpp
   detail/csv_reader.cpp
   detail/csv_writer.cpp
   detail/sha256_compress.cpp
   format_error.cpp
+  limits.cpp
   run_dir.cpp
   sha256.cpp
   track_csv.cpp

@@ -89,7 +89,7 @@ std::vector<BeltSample> read_belt_csv(const std::filesystem::path& file, const R
     s.t_s = static_cast<double>(out.size()) * options.sample_period_s;
     s.b_T.resize(mags);
     for (std::size_t m = 0; m < mags; ++m) {
-      for (std::size_t a = 0; a < 3; ++a) s.b_T[m][static_cast<Eigen::Index>(a)] = r.real(3 * m + a) / units::kUtPerT;
+      for (std::size_t a = 0; a < 3; ++a) s.b_T[m][static_cast<Eigen::Index>(a)] = r.real_within(3 * m + a, detail::kMaxBeltFieldUt) / units::kUtPerT;
     }
     s.cameras.resize(cams);
     for (std::size_t c = 0; c < cams; ++c) {
@@ -123,7 +123,7 @@ void read_belt_ext_csv(const std::filesystem::path& file, std::vector<BeltSample
   std::size_t i = 0;
   while (r.next()) {
     if (i >= belt.size()) r.fail(detail::CsvReader::npos, fmt::format("more rows than belt.csv ({})", belt.size()));
-    belt[i].t_s = r.real(0);
+    belt[i].t_s = r.time(0, i == 0 ? detail::kNoPreviousTime : belt[i - 1].t_s);
     for (std::size_t c = 0; c < cams; ++c) {
       belt[i].cameras[c].squal = static_cast<std::uint8_t>(r.integer(1 + c, 0, detail::kUint8Max));
     }

@@ -162,7 +162,7 @@ void read_capsule_ext_csv(const std::filesystem::path& file, std::vector<Capsule
     if (i >= capsule.size()) {
       r.fail(detail::CsvReader::npos, fmt::format("more rows than capsule.csv ({})", capsule.size()));
     }
-    capsule[i].t_s = r.real(0);
+    capsule[i].t_s = r.time(0, i == 0 ? detail::kNoPreviousTime : capsule[i - 1].t_s);
     capsule[i].delivered = r.integer(1, 0, 1) == 1;
     for (std::size_t c = 0; c < cams; ++c) {
       capsule[i].cameras[c].squal = static_cast<std::uint8_t>(r.integer(2 + c, 0, detail::kUint8Max));

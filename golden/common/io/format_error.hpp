@@ -37,4 +37,16 @@ class IoError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A run would need more memory (or another resource) than the machine has: refused before allocating.
+class ResourceError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A run directory's files do not match what its meta.json records (size, SHA-256, list of files).
+class IntegrityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace wf::golden::io

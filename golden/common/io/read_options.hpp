@@ -18,7 +18,7 @@ struct ReadOptions {
   std::uint8_t assumed_squal = 255;
   std::size_t max_line_bytes = std::size_t{1} << 16;          ///< longer lines are rejected, bytes
   std::uintmax_t max_file_bytes = std::uintmax_t{16} << 30;  ///< larger files are rejected, bytes (16 GiB)
-  bool verify_checksums = false;  ///< read_run_directory: check meta.json's SHA-256 of every file first
+  bool verify_checksums = true;  ///< read_run_directory: check each file against meta.json's size and SHA-256 first
 };
 
 }  // namespace wf::golden::io

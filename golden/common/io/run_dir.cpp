@@ -1,6 +1,7 @@
 // The run directory: writes every part and meta.json; reads whatever parts are present.
 #include "golden/common/io/run_dir.hpp"
 
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/belt_csv.hpp"
 #include "golden/common/io/capsule_csv.hpp"
 #include "golden/common/io/format_error.hpp"
@@ -11,9 +12,18 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <stdio.h>  // renameat2, RENAME_EXCHANGE (glibc)
+#include <fcntl.h>  // AT_FDCWD
+#include <stdlib.h>  // mkdtemp
+
+#include <sys/stat.h>  // umask, chmod
+
 #include <algorithm>
+#include <array>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <future>
 #include <memory>
 
@@ -34,12 +44,58 @@ constexpr const char* kFormat = "wcefuse-run-1";
 constexpr std::uintmax_t kMaxMetaBytes = std::uintmax_t{1} << 20;  // meta.json is small; refuse more
 constexpr int kJsonIndent = 2;
 
+// The data files a run directory may hold, in the order they are read; meta.json lists the ones present.
+constexpr std::array<const char*, 6> kDataFiles = {kScenario, kTruth, kBelt, kBeltExt, kCapsule, kCapsuleExt};
+constexpr const char* kStagePattern = ".tmp-XXXXXX";
+constexpr mode_t kDirMode = 0777;  // before the umask, as mkdir would create it
+
 std::string write_text(const fs::path& file, const std::string& text) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "wb"), &std::fclose);
-  if (!f) throw IoError(file.string() + ": cannot open for writing");
-  if (std::fwrite(text.data(), 1, text.size(), f.get()) != text.size()) throw IoError(file.string() + ": write failed");
-  if (std::fclose(f.release()) != 0) throw IoError(file.string() + ": write failed on close");
+  write_file_atomic(file, text);
   return sha256_hex(text);
+}
+
+std::string os_error(const fs::path& p, const char* what) { return p.string() + ": " + what + ": " + std::strerror(errno); }
+
+// A new, empty directory beside `dir` (same file system, so it can be renamed onto `dir`).
+fs::path make_stage(const fs::path& dir) {
+  const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
+  fs::create_directories(parent);
+  std::string pattern = (parent / ("." + dir.filename().string() + kStagePattern)).string();
+  std::vector<char> buf(pattern.begin(), pattern.end());
+  buf.push_back('\0');
+  if (::mkdtemp(buf.data()) == nullptr) throw IoError(os_error(dir, "cannot create a staging directory beside it"));
+  const mode_t mask = ::umask(0);
+  ::umask(mask);
+  ::chmod(buf.data(), kDirMode & ~mask);  // mkdtemp makes it private; a run directory is not
+  return fs::path(buf.data());
+}
+
+// Removes a directory tree, ignoring errors (clean-up on a path that is already failing).
+void remove_quietly(const fs::path& p) noexcept {
+  std::error_code ec;
+  fs::remove_all(p, ec);
+}
+
+// Puts the complete staged run at `dir`: a plain rename when `dir` is absent or empty, an atomic exchange
+// (then removal of the old run) when replacing. A reader sees the old run or the new one, never a mix.
+void install_stage(const fs::path& stage, const fs::path& dir, bool force) {
+  std::error_code ec;
+  const bool exists = fs::exists(dir, ec);
+  if (exists && !fs::is_directory(dir, ec)) throw IoError(dir.string() + ": exists and is not a directory");
+  const bool empty = !exists || fs::is_empty(dir, ec);
+  if (empty) {
+    if (::rename(stage.c_str(), dir.c_str()) == 0) return;
+    if (errno != ENOTEMPTY && errno != EEXIST) throw IoError(os_error(dir, "cannot move the new run into place"));
+    // another writer filled it meanwhile: fall through to the non-empty case
+  }
+  if (!force) {
+    throw IoError(dir.string() + ": directory is not empty; refusing to mix two runs (--force replaces it, "
+                  "removing its old files, tracks and reports)");
+  }
+  if (::renameat2(AT_FDCWD, stage.c_str(), AT_FDCWD, dir.c_str(), RENAME_EXCHANGE) != 0) {
+    throw IoError(os_error(dir, "cannot exchange the old run with the new one"));
+  }
+  remove_quietly(stage);  // now holds the old run
 }
 
 std::string read_text(const fs::path& file, std::uintmax_t limit) {
@@ -58,6 +114,40 @@ std::string read_text(const fs::path& file, std::uintmax_t limit) {
 
 json file_entry(const fs::path& dir, const char* name, const std::string& sha) {
   return json{{"sha256", sha}, {"bytes", fs::file_size(dir / name)}};
+}
+
+// meta.json parsed, or a FormatError.
+json read_meta_json(const fs::path& file) {
+  try {
+    json j = json::parse(read_text(file, kMaxMetaBytes));
+    if (!j.is_object()) throw FormatError(file, 0, {}, "not a JSON object");
+    return j;
+  } catch (const json::exception& e) {
+    throw FormatError(file, 0, {}, e.what());
+  }
+}
+
+// What is wrong with one file against its meta.json entry (empty: nothing). `entry` is null when the
+// file is not listed.
+std::string check_file(const fs::path& dir, const std::string& name, const json* entry) {
+  const fs::path p = dir / name;
+  std::error_code ec;
+  const bool present = fs::exists(p, ec);
+  if (entry == nullptr) {
+    return present ? "present but not listed in meta.json (left by another run or tool?)" : std::string();
+  }
+  if (!entry->is_object() || !entry->contains("sha256") || !(*entry)["sha256"].is_string() ||
+      !entry->contains("bytes") || !(*entry)["bytes"].is_number_unsigned()) {
+    return "meta.json's entry for it is malformed";
+  }
+  if (!present) return "listed in meta.json but missing";
+  const auto size = fs::file_size(p, ec);
+  const auto listed = (*entry)["bytes"].get<std::uintmax_t>();
+  if (ec || size != listed) return fmt::format("is {} bytes, meta.json says {} (truncated or edited?)", size, listed);
+  if (sha256_file(p) != (*entry)["sha256"].get<std::string>()) {
+    return "content differs from the SHA-256 in meta.json (edited or damaged)";
+  }
+  return {};
 }
 
 // A positive finite number from meta.json, or a FormatError naming the key.
@@ -80,13 +170,7 @@ RunMeta read_run_meta(const fs::path& dir, const ReadOptions& options) {
   m.imu_scale = options.imu_scale;
   const fs::path file = dir / kMeta;
   if (!fs::exists(file)) return m;
-  json j;
-  try {
-    j = json::parse(read_text(file, kMaxMetaBytes));
-  } catch (const json::exception& e) {
-    throw FormatError(file, 0, {}, e.what());
-  }
-  if (!j.is_object()) throw FormatError(file, 0, {}, "not a JSON object");
+  const json j = read_meta_json(file);
   const auto format = j.find("format");
   if (format == j.end() || !format->is_string() || format->get<std::string>() != kFormat) {
     throw FormatError(file, 0, "format", fmt::format("expected \"{}\"", kFormat));
@@ -112,8 +196,25 @@ RunMeta read_run_meta(const fs::path& dir, const ReadOptions& options) {
   return m;
 }
 
-void write_run_directory(const fs::path& dir, const RunData& run) {
-  fs::create_directories(dir);
+void write_run_directory(const fs::path& target, const RunData& run, const RunWriteOptions& options) {
+  std::error_code ec;
+  if (!options.force && fs::exists(target, ec) && !(fs::is_directory(target, ec) && fs::is_empty(target, ec))) {
+    throw IoError(target.string() + ": directory is not empty; refusing to mix two runs (--force replaces it, "
+                  "removing its old files, tracks and reports)");
+  }
+  const fs::path dir = make_stage(target);
+  try {
+    write_run_files(dir, run);
+    sync_directory(dir);
+    install_stage(dir, target, options.force);
+  } catch (...) {
+    remove_quietly(dir);
+    throw;
+  }
+  sync_directory(target.has_parent_path() ? target.parent_path() : fs::path("."));
+}
+
+void write_run_files(const fs::path& dir, const RunData& run) {
   // The three big files are independent: format and hash them on parallel threads (output is the same).
   using Digests = std::vector<std::pair<const char*, std::string>>;
   auto truth = std::async(std::launch::async, [&] { return Digests{{kTruth, write_truth_csv(dir / kTruth, run.truth)}}; });
@@ -161,8 +262,8 @@ RunData read_run_directory(const fs::path& dir, const ReadOptions& options) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw IoError(dir.string() + ": not a directory");
   if (options.verify_checksums && fs::exists(dir / kMeta)) {
-    const auto problems = verify_run_directory(dir);
-    if (!problems.empty()) throw FormatError(dir / kMeta, 0, "files", problems.front());
+    std::vector<std::string> names(kDataFiles.begin(), kDataFiles.end());
+    check_run_files(dir, names);
   }
   RunData run;
   ReadOptions opt = options;
@@ -188,30 +289,59 @@ RunData read_run_directory(const fs::path& dir, const ReadOptions& options) {
   return run;
 }
 
-std::vector<std::string> verify_run_directory(const fs::path& dir) {
-  std::vector<std::string> problems;
-  json j;
-  try {
-    j = json::parse(read_text(dir / kMeta, kMaxMetaBytes));
-  } catch (const json::exception& e) {
-    return {fmt::format("{}: {}", (dir / kMeta).string(), e.what())};
-  }
+std::vector<std::string> verify_run_files(const fs::path& dir, const std::vector<std::string>& names) {
+  const json j = read_meta_json(dir / kMeta);
   const auto files = j.find("files");
-  if (files == j.end() || !files->is_object()) return {"meta.json: no \"files\" object"};
-  for (const auto& [name, entry] : files->items()) {
-    if (name.find('/') != std::string::npos || name == ".." || !entry.is_object() ||
-        !entry.contains("sha256") || !entry["sha256"].is_string()) {
-      problems.push_back(fmt::format("{}: bad entry in meta.json", name));
-      continue;
-    }
-    const fs::path p = dir / name;
-    if (!fs::exists(p)) {
-      problems.push_back(fmt::format("{}: missing", name));
-      continue;
-    }
-    if (sha256_file(p) != entry["sha256"].get<std::string>()) problems.push_back(fmt::format("{}: checksum differs", name));
+  if (files == j.end() || !files->is_object()) return {(dir / kMeta).string() + ": no \"files\" object"};
+  // Hash the files on parallel threads: the check then costs about the time of the largest file.
+  std::vector<std::future<std::string>> checks;
+  for (const std::string& name : names) {
+    const auto it = files->find(name);
+    const json* entry = it == files->end() ? nullptr : &*it;
+    checks.push_back(std::async(std::launch::async, [&dir, name, entry] {
+      const std::string why = check_file(dir, name, entry);
+      return why.empty() ? why : (dir / name).string() + ": " + why;
+    }));
+  }
+  std::vector<std::string> problems;
+  for (auto& c : checks) {
+    if (std::string p = c.get(); !p.empty()) problems.push_back(std::move(p));
   }
   return problems;
+}
+
+void check_run_files(const fs::path& dir, const std::vector<std::string>& names) {
+  const auto problems = verify_run_files(dir, names);
+  if (problems.empty()) return;
+  std::string m = problems.front();
+  if (problems.size() > 1) m += fmt::format(" (and {} more)", problems.size() - 1);
+  throw IntegrityError(m + "; refusing to read the run (--no-verify reads it anyway)");
+}
+
+std::vector<std::string> verify_run_directory(const fs::path& dir) {
+  const json j = read_meta_json(dir / kMeta);
+  std::vector<std::string> names;
+  if (const auto files = j.find("files"); files != j.end() && files->is_object()) {
+    for (const auto& [name, entry] : files->items()) {
+      if (name.find('/') != std::string::npos || name == ".." || name == ".") {
+        return {fmt::format("{}: bad file name '{}' in meta.json", (dir / kMeta).string(), name)};
+      }
+      names.push_back(name);
+    }
+  }
+  for (const char* name : kDataFiles) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.emplace_back(name);
+  }
+  return verify_run_files(dir, names);
+}
+
+std::string run_integrity_note(const fs::path& dir, bool verify) {
+  std::error_code ec;
+  if (!fs::exists(dir / kMeta, ec)) {
+    return dir.string() + " has no meta.json (thesis layout?): its files are read without an integrity check";
+  }
+  if (!verify) return dir.string() + ": --no-verify: files not checked against meta.json";
+  return {};
 }
 
 }  // namespace wf::golden::io

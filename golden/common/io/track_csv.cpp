@@ -71,10 +71,12 @@ std::vector<TrackSample> read_track_csv(const std::filesystem::path& file, const
   std::vector<TrackSample> out;
   while (r.next()) {
     TrackSample s;
-    s.t_s = r.real(0);
-    for (int a = 0; a < 3; ++a) s.p_m[a] = r.real(1 + static_cast<std::size_t>(a)) / units::kMmPerM;
-    for (int a = 0; a < 3; ++a) s.heading[a] = r.real(4 + static_cast<std::size_t>(a));
-    if (alpha) s.alpha = r.real_or_nan(7);
+    s.t_s = r.time(0, out.empty() ? detail::kNoPreviousTime : out.back().t_s);
+    for (int a = 0; a < 3; ++a) {
+      s.p_m[a] = r.real_within(1 + static_cast<std::size_t>(a), detail::kMaxLengthMm) / units::kMmPerM;
+    }
+    for (int a = 0; a < 3; ++a) s.heading[a] = r.real_within(4 + static_cast<std::size_t>(a), detail::kMaxUnitComponent);
+    if (alpha && !r.field(7).empty()) s.alpha = r.real_within(7, detail::kMaxUnitComponent);
     out.push_back(s);
   }
   return out;

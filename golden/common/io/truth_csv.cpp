@@ -49,25 +49,26 @@ std::vector<TruthSample> read_truth_csv(const std::filesystem::path& file, const
   while (r.next()) {
     TruthSample s;
     std::size_t col = 0;
-    const auto mm = [&] { return r.real(col++) / units::kMmPerM; };
+    const auto mm = [&] { return r.real_within(col++, detail::kMaxLengthMm) / units::kMmPerM; };
     const auto vec_mm = [&] {
       Vec3 v;
       for (int a = 0; a < 3; ++a) v[a] = mm();
       return v;
     };
-    s.t_s = r.real(col++);
+    s.t_s = r.time(col++, out.empty() ? detail::kNoPreviousTime : out.back().t_s);
     s.arc_length_m = mm();
     s.path_length_m = mm();
     s.p_lumen_m = vec_mm();
     s.p_body_m = vec_mm();
     s.p_belt_m = vec_mm();
-    const double qw = r.real(col++);
-    const double qx = r.real(col++);
-    const double qy = r.real(col++);
-    const double qz = r.real(col++);
+    const auto unit = [&] { return r.real_within(col++, detail::kMaxUnitComponent); };
+    const double qw = unit();
+    const double qx = unit();
+    const double qy = unit();
+    const double qz = unit();
     s.q_body = Quat(qw, qx, qy, qz);
-    for (int a = 0; a < 3; ++a) s.heading_body[a] = r.real(col++);
-    for (int a = 0; a < 3; ++a) s.moment_belt_Am2[a] = r.real(col++);
+    for (int a = 0; a < 3; ++a) s.heading_body[a] = unit();
+    for (int a = 0; a < 3; ++a) s.moment_belt_Am2[a] = r.real_within(col++, detail::kMaxMomentAm2);
     s.gut_moving = r.integer(col++, 0, 1) == 1;
     s.belt_moving = r.integer(col++, 0, 1) == 1;
     out.push_back(s);

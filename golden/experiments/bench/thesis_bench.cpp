@@ -2,6 +2,7 @@
 
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/localize/registry.hpp"
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
@@ -10,7 +11,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -51,7 +51,7 @@ MethodTracks run_methods(const RunData& run, const std::vector<std::string>& met
 
 // Wide CSV for the plots: t, truth (lumen), each method (latest row at or before t), mm.
 void write_tracks_csv(const std::string& path, const RunData& run, const MethodTracks& m) {
-  std::ofstream f(path);
+  std::ostringstream f;
   f << "t_s,truth_x_mm,truth_y_mm,truth_z_mm";
   for (const auto& [name, tr] : m) f << ',' << name << "_x_mm," << name << "_y_mm," << name << "_z_mm";
   f << '\n';
@@ -70,6 +70,7 @@ void write_tracks_csv(const std::string& path, const RunData& run, const MethodT
     }
     f << '\n';
   }
+  io::write_file_atomic(path, f.str());
 }
 
 Scenario load_file(const BenchOptions& o, const std::string& name) {
@@ -203,7 +204,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       {"tracks, all four (Fig 6.6)", "mean error, mm", "magnetic 5.5; odometry 8.2; MagnetOFuse 3.5", {}}, track_errors));
   // Speed against error (Table 6.1).
   {
-    std::ofstream sp(o.out_dir + "/speed.csv");
+    std::ostringstream sp;
     sp << "speed_mm_s,method,mean_mm\n";
     MethodErrors lo;
     MethodErrors hi;
@@ -218,6 +219,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     }
     r.rows.push_back(mean_row({"speed 0.5 cm/s (Table 6.1)", "mean error, mm", "magnetic 3.8; MagnetOFuse 1.2", {}}, lo));
     r.rows.push_back(mean_row({"speed 7 cm/s (Table 6.1)", "mean error, mm", "magnetic 5.5; MagnetOFuse 3.5", {}}, hi));
+    io::write_file_atomic(o.out_dir + "/speed.csv", sp.str());
   }
   // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
   // body-frame shift is error. Peak and final estimated z offset from the start, mm.
@@ -260,7 +262,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     const std::vector<Case> cases = {{"0.001", 0.001, 0.001}, {"0.01", 0.01, 0.01}, {"0.2", 0.2, 0.2},
                                      {"0.5", 0.5, 0.5},       {"0.7", 0.7, 0.7},   {"0.01-0.1", 0.01, 0.1},
                                      {"0.001-0.2", 0.001, 0.2}};
-    std::ofstream al(o.out_dir + "/alpha.csv");
+    std::ostringstream al;
     al << "label,alpha_min,alpha_max,mean_mm\n";
     BenchRow fixed{"alpha fixed 0.001 / 0.01 / 0.2 / 0.5 / 0.7 (Fig 6.1)", "MagnetOFuse mean error on track 1, mm",
                    "0.2 smooth and lowest; 0.001 drifts; 0.7 jittery", {}};
@@ -276,6 +278,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       std::string& txt = c.lo == c.hi ? fixed_txt : dyn_txt;
       txt += (txt.empty() ? "" : " / ") + table_number(e);
     }
+    io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
     fixed.value[kFused] = fixed_txt;
     dyn.value[kFused] = dyn_txt;
     r.rows.push_back(fixed);

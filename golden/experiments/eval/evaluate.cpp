@@ -276,7 +276,9 @@ RunReport evaluate_run(const fs::path& run_dir, const std::vector<fs::path>& tra
   const fs::path truth_file = run_dir / "truth.csv";
   if (!fs::exists(truth_file)) throw std::invalid_argument(fmt::format("{}: no truth.csv", run_dir.string()));
   io::ReadOptions ro;
+  if (options.verify && fs::exists(run_dir / "meta.json")) io::check_run_files(run_dir, {"truth.csv"});
   const auto truth = io::read_truth_csv(truth_file, ro);
+  if (truth.empty()) throw std::invalid_argument(fmt::format("{}: no truth samples (header only)", truth_file.string()));
   rep.truth_samples = truth.size();
   rep.scenario = io::read_run_meta(run_dir, ro).scenario;  // empty when there is no meta.json
   const std::vector<fs::path> files = tracks.empty() ? find_tracks(run_dir) : tracks;
@@ -307,7 +309,12 @@ RunReport evaluate_run(const fs::path& run_dir, const std::vector<fs::path>& tra
       ref = &fl->second;
     }
     const auto& track = load(f);
+    if (track.empty()) throw std::invalid_argument(fmt::format("{}: no track samples (header only)", f.string()));
     TrackReport r = evaluate_track(truth, track, frame, ref != nullptr ? &load(*ref) : nullptr, options);
+    if (r.matched == 0) {
+      throw std::invalid_argument(fmt::format("{}: none of its {} rows matches a truth sample in time (a track of "
+                                              "another run, or a wrong --tolerance?)", f.string(), track.size()));
+    }
     r.file = f.string();
     r.method = method;
     r.arith = arith;

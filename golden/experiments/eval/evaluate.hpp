@@ -86,6 +86,7 @@ struct EvalOptions {
   /// Largest |t_track - t_truth| for a match, s; <= 0 = half the mean truth sample period.
   double time_tolerance_s = 0.0;
   std::optional<TrackFrame> frame;  ///< force a frame for every track (default: from the method name)
+  bool verify = true;               ///< evaluate_run: check truth.csv against meta.json (when present) first
 };
 
 /// Evaluates one track. `magnetic` (may be null) is the magnetic-only track for the rejection ratio.
@@ -125,6 +126,8 @@ std::vector<std::filesystem::path> find_tracks(const std::filesystem::path& run_
 
 /// Reads RUN_DIR's truth and evaluates each track (default: find_tracks). The magnetic reference of a track
 /// with arithmetic A is track_magnetic_A.csv among the given tracks or in RUN_DIR, else track_magnetic_float.csv.
+/// Throws std::invalid_argument when the truth or a track is empty or a track matches no truth sample,
+/// io::IntegrityError when truth.csv differs from meta.json (options.verify).
 RunReport evaluate_run(const std::filesystem::path& run_dir, const std::vector<std::filesystem::path>& tracks,
                        const EvalOptions& options = {});
 

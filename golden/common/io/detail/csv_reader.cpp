@@ -1,6 +1,8 @@
 // CsvReader: block-buffered, size-bounded, strict field parsing with std::from_chars (locale-free).
 #include "golden/common/io/detail/csv_reader.hpp"
 
+#include "golden/common/io/detail/layout.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -172,6 +174,19 @@ double CsvReader::real(std::size_t i) const {
 
 double CsvReader::real_or_nan(std::size_t i) const {
   return fields_[i].empty() ? std::numeric_limits<double>::quiet_NaN() : real(i);
+}
+
+double CsvReader::real_within(std::size_t i, double limit) const {
+  const double v = real(i);
+  if (std::fabs(v) > limit) fail(i, fmt::format("{} is beyond the limit of {:g}", shown(fields_[i]), limit));
+  return v;
+}
+
+double CsvReader::time(std::size_t i, double previous) const {
+  const double t = real(i);
+  if (std::fabs(t) > kMaxTimeS) fail(i, fmt::format("time {} s is beyond the limit of {:g} s", shown(fields_[i]), kMaxTimeS));
+  if (!(t > previous)) fail(i, fmt::format("time {} s does not increase (previous row {} s)", shown(fields_[i]), previous));
+  return t;
 }
 
 std::int64_t CsvReader::integer(std::size_t i, std::int64_t lo, std::int64_t hi) const {

@@ -8,11 +8,15 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <string_view>
 #include <vector>
 
 namespace wf::golden::io::detail {
+
+/// The `previous` time to give CsvReader::time for the first row.
+inline constexpr double kNoPreviousTime = -std::numeric_limits<double>::infinity();
 
 /// Reads one CSV file row by row; the first row is the header.
 class CsvReader {
@@ -33,8 +37,13 @@ class CsvReader {
   [[nodiscard]] std::string_view field(std::size_t i) const { return fields_[i]; }
   /// Field i as a finite double.
   [[nodiscard]] double real(std::size_t i) const;
+  /// Field i as a double with |v| <= limit (a physical bound from layout.hpp).
+  [[nodiscard]] double real_within(std::size_t i, double limit) const;
   /// Field i as a finite double, or NaN if the field is empty.
   [[nodiscard]] double real_or_nan(std::size_t i) const;
+  /// Field i as a time, s: finite, |t| <= kMaxTimeS (layout.hpp) and later than `previous` (the time of
+  /// the row before; -infinity for the first row): time columns are finite and strictly increasing.
+  [[nodiscard]] double time(std::size_t i, double previous) const;
   /// Field i as an integer in [lo, hi].
   [[nodiscard]] std::int64_t integer(std::size_t i, std::int64_t lo, std::int64_t hi) const;
   /// Throws a FormatError for column i (or the whole row when i == npos) of the current line.

@@ -20,14 +20,7 @@ constexpr std::array<std::int64_t, kMaxDecimals + 1> kPow10 = {
 
 }  // namespace
 
-CsvWriter::CsvWriter(const std::filesystem::path& file) : path_(file) {
-  file_ = std::fopen(file.c_str(), "wb");
-  if (file_ == nullptr) throw IoError(file.string() + ": cannot open for writing");
-}
-
-CsvWriter::~CsvWriter() {
-  if (file_ != nullptr) std::fclose(file_);
-}
+CsvWriter::CsvWriter(const std::filesystem::path& file) : path_(file), file_(file) {}
 
 void CsvWriter::sep() {
   if (!row_start_) buf_.push_back(',');
@@ -88,17 +81,13 @@ void CsvWriter::end_row() {
 void CsvWriter::flush() {
   if (buf_.size() == 0) return;
   sha_.update(buf_.data(), buf_.size());
-  if (std::fwrite(buf_.data(), 1, buf_.size(), file_) != buf_.size()) {
-    throw IoError(path_.string() + ": write failed");
-  }
+  file_.write(buf_.data(), buf_.size());
   buf_.clear();
 }
 
 std::string CsvWriter::close() {
   flush();
-  const int rc = std::fclose(file_);
-  file_ = nullptr;
-  if (rc != 0) throw IoError(path_.string() + ": write failed on close");
+  file_.commit();
   return sha_.hex();
 }
 

@@ -1,12 +1,13 @@
 #pragma once
 // Fast, deterministic CSV output: rows are formatted into a memory buffer (fmt, no locale) and flushed
-// to the file in large blocks while the SHA-256 of the bytes is computed on the way.
+// to the file in large blocks while the SHA-256 of the bytes is computed on the way. The file is an
+// AtomicFile: it replaces the target only in close(), so a failed write leaves the previous file as it was.
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/sha256.hpp"
 
 #include <fmt/format.h>
 
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -16,9 +17,8 @@ namespace wf::golden::io::detail {
 /// Writes one CSV file. Fields are separated by ',' and rows end with '\n'.
 class CsvWriter {
  public:
-  /// Opens (truncates) the file; throws IoError.
+  /// Starts writing the file (its temporary); throws IoError.
   explicit CsvWriter(const std::filesystem::path& file);
-  ~CsvWriter();
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
 
@@ -39,14 +39,14 @@ class CsvWriter {
   void empty();
   /// Ends the row.
   void end_row();
-  /// Flushes, closes and returns the SHA-256 hex of everything written; throws IoError.
+  /// Flushes, commits (renames over the target) and returns the SHA-256 hex of everything written; throws IoError.
   std::string close();
 
  private:
   void sep();
   void flush();
   std::filesystem::path path_;
-  std::FILE* file_ = nullptr;
+  AtomicFile file_;
   fmt::memory_buffer buf_;
   Sha256 sha_;
   bool row_start_ = true;
