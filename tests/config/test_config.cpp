@@ -139,6 +139,34 @@ TEST(Config, BadValueNamesKey) {
   EXPECT_NE(e.find("timer_hz"), std::string::npos) << e;
 }
 
+TEST(Config, ValidationTableNamesFileLineAndKey) {
+  struct Case {
+    const char* text;
+    const char* where;  // "file:line"
+    const char* key;
+  };
+  const Case cases[] = {
+      {"[fusion]\nalpha_min = nan\n", "t.toml:2", "alpha_min"},
+      {"[fusion]\nalpha_min = 0.5\nalpha_max = 0.2\n", "t.toml:3", "alpha_max"},
+      {"[fusion]\nalpha_min = 0.5\n", "t.toml:2", "alpha_min"},  // above the default alpha_max
+      {"[optimizer]\npso_particles = 0\n", "t.toml:2", "pso_particles"},
+      {"[optimizer]\npso_iterations = 2000000000\n", "t.toml:2", "pso_iterations"},
+      {"[optimizer]\nbounds_upper = [inf, 15, 15, 1, 1, 1]\n", "t.toml:2", "bounds_upper"},
+      {"[optimizer]\nbounds_upper = [15, 15, 15, 1, 1, 2]\n", "t.toml:2", "bounds_upper"},
+      {"[optimizer]\n\nbounds_upper = [-5, 15, 15, 1, 1, 1]\n", "t.toml:3", "bounds_upper"},
+      {"[magnet]\nmoment_Am2 = 0\n", "t.toml:2", "moment_Am2"},
+      {"[calibration]\nimu_gyro_bias_dps = [1e9, 0, 0]\n", "t.toml:2", "imu_gyro_bias_dps"},
+      {"[belt]\nsensor_positions_cm = []\n", "t.toml:2", "sensor_positions_cm"},
+      {"[ahrs]\ngain = -inf\n", "t.toml:2", "gain"},
+  };
+  for (const Case& k : cases) {
+    Config c;
+    const std::string e = error_of([&] { apply_config_text(c, k.text, "t.toml"); });
+    EXPECT_NE(e.find(k.where), std::string::npos) << k.text << " -> " << e;
+    EXPECT_NE(e.find(k.key), std::string::npos) << k.text << " -> " << e;
+  }
+}
+
 TEST(Config, SyntaxErrorNamesLine) {
   Config c;
   const std::string e = error_of([&] { apply_config_text(c, "[fusion]\nalpha_min = = 1\n", "s.toml"); });

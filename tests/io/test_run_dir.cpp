@@ -1,10 +1,13 @@
 // Run directory: deterministic bytes, meta.json, checksums, partial directories.
 #include "golden/common/io/run_dir.hpp"
 
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/format_error.hpp"
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+
+#include <limits>
 
 namespace wf::golden::io {
 namespace {
@@ -81,9 +84,62 @@ TEST(RunDir, ChecksumMismatchIsReported) {
   const auto problems = verify_run_directory(dir.path());
   ASSERT_EQ(problems.size(), 1u);
   EXPECT_NE(problems[0].find("belt.csv"), std::string::npos);
+  EXPECT_THROW(read_run_directory(dir.path()), IntegrityError);  // checked by default
   ReadOptions opt;
-  opt.verify_checksums = true;
-  EXPECT_THROW(read_run_directory(dir.path(), opt), FormatError);
+  opt.verify_checksums = false;
+  EXPECT_EQ(read_run_directory(dir.path(), opt).belt.size(), 100u);
+}
+
+TEST(RunDir, MissingShortenedAndUnlistedFilesAreRefusedByName) {
+  wf::test::TempDir dir;
+  write_run_directory(dir.path(), some_run());
+  const std::string truth = wf::test::slurp(dir / "truth.csv");
+  wf::test::spit(dir / "truth.csv", truth.substr(0, truth.size() / 2));
+  try {
+    read_run_directory(dir.path());
+    FAIL() << "a shortened truth.csv was read";
+  } catch (const IntegrityError& e) {
+    EXPECT_NE(std::string(e.what()).find("truth.csv: is "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--no-verify"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(dir / "truth.csv");
+  EXPECT_THROW(read_run_directory(dir.path()), IntegrityError);
+  wf::test::spit(dir / "truth.csv", truth);
+  EXPECT_NO_THROW(read_run_directory(dir.path()));
+  const auto problems = verify_run_files(dir.path(), {"truth.csv", "other.csv"});
+  EXPECT_TRUE(problems.empty());  // other.csv: neither listed nor present
+  wf::test::spit(dir / "other.csv", "x\n");
+  ASSERT_EQ(verify_run_files(dir.path(), {"other.csv"}).size(), 1u);
+  EXPECT_NE(verify_run_files(dir.path(), {"other.csv"})[0].find("not listed"), std::string::npos);
+}
+
+TEST(RunDir, ANonEmptyDirectoryNeedsForceAndForceReplacesEverything) {
+  wf::test::TempDir dir;
+  const auto run_dir = dir / "run";
+  write_run_directory(run_dir, some_run());
+  wf::test::spit(run_dir / "track_magnetic_float.csv", "old track\n");
+  const std::string meta = wf::test::slurp(run_dir / "meta.json");
+  RunData other = some_run();
+  other.scenario_name = "other";
+  EXPECT_THROW(write_run_directory(run_dir, other), IoError);
+  EXPECT_EQ(wf::test::slurp(run_dir / "meta.json"), meta);
+  EXPECT_TRUE(std::filesystem::exists(run_dir / "track_magnetic_float.csv"));
+  write_run_directory(run_dir, other, {.force = true});
+  EXPECT_FALSE(std::filesystem::exists(run_dir / "track_magnetic_float.csv"));
+  EXPECT_EQ(read_run_meta(run_dir).scenario, "other");
+  EXPECT_TRUE(verify_run_directory(run_dir).empty());
+  for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
+    EXPECT_FALSE(is_temporary_name(e.path().filename().string())) << e.path();  // no staging left
+  }
+}
+
+TEST(RunDir, AFailedWriteLeavesNoDirectory) {
+  wf::test::TempDir dir;
+  RunData bad = some_run();
+  bad.truth[50].t_s = std::numeric_limits<double>::infinity();  // cannot be written
+  EXPECT_THROW(write_run_directory(dir / "run", bad), std::invalid_argument);
+  EXPECT_FALSE(std::filesystem::exists(dir / "run"));
+  EXPECT_TRUE(std::filesystem::is_empty(dir.path())) << "staging directory left behind";
 }
 
 TEST(RunDir, OnlyAThesisBeltFile) {

@@ -5,6 +5,7 @@
 #include "golden/common/io/belt_csv.hpp"
 #include "golden/common/io/capsule_csv.hpp"
 #include "golden/common/io/format_error.hpp"
+#include "golden/common/io/limits.hpp"
 #include "golden/common/io/sha256.hpp"
 #include "golden/common/io/track_csv.hpp"
 #include "golden/common/io/truth_csv.hpp"
@@ -47,7 +48,11 @@ constexpr int kJsonIndent = 2;
 // The data files a run directory may hold, in the order they are read; meta.json lists the ones present.
 constexpr std::array<const char*, 6> kDataFiles = {kScenario, kTruth, kBelt, kBeltExt, kCapsule, kCapsuleExt};
 constexpr const char* kStagePattern = ".tmp-XXXXXX";
-constexpr mode_t kDirMode = 0777;  // before the umask, as mkdir would create it
+constexpr mode_t kDirMode = 0777;
+// Memory the samples take per byte of their CSV text, at most: a record is up to about 1.5 times its text
+// (vectors, doubles), and a growing vector holds up to twice what it uses.
+constexpr std::uintmax_t kMemoryPerFileByte = 3;
+constexpr int kMebibyteShift = 20;  // before the umask, as mkdir would create it
 
 std::string write_text(const fs::path& file, const std::string& text) {
   write_file_atomic(file, text);
@@ -196,7 +201,9 @@ RunMeta read_run_meta(const fs::path& dir, const ReadOptions& options) {
   return m;
 }
 
-void write_run_directory(const fs::path& target, const RunData& run, const RunWriteOptions& options) {
+void write_run_directory(const fs::path& dir_given, const RunData& run, const RunWriteOptions& options) {
+  fs::path target = dir_given.lexically_normal();
+  if (target.filename().empty()) target = target.parent_path();  // "out/run/" names "out/run"
   std::error_code ec;
   if (!options.force && fs::exists(target, ec) && !(fs::is_directory(target, ec) && fs::is_empty(target, ec))) {
     throw IoError(target.string() + ": directory is not empty; refusing to mix two runs (--force replaces it, "
@@ -265,6 +272,13 @@ RunData read_run_directory(const fs::path& dir, const ReadOptions& options) {
     std::vector<std::string> names(kDataFiles.begin(), kDataFiles.end());
     check_run_files(dir, names);
   }
+  std::uintmax_t file_bytes = 0;
+  for (const char* name : kDataFiles) {
+    const auto size = fs::file_size(dir / name, ec);
+    if (!ec) file_bytes += size;
+  }
+  check_memory(file_bytes * kMemoryPerFileByte,
+               fmt::format("reading the run directory {} ({} MiB of files)", dir.string(), file_bytes >> kMebibyteShift));
   RunData run;
   ReadOptions opt = options;
   const RunMeta meta = read_run_meta(dir, options);
