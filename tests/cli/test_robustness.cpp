@@ -87,6 +87,12 @@ class Robustness : public ::testing::Test {
     fs::copy(base_, dir / "run", fs::copy_options::recursive);
     return dir / "run";
   }
+  /// <root>/logs/<test name>, created: the tool's stdout and stderr (outside every watched folder).
+  fs::path logs() {
+    const fs::path dir = root_ / "logs" / ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    fs::create_directories(dir);
+    return dir;
+  }
   /// <root>/<test name>, created.
   fs::path case_dir() {
     const fs::path dir = root_ / ::testing::UnitTest::GetInstance()->current_test_info()->name();
@@ -99,7 +105,7 @@ class Robustness : public ::testing::Test {
   void expect_refused(const std::vector<std::string>& args, const std::vector<std::string>& mentions,
                       const fs::path& watched) {
     const auto before = snapshot(watched);
-    const ToolResult r = run_tool(args, case_dir());
+    const ToolResult r = run_tool(args, logs());
     EXPECT_NE(r.rc, 0) << "accepted: " << r.out << r.err;
     for (const auto& m : mentions) EXPECT_NE(r.err.find(m), std::string::npos) << "no '" << m << "' in: " << r.err;
     EXPECT_EQ(r.err.find("bad_alloc"), std::string::npos) << r.err;
@@ -165,7 +171,7 @@ TEST_F(Robustness, FileMissingOrUnlistedIsRefused) {
   expect_refused({"localize", run.string(), "-m", "odometry-imu", "-q"}, {"capsule_ext.csv", "missing"}, run);
   const fs::path other = case_dir() / "other";
   fs::create_directories(other);
-  ASSERT_EQ(run_tool({"simulate", "golden/scenarios/line_150mm.toml", "-o", other.string(), "-q"}, case_dir()).rc, 0);
+  ASSERT_EQ(run_tool({"simulate", "golden/scenarios/line_150mm.toml", "-o", other.string(), "-q"}, logs()).rc, 0);
   fs::remove(other / "belt.csv");
   fs::remove(other / "belt_ext.csv");
   auto meta = read_bytes(other / "meta.json");
@@ -195,7 +201,7 @@ TEST_F(Robustness, ThesisLayoutWithoutMetaIsAcceptedAndSaysSo) {
   const fs::path dir = case_dir() / "thesis";
   fs::create_directories(dir);
   fs::copy(base_ / "capsule.csv", dir / "capsule.csv");
-  const ToolResult r = run_tool({"localize", dir.string(), "-m", "odometry-imu", "-q"}, case_dir());
+  const ToolResult r = run_tool({"localize", dir.string(), "-m", "odometry-imu", "-q"}, logs());
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_NE(r.err.find("no meta.json"), std::string::npos) << r.err;
   EXPECT_TRUE(fs::exists(dir / kOdoTrack));
@@ -261,7 +267,7 @@ TEST_F(Robustness, SimulateIntoAUsedDirectoryNeedsForceAndForceClears) {
   expect_refused({"simulate", "golden/scenarios/line_150mm.toml", "-o", run.string(), "-q"}, {"not empty", "--force"},
                  run);
   const ToolResult r =
-      run_tool({"simulate", "golden/scenarios/line_150mm.toml", "-o", run.string(), "-q", "--force"}, case_dir());
+      run_tool({"simulate", "golden/scenarios/line_150mm.toml", "-o", run.string(), "-q", "--force"}, logs());
   ASSERT_EQ(r.rc, 0) << r.err;
   EXPECT_FALSE(fs::exists(run / kFusedTrack)) << "an old track survived --force";
   EXPECT_FALSE(fs::exists(run / "report.json"));
@@ -311,7 +317,7 @@ TEST_F(Robustness, OtherRunReadersRefuseADamagedRun) {
 TEST_F(Robustness, CosimRefusesEmptyAndMalformedTraces) {
   const fs::path run = fresh_run();
   const fs::path dir = case_dir();
-  ASSERT_EQ(run_tool({"trace", run.string(), "-o", (dir / "good.csv").string()}, dir).rc, 0);
+  ASSERT_EQ(run_tool({"trace", run.string(), "-o", (dir / "good.csv").string()}, logs()).rc, 0);
   const auto good = lines_of(read_bytes(dir / "good.csv"));
   std::vector<std::string> header;
   std::size_t first_reg = 0;

@@ -131,7 +131,6 @@ class SectionReader {
 
 /// Value checks shared by several keys.
 const char* positive(double v) { return v > 0 ? nullptr : "must be > 0"; }
-const char* non_negative(double v) { return v >= 0 ? nullptr : "must be >= 0"; }
 
 /// Every number of a value (a number, an array, a matrix or a list of triples), for range checks.
 template <class F>
