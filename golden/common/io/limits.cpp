@@ -16,6 +16,8 @@ namespace {
 constexpr std::size_t kChunkBytes = std::size_t{1} << 16;
 constexpr std::uintmax_t kKibibyte = 1024;
 constexpr double kMebibyte = 1024.0 * 1024.0;
+constexpr double kUsableMemoryFraction = 0.5;  // of MemAvailable: estimates are estimates, and others run too
+constexpr double kPercent = 100.0;
 
 }  // namespace
 
@@ -55,9 +57,12 @@ std::uintmax_t available_memory_bytes() {
 
 void check_memory(std::uintmax_t bytes, const std::string& what) {
   const std::uintmax_t available = available_memory_bytes();
-  if (bytes <= available) return;
-  throw ResourceError(fmt::format("{} needs {:.0f} MiB, only {:.0f} MiB of memory available", what,
-                                  static_cast<double>(bytes) / kMebibyte, static_cast<double>(available) / kMebibyte));
+  const auto usable = static_cast<double>(available) * kUsableMemoryFraction;
+  if (static_cast<double>(bytes) <= usable) return;
+  throw ResourceError(fmt::format("{} needs {:.0f} MiB, more than {:.0f} % of the {:.0f} MiB of memory available "
+                                  "(the rest is left for writing, the page cache and the system)",
+                                  what, static_cast<double>(bytes) / kMebibyte, kUsableMemoryFraction * kPercent,
+                                  static_cast<double>(available) / kMebibyte));
 }
 
 }  // namespace wf::golden::io

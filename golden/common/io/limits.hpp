@@ -21,8 +21,8 @@ std::string read_file_bounded(const std::filesystem::path& file, std::uintmax_t 
 /// unknown, so an unknown system is never refused).
 std::uintmax_t available_memory_bytes();
 
-/// Throws ResourceError ("<what> needs N MiB, only M MiB of memory available") unless `bytes` fit in the
-/// available memory. Called before a large reserve.
+/// Throws ResourceError ("<what> needs N MiB, more than 50 % of the M MiB of memory available") unless
+/// `bytes` fit in half the available memory. Called before a large reserve.
 void check_memory(std::uintmax_t bytes, const std::string& what);
 
 }  // namespace wf::golden::io
