@@ -6,6 +6,9 @@
 // exactly as `wcefuse trace` would write it.
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
+#include "golden/common/io/format_error.hpp"
+#include "golden/common/io/limits.hpp"
+#include "golden/common/io/run_dir.hpp"
 #include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/stimulus.hpp"
@@ -13,7 +16,7 @@
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -26,20 +29,30 @@ struct CosimArgs {
   std::string config;
   std::string reference = "model";
   std::string fst = "cosim_mismatch.fst";
+  bool no_verify = false;  ///< made traces: skip the meta.json check of the run's files
 };
 
 /// The trace file a run directory may hold (`wcefuse trace RUN -o RUN/trace.csv`).
 constexpr const char* kRunTraceFile = "trace.csv";
 
-/// Reads a trace file (CSV, or hex when the name ends in .hex).
+/// Reads a trace file (CSV, or hex when the name ends in .hex), bounded in size; no records is an error.
 wf::model::Trace read_trace_file(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  if (!in) throw wf::cli::UserError("cannot read " + p.string());
+  if (!std::filesystem::exists(p)) throw wf::cli::UserError("cannot read " + p.string());
+  std::istringstream in;
   try {
-    return p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
-  } catch (const std::runtime_error& e) {
-    throw wf::cli::UserError(p.string() + ": " + e.what());
+    in.str(wf::golden::io::read_file_bounded(p, wf::golden::io::kMaxTraceFileBytes, "chip trace"));
+  } catch (const wf::golden::io::IoError& e) {
+    throw wf::cli::UserError(e.what());
   }
+  wf::model::Trace trace;
+  try {
+    trace = p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
+  } catch (const wf::model::TraceError& e) {
+    throw wf::cli::UserError(e.line > 0 ? p.string() + ":" + std::to_string(e.line) + ": " + e.reason
+                                        : p.string() + ": " + e.reason);
+  }
+  if (trace.records.empty()) throw wf::cli::UserError(p.string() + ": no records (empty or header-only trace)");
+  return trace;
 }
 
 /// The trace to co-simulate: a trace file, RUN_DIR/trace.csv, or the run's trace made by the chip driver.
@@ -51,9 +64,12 @@ wf::model::Trace load_trace(const CosimArgs& a) {
   }
   if (a.method.empty() && std::filesystem::exists(p / kRunTraceFile)) return read_trace_file(p / kRunTraceFile);
   const std::string method = a.method.empty() ? "odometry-imu" : a.method;
+  if (const auto note = wf::golden::io::run_integrity_note(a.input, !a.no_verify); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   try {
     const wf::golden::Config config = wf::golden::load_config(a.config, "");
-    wf::model::Trace t = wf::host::make_run_trace(a.input, config, wf::host::parse_chip_method(method));
+    wf::model::Trace t = wf::host::make_run_trace(a.input, config, wf::host::parse_chip_method(method), !a.no_verify);
+    if (t.records.empty()) throw wf::cli::UserError(a.input + ": no samples to co-simulate");
     fmt::print("trace              made by the chip model ({}), {} records\n", method, t.records.size());
     return t;
   } catch (const wf::golden::ConfigError& e) {
@@ -95,6 +111,8 @@ void setup_cosim(CLI::App& app) {
       ->check(CLI::ExistingFile);
   sub->add_option("--reference", args->reference, "Expected outputs: model (re-run) or trace (recorded)");
   sub->add_option("--fst", args->fst, "FST waveform written around the first mismatch");
+  sub->add_flag("--no-verify", args->no_verify,
+                "Made traces: do not check the run's files against meta.json (for a file edited on purpose)");
   sub->callback([args] { run_cosim(*args); });
 }
 

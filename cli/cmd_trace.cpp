@@ -3,12 +3,14 @@
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/chip_driver.hpp"
+#include "golden/common/io/atomic_file.hpp"
+#include "golden/common/io/run_dir.hpp"
 #include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
 
 #include <fmt/core.h>
 
-#include <fstream>
+#include <sstream>
 #include <memory>
 #include <stdexcept>
 
@@ -20,6 +22,7 @@ struct TraceArgs {
   std::string method = "odometry-imu";
   std::string config;
   bool hex = false;
+  bool no_verify = false;
 };
 
 void run_trace(const TraceArgs& a) {
@@ -29,19 +32,22 @@ void run_trace(const TraceArgs& a) {
   } catch (const wf::golden::ConfigError& e) {
     throw wf::cli::UserError(e.what());
   }
+  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, !a.no_verify); !note.empty())
+    fmt::print(stderr, "wcefuse: note: {}\n", note);
   wf::model::Trace trace;
   try {
-    trace = wf::host::make_run_trace(a.run_dir, config, wf::host::parse_chip_method(a.method));
+    trace = wf::host::make_run_trace(a.run_dir, config, wf::host::parse_chip_method(a.method), !a.no_verify);
   } catch (const std::invalid_argument& e) {
     throw wf::cli::UserError(e.what());
   }
-  std::ofstream out(a.output);
-  if (!out) throw wf::cli::UserError("cannot write " + a.output);
+  if (trace.records.empty()) throw wf::cli::UserError(a.run_dir + ": no samples to trace; " + a.output + " not written");
+  std::ostringstream out;
   if (a.hex) {
     wf::model::write_trace_hex(out, trace);
   } else {
     wf::model::write_trace_csv(out, trace);
   }
+  wf::golden::io::write_file_atomic(a.output, out.str());
   fmt::print("wrote {} records ({}) to {}\n", trace.records.size(), a.method, a.output);
 }
 
@@ -53,6 +59,7 @@ void setup_trace(CLI::App& app) {
   sub->add_option("--method,-m", args->method, "Chip method: odometry-imu, odometry-mag, magnetofuse");
   sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml");
   sub->add_flag("--hex", args->hex, "Hex ($readmemh) instead of CSV");
+  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
   sub->callback([args] { run_trace(*args); });
 }
 

@@ -5,8 +5,10 @@
 
 namespace wf::host {
 
-model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method) {
+model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method,
+                            bool verify_checksums) {
   golden::io::ReadOptions read;
+  read.verify_checksums = verify_checksums;
   read.sample_period_s = config.belt.sample_period_s;
   read.capsule_timer_hz = config.capsule.timer_hz;
   const golden::RunData run = golden::io::read_run_directory(run_dir, read);

@@ -10,9 +10,11 @@
 
 namespace wf::host {
 
-/// Reads `run_dir` (sample periods from `config`), runs `method` on the chip model and returns its trace
-/// with the scenario name and seed added to the header. Throws std::invalid_argument for settings the
-/// chip does not implement.
-model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method);
+/// Reads `run_dir` (sample periods from `config`; each file checked against meta.json unless
+/// `verify_checksums` is false), runs `method` on the chip model and returns its trace with the scenario
+/// name and seed added to the header. Throws std::invalid_argument for settings the chip does not
+/// implement, and the run directory reader's errors for damaged files.
+model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method,
+                            bool verify_checksums = true);
 
 }  // namespace wf::host
