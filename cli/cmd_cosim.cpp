@@ -7,7 +7,6 @@
 #include "cli/command.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/format_error.hpp"
-#include "golden/common/io/limits.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
@@ -16,7 +15,6 @@
 #include <fmt/core.h>
 
 #include <filesystem>
-#include <sstream>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -35,24 +33,15 @@ struct CosimArgs {
 /// The trace file a run directory may hold (`wcefuse trace RUN -o RUN/trace.csv`).
 constexpr const char* kRunTraceFile = "trace.csv";
 
-/// Reads a trace file (CSV, or hex when the name ends in .hex), bounded in size; no records is an error.
+/// Reads a trace file through the one trace-file reader; its errors name the file and line.
 wf::model::Trace read_trace_file(const std::filesystem::path& p) {
-  if (!std::filesystem::exists(p)) throw wf::cli::UserError("cannot read " + p.string());
-  std::istringstream in;
   try {
-    in.str(wf::golden::io::read_file_bounded(p, wf::golden::io::kMaxTraceFileBytes, "chip trace"));
+    return wf::host::read_trace_file(p);
+  } catch (const wf::golden::io::FormatError& e) {
+    throw wf::cli::UserError(e.what());
   } catch (const wf::golden::io::IoError& e) {
     throw wf::cli::UserError(e.what());
   }
-  wf::model::Trace trace;
-  try {
-    trace = p.extension() == ".hex" ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
-  } catch (const wf::model::TraceError& e) {
-    throw wf::cli::UserError(e.line > 0 ? p.string() + ":" + std::to_string(e.line) + ": " + e.reason
-                                        : p.string() + ": " + e.reason);
-  }
-  if (trace.records.empty()) throw wf::cli::UserError(p.string() + ": no records (empty or header-only trace)");
-  return trace;
 }
 
 /// The trace to co-simulate: a trace file, RUN_DIR/trace.csv, or the run's trace made by the chip driver.

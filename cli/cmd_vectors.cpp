@@ -1,7 +1,9 @@
 // `wcefuse vectors TRACE -o DIR`: pin-level test vectors of rtl/wf_chip.sv from a chip trace (CSV, or hex
 // when the name ends in .hex): hex files, vectors.stil and manifest.json, through host/vectors.
 #include "cli/command.hpp"
+#include "golden/common/io/format_error.hpp"
 #include "golden/common/io/sha256.hpp"
+#include "host/chip_driver/run_trace.hpp"
 #include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 #include "host/vectors/vector_files.hpp"
@@ -23,14 +25,13 @@ struct VectorArgs {
 };
 
 void run_vectors(const VectorArgs& a) {
-  std::ifstream in(a.trace);
-  if (!in) throw wf::cli::UserError("cannot read " + a.trace);
   wf::model::Trace trace;
   try {
-    const bool hex = a.trace.size() > 4 && a.trace.substr(a.trace.size() - 4) == ".hex";
-    trace = hex ? wf::model::read_trace_hex(in) : wf::model::read_trace_csv(in);
-  } catch (const std::runtime_error& e) {
-    throw wf::cli::UserError(a.trace + ": " + e.what());
+    trace = wf::host::read_trace_file(a.trace);
+  } catch (const wf::golden::io::FormatError& e) {
+    throw wf::cli::UserError(e.what());
+  } catch (const wf::golden::io::IoError& e) {
+    throw wf::cli::UserError(e.what());
   }
   wf::host::VectorSet v;
   try {

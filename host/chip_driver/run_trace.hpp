@@ -6,6 +6,7 @@
 #include "host/chip_driver/chip_driver.hpp"
 #include "model/record/trace_io.hpp"
 
+#include <filesystem>
 #include <string>
 
 namespace wf::host {
@@ -16,5 +17,10 @@ namespace wf::host {
 /// implement, and the run directory reader's errors for damaged files.
 model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method,
                             bool verify_checksums = true);
+
+/// Reads a chip trace file (CSV, or hex when the name ends in .hex) of at most the trace size limit
+/// (docs/files.md). Throws golden::io::FormatError naming the file and line for a bad record or a trace
+/// with no records, golden::io::IoError when it cannot be read. The one reader of `cosim` and `vectors`.
+model::Trace read_trace_file(const std::filesystem::path& file);
 
 }  // namespace wf::host

@@ -1,7 +1,8 @@
-// Vector files of a vector set. Every file is written to "<name>.tmp" and renamed into place, so a
+// Vector files of a vector set. Every file is written atomically (temporary, fsync, rename), so a
 // reader never sees a half-written file; the manifest is written last and carries every file's hash.
 #include "host/vectors/vector_files.hpp"
 
+#include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/sha256.hpp"
 #include "model/formats/chip_pins.hpp"
 #include "model/formats/sv_package.hpp"
@@ -20,15 +21,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Writes text to dir/name through a temporary file and a rename.
+/// Writes text to dir/name atomically (the tool's one atomic writer, golden/common/io/atomic_file.hpp).
 void write_atomic(const fs::path& dir, const std::string& name, const std::string& text) {
-  const fs::path tmp = dir / (name + ".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out << text;
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-  }
-  fs::rename(tmp, dir / name);
+  golden::io::write_file_atomic(dir / name, text);
 }
 
 /// One hex digit per cycle of the chosen word.
