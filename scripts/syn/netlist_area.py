@@ -8,7 +8,7 @@ import json
 import re
 from collections import defaultdict
 
-GE_CELL = "NAND2X1"  # the gate-equivalent unit
+
 
 
 def liberty_cells(path):
@@ -38,12 +38,13 @@ def main():
     ap.add_argument("netlist")
     ap.add_argument("liberty")
     ap.add_argument("out")
+    ap.add_argument("--ge-cell", default="NAND2X1", help="the cell one gate equivalent is")
     ap.add_argument("--block", action="append", default=[], metavar="PREFIX=NAME",
                     help="instance prefix (trailing * allowed) to block name")
     args = ap.parse_args()
     lib = liberty_cells(args.liberty)
     blocks = [tuple(b.split("=", 1)) for b in args.block]
-    ge_area = lib[GE_CELL][0]
+    ge_area = lib[args.ge_cell][0]
     acc = defaultdict(lambda: {"cells": 0, "area_um2": 0.0, "flops": 0, "by_type": defaultdict(int)})
     insts = defaultdict(list)
     for m in re.finditer(r"^\s*(\w+)\s+(\\\S+|\w+)\s*\(", open(args.netlist).read(), re.M):
@@ -58,7 +59,7 @@ def main():
         a["by_type"][cell] += 1
         insts[b].append(inst.lstrip("\\"))
     total = {"cells": 0, "area_um2": 0.0, "flops": 0}
-    out = {"blocks": {}, "ge_cell": GE_CELL, "ge_area_um2": ge_area}
+    out = {"blocks": {}, "ge_cell": args.ge_cell, "ge_area_um2": ge_area}
     for b, a in acc.items():
         a["ge"] = a["area_um2"] / ge_area
         a["by_type"] = dict(sorted(a["by_type"].items()))

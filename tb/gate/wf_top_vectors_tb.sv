@@ -1,8 +1,10 @@
 // wf_top_vectors_tb: replays a chip trace (vectors written by scripts/syn/trace_vectors.py) on wf_top,
 // RTL or mapped netlist alike, with the lock-step harness's protocol (tb/cosim/rtl_chip.cpp): reset, the
 // register writes, then per record drive the inputs, handshake, wait for out_valid_o and compare every
-// output field with the model's expected value. Prints "mismatches N" and "cycles C" at the end.
+// output field with the model's expected value. Prints "mismatches N", "cycles C" and "cycles_per_sample S"
+// (the most cycles from the input handshake to the output, counted as the lock-step harness does).
 //   +vectors=FILE   the vector file     +max=N   stop after N records (0: all)
+//   +vcd=FILE       dump every net of the DUT from record +vcd_from=K (default 0) on, for switching activity
 `timescale 1ns/10ps
 module wf_top_vectors_tb;
   localparam int NumIn  = 28;   // input fields in model/formats/fields.def order
@@ -17,7 +19,7 @@ module wf_top_vectors_tb;
   logic reg_ready_o, reg_err_o;
   logic [31:0] reg_rdata_o;
   logic in_valid_i = 1'b0, in_ready_o, out_valid_o, out_ready_i = 1'b1;
-  logic signed [63:0] in_v [NumIn];
+  logic [NumIn-1:0][63:0] in_v;   // packed: Icarus loops at time 0 on ports assigned from an unpacked array
   logic signed [63:0] exp_v [NumOut];
   int out_w [NumOut];
 
@@ -147,13 +149,16 @@ module wf_top_vectors_tb;
     return ((got(k) ^ 64'(exp_v[k])) & mask) != 64'd0 || $isunknown(got(k) & mask);
   endfunction
 
-  int rc, fd, nregs, nrec, maxrec, addr, mismatches = 0, done = 0;
+  int sample_cycles = 0, rc, fd, nregs, nrec, maxrec, addr, mismatches = 0, done = 0;
   logic signed [63:0] data;
-  string path;
+  string path, vcd;
+  int vcd_from;
   initial begin
     for (int i = 0; i < NumIn; i++) in_v[i] = 0;
     if (!$value$plusargs("vectors=%s", path)) $fatal(1, "wf_top_vectors_tb: +vectors=FILE missing");
     if (!$value$plusargs("max=%d", maxrec)) maxrec = 0;
+    if (!$value$plusargs("vcd_from=%d", vcd_from)) vcd_from = 0;
+    if (!$value$plusargs("vcd=%s", vcd)) vcd = "";
     fd = $fopen(path, "r");
     if (fd == 0) $fatal(1, "wf_top_vectors_tb: cannot open %s", path);
     rst_ni = 1'b0;
@@ -175,7 +180,14 @@ module wf_top_vectors_tb;
     rc = $fscanf(fd, "%d", nrec);
     if (maxrec != 0 && maxrec < nrec) nrec = maxrec;
     for (int s = 0; s < nrec; s++) begin
-      for (int i = 0; i < NumIn; i++) rc = $fscanf(fd, "%d", in_v[i]);
+      if (vcd != "" && s == vcd_from) begin
+        $dumpfile(vcd);
+        $dumpvars(1, dut);  // the netlist's nets, not the cell models' insides
+      end
+      for (int i = 0; i < NumIn; i++) begin
+        rc = $fscanf(fd, "%d", data);
+        in_v[i] = data;
+      end
       for (int i = 0; i < NumOut; i++) rc = $fscanf(fd, "%d", exp_v[i]);
       in_valid_i = 1'b1;
       #1;
@@ -189,6 +201,7 @@ module wf_top_vectors_tb;
       for (int w = 0; !out_valid_o; w++) begin
         if (w > MaxWait) $fatal(1, "wf_top_vectors_tb: no output at record %0d", s);
         tick;
+        if (w + 2 > sample_cycles) sample_cycles = w + 2;  // counted as tb/cosim/rtl_chip.cpp does
       end
       for (int k = 0; k < NumOut; k++) begin
         if (differs(k)) begin
@@ -202,6 +215,7 @@ module wf_top_vectors_tb;
     $display("records %0d", done);
     $display("mismatches %0d", mismatches);
     $display("cycles %0d", cycles);
+    $display("cycles_per_sample %0d", sample_cycles);
     $finish;
   end
 endmodule

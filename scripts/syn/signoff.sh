@@ -1,0 +1,124 @@
+#!/usr/bin/env bash
+# Gate-level sign-off of the chip on the OSU 0.18 um standard cells (docs/silicon.md; settings in
+# scripts/syn/signoff.toml):
+#   scripts/syn/signoff.sh [OUT_DIR] [TOP]
+# TOP = wf_top (default), the whole flow:
+#   1. Yosys mapping (scripts/syn/signoff.ys.in) -> OUT_DIR/wf_top.v, area per block (netlist_area.py)
+#   2. OpenSTA timing (sta_timing.tcl): critical path, fmax, slack at the needed clock (cycles per
+#      sample x sample rate) and at the check clock
+#   3. golden traces of the activity scenarios (`wcefuse simulate` + `wcefuse trace`; WCEFUSE names the
+#      binary, default build/bin/wcefuse), gate-level simulation of the netlist (Verilator, zero-delay
+#      cell models generated from the liberty) with the vector bench tb/gate/wf_top_vectors_tb.sv:
+#      every record of the equivalence trace compared with the model, a window of each scenario dumped
+#   4. switching activity per net (vcd_activity.py) -> OpenSTA power at the needed clock (sta_power.tcl)
+#   5. OUT_DIR/signoff.json and OUT_DIR/silicon.md (signoff_report.py); with WF_SIGNOFF_DOCS=1 also
+#      docs/silicon.md
+# TOP = one block (e.g. wf_heading, what scripts/checks/30-rtl.sh runs): steps 1 and 2 at the check
+# clock only.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+out=${1:-/tmp/wf-signoff}
+top=${2:-wf_top}
+settings=scripts/syn/signoff.toml
+mkdir -p "$out"
+out=$(cd "$out" && pwd)
+setting() { python3 -c "import tomllib,sys; d=tomllib.load(open('$settings','rb')); v=d['$1']['$2']; print(' '.join(map(str,v)) if isinstance(v,list) else v)"; }
+lib=$(setting library liberty)
+ge_cell=$(setting library ge_cell)
+check_mhz=$(setting clock check_mhz)
+sample_hz=$(setting clock sample_hz)
+start=$(date +%s)
+stamp() { echo "signoff: $* ($(( $(date +%s) - start )) s, load $(cut -d' ' -f1-3 /proc/loadavg))"; }
+
+# ---- 1. mapping -----------------------------------------------------------------------------------
+mapfile -t files < <(grep -v '^#' rtl/wf_rtl.f | sed '/^\s*$/d')
+sed "s|@FILES@|${files[*]}|; s|@TOP@|$top|g; s|@LIB@|$lib|g; s|@OUT@|$out|g" scripts/syn/signoff.ys.in > "$out/map.ys"
+nice yosys -q -l "$out/yosys.log" -s "$out/map.ys"
+# Blocks: name = instance prefix in wf_top (everything else, the sequencer, operand mux and the latched
+# input record, is "glue").
+blocks=(calib=u_calib ahrs=u_ahrs heading=u_heading flow_accum=u_flow fusion=u_fusion mul=u_mul
+        registers=u_reg_)
+area_args=()
+sta_blocks=""
+if [ "$top" = wf_top ]; then
+  for b in "${blocks[@]}"; do
+    area_args+=(--block "${b#*=}*=${b%%=*}")
+    sta_blocks+="${b%%=*} ${b#*=} "
+  done
+fi
+python3 scripts/syn/netlist_area.py "$out/$top.v" "$lib" "$out/area.json" --ge-cell "$ge_cell" "${area_args[@]}"
+stamp "mapped $top"
+
+# ---- 2. timing ------------------------------------------------------------------------------------
+sta_run() {  # period_ns tag
+  cat > "$out/sta_$2.tcl" <<TCL
+set lib $lib
+set netlist $out/$top.v
+set top $top
+set period_ns $1
+set blocks {$sta_blocks}
+source $PWD/scripts/syn/sta_timing.tcl
+TCL
+  nice sta -no_splash -exit "$out/sta_$2.tcl" > "$out/sta_$2.log" 2>&1
+  if grep -q '^Error' "$out/sta_$2.log"; then grep '^Error' "$out/sta_$2.log" | head; exit 1; fi
+}
+check_ns=$(python3 -c "print(1e3 / $check_mhz)")
+sta_run "$check_ns" check
+stamp "timing at $check_mhz MHz: $(grep 'wf_slack total' "$out/sta_check.log")"
+if [ "$top" != wf_top ]; then
+  python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --quick
+  exit 0
+fi
+
+# ---- 3. traces and gate-level simulation ----------------------------------------------------------
+wcefuse=${WCEFUSE:-build/bin/wcefuse}
+method=$(setting activity method)
+read -r -a scenarios <<< "$(setting activity scenarios)"
+equiv=$(setting activity equivalence_scenario)
+win_from=$(setting activity window_from)
+win_n=$(setting activity window_records)
+mkdir -p "$out/runs"
+for s in "${scenarios[@]}" "$equiv"; do
+  [ -e "$out/runs/$s.vec" ] && continue
+  nice "$wcefuse" simulate "golden/scenarios/$s.toml" -o "$out/runs/$s" -q
+  nice "$wcefuse" trace "$out/runs/$s" -o "$out/runs/$s/trace.csv" --method "$method" > /dev/null
+  python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
+done
+python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
+# Verilator, not Icarus: Icarus runs the 47k-cell netlist at a few cycles per second (zero-delay
+# event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
+nice verilator --binary --timing --trace -O1 -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT \
+  --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
+  rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/$top.v" tb/gate/wf_top_vectors_tb.sv > "$out/verilator.log" 2>&1 \
+  || { tail -30 "$out/verilator.log"; exit 1; }
+stamp "gate-level simulator built"
+nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$equiv.vec" > "$out/equivalence.log"
+cat "$out/equivalence.log"
+stamp "gate-level equivalence on $equiv"
+cps=$(awk '/^cycles_per_sample/ {print $2}' "$out/equivalence.log")
+clock_mhz=$(python3 -c "print($cps * $sample_hz / 1e6)")
+need_ns=$(python3 -c "print(1e3 / $clock_mhz)")
+sta_run "$need_ns" needed
+
+# ---- 4. activity and power ------------------------------------------------------------------------
+for s in "${scenarios[@]}"; do
+  nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$s.vec" +vcd="$out/runs/$s.vcd" +vcd_from="$win_from" \
+    +max=$(( win_from + win_n )) > "$out/runs/$s.sim.log"
+  python3 scripts/syn/vcd_activity.py "$out/runs/$s.vcd" "$out/runs/$s.activity" --period-ns 1000 --scope dut
+  rm -f "$out/runs/$s.vcd"
+  cat > "$out/power_$s.tcl" <<TCL
+set lib $lib
+set netlist $out/$top.v
+set period_ns $need_ns
+set activity $out/runs/$s.activity
+source $PWD/scripts/syn/sta_power.tcl
+TCL
+  nice sta -no_splash -exit "$out/power_$s.tcl" > "$out/power_$s.log" 2>&1
+  stamp "power on $s: $(grep wf_activity "$out/power_$s.log")"
+done
+
+# ---- 5. report ------------------------------------------------------------------------------------
+python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --clock-mhz "$clock_mhz" \
+  --cycles-per-sample "$cps" --scenarios "${scenarios[@]}" --equivalence "$equiv" \
+  --elapsed "$(( $(date +%s) - start ))" ${WF_SIGNOFF_DOCS:+--docs docs/silicon.md}
+stamp "done: $out/signoff.json"

@@ -1,0 +1,229 @@
+#!/usr/bin/env python3
+"""Collects the sign-off results in OUT_DIR (area.json, sta_*.log, equivalence.log, power_*.log written
+by scripts/syn/signoff.sh) into OUT_DIR/signoff.json and the report OUT_DIR/silicon.md (docs/silicon.md).
+"""
+import argparse
+import json
+import re
+import shutil
+import tomllib
+from pathlib import Path
+
+
+def slacks(log):
+    """{block: worst setup slack ns} from a sta_timing.tcl log."""
+    return {m.group(1): float(m.group(2)) for m in re.finditer(r"^wf_slack (\S+) (\S+)$", log, re.M)
+            if m.group(2) != "none"}
+
+
+def critical_path(log):
+    """The text of the critical path report (the clk group) from a sta_timing.tcl log."""
+    i = log.find("Path Group: clk")
+    if i < 0:
+        return ""
+    start = log.rfind("Startpoint:", 0, i)
+    end = log.find("slack", i)
+    return log[start: log.find("\n", end) + 1]
+
+
+def power(log, block_of):
+    """(design totals, per-block totals) in W: internal, switching, leakage, total."""
+    tot = re.search(r"^Total\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)", log, re.M)
+    design = [float(x) for x in tot.groups()]
+    blocks = {}
+    for m in re.finditer(r"^\s*(\d\S*e[-+]\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", log, re.M):
+        b = block_of.get(m.group(5), "glue")
+        acc = blocks.setdefault(b, [0.0] * 4)
+        for k in range(4):
+            acc[k] += float(m.group(k + 1))
+    return design, blocks
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--settings", required=True)
+    ap.add_argument("--quick", action="store_true", help="one block: area and timing only")
+    ap.add_argument("--clock-mhz", type=float)
+    ap.add_argument("--cycles-per-sample", type=int)
+    ap.add_argument("--scenarios", nargs="*", default=[])
+    ap.add_argument("--equivalence")
+    ap.add_argument("--elapsed", type=int, default=0, help="wall time of the flow (s)")
+    ap.add_argument("--docs", help="also copy the report here")
+    args = ap.parse_args()
+    out = Path(args.out)
+    cfg = tomllib.load(open(args.settings, "rb"))
+    area = json.load(open(out / "area.json"))
+    check_mhz = cfg["clock"]["check_mhz"]
+    check_ns = 1e3 / check_mhz
+    check_log = (out / "sta_check.log").read_text()
+    s_check = slacks(check_log)
+    fmax = {b: 1e3 / (check_ns - s) for b, s in s_check.items()}
+    total = area["total"]
+    res = {
+        "netlist": next(p.name for p in out.glob("*.v") if p.name not in ("cells_fn.v",)),
+        "area_um2": round(total["area_um2"], 1),
+        "ge": round(total["ge"], 1),
+        "cells": total["cells"],
+        "flops": total["flops"],
+        "fmax_mhz": round(fmax["total"], 3),
+        "check_clock_mhz": check_mhz,
+        "slack_ns_at_check_clock": round(s_check["total"], 3),
+    }
+    if args.quick:
+        json.dump(res, open(out / "signoff.json", "w"), indent=1)
+        print(f"signoff_report: {res['cells']} cells, {res['ge']:.0f} GE, {res['flops']} flops, "
+              f"fmax {res['fmax_mhz']:.1f} MHz")
+        return
+    s_need = slacks((out / "sta_needed.log").read_text())
+    eq = (out / "equivalence.log").read_text()
+    mism = int(re.search(r"^mismatches (\d+)", eq, re.M).group(1))
+    recs = int(re.search(r"^records (\d+)", eq, re.M).group(1))
+    sample_hz = cfg["clock"]["sample_hz"]
+    block_of = {i: b for b, names in area["instances"].items() for i in names}
+    per_scen = {}
+    for s in args.scenarios:
+        design, blocks = power((out / f"power_{s}.log").read_text(), block_of)
+        act_head = (out / "runs" / f"{s}.activity").read_text().split("\n", 1)[0]
+        per_scen[s] = {
+            "internal_uw": design[0] * 1e6, "switching_uw": design[1] * 1e6,
+            "leakage_uw": design[2] * 1e6, "total_uw": design[3] * 1e6,
+            "energy_nj_per_sample": design[3] / sample_hz * 1e9,
+            "dynamic_nj_per_sample": (design[0] + design[1]) / sample_hz * 1e9,
+            "activity_window": act_head.lstrip("# "),
+            "blocks_uw": {b: v[3] * 1e6 for b, v in blocks.items()},
+        }
+    first = per_scen[args.scenarios[0]]
+    res.update({
+        "clock_mhz": args.clock_mhz,
+        "cycles_per_sample": args.cycles_per_sample,
+        "sample_hz": sample_hz,
+        "slack_ns_at_clock": round(s_need["total"], 3),
+        "power_uw": round(first["total_uw"], 4),
+        "energy_nj_per_sample": round(first["energy_nj_per_sample"], 4),
+        "power_scenario": args.scenarios[0],
+        "gate_level_mismatches": mism,
+        "gate_level_records": recs,
+        "gate_level_trace": args.equivalence,
+        "scenarios": per_scen,
+        "blocks": {b: {"cells": a["cells"], "area_um2": round(a["area_um2"], 1), "ge": round(a["ge"], 1),
+                       "flops": a["flops"], "fmax_mhz": round(fmax[b], 3) if b in fmax else None}
+                   for b, a in area["blocks"].items()},
+        "flow_seconds": args.elapsed,
+    })
+    json.dump(res, open(out / "signoff.json", "w"), indent=1)
+    (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log)))
+    if args.docs:
+        shutil.copy(out / "silicon.md", args.docs)
+    print(f"signoff_report: {res['ge']:.0f} GE, fmax {res['fmax_mhz']:.1f} MHz, "
+          f"{res['power_uw']:.3f} uW, {res['energy_nj_per_sample']:.2f} nJ/sample, {mism} mismatches")
+
+
+def markdown(r, cfg, crit):
+    """docs/silicon.md from the sign-off results."""
+    th, goals = cfg["thesis"], cfg["goals"]
+    scen = r["scenarios"]
+    names = list(scen)
+    order = sorted(r["blocks"], key=lambda b: -r["blocks"][b]["ge"])
+    cut = {
+        "ahrs": "the operand register file and the latched copies (flops are over a third of its area); "
+                "narrower state formats",
+        "fusion": "narrower position and moment formats; sharing the normalizer with the AHRS",
+        "registers": "settings registers as wide as their formats need (most are 32 bits)",
+        "mul": "an iterative radix-4 multiplier (17 cycles per product) instead of the 34 x 34 array: "
+               "at the needed clock there is room for it",
+        "calib": "narrower calibration scales; the latched copies of the calibrated vectors",
+        "glue": "the latched copy of the whole input record (read the input ports while the sample runs)",
+        "heading": "narrower heading format",
+        "flow_accum": "narrower accumulators",
+    }
+    L = []
+    L.append("# Silicon: gate-level sign-off on OSU 0.18 µm\n")
+    L.append("Generated by `scripts/syn/signoff.sh` (settings `scripts/syn/signoff.toml`) from the mapped netlist "
+             "of `wf_top`; do not edit by hand. Tools: Yosys 0.23 (`synth`, `dfflibmap -liberty`, `abc -liberty`), "
+             "OpenSTA (typical corner, the liberty's only one), Verilator on the netlist with zero-delay cell "
+             "models generated from the liberty (`scripts/syn/liberty_models.py`). Library: Debian "
+             "`qflow-tech-osu018` (`osu018_stdcells.lib`); 1 GE = one NAND2X1 "
+             f"({cfg['library']['ge_cell']}, 24 µm²).\n")
+    L.append("## Whole chip\n")
+    L.append("| figure | value | goal |\n|---|---|---|")
+    L.append(f"| cells | {r['cells']} | |")
+    L.append(f"| area | {r['area_um2']:.0f} µm² = {r['ge'] / 1e3:.1f} kGE | ≤ {goals['max_kge']:.0f} kGE "
+             f"(gap × {r['ge'] / 1e3 / goals['max_kge']:.1f}) |")
+    L.append(f"| flip-flops | {r['flops']} | |")
+    L.append(f"| fmax (critical path, typical) | {r['fmax_mhz']:.1f} MHz | |")
+    L.append(f"| cycles per sample | {r['cycles_per_sample']} | |")
+    L.append(f"| needed clock ({r['cycles_per_sample']} × {r['sample_hz']:.0f} Hz) | {r['clock_mhz'] * 1e3:.3f} kHz, "
+             f"slack {r['slack_ns_at_clock'] / 1e3:.1f} µs | |")
+    L.append(f"| slack at {r['check_clock_mhz']:.0f} MHz | {r['slack_ns_at_check_clock']:.1f} ns | |")
+    for s in names:
+        p = scen[s]
+        L.append(f"| power at the needed clock, {s} | {p['total_uw']:.3f} µW (internal {p['internal_uw']:.3f}, "
+                 f"switching {p['switching_uw']:.3f}, leakage {p['leakage_uw']:.3f}) | |")
+        L.append(f"| energy per sample, {s} | {p['energy_nj_per_sample']:.1f} nJ (dynamic part "
+                 f"{p['dynamic_nj_per_sample']:.2f} nJ) | ≤ {goals['max_nj_per_sample']:.0f} nJ (gap × "
+                 f"{p['energy_nj_per_sample'] / goals['max_nj_per_sample']:.1f}) |")
+    L.append(f"| gate-level mismatches ({r['gate_level_trace']}, {r['gate_level_records']} records) | "
+             f"{r['gate_level_mismatches']} | 0 |")
+    L.append(f"| flow wall time | {r['flow_seconds']} s | ≤ 600 s |\n")
+    p0 = scen[names[0]]
+    mcu_nj = th["microcontroller_mw"] * 1e-3 / r["sample_hz"] * 1e9
+    radio_nj = th["radio_mw"] * 1e-3 / r["sample_hz"] * 1e9
+    L.append("## Next to the thesis's capsule (Table 4.2)\n")
+    L.append("| | power | energy per sample at "
+             f"{r['sample_hz']:.0f} Hz |\n|---|---|---|")
+    L.append(f"| microcontroller | {th['microcontroller_mw']} mW | {mcu_nj / 1e3:.1f} µJ |")
+    L.append(f"| radio | {th['radio_mw']} mW | {radio_nj / 1e3:.1f} µJ |")
+    L.append(f"| this chip, {names[0]} | {p0['total_uw']:.2f} µW | {p0['energy_nj_per_sample']:.1f} nJ "
+             f"({mcu_nj / p0['energy_nj_per_sample']:.0f} × below the microcontroller) |\n")
+    L.append("## Per block\n")
+    hdr = "| block | cells | GE | flops | fmax MHz | " + " | ".join(f"µW {s}" for s in names) + \
+          " | " + " | ".join(f"nJ/sample {s}" for s in names) + " | what would cut it |"
+    L.append(hdr)
+    L.append("|" + "---|" * (6 + 2 * len(names)))
+    for b in order:
+        a = r["blocks"][b]
+        fm = f"{a['fmax_mhz']:.1f}" if a["fmax_mhz"] else "–"
+        pw = " | ".join(f"{scen[s]['blocks_uw'].get(b, 0.0):.3f}" for s in names)
+        en = " | ".join(f"{scen[s]['blocks_uw'].get(b, 0.0) / r['sample_hz'] * 1e3:.1f}" for s in names)
+        L.append(f"| {b} | {a['cells']} | {a['ge']:.0f} | {a['flops']} | {fm} | {pw} | {en} | {cut.get(b, '')} |")
+    L.append(f"| **total** | {r['cells']} | {r['ge']:.0f} | {r['flops']} | {r['fmax_mhz']:.1f} | " +
+             " | ".join(f"{scen[s]['total_uw']:.3f}" for s in names) + " | " +
+             " | ".join(f"{scen[s]['energy_nj_per_sample']:.1f}" for s in names) + " | |\n")
+    L.append("Blocks are the instances of `wf_top` (`u_calib`, `u_ahrs`, ...); `registers` are the settings "
+             "registers (`u_reg_*`), `glue` is `wf_top`'s own logic (sequencer, operand multiplexer, the "
+             "latched input record, status). A block's fmax is that of the worst path ending in its flops.\n")
+    L.append("## How the figures are made\n")
+    L.append("- **Area**: the liberty's cell areas summed over the flattened netlist; GE = area / NAND2X1.")
+    L.append("- **Timing**: ideal clock, inputs and outputs at zero external delay, no wire-load model (the "
+             "liberty has none): wires add only the pins' capacitance. fmax = 1 / (check period − slack).")
+    L.append(f"- **Activity**: the golden scenarios are simulated (`wcefuse simulate`, `wcefuse trace`), the "
+             f"netlist runs the trace in the vector bench `tb/gate/wf_top_vectors_tb.sv`, and records "
+             f"{cfg['activity']['window_from']} .. {cfg['activity']['window_from'] + cfg['activity']['window_records'] - 1} "
+             "are dumped; every net bit's toggles per cycle and duty go to OpenSTA "
+             "(`set_power_activity -pins`), `report_power` at the needed clock. Energy per sample = power / "
+             "sample rate (the chip clocked continuously at the needed clock).")
+    L.append("- **Not modelled**: the clock tree (ideal clock; the flops' clock-pin internal power is counted), "
+             "I/O pads, SRAM (there is none: all state is flops), wires beyond pin capacitance (no wire-load "
+             "model, no placement), glitches (zero-delay simulation counts only functional toggles), the "
+             "bench's two handshake cycles per record are in the activity window (the chip would idle "
+             "there), and process/voltage/temperature corners other than typical.")
+    L.append(f"- **Equivalence**: every output field of every record of {r['gate_level_trace']} compared with "
+             "the fixed-point model's expected values from the trace, at gate level.\n")
+    L.append("## Where the energy goes and what would cut it\n")
+    leak_share = p0["leakage_uw"] / p0["total_uw"]
+    L.append(f"At the needed clock the chip idles almost all the time: leakage is {leak_share * 100:.0f} % of the "
+             f"power on {names[0]}, so energy per sample is set by area × time, not by switching. "
+             f"The switching part alone is {p0['dynamic_nj_per_sample']:.2f} nJ per sample. What would cut it: "
+             "power gating (or a retention sleep) between samples, which removes the leakage for the "
+             "(1 − busy) fraction of each 20 ms sample period; less area (the per-block column above: "
+             "iterative multiplier, narrower settings registers and formats, no latched input record); "
+             "clock gating of idle blocks, which removes the flops' clock power in the blocks that are not "
+             "running. The trade-off study sweeps these.\n")
+    L.append("## Critical path (typical corner)\n")
+    L.append("```\n" + crit.strip() + "\n```\n")
+    return "\n".join(L)
+
+
+if __name__ == "__main__":
+    main()
