@@ -39,8 +39,10 @@ def main():
             scope.append(tok[2])
         elif tok[0] == "$upscope":
             scope.pop()
-        elif tok[0] == "$var" and len(scope) >= 1 and scope[-1] == args.scope:
-            width, code, name = int(tok[2]), tok[3], tok[4]
+        elif tok[0] == "$var" and args.scope in scope:
+            # Nets inside the scope; a simulator may split an escaped name `u_ahrs.n12` into scopes.
+            inner = scope[scope.index(args.scope) + 1:]
+            width, code, name = int(tok[2]), tok[3], ".".join(inner + [tok[4]])
             lsb = 0
             if len(tok) > 6 and tok[5].startswith("["):
                 rng = tok[5].strip("[]").split(":")
