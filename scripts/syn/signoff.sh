@@ -87,7 +87,9 @@ done
 python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
 # Verilator, not Icarus: Icarus runs the 47k-cell netlist at a few cycles per second (zero-delay
 # event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
-nice verilator --binary --timing --trace -O1 -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT \
+# The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.
+nice verilator --binary --timing --trace -O1 -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -j 2 \
+  -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
   --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
   rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/$top.v" tb/gate/wf_top_vectors_tb.sv > "$out/verilator.log" 2>&1 \
   || { tail -30 "$out/verilator.log"; exit 1; }
