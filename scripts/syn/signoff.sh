@@ -97,6 +97,10 @@ stamp "gate-level simulator built"
 nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$equiv.vec" > "$out/equivalence.log"
 cat "$out/equivalence.log"
 stamp "gate-level equivalence on $equiv"
+# Power from a simulation that disagrees with the model would be power of something else: stop.
+if ! grep -q '^mismatches 0$' "$out/equivalence.log"; then
+  echo "signoff: gate-level simulation disagrees with the model on $equiv"; exit 1
+fi
 cps=$(awk '/^cycles_per_sample/ {print $2}' "$out/equivalence.log")
 clock_mhz=$(python3 -c "print($cps * $sample_hz / 1e6)")
 need_ns=$(python3 -c "print(1e3 / $clock_mhz)")

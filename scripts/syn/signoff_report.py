@@ -83,6 +83,8 @@ def main():
     block_of = {i: b for b, names in area["instances"].items() for i in names}
     per_scen = {}
     for s in args.scenarios:
+        if not (out / f"power_{s}.log").exists():
+            continue   # the flow stopped before this scenario's power (reported as not measured)
         design, blocks = power((out / f"power_{s}.log").read_text(), block_of)
         act_head = (out / "runs" / f"{s}.activity").read_text().split("\n", 1)[0]
         per_scen[s] = {
@@ -93,15 +95,15 @@ def main():
             "activity_window": act_head.lstrip("# "),
             "blocks_uw": {b: v[3] * 1e6 for b, v in blocks.items()},
         }
-    first = per_scen[args.scenarios[0]]
+    first = per_scen[next(iter(per_scen))] if per_scen else None
     res.update({
         "clock_mhz": args.clock_mhz,
         "cycles_per_sample": args.cycles_per_sample,
         "sample_hz": sample_hz,
         "slack_ns_at_clock": round(s_need["total"], 3),
-        "power_uw": round(first["total_uw"], 4),
-        "energy_nj_per_sample": round(first["energy_nj_per_sample"], 4),
-        "power_scenario": args.scenarios[0],
+        "power_uw": round(first["total_uw"], 4) if first else None,
+        "energy_nj_per_sample": round(first["energy_nj_per_sample"], 4) if first else None,
+        "power_scenario": next(iter(per_scen)) if per_scen else None,
         "gate_level_mismatches": mism,
         "gate_level_records": recs,
         "gate_level_trace": args.equivalence,
@@ -116,7 +118,7 @@ def main():
     if args.docs:
         shutil.copy(out / "silicon.md", args.docs)
     print(f"signoff_report: {res['ge']:.0f} GE, fmax {res['fmax_mhz']:.1f} MHz, "
-          f"{res['power_uw']:.3f} uW, {res['energy_nj_per_sample']:.2f} nJ/sample, {mism} mismatches")
+          f"{res['power_uw']} uW, {res['energy_nj_per_sample']} nJ/sample, {mism} mismatches")
 
 
 def markdown(r, cfg, crit):
@@ -166,6 +168,12 @@ def markdown(r, cfg, crit):
     L.append(f"| gate-level mismatches ({r['gate_level_trace']}, {r['gate_level_records']} records) | "
              f"{r['gate_level_mismatches']} | 0 |")
     L.append(f"| flow wall time | {r['flow_seconds']} s | ≤ 600 s |\n")
+    if not names:
+        L.append("Power and energy were not measured in this run (the flow stopped before the activity "
+                 "simulations).\n")
+        L.append("## Critical path (typical corner)\n")
+        L.append("```\n" + crit.strip() + "\n```\n")
+        return "\n".join(L)
     p0 = scen[names[0]]
     mcu_nj = th["microcontroller_mw"] * 1e-3 / r["sample_hz"] * 1e9
     radio_nj = th["radio_mw"] * 1e-3 / r["sample_hz"] * 1e9

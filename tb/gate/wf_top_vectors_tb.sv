@@ -161,6 +161,7 @@ module wf_top_vectors_tb;
     if (!$value$plusargs("vcd=%s", vcd)) vcd = "";
     fd = $fopen(path, "r");
     if (fd == 0) $fatal(1, "wf_top_vectors_tb: cannot open %s", path);
+    tick;           // reset released first: a 1 -> 0 edge at time 0 is not an edge to every simulator
     rst_ni = 1'b0;
     tick;
     tick;
