@@ -11,7 +11,7 @@ packages=(
   # fuzzing (libFuzzer, sanitizers' runtime)
   clang libclang-rt-14-dev
   # hardware tools
-  verilator iverilog yosys gappa qflow-tech-osu018
+  verilator iverilog yosys gappa qflow-tech-osu018 opensta
   # firmware
   gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev
   # plots and baselines
