@@ -13,8 +13,8 @@ if(WF_VERILATOR AND WF_PYTHON3)
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_vectors_verilator PROPERTIES LABELS cosim TIMEOUT 900
     PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
-  # Icarus 11 does not get past time 0 on wf_top (a zero-delay loop, wf_top alone with all inputs 0
-  # hangs as well), so the Icarus run stays registered but disabled until the RTL simulates there.
+  # Icarus 11 does not finish a vector run of the RTL (vvp grows without bound once the datapath runs:
+  # a zero-delay loop, docs/chip-pins.md), so the Icarus run stays registered but disabled.
   add_test(NAME test_vectors_icarus
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
       ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
