@@ -6,6 +6,7 @@
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/rtl_chip.hpp"
 #include "tb/cosim/stimulus.hpp"
+#include "tests/bench/rate_reporter.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -73,24 +74,12 @@ BENCHMARK(BM_CosimLockstep)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RtlChipAlone)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ModelAlone)->Unit(benchmark::kMillisecond);
 
-/// Console output plus the items/s of every run, for the ratios.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs) {
-      const auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) rate[r.benchmark_name()] = it->second;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> rate;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  wf::bench::RateReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto l = reporter.rate.find("BM_CosimLockstep");
   const auto c = reporter.rate.find("BM_RtlChipAlone");

@@ -8,6 +8,7 @@
 #include "golden/algorithms/method1/method1.hpp"
 #include "golden/algorithms/method1/odometry.hpp"
 #include "host/chip_driver/sim_run.hpp"
+#include "tests/bench/rate_reporter.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -65,24 +66,12 @@ void BM_FloatDatapath(benchmark::State& state) {
 BENCHMARK(BM_FixedDatapath);
 BENCHMARK(BM_FloatDatapath);
 
-/// Console output plus the items/s of every run, for the ratio.
-class RatioReporter : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const auto& r : runs) {
-      const auto it = r.counters.find("items_per_second");
-      if (it != r.counters.end()) rate[r.benchmark_name()] = it->second;
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-  std::map<std::string, double> rate;
-};
 
 }  // namespace
 
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
-  RatioReporter reporter;
+  wf::bench::RateReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   const auto f = reporter.rate.find("BM_FixedDatapath");
   const auto g = reporter.rate.find("BM_FloatDatapath");
