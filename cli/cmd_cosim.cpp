@@ -5,10 +5,7 @@
 // given; otherwise the chip driver makes the run's trace for --method (default odometry-imu) first,
 // exactly as `wcefuse trace` would write it.
 #include "cli/command.hpp"
-#include "golden/common/config/load.hpp"
-#include "golden/common/io/format_error.hpp"
-#include "golden/common/io/run_dir.hpp"
-#include "host/chip_driver/run_trace.hpp"
+#include "cli/trace_input.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/stimulus.hpp"
 
@@ -16,8 +13,8 @@
 
 #include <filesystem>
 #include <memory>
-#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -30,42 +27,13 @@ struct CosimArgs {
   bool no_verify = false;  ///< made traces: skip the meta.json check of the run's files
 };
 
-/// The trace file a run directory may hold (`wcefuse trace RUN -o RUN/trace.csv`).
-constexpr const char* kRunTraceFile = "trace.csv";
-
-/// Reads a trace file through the one trace-file reader; its errors name the file and line.
-wf::model::Trace read_trace_file(const std::filesystem::path& p) {
-  try {
-    return wf::host::read_trace_file(p);
-  } catch (const wf::golden::io::FormatError& e) {
-    throw wf::cli::UserError(e.what());
-  } catch (const wf::golden::io::IoError& e) {
-    throw wf::cli::UserError(e.what());
-  }
-}
-
-/// The trace to co-simulate: a trace file, RUN_DIR/trace.csv, or the run's trace made by the chip driver.
+/// The trace to co-simulate (cli/trace_input.hpp).
 wf::model::Trace load_trace(const CosimArgs& a) {
-  const std::filesystem::path p(a.input);
-  if (!std::filesystem::is_directory(p)) {
-    if (!a.method.empty()) throw wf::cli::UserError("--method applies to a run directory, not to a trace file");
-    return read_trace_file(p);
+  wf::cli::TraceInput t = wf::cli::load_trace_input(a.input, a.method, a.config, a.no_verify);
+  if (!t.method.empty()) {
+    fmt::print("trace              made by the chip model ({}), {} records\n", t.method, t.trace.records.size());
   }
-  if (a.method.empty() && std::filesystem::exists(p / kRunTraceFile)) return read_trace_file(p / kRunTraceFile);
-  const std::string method = a.method.empty() ? "odometry-imu" : a.method;
-  if (const auto note = wf::golden::io::run_integrity_note(a.input, !a.no_verify); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
-  try {
-    const wf::golden::Config config = wf::golden::load_config(a.config, "");
-    wf::model::Trace t = wf::host::make_run_trace(a.input, config, wf::host::parse_chip_method(method), !a.no_verify);
-    if (t.records.empty()) throw wf::cli::UserError(a.input + ": no samples to co-simulate");
-    fmt::print("trace              made by the chip model ({}), {} records\n", method, t.records.size());
-    return t;
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
-  } catch (const std::invalid_argument& e) {
-    throw wf::cli::UserError(e.what());
-  }
+  return std::move(t.trace);
 }
 
 void run_cosim(const CosimArgs& a) {

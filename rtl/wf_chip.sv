@@ -93,13 +93,13 @@ module wf_chip (
   logic [OutBits-1:0] out_rec;
   assign byte_in = {rx_q[6:0], mosi};
 
-  always_comb begin
-    status_byte = '0;
-    status_byte[wf_formats_pkg::ChipInFree]   = !in_pend_q;
-    status_byte[wf_formats_pkg::ChipOutAvail] = out_full_q;
-    status_byte[wf_formats_pkg::ChipRegIdle]  = reg_ready && !wpend_q;
-    status_byte[wf_formats_pkg::ChipProtoErr] = err_q;
-  end
+  // The chip-status byte and the output record are continuous assignments, not always_comb blocks
+  // that clear a vector and then set its parts: with those, the control block below (which reads both)
+  // never left simulation time 0 in Icarus 11 (docs/chip-pins.md, "Icarus").
+  assign status_byte = 8'((8'(!in_pend_q) << wf_formats_pkg::ChipInFree)
+                        | (8'(out_full_q) << wf_formats_pkg::ChipOutAvail)
+                        | (8'(reg_ready && !wpend_q) << wf_formats_pkg::ChipRegIdle)
+                        | (8'(err_q) << wf_formats_pkg::ChipProtoErr));
 
   // Next byte to send after cnt_q whole bytes: register value bytes or output record bytes, else 0.
   always_comb begin
@@ -111,40 +111,37 @@ module wf_chip (
     end
   end
 
-  always_comb begin
-    out_rec = '0;
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldQWByte-wf_formats_pkg::FieldQWBytes) +: 8*wf_formats_pkg::FieldQWBytes] =
-        (8*wf_formats_pkg::FieldQWBytes)'($signed(top_q_w));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldQXByte-wf_formats_pkg::FieldQXBytes) +: 8*wf_formats_pkg::FieldQXBytes] =
-        (8*wf_formats_pkg::FieldQXBytes)'($signed(top_q_x));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldQYByte-wf_formats_pkg::FieldQYBytes) +: 8*wf_formats_pkg::FieldQYBytes] =
-        (8*wf_formats_pkg::FieldQYBytes)'($signed(top_q_y));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldQZByte-wf_formats_pkg::FieldQZBytes) +: 8*wf_formats_pkg::FieldQZBytes] =
-        (8*wf_formats_pkg::FieldQZBytes)'($signed(top_q_z));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldHXByte-wf_formats_pkg::FieldHXBytes) +: 8*wf_formats_pkg::FieldHXBytes] =
-        (8*wf_formats_pkg::FieldHXBytes)'($signed(top_h_x));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldHYByte-wf_formats_pkg::FieldHYBytes) +: 8*wf_formats_pkg::FieldHYBytes] =
-        (8*wf_formats_pkg::FieldHYBytes)'($signed(top_h_y));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldHZByte-wf_formats_pkg::FieldHZBytes) +: 8*wf_formats_pkg::FieldHZBytes] =
-        (8*wf_formats_pkg::FieldHZBytes)'($signed(top_h_z));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldDMxByte-wf_formats_pkg::FieldDMxBytes) +: 8*wf_formats_pkg::FieldDMxBytes] =
-        (8*wf_formats_pkg::FieldDMxBytes)'($signed(top_d_mx));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldDistByte-wf_formats_pkg::FieldDistBytes) +: 8*wf_formats_pkg::FieldDistBytes] =
-        (8*wf_formats_pkg::FieldDistBytes)'($signed(top_dist));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldPXByte-wf_formats_pkg::FieldPXBytes) +: 8*wf_formats_pkg::FieldPXBytes] =
-        (8*wf_formats_pkg::FieldPXBytes)'($signed(top_p_x));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldPYByte-wf_formats_pkg::FieldPYBytes) +: 8*wf_formats_pkg::FieldPYBytes] =
-        (8*wf_formats_pkg::FieldPYBytes)'($signed(top_p_y));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldPZByte-wf_formats_pkg::FieldPZBytes) +: 8*wf_formats_pkg::FieldPZBytes] =
-        (8*wf_formats_pkg::FieldPZBytes)'($signed(top_p_z));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldAlphaByte-wf_formats_pkg::FieldAlphaBytes) +: 8*wf_formats_pkg::FieldAlphaBytes] =
-        (8*wf_formats_pkg::FieldAlphaBytes)'($signed(top_alpha));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldStatusByte-wf_formats_pkg::FieldStatusBytes) +: 8*wf_formats_pkg::FieldStatusBytes] =
-        (8*wf_formats_pkg::FieldStatusBytes)'($unsigned(top_status));
-    out_rec[8*(OutBytes-wf_formats_pkg::FieldFlagsByte-wf_formats_pkg::FieldFlagsBytes) +: 8*wf_formats_pkg::FieldFlagsBytes] =
-        (8*wf_formats_pkg::FieldFlagsBytes)'($unsigned(top_flags));
-
-  end
+  // One slice per output field, sign- or zero-extended to its byte slot; the slots tile the record.
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldQWByte-wf_formats_pkg::FieldQWBytes) +: 8*wf_formats_pkg::FieldQWBytes] =
+      (8*wf_formats_pkg::FieldQWBytes)'($signed(top_q_w));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldQXByte-wf_formats_pkg::FieldQXBytes) +: 8*wf_formats_pkg::FieldQXBytes] =
+      (8*wf_formats_pkg::FieldQXBytes)'($signed(top_q_x));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldQYByte-wf_formats_pkg::FieldQYBytes) +: 8*wf_formats_pkg::FieldQYBytes] =
+      (8*wf_formats_pkg::FieldQYBytes)'($signed(top_q_y));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldQZByte-wf_formats_pkg::FieldQZBytes) +: 8*wf_formats_pkg::FieldQZBytes] =
+      (8*wf_formats_pkg::FieldQZBytes)'($signed(top_q_z));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldHXByte-wf_formats_pkg::FieldHXBytes) +: 8*wf_formats_pkg::FieldHXBytes] =
+      (8*wf_formats_pkg::FieldHXBytes)'($signed(top_h_x));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldHYByte-wf_formats_pkg::FieldHYBytes) +: 8*wf_formats_pkg::FieldHYBytes] =
+      (8*wf_formats_pkg::FieldHYBytes)'($signed(top_h_y));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldHZByte-wf_formats_pkg::FieldHZBytes) +: 8*wf_formats_pkg::FieldHZBytes] =
+      (8*wf_formats_pkg::FieldHZBytes)'($signed(top_h_z));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldDMxByte-wf_formats_pkg::FieldDMxBytes) +: 8*wf_formats_pkg::FieldDMxBytes] =
+      (8*wf_formats_pkg::FieldDMxBytes)'($signed(top_d_mx));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldDistByte-wf_formats_pkg::FieldDistBytes) +: 8*wf_formats_pkg::FieldDistBytes] =
+      (8*wf_formats_pkg::FieldDistBytes)'($signed(top_dist));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldPXByte-wf_formats_pkg::FieldPXBytes) +: 8*wf_formats_pkg::FieldPXBytes] =
+      (8*wf_formats_pkg::FieldPXBytes)'($signed(top_p_x));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldPYByte-wf_formats_pkg::FieldPYBytes) +: 8*wf_formats_pkg::FieldPYBytes] =
+      (8*wf_formats_pkg::FieldPYBytes)'($signed(top_p_y));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldPZByte-wf_formats_pkg::FieldPZBytes) +: 8*wf_formats_pkg::FieldPZBytes] =
+      (8*wf_formats_pkg::FieldPZBytes)'($signed(top_p_z));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldAlphaByte-wf_formats_pkg::FieldAlphaBytes) +: 8*wf_formats_pkg::FieldAlphaBytes] =
+      (8*wf_formats_pkg::FieldAlphaBytes)'($signed(top_alpha));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldStatusByte-wf_formats_pkg::FieldStatusBytes) +: 8*wf_formats_pkg::FieldStatusBytes] =
+      (8*wf_formats_pkg::FieldStatusBytes)'($unsigned(top_status));
+  assign out_rec[8*(OutBytes-wf_formats_pkg::FieldFlagsByte-wf_formats_pkg::FieldFlagsBytes) +: 8*wf_formats_pkg::FieldFlagsBytes] =
+      (8*wf_formats_pkg::FieldFlagsBytes)'($unsigned(top_flags));
 
   // Register bus: a read latch takes the bus for one cycle; a pending write waits for it and for idle.
   assign reg_req   = rlatch_q || wpend_q;

@@ -423,14 +423,10 @@ module wf_top (
   );
   // END register file
   logic [wf_formats_pkg::SelectW-1:0] status_q, status_d;
-  always_comb begin
-    reg_rdata_o = '0;
-    if (reg_addr_i < StatusAddr) begin
-      reg_rdata_o = reg_rdata[32*reg_addr_i[$clog2(NumRegs)-1:0] +: 32];
-    end else if (reg_addr_i == StatusAddr) begin
-      reg_rdata_o = 32'(status_q);
-    end
-  end
+  // A continuous assignment, not an always_comb that clears and then sets the value: wf_chip's control
+  // block reads it, and Icarus 11 never finished the first register read-back (docs/chip-pins.md).
+  assign reg_rdata_o = (reg_addr_i < StatusAddr) ? reg_rdata[32*reg_addr_i[$clog2(NumRegs)-1:0] +: 32]
+                     : (reg_addr_i == StatusAddr) ? 32'(status_q) : '0;
 
   // ---- input record, latched at the handshake ----------------------------------------------------
   // Vectors are flat: element k of an N x W vector at [W*k +: W] (x, y, z order).

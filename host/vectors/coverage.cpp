@@ -3,7 +3,6 @@
 
 #include "model/formats/formats.hpp"
 
-#include <algorithm>
 #include <cstdint>
 
 namespace wf::host {
@@ -18,13 +17,13 @@ std::string join(const std::vector<std::string>& v) {
 
 }  // namespace
 
-StatusCoverage status_coverage(const model::Trace& trace, std::size_t samples) {
+StatusCoverage status_coverage(const std::vector<VectorStep>& script) {
   std::int64_t status = 0;
   std::int64_t flags = 0;
-  const std::size_t n = std::min(samples, trace.records.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    status |= trace.records[i].out.status;
-    flags |= trace.records[i].out.flags;
+  for (const VectorStep& st : script) {
+    if (st.kind != VectorStep::Kind::kSample) continue;
+    status |= st.record.out.status;
+    flags |= st.record.out.flags;
   }
   StatusCoverage c;
   for (const model::BitInfo& b : model::kBits) {

@@ -1,5 +1,6 @@
-// Vector files of a vector set. Every file is written atomically (temporary, fsync, rename), so a
-// reader never sees a half-written file; the manifest is written last and carries every file's hash.
+// Vector files of a vector set, streamed while the set is generated. Every file is written atomically
+// (temporary, fsync, rename), so a reader never sees a half-written file; the manifest is written last and
+// carries every file's hash.
 #include "host/vectors/vector_files.hpp"
 
 #include "golden/common/io/atomic_file.hpp"
@@ -13,6 +14,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace wf::host {
@@ -21,20 +24,42 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// Writes text to dir/name atomically (the tool's one atomic writer, golden/common/io/atomic_file.hpp).
-void write_atomic(const fs::path& dir, const std::string& name, const std::string& text) {
-  golden::io::write_file_atomic(dir / name, text);
-}
+/// Bytes a stream buffers before it hashes and writes them.
+constexpr std::size_t kFlushBytes = std::size_t{1} << 20;
 
-/// One hex digit per cycle of the chosen word.
-std::string hex_lines(const std::vector<PinCycle>& c, std::uint8_t PinCycle::*word) {
-  std::string s;
-  s.reserve(c.size() * 2);
-  for (const PinCycle& p : c) {
-    s += "0123456789abcdef"[p.*word & 0xfu];
-    s += '\n';
+/// One output file written in chunks: atomic (golden/common/io/atomic_file.hpp) and hashed on the way.
+class HashedStream {
+ public:
+  explicit HashedStream(const fs::path& target) : file_(target) { buf_.reserve(2 * kFlushBytes); }
+  std::string& buf() { return buf_; }
+  /// Writes the buffer out once it is large.
+  void maybe_flush() {
+    if (buf_.size() >= kFlushBytes) flush();
   }
-  return s;
+  /// Commits the file; returns its SHA-256.
+  std::string commit() {
+    flush();
+    file_.commit();
+    return sha_.hex();
+  }
+
+ private:
+  void flush() {
+    sha_.update(buf_);
+    file_.write(buf_);
+    buf_.clear();
+  }
+  golden::io::AtomicFile file_;
+  golden::io::Sha256 sha_;
+  std::string buf_;
+};
+
+/// Appends n lines of one hex digit.
+void put_hex(HashedStream& f, unsigned digit, std::size_t n) {
+  const char line[2] = {"0123456789abcdef"[digit & 0xfu], '\n'};
+  std::string& b = f.buf();
+  for (std::size_t k = 0; k < n; ++k) b.append(line, 2);
+  f.maybe_flush();
 }
 
 /// STIL characters of one cycle's inputs ("0"/"1", kInPinNames order) and outputs ("L"/"H"/"X").
@@ -48,6 +73,8 @@ std::string stil_out(const PinCycle& p) {
   for (int k = 0; k < kOutPins; ++k) s += !((p.mask >> k) & 1u) ? 'X' : ((p.expect >> k) & 1u) ? 'H' : 'L';
   return s;
 }
+/// "L"/"H"/"X" of an expected level.
+char stil_expect(const std::optional<bool>& e) { return !e ? 'X' : *e ? 'H' : 'L'; }
 
 std::string group(const char* const* names, int n) {
   std::string s;
@@ -55,8 +82,26 @@ std::string group(const char* const* names, int n) {
   return s;
 }
 
-/// IEEE 1450-1999 (STIL 1.0) text: one V per run of identical cycles, repeated runs in a Loop.
-std::string stil_text(const VectorSet& v, const VectorSettings& s, const VectorProvenance& p) {
+/// Macro name of an SPI bit: "b", the MOSI level, the MISO and irq expectations ("b1HX").
+std::string macro_name(const SpiBit& b) {
+  return std::string("b") + (b.mosi ? '1' : '0') + stil_expect(b.miso) + stil_expect(b.irq);
+}
+
+/// One V (with `first`: also starts clk_i's pulse waveform), as a Loop when n > 1.
+void put_vector(std::string& os, const PinCycle& c, std::size_t n, bool first) {
+  const std::string v = std::string("V { ") + (first ? "clk_i = P; " : "") + "pins_in = " + stil_in(c) +
+                        "; pins_out = " + stil_out(c) + "; }";
+  if (n > 1) {
+    os += "  Loop " + std::to_string(n) + " { " + v + " }\n";
+  } else {
+    os += "  " + v + "\n";
+  }
+}
+
+/// Everything of vectors.stil before the Pattern's statements: IEEE 1450-1999 (STIL 1.0) header,
+/// signals, the waveform table, one macro per kind of SPI bit (MOSI 0/1 x MISO L/H/X x irq L/H/X),
+/// burst and exec.
+std::string stil_head(const VectorSettings& s, const VectorProvenance& p) {
   const double t = s.period_ns;
   std::ostringstream os;
   os << "STIL 1.0;\n\n"
@@ -76,26 +121,22 @@ std::string stil_text(const VectorSet& v, const VectorSettings& s, const VectorP
      << "    }\n  }\n}\n\n";
   os << "PatternBurst burst {\n  PatList { wf_chip_pattern; }\n}\n\n"
      << "PatternExec {\n  Timing;\n  PatternBurst burst;\n}\n\n";
-  os << "Pattern wf_chip_pattern {\n  W wft;\n";
-  std::size_t i = 0;
-  bool first = true;
-  while (i < v.cycles.size()) {
-    std::size_t j = i + 1;
-    while (j < v.cycles.size() && v.cycles[j].in == v.cycles[i].in && v.cycles[j].mask == v.cycles[i].mask &&
-           v.cycles[j].expect == v.cycles[i].expect) {
-      ++j;
+  // One SPI bit (docs/chip-pins.md, "Timing"): SCK low with MOSI set, the strobe, SCK high.
+  os << "MacroDefs {\n";
+  for (const bool mosi : {false, true}) {
+    for (const std::optional<bool> miso : {std::optional<bool>(false), std::optional<bool>(true), std::optional<bool>()}) {
+      for (const std::optional<bool> irq : {std::optional<bool>(false), std::optional<bool>(true), std::optional<bool>()}) {
+        const SpiBit b{mosi, miso, irq};
+        std::string body;
+        for (const PinRun& r : spi_bit_runs(b, s)) {
+          if (r.n > 0) put_vector(body, r.cycle, r.n, false);
+        }
+        os << "  " << macro_name(b) << " {\n" << body << "  }\n";
+      }
     }
-    const std::string vec = std::string("V { ") + (first ? "clk_i = P; " : "") + "pins_in = " + stil_in(v.cycles[i]) +
-                            "; pins_out = " + stil_out(v.cycles[i]) + "; }";
-    if (j - i > 1) {
-      os << "  Loop " << (j - i) << " { " << vec << " }\n";
-    } else {
-      os << "  " << vec << "\n";
-    }
-    first = false;
-    i = j;
   }
-  os << "}\n";
+  os << "}\n\n";
+  os << "Pattern wf_chip_pattern {\n  W wft;\n";
   return os.str();
 }
 
@@ -120,15 +161,74 @@ std::string rtl_hash(const fs::path& source_dir) {
   return h.hex();
 }
 
-fs::path write_vector_files(const fs::path& dir, const VectorSet& v, const VectorSettings& s,
-                            const VectorProvenance& p) {
+struct VectorFileWriter::Impl {
+  Impl(const fs::path& d, const VectorSettings& st, VectorProvenance pr)
+      : dir(d), s(st), p(std::move(pr)), in(d / "inputs.hex"), expect(d / "expect.hex"), mask(d / "mask.hex"),
+        stil(d / "vectors.stil") {
+    stil.buf() += stil_head(s, p);
+  }
+  /// Hex lines of n cycles.
+  void hex(const PinCycle& c, std::size_t n) {
+    put_hex(in, c.in, n);
+    put_hex(expect, c.expect, n);
+    put_hex(mask, c.mask, n);
+  }
+  /// Writes the pending run of equal cycles as one V or Loop.
+  void flush_run() {
+    if (run_n == 0) return;
+    put_vector(stil.buf(), run, run_n, first);
+    first = false;
+    run_n = 0;
+    stil.maybe_flush();
+  }
+  fs::path dir;
+  VectorSettings s;
+  VectorProvenance p;
+  HashedStream in, expect, mask, stil;
+  PinCycle run;            // pending STIL run
+  std::size_t run_n = 0;   // its length
+  bool first = true;       // no V written yet (the first starts clk_i)
+};
+
+VectorFileWriter::VectorFileWriter(const fs::path& dir, const VectorSettings& s, VectorProvenance p) {
   fs::create_directories(dir);
-  const std::vector<std::pair<std::string, std::string>> files = {
-      {"inputs.hex", hex_lines(v.cycles, &PinCycle::in)},
-      {"expect.hex", hex_lines(v.cycles, &PinCycle::expect)},
-      {"mask.hex", hex_lines(v.cycles, &PinCycle::mask)},
-      {"vectors.stil", stil_text(v, s, p)},
-  };
+  impl_ = std::make_unique<Impl>(dir, s, std::move(p));
+}
+
+VectorFileWriter::~VectorFileWriter() = default;
+
+void VectorFileWriter::cycles(const PinCycle& c, std::size_t n) {
+  if (n == 0) return;
+  impl_->hex(c, n);
+  if (impl_->run_n > 0 && !(impl_->run == c)) impl_->flush_run();
+  impl_->run = c;
+  impl_->run_n += n;
+}
+
+void VectorFileWriter::spi_bit(const SpiBit& b, const VectorSettings& s) {
+  Impl& w = *impl_;
+  const auto runs = spi_bit_runs(b, s);
+  for (const PinRun& r : runs) w.hex(r.cycle, r.n);
+  w.flush_run();
+  if (w.first) {
+    // Only a V can start clk_i's waveform, so a set that began with a bit writes that bit's runs.
+    for (const PinRun& r : runs) {
+      w.run = r.cycle;
+      w.run_n = r.n;
+      w.flush_run();
+    }
+    return;
+  }
+  w.stil.buf() += "  M " + macro_name(b) + ";\n";
+  w.stil.maybe_flush();
+}
+
+fs::path VectorFileWriter::finish(const VectorCounts& c) {
+  Impl& w = *impl_;
+  w.flush_run();
+  w.stil.buf() += "}\n";
+  const VectorProvenance& p = w.p;
+  const VectorSettings& s = w.s;
   nlohmann::json m;
   m["kind"] = "wf_chip pin vectors";
   m["tool_version"] = p.tool_version;
@@ -139,14 +239,12 @@ fs::path write_vector_files(const fs::path& dir, const VectorSet& v, const Vecto
   m["trace_sha256"] = p.trace_sha256;
   m["period_ns"] = s.period_ns;
   m["clk_per_sck_half"] = s.clk_per_sck_half;
-  m["cycles"] = v.cycles.size();
-  m["vectors"] = v.cycles.size();
-  m["samples"] = v.samples;
-  m["transactions"] = v.transactions;
-  m["program_cycles"] = v.program_cycles;
-  std::size_t compared = 0;
-  for (const PinCycle& c : v.cycles) compared += c.mask != 0;
-  m["compare_cycles"] = compared;
+  m["cycles"] = c.cycles;
+  m["vectors"] = c.cycles;
+  m["samples"] = c.samples;
+  m["transactions"] = c.transactions;
+  m["program_cycles"] = c.program_cycles;
+  m["compare_cycles"] = c.compare_cycles;
   m["coverage"] = {{"line", coverage_line(p.coverage)},
                    {"sticky_seen", p.coverage.sticky_seen},
                    {"sticky_missed", p.coverage.sticky_missed},
@@ -154,12 +252,25 @@ fs::path write_vector_files(const fs::path& dir, const VectorSet& v, const Vecto
                    {"live_missed", p.coverage.live_missed}};
   m["input_pins"] = std::vector<std::string>(std::begin(kInPinNames), std::end(kInPinNames));
   m["output_pins"] = std::vector<std::string>(std::begin(kOutPinNames), std::end(kOutPinNames));
-  for (const auto& [name, text] : files) {
-    write_atomic(dir, name, text);
-    m["files"][name] = golden::io::sha256_hex(text);
+  m["files"]["inputs.hex"] = w.in.commit();
+  m["files"]["expect.hex"] = w.expect.commit();
+  m["files"]["mask.hex"] = w.mask.commit();
+  m["files"]["vectors.stil"] = w.stil.commit();
+  golden::io::write_file_atomic(w.dir / "manifest.json", m.dump(2) + "\n");
+  return w.dir / "manifest.json";
+}
+
+fs::path write_vector_files(const fs::path& dir, const VectorSet& v, const VectorSettings& s,
+                            const VectorProvenance& p) {
+  VectorFileWriter w(dir, s, p);
+  std::size_t i = 0;
+  while (i < v.cycles.size()) {
+    std::size_t j = i + 1;
+    while (j < v.cycles.size() && v.cycles[j] == v.cycles[i]) ++j;
+    w.cycles(v.cycles[i], j - i);
+    i = j;
   }
-  write_atomic(dir, "manifest.json", m.dump(2) + "\n");
-  return dir / "manifest.json";
+  return w.finish(v.counts);
 }
 
 }  // namespace wf::host

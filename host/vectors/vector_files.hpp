@@ -1,11 +1,12 @@
 #pragma once
 // Writes a vector set as files a bench and a tester read (docs/chip-pins.md, "Vector files"):
 // inputs.hex / expect.hex / mask.hex ($readmemh, one hex digit per clk cycle), vectors.stil
-// (IEEE 1450 STIL 1.0) and manifest.json (versions, hashes, counts, period).
+// (IEEE 1450 STIL 1.0, one macro per kind of SPI bit) and manifest.json (versions, hashes, counts, period).
 #include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 
 #include <filesystem>
+#include <memory>
 #include <string>
 
 namespace wf::host {
@@ -26,7 +27,27 @@ std::string formats_hash();
 /// SHA-256 over the files listed in rtl/wf_rtl.f (relative to source_dir), or "unknown" if missing.
 std::string rtl_hash(const std::filesystem::path& source_dir);
 
-/// Writes all vector files into dir (created if needed); returns the manifest path.
+/// Streams a vector set into the files of `dir` while it is generated (bounded memory, every file
+/// written atomically): the three hex files and vectors.stil, then finish() writes manifest.json.
+class VectorFileWriter : public CycleSink {
+ public:
+  /// Creates `dir` if needed and opens the temporaries; throws golden::io::IoError.
+  VectorFileWriter(const std::filesystem::path& dir, const VectorSettings& s, VectorProvenance p);
+  ~VectorFileWriter() override;
+  VectorFileWriter(const VectorFileWriter&) = delete;
+  VectorFileWriter& operator=(const VectorFileWriter&) = delete;
+
+  void cycles(const PinCycle& c, std::size_t n) override;
+  void spi_bit(const SpiBit& b, const VectorSettings& s) override;
+  /// Commits the files and writes the manifest with `c`; returns the manifest path.
+  std::filesystem::path finish(const VectorCounts& c);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Writes an in-memory vector set (VectorFileWriter); returns the manifest path.
 std::filesystem::path write_vector_files(const std::filesystem::path& dir, const VectorSet& v,
                                          const VectorSettings& s, const VectorProvenance& p);
 

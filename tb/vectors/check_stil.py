@@ -7,7 +7,8 @@ members are declared signals; a Timing WaveformTable with a Period and waveforms
 (D/U, L/H/X) match their characters; a PatternBurst whose PatList names an existing Pattern; a
 PatternExec naming the burst; a Pattern whose W names the table and whose V statements assign every
 signal or group a value of its width with characters its waveform defines, inside Loop n blocks with
-n >= 1. Prints the vector count (Loop multiplicities included) and, with CYCLES, requires it to match.
+n >= 1 and inside MacroDefs macros called with `M name;` (parameterless: each macro's V statements are
+checked where it is called, against the pattern's table). Prints the vector count (Loop multiplicities included) and, with CYCLES, requires it to match.
 Not a full STIL parser: constructs outside this subset are rejected, not interpreted."""
 import re
 import sys
@@ -118,13 +119,28 @@ def check(text):
     _, exe = one(stmts, "PatternExec")
     if not any(w[:1] == ["PatternBurst"] and len(w) == 2 and w[1] in bursts for w, _ in exe):
         raise StilError("PatternExec names no existing PatternBurst")
+    macros = {}
+    for w, b in blocks(stmts, "MacroDefs"):
+        if len(w) > 2:
+            raise StilError(f"bad MacroDefs {' '.join(w)}")
+        for mw, mb in b:
+            if len(mw) != 1 or mb is None:
+                raise StilError(f"bad macro {' '.join(mw)}")
+            macros[mw[0]] = mb
     total = 0
     for name, body in patterns.items():
         table = None
 
-        def run(stmts_, mult):
+        def run(stmts_, mult, in_macro=()):
             nonlocal table, total
             for w, b in stmts_:
+                if w[:1] == ["M"] and b is None:
+                    if len(w) != 2 or w[1] not in macros:
+                        raise StilError(f"pattern {name}: M names unknown macro {' '.join(w)}")
+                    if w[1] in in_macro:
+                        raise StilError(f"pattern {name}: macro {w[1]} calls itself")
+                    run(macros[w[1]], mult, in_macro + (w[1],))
+                    continue
                 if w[:1] == ["W"] and b is None:
                     if len(w) != 2 or w[1] not in tables:
                         raise StilError(f"pattern {name}: W names unknown table")
@@ -132,7 +148,7 @@ def check(text):
                 elif w[:1] == ["Loop"] and b is not None:
                     if len(w) != 2 or not w[1].isdigit() or int(w[1]) < 1:
                         raise StilError(f"pattern {name}: bad Loop count {' '.join(w)}")
-                    run(b, mult * int(w[1]))
+                    run(b, mult * int(w[1]), in_macro)
                 elif w == ["V"] and b is not None:
                     if table is None:
                         raise StilError(f"pattern {name}: V before W")

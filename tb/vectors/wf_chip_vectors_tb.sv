@@ -36,6 +36,14 @@ module wf_chip_vectors_tb #(
   int cycle = 0;
   logic strobe = 1'b0;
 
+  // FSM coverage: which values wf_top's state register took (a hierarchical reference, so this bench
+  // runs the RTL; a netlist bench has no state_q). Printed as "fsm states reached: k (values ...)".
+  localparam int StateVals = 1 << $bits(u_chip.u_top.state_q);
+  logic [StateVals-1:0] states_seen = '0;
+  always @(posedge clk) begin
+    if (!$isunknown(u_chip.u_top.state_q)) states_seen <= states_seen | (StateVals'(1) << u_chip.u_top.state_q);
+  end
+
   // The compare runs in its own process, triggered at the strobe, so it holds no timing control.
   always @(posedge strobe) begin
     for (int k = 0; k < OutPins; k++) begin
@@ -73,6 +81,19 @@ module wf_chip_vectors_tb #(
       #5;
     end
     #1;
+    begin
+      string list;
+      int reached;
+      list = "";
+      reached = 0;
+      for (int k = 0; k < StateVals; k++) begin
+        if (states_seen[k]) begin
+          reached = reached + 1;
+          list = {list, $sformatf(" %0d", k)};
+        end
+      end
+      $display("fsm states reached: %0d (state_q values%s)", reached, list);
+    end
     $display("%0d vectors, %0d mismatches", n, mismatches);
     if (mismatches != 0) $fatal(1);
     $finish;

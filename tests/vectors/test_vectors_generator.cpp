@@ -1,0 +1,105 @@
+// The vector generator (host/vectors, docs/chip-pins.md "Vector files"): cycle counts of a trace's set,
+// the streamed hex files equal the in-memory set, the STIL macros expand to the same cycles, and the
+// model-driven corner script reads back clamped values, refuses unmapped addresses and resets.
+#include "golden/common/io/sha256.hpp"
+#include "host/chip_driver/run_trace.hpp"
+#include "host/vectors/coverage.hpp"
+#include "host/vectors/model_script.hpp"
+#include "host/vectors/pin_vectors.hpp"
+#include "host/vectors/vector_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+using wf::host::VectorSettings;
+using wf::host::VectorStep;
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+wf::model::Trace corners() { return wf::host::read_trace_file("golden/traces/corners.csv"); }
+
+TEST(VectorGenerator, CyclesOfAThreeSampleSet) {
+  VectorSettings s;
+  s.max_samples = 3;
+  const wf::host::VectorSet v = wf::host::build_vectors(corners(), s);
+  EXPECT_EQ(v.counts.samples, 3u);
+  EXPECT_EQ(v.cycles.size(), v.counts.cycles);
+  // Reset (4) and CS gap (8); 39 writes of 6 bytes and 39 read-backs of 6 bytes; per sample WriteIn
+  // (1 + 55 bytes), the wait, ReadOut (1 + 62 bytes); every transaction ends with 4 + 8 cycles.
+  const std::size_t per_byte = 8 * 2 * 4;
+  const std::size_t tail = 4 + 8;
+  const std::size_t program = 12 + 2 * 39 * (6 * per_byte + tail);
+  EXPECT_EQ(v.counts.program_cycles, program);
+  EXPECT_EQ(v.counts.cycles, program + 3 * ((56 + 63) * per_byte + 2 * tail + 400));
+  EXPECT_EQ(v.counts.transactions, 2u * 39u + 2u * 3u);
+}
+
+TEST(VectorGenerator, StreamedFilesEqualTheSetInMemory) {
+  VectorSettings s;
+  s.max_samples = 2;
+  const wf::model::Trace t = corners();
+  const wf::host::VectorSet v = wf::host::build_vectors(t, s);
+  const auto dir = std::filesystem::temp_directory_path() / "wf_test_vectors_generator";
+  std::filesystem::remove_all(dir);
+  wf::host::VectorProvenance p;
+  p.trace_path = "corners.csv";
+  {
+    wf::host::VectorFileWriter w(dir, s, p);
+    const auto c = wf::host::generate_vectors(wf::host::trace_script(t, s), s, w);
+    EXPECT_EQ(c.cycles, v.counts.cycles);
+    w.finish(c);
+  }
+  std::string in, expect, mask;
+  for (const auto& c : v.cycles) {
+    in += "0123456789abcdef"[c.in];
+    in += '\n';
+    expect += "0123456789abcdef"[c.expect];
+    expect += '\n';
+    mask += "0123456789abcdef"[c.mask];
+    mask += '\n';
+  }
+  EXPECT_EQ(slurp(dir / "inputs.hex"), in);
+  EXPECT_EQ(slurp(dir / "expect.hex"), expect);
+  EXPECT_EQ(slurp(dir / "mask.hex"), mask);
+  const std::string stil = slurp(dir / "vectors.stil");
+  EXPECT_NE(stil.find("MacroDefs {"), std::string::npos);
+  EXPECT_NE(stil.find("  M b"), std::string::npos);
+  const std::string manifest = slurp(dir / "manifest.json");
+  EXPECT_NE(manifest.find(wf::golden::io::sha256_hex(in)), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VectorGenerator, CornerScriptClampsRefusesAndResets) {
+  wf::host::ModelStream base;
+  base.inputs.resize(4);
+  for (auto& in : base.inputs) in.accel = {0, 0, 16384};
+  wf::host::ScriptReach reach;
+  const auto script = wf::host::model_script(wf::host::corner_stream(base), &reach);
+  EXPECT_GT(reach.regs_clampable, 0);
+  EXPECT_EQ(reach.regs_clamped, reach.regs_clampable);
+  EXPECT_EQ(reach.refused, 2);
+  EXPECT_EQ(reach.pin_resets, 1);
+  std::size_t samples = 0;
+  bool refused_read = false;
+  for (const VectorStep& st : script) {
+    samples += st.kind == VectorStep::Kind::kSample;
+    refused_read |= st.kind == VectorStep::Kind::kReadReg && st.refused;
+  }
+  EXPECT_EQ(samples, 4u);
+  EXPECT_TRUE(refused_read);
+  const auto cov = wf::host::status_coverage(script);
+  EXPECT_NE(std::find(cov.sticky_seen.begin(), cov.sticky_seen.end(), "RegClamp"), cov.sticky_seen.end());
+}
+
+}  // namespace
