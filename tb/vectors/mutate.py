@@ -5,7 +5,8 @@ mutate.py SRC DST expect|input|truncate
   expect:   flips the expected value of one compared output (the middle compared cycle); prints
             "cycle K pin P" of the flipped bit and updates manifest.json, so only the bench can catch it
   input:    flips spi_mosi_i in the cycle SCK rises for the MSB of the first ReadOut command byte (0x04
-            becomes 0x84, an unknown command); updates manifest.json
+            becomes 0x84, an unknown command; in a set without samples the first ReadReg, 0x02 becomes
+            0x82); updates manifest.json
   truncate: drops the last line of expect.hex without updating manifest.json (the hash check must refuse)"""
 import hashlib
 import json
@@ -16,6 +17,7 @@ from pathlib import Path
 OUT_PINS = ["spi_miso_o", "irq_o"]
 SCK, CSN, MOSI = 1, 2, 3          # bits of the input word (host/vectors/pin_vectors.hpp InPin)
 READ_OUT = 0x04                   # model/formats/chip_pins.def CmdReadOut
+READ_REG = 0x02                   # model/formats/chip_pins.def CmdReadReg
 
 
 def rehash(d: Path, name: str) -> None:
@@ -60,7 +62,11 @@ def main() -> int:
         print(f"cycle {i} pin {OUT_PINS[k]}")
     elif kind == "input":
         words = [int(x, 16) for x in (dst / "inputs.hex").read_text().split()]
-        cycle = next(c for c, b in rises_of_command_bytes(words) if b == READ_OUT)
+        cmds = list(rises_of_command_bytes(words))
+        # A set without samples (--program-only) has no ReadOut: its first ReadReg then.
+        cycle = next((c for c, b in cmds if b == READ_OUT), None)
+        if cycle is None:
+            cycle = next(c for c, b in cmds if b == READ_REG)
         words[cycle] ^= 1 << MOSI
         (dst / "inputs.hex").write_text("".join(format(w, "x") + "\n" for w in words))
         rehash(dst, "inputs.hex")

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # tb/vectors/test_vectors.sh WCEFUSE TRACE SAMPLES OUT SIM...: the vector flow end to end (ctest
-# test_vectors_<sim>): generates vectors of the first SAMPLES records of TRACE, runs them on every SIM
+# test_vectors_<sim>): generates vectors of the first SAMPLES records of TRACE (SAMPLES = program: the
+# reset and register programming only, no sample), runs them on every SIM
 # (0 mismatches), then the negative cases: one expected bit flipped and one input bit flipped must fail
 # naming a cycle and a pin, and a truncated file must be refused by the manifest check; vectors.stil
 # must pass tb/vectors/check_stil.py with the manifest's vector count.
@@ -10,7 +11,11 @@ wcefuse=$1 trace=$2 samples=$3 out=$4
 shift 4
 rm -rf "$out"
 mkdir -p "$out"
-"$wcefuse" vectors "$trace" -o "$out/good" --samples "$samples"
+if [ "$samples" = program ]; then
+  "$wcefuse" vectors "$trace" -o "$out/good" --program-only
+else
+  "$wcefuse" vectors "$trace" -o "$out/good" --samples "$samples"
+fi
 echo "== STIL: vectors.stil parses and holds every cycle of the manifest"
 python3 "$here/check_stil.py" "$out/good/vectors.stil" "$(python3 "$here/check_manifest.py" "$out/good")"
 export WF_VEC_BUILD="${WF_VEC_BUILD:-$out/vbuild}"

@@ -38,10 +38,10 @@ module wf_chip_vectors_tb #(
 
   // FSM coverage: which values wf_top's state register took (a hierarchical reference, so this bench
   // runs the RTL; a netlist bench has no state_q). Printed as "fsm states reached: k (values ...)".
-  localparam int StateVals = 1 << $bits(u_chip.u_top.state_q);
+  localparam int StateVals = 32;  // more values than wf_top's state_e has
   logic [StateVals-1:0] states_seen = '0;
   always @(posedge clk) begin
-    if (!$isunknown(u_chip.u_top.state_q)) states_seen <= states_seen | (StateVals'(1) << u_chip.u_top.state_q);
+    if (!$isunknown(u_chip.u_top.state_q)) states_seen[u_chip.u_top.state_q] = 1'b1;
   end
 
   // The compare runs in its own process, triggered at the strobe, so it holds no timing control.

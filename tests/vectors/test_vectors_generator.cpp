@@ -85,7 +85,9 @@ TEST(VectorGenerator, CornerScriptClampsRefusesAndResets) {
   base.inputs.resize(4);
   for (auto& in : base.inputs) in.accel = {0, 0, 16384};
   wf::host::ScriptReach reach;
-  const auto script = wf::host::model_script(wf::host::corner_stream(base), &reach);
+  const wf::host::ModelStream corner = wf::host::corner_stream(base);
+  EXPECT_GT(corner.inputs.size(), base.inputs.size());  // the register-extremes segments follow
+  const auto script = wf::host::model_script(corner, &reach);
   EXPECT_GT(reach.regs_clampable, 0);
   EXPECT_EQ(reach.regs_clamped, reach.regs_clampable);
   EXPECT_EQ(reach.refused, 2);
@@ -96,7 +98,7 @@ TEST(VectorGenerator, CornerScriptClampsRefusesAndResets) {
     samples += st.kind == VectorStep::Kind::kSample;
     refused_read |= st.kind == VectorStep::Kind::kReadReg && st.refused;
   }
-  EXPECT_EQ(samples, 4u);
+  EXPECT_EQ(samples, corner.inputs.size());
   EXPECT_TRUE(refused_read);
   const auto cov = wf::host::status_coverage(script);
   EXPECT_NE(std::find(cov.sticky_seen.begin(), cov.sticky_seen.end(), "RegClamp"), cov.sticky_seen.end());
