@@ -1,7 +1,7 @@
 # cli/: the `wcefuse` command. Every cli/cmd_*.cpp registers one subcommand (cli/command.hpp).
 # Libraries the tool needs announce themselves with wf_cli_uses(<target>) (cmake/WfSubdirs.cmake).
 file(GLOB WF_CLI_COMMAND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
-add_executable(wcefuse main.cpp command.cpp localizers.cpp ${WF_CLI_COMMAND_SOURCES})
+add_executable(wcefuse main.cpp command.cpp localizers.cpp run_input.cpp ${WF_CLI_COMMAND_SOURCES})
 wf_warnings(wcefuse)
 target_include_directories(wcefuse PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wcefuse PRIVATE WF_VERSION="${PROJECT_VERSION}" WF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -2,6 +2,7 @@
 // thesis's Method 2 experiments on the simulated testbed (simulate, localize with every method,
 // compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
 #include "cli/command.hpp"
+#include "cli/localizers.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
@@ -22,6 +23,7 @@ struct BenchOptions {
   std::string out = "out/bench";
   std::string results = "docs/results.md";
   std::string scenarios = "golden/scenarios";
+  std::string arith = "float";
   bool no_calibration = false;
   bool no_plots = false;
 };
@@ -64,6 +66,8 @@ void run_bench(const BenchOptions& o) {
   b.out_dir = o.out;
   b.scenarios_dir = o.scenarios;
   b.calibration.apply = !o.no_calibration;
+  b.arith = o.arith;
+  wf::cli::register_all_localizers();
   const bool tty = isatty(fileno(stderr)) != 0;
   b.progress = [tty](double f, const std::string& what) {
     const int filled = static_cast<int>(f * kBarWidth);
@@ -98,6 +102,9 @@ void setup_bench(CLI::App& app) {
   thesis->add_option("-o,--output", opts->out, "folder for the CSVs and plots")->capture_default_str();
   thesis->add_option("--results", opts->results, "Markdown results file ('' = none)")->capture_default_str();
   thesis->add_option("--scenarios", opts->scenarios, "scenario folder")->capture_default_str();
+  thesis->add_option("--arith", opts->arith, "arithmetic of the chip methods (magnetofuse, odometry-mag)")
+      ->check(CLI::IsMember({"float", "fixed", "rtl"}))
+      ->capture_default_str();
   thesis->add_flag("--no-calibration", opts->no_calibration, "use the scenario files' mismatch values");
   thesis->add_flag("--no-plots", opts->no_plots, "skip the PNG plots");
   thesis->callback([opts] { run_bench(*opts); });

@@ -1,6 +1,7 @@
 // `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and
 // the belt's offset equalizer from a calibration run (scenario calib_rotation).
 #include "cli/command.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -22,19 +23,8 @@ struct CalibrateArgs {
 };
 
 void run_calibrate(const CalibrateArgs& a) {
-  wf::golden::Config config;
-  try {
-    config = wf::golden::load_config(a.config, "");
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
-  }
-  wf::golden::io::ReadOptions read;
-  read.sample_period_s = config.belt.sample_period_s;
-  read.capsule_timer_hz = config.capsule.timer_hz;
-  read.verify_checksums = !a.no_verify;
-  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, read.verify_checksums); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
-  wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+  const wf::golden::Config config = wf::cli::load_cli_config(a.config, "");
+  wf::golden::RunData run = wf::cli::read_cli_run(a.run_dir, config, !a.no_verify);
   if (run.capsule.empty() && run.belt.empty())
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv to calibrate from");
   if (a.belt_samples == 0) run.belt.clear();

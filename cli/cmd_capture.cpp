@@ -2,7 +2,8 @@
 // directory, counting link errors and printing the position as samples arrive (host/link/capture.hpp).
 #include "cli/command.hpp"
 #include "host/link/capture.hpp"
-#include "host/link/live_localizer.hpp"
+#include "cli/localizers.hpp"
+#include "golden/algorithms/localize/registry.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -33,7 +34,8 @@ void setup_capture(CLI::App& app) {
       ->capture_default_str();
   sub->callback([opts, localize] {
     if (!localize->empty()) {
-      const auto names = wf::fw::live_localizer_names();
+      wf::cli::register_all_localizers();
+      const auto names = wf::golden::live_localizer_names();
       if (std::find(names.begin(), names.end(), *localize) == names.end()) {
         std::string known;
         for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;

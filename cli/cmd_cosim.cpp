@@ -5,6 +5,7 @@
 // given; otherwise the chip driver makes the run's trace for --method (default odometry-imu) first,
 // exactly as `wcefuse trace` would write it.
 #include "cli/command.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/format_error.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -53,16 +54,13 @@ wf::model::Trace load_trace(const CosimArgs& a) {
   }
   if (a.method.empty() && std::filesystem::exists(p / kRunTraceFile)) return read_trace_file(p / kRunTraceFile);
   const std::string method = a.method.empty() ? "odometry-imu" : a.method;
-  if (const auto note = wf::golden::io::run_integrity_note(a.input, !a.no_verify); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
+  wf::cli::print_integrity_note(a.input, !a.no_verify);
+  const wf::golden::Config config = wf::cli::load_cli_config(a.config, "");
   try {
-    const wf::golden::Config config = wf::golden::load_config(a.config, "");
     wf::model::Trace t = wf::host::make_run_trace(a.input, config, wf::host::parse_chip_method(method), !a.no_verify);
     if (t.records.empty()) throw wf::cli::UserError(a.input + ": no samples to co-simulate");
     fmt::print("trace              made by the chip model ({}), {} records\n", method, t.records.size());
     return t;
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
   } catch (const std::invalid_argument& e) {
     throw wf::cli::UserError(e.what());
   }

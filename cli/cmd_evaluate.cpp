@@ -1,6 +1,7 @@
 // `wcefuse evaluate RUN_DIR [TRACK.csv ...] [--frame auto|lumen|belt] [--report FILE]`: error statistics of
 // every track against the run's truth (docs/evaluation.md); a table on stdout and RUN_DIR/report.json.
 #include "cli/command.hpp"
+#include "cli/run_input.hpp"
 #include "golden/experiments/eval/evaluate.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/format_error.hpp"
@@ -29,14 +30,13 @@ void run_evaluate(const EvaluateArgs& a) {
   eval::EvalOptions options;
   options.time_tolerance_s = a.tolerance_s;
   options.verify = !a.no_verify;
-  if (a.frame == "lumen") options.frame = eval::TrackFrame::lumen;
-  if (a.frame == "belt") options.frame = eval::TrackFrame::belt;
+  if (a.frame == "lumen") options.frame = eval::TrackFrame::kLumen;
+  if (a.frame == "belt") options.frame = eval::TrackFrame::kBelt;
   std::vector<std::filesystem::path> tracks(a.tracks.begin(), a.tracks.end());
   if (tracks.empty() && eval::find_tracks(a.run_dir).empty()) {
     throw wf::cli::UserError(a.run_dir + ": no track_*.csv to evaluate (run `wcefuse localize` first)");
   }
-  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, options.verify); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
+  wf::cli::print_integrity_note(a.run_dir, options.verify);
   eval::RunReport report;
   try {
     report = eval::evaluate_run(a.run_dir, tracks, options);

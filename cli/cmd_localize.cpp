@@ -3,6 +3,7 @@
 #include "cli/command.hpp"
 #include "golden/common/records/units.hpp"
 #include "cli/localizers.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/common/io/track_csv.hpp"
@@ -31,6 +32,7 @@ struct LocalizeArgs {
 std::string available_methods() {
   std::string out;
   for (const auto& e : wf::golden::registered_localizers()) {
+    if (!e.fn) continue;  // live localizers run in `wcefuse capture`, not here
     if (!out.empty()) out += ", ";
     out += e.method + " (" + e.arith + ")";
   }
@@ -47,22 +49,11 @@ double track_length_m(const std::vector<wf::golden::TrackSample>& track) {
 void run_localize(const LocalizeArgs& a) {
   wf::cli::register_all_localizers();
   const auto* entry = wf::golden::find_localizer(a.method, a.arith);
-  if (!entry)
+  if (!entry || !entry->fn)
     throw wf::cli::UserError("no method '" + a.method + "' with --arith " + a.arith + "; available: " +
                              available_methods());
-  wf::golden::Config config;
-  try {
-    config = wf::golden::load_config(a.config, a.calibration);
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
-  }
-  wf::golden::io::ReadOptions read;
-  read.sample_period_s = config.belt.sample_period_s;
-  read.capsule_timer_hz = config.capsule.timer_hz;
-  read.verify_checksums = !a.no_verify;
-  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, read.verify_checksums); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
-  const wf::golden::RunData run = wf::golden::io::read_run_directory(a.run_dir, read);
+  const wf::golden::Config config = wf::cli::load_cli_config(a.config, a.calibration);
+  const wf::golden::RunData run = wf::cli::read_cli_run(a.run_dir, config, !a.no_verify);
   if (run.capsule.empty() && run.belt.empty())
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv with samples to localize from");
 

@@ -1,6 +1,7 @@
 // `wcefuse trace RUN_DIR -o FILE [--method M] [--hex]`: runs the fixed-point chip model over a run and
 // writes its chip I/O record trace (CSV, or hex for $readmemh benches), through host/chip_driver.
 #include "cli/command.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/chip_driver.hpp"
 #include "golden/common/io/atomic_file.hpp"
@@ -26,14 +27,8 @@ struct TraceArgs {
 };
 
 void run_trace(const TraceArgs& a) {
-  wf::golden::Config config;
-  try {
-    config = wf::golden::load_config(a.config, "");
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
-  }
-  if (const auto note = wf::golden::io::run_integrity_note(a.run_dir, !a.no_verify); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
+  const wf::golden::Config config = wf::cli::load_cli_config(a.config, "");
+  wf::cli::print_integrity_note(a.run_dir, !a.no_verify);
   wf::model::Trace trace;
   try {
     trace = wf::host::make_run_trace(a.run_dir, config, wf::host::parse_chip_method(a.method), !a.no_verify);

@@ -39,19 +39,6 @@ module wf_ahrs #(
   parameter int GScaleW     = 32,   // GyroScale
   parameter int GScaleF     = 40,
   parameter int PeriodW     = 16,   // Count16
-  // wf_normalize formats
-  parameter int MantW       = wf_formats_pkg::IsqrtMantW,
-  parameter int SeedBits    = wf_formats_pkg::IsqrtSeedBits,
-  parameter int SeedW       = wf_formats_pkg::IsqrtSeedW,
-  parameter int SeedF       = wf_formats_pkg::IsqrtSeedF,
-  parameter int SeedFirst   = wf_formats_pkg::IsqrtSeedFirst,
-  parameter int SeedCount   = wf_formats_pkg::IsqrtSeedCount,
-  parameter logic [SeedCount*SeedW-1:0] SeedTable = wf_formats_pkg::IsqrtSeedTable,
-  parameter int YW          = wf_formats_pkg::IsqrtYW,
-  parameter int YF          = wf_formats_pkg::IsqrtYF,
-  parameter int YQuant      = wf_formats_pkg::IsqrtYQuant,
-  parameter int YOvf        = wf_formats_pkg::IsqrtYOvf,
-  parameter int NewtonSteps = wf_formats_pkg::IsqrtNewtonSteps,
   parameter int MulW        = 34
 ) (
   input  logic                        clk_i,
@@ -322,10 +309,9 @@ module wf_ahrs #(
       default: for (int i = 0; i < 4; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
     endcase
   end
+  // The isqrt formats (mantissa, seed table, Newton steps) are wf_normalize's own package defaults.
   wf_normalize #(
-    .N(4), .VW(32), .MantW(MantW), .SeedBits(SeedBits), .SeedW(SeedW), .SeedF(SeedF),
-    .SeedFirst(SeedFirst), .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW), .YF(YF), .YQuant(YQuant), .YOvf(YOvf), .UnitW(UnitW), .UnitF(UnitF),
-    .UnitQuant(UnitQuant), .UnitOvf(UnitOvf), .NewtonSteps(NewtonSteps), .MulW(MulW)
+    .N(4), .VW(32), .UnitW(UnitW), .UnitF(UnitF), .UnitQuant(UnitQuant), .UnitOvf(UnitOvf), .MulW(MulW)
   ) u_norm (
     .clk_i, .rst_ni,
     .start_i (norm_start),

@@ -28,21 +28,8 @@ module wf_fusion #(
   parameter int InnovF     = 28,
   parameter int InnovQuant = wf_formats_pkg::InnovQuant,
   parameter int InnovOvf   = wf_formats_pkg::InnovOvf,
-  // wf_normalize formats
-  parameter int MantW      = wf_formats_pkg::IsqrtMantW,
-  parameter int SeedBits   = wf_formats_pkg::IsqrtSeedBits,
-  parameter int SeedW      = wf_formats_pkg::IsqrtSeedW,
-  parameter int SeedF      = wf_formats_pkg::IsqrtSeedF,
-  parameter int SeedFirst  = wf_formats_pkg::IsqrtSeedFirst,
-  parameter int SeedCount  = wf_formats_pkg::IsqrtSeedCount,
-  parameter logic [SeedCount*SeedW-1:0] SeedTable = wf_formats_pkg::IsqrtSeedTable,
-  parameter int YW         = wf_formats_pkg::IsqrtYW,
-  parameter int YF         = wf_formats_pkg::IsqrtYF,
-  parameter int YQuant     = wf_formats_pkg::IsqrtYQuant,
-  parameter int YOvf       = wf_formats_pkg::IsqrtYOvf,
   parameter int UnitQuant  = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf    = wf_formats_pkg::UnitOvf,
-  parameter int NewtonSteps = wf_formats_pkg::IsqrtNewtonSteps,
   parameter int MulW       = 34
 ) (
   input  logic                          clk_i,
@@ -85,11 +72,9 @@ module wf_fusion #(
   logic                          norm_start, norm_done, norm_zero;
   logic        [3*UnitW-1:0]     norm_u;
   logic signed [MulW-1:0]        norm_a, norm_b;
+  // The isqrt formats (mantissa, seed table, Newton steps) are wf_normalize's own package defaults.
   wf_normalize #(
-    .N(3), .VW(MomW), .MantW(MantW), .SeedBits(SeedBits), .SeedW(SeedW), .SeedF(SeedF), .SeedFirst(SeedFirst),
-    .SeedCount(SeedCount), .SeedTable(SeedTable), .YW(YW),
-    .YF(YF), .YQuant(YQuant), .YOvf(YOvf), .UnitW(UnitW), .UnitF(UnitF), .UnitQuant(UnitQuant), .UnitOvf(UnitOvf),
-    .NewtonSteps(NewtonSteps), .MulW(MulW)
+    .N(3), .VW(MomW), .UnitW(UnitW), .UnitF(UnitF), .UnitQuant(UnitQuant), .UnitOvf(UnitOvf), .MulW(MulW)
   ) u_norm (
     .clk_i, .rst_ni,
     .start_i (norm_start),

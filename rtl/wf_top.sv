@@ -555,13 +555,7 @@ module wf_top (
     .ThrW(wf_formats_pkg::ThresholdW), .ThrF(wf_formats_pkg::ThresholdF),
     .GScaleW(wf_formats_pkg::GyroScaleW), .GScaleF(wf_formats_pkg::GyroScaleF),
     .PeriodW(wf_formats_pkg::Count16W),
-    .MantW(wf_formats_pkg::IsqrtMantW), .SeedBits(wf_formats_pkg::IsqrtSeedBits),
-    .SeedW(wf_formats_pkg::IsqrtSeedW), .SeedF(wf_formats_pkg::IsqrtSeedF),
-    .SeedFirst(wf_formats_pkg::IsqrtSeedFirst), .SeedCount(wf_formats_pkg::IsqrtSeedCount),
-    .SeedTable(wf_formats_pkg::IsqrtSeedTable),
-    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF),
-      .YQuant(wf_formats_pkg::IsqrtYQuant), .YOvf(wf_formats_pkg::IsqrtYOvf),
-    .NewtonSteps(wf_formats_pkg::IsqrtNewtonSteps), .MulW(MulW)
+    .MulW(MulW)
   ) u_ahrs (
     .clk_i, .rst_ni,
     .init_i       (init),
@@ -656,14 +650,7 @@ module wf_top (
     .SlopeW(wf_formats_pkg::AlphaSlopeW), .SlopeF(wf_formats_pkg::AlphaSlopeF),
     .InnovW(wf_formats_pkg::InnovW), .InnovF(wf_formats_pkg::InnovF),
       .InnovQuant(wf_formats_pkg::InnovQuant), .InnovOvf(wf_formats_pkg::InnovOvf),
-    .MantW(wf_formats_pkg::IsqrtMantW), .SeedBits(wf_formats_pkg::IsqrtSeedBits),
-    .SeedW(wf_formats_pkg::IsqrtSeedW), .SeedF(wf_formats_pkg::IsqrtSeedF),
-    .SeedFirst(wf_formats_pkg::IsqrtSeedFirst), .SeedCount(wf_formats_pkg::IsqrtSeedCount),
-    .SeedTable(wf_formats_pkg::IsqrtSeedTable),
-    .YW(wf_formats_pkg::IsqrtYW), .YF(wf_formats_pkg::IsqrtYF),
-      .YQuant(wf_formats_pkg::IsqrtYQuant), .YOvf(wf_formats_pkg::IsqrtYOvf),
-    .UnitQuant(wf_formats_pkg::UnitQuant), .UnitOvf(wf_formats_pkg::UnitOvf),
-    .NewtonSteps(wf_formats_pkg::IsqrtNewtonSteps), .MulW(MulW)
+    .UnitQuant(wf_formats_pkg::UnitQuant), .UnitOvf(wf_formats_pkg::UnitOvf), .MulW(MulW)
   ) u_fusion (
     .clk_i, .rst_ni,
     .init_i        (init),

@@ -70,14 +70,14 @@ ArcMotion::ArcMotion(const std::vector<MotionSegment>& segments, double s_start,
   for (const auto& seg : segments) {
     const double t_begin = b.t;
     switch (seg.kind) {
-      case MotionKind::stationary:
+      case MotionKind::kStationary:
         b.rest(seg.duration_s);
         break;
-      case MotionKind::constant:
+      case MotionKind::kConstant:
         b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
         b.rest(seg.rest_s);
         break;
-      case MotionKind::peristalsis:
+      case MotionKind::kPeristalsis:
         for (int c = 0; c < seg.cycles; ++c) {
           b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
           b.rest(seg.rest_s);
@@ -85,13 +85,13 @@ ArcMotion::ArcMotion(const std::vector<MotionSegment>& segments, double s_start,
           b.rest(seg.rest_s);
         }
         break;
-      case MotionKind::surge:
+      case MotionKind::kSurge:
         for (int c = 0; c < seg.cycles; ++c) {
           b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
           b.rest(seg.rest_s);
         }
         break;
-      case MotionKind::scripted: {
+      case MotionKind::kScripted: {
         if (seg.times_s.size() != seg.arc_m.size() || seg.times_s.empty()) {
           throw std::invalid_argument("scripted motion needs times_s and arc_m of equal, non-zero length");
         }
@@ -107,7 +107,7 @@ ArcMotion::ArcMotion(const std::vector<MotionSegment>& segments, double s_start,
         }
         break;
       }
-      case MotionKind::bursts: {
+      case MotionKind::kBursts: {
         const double t_end = b.t + seg.duration_s;
         while (b.t < t_end) {
           b.rest(rng.exponential(seg.mean_rest_s));

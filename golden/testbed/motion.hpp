@@ -10,11 +10,11 @@
 namespace wf::golden {
 
 /// What one motion segment does.
-enum class MotionKind { stationary, constant, peristalsis, surge, scripted, bursts };
+enum class MotionKind { kStationary, kConstant, kPeristalsis, kSurge, kScripted, kBursts };
 
 /// One [[motion]] segment of a scenario. Lengths in m, times in s, speeds in m/s, angles in rad.
 struct MotionSegment {
-  MotionKind kind = MotionKind::stationary;
+  MotionKind kind = MotionKind::kStationary;
   double duration_s = 0.0;       ///< stationary: rest time; bursts: total time of the segment
   double distance_m = 0.0;       ///< constant: signed distance; peristalsis: forward per cycle; surge: per push
   double speed_mps = 0.01;       ///< cruise speed of each move

@@ -16,7 +16,7 @@ constexpr double kMinLength = 1e-9;      // m; shorter legs are degenerate
 
 /// One piece of a piecewise path, starting at arc length s0.
 struct Piece {
-  enum class Kind { line, arc, helix, spline } kind = Kind::line;
+  enum class Kind { kLine, kArc, kHelix, kSpline } kind = Kind::kLine;
   double s0 = 0.0;
   double len = 0.0;
   Vec3 a = Vec3::Zero();  // line: start; arc/helix: centre; spline: control point P0
@@ -58,12 +58,12 @@ double spline_arc(const Piece& c, double x0, double x1) {
 PathPoint eval_piece(const Piece& c, double ds) {
   PathPoint out;
   switch (c.kind) {
-    case Piece::Kind::line:
+    case Piece::Kind::kLine:
       out.p = c.a + ds * c.u;
       out.t = c.u;
       break;
-    case Piece::Kind::arc:
-    case Piece::Kind::helix: {
+    case Piece::Kind::kArc:
+    case Piece::Kind::kHelix: {
       const double th = ds * c.theta_per_m;
       const double ct = std::cos(th);
       const double st = std::sin(th);
@@ -71,7 +71,7 @@ PathPoint eval_piece(const Piece& c, double ds) {
       out.t = (c.radius * (-st * c.u + ct * c.v) + c.rise_per_rad * c.w).normalized();
       break;
     }
-    case Piece::Kind::spline: {
+    case Piece::Kind::kSpline: {
       const auto it = std::upper_bound(c.table.begin(), c.table.end(), ds);
       const std::size_t j = std::clamp<std::size_t>(static_cast<std::size_t>(it - c.table.begin()), 1,
                                                    c.table.size() - 1);
@@ -119,7 +119,7 @@ class PiecewisePath final : public Path {
 
 Piece line_piece(const Vec3& a, const Vec3& b) {
   Piece p;
-  p.kind = Piece::Kind::line;
+  p.kind = Piece::Kind::kLine;
   p.a = a;
   p.len = (b - a).norm();
   p.u = p.len > 0.0 ? Vec3((b - a) / p.len) : Vec3::UnitX();
@@ -151,7 +151,7 @@ std::vector<Piece> polyline_pieces(const std::vector<Vec3>& pts, double radius) 
     if (r > kMinLength) {
       const Vec3 n = perp.normalized();
       Piece a;
-      a.kind = Piece::Kind::arc;
+      a.kind = Piece::Kind::kArc;
       a.radius = r;
       a.a = arc_start + r * n;
       a.u = -n;
@@ -178,7 +178,7 @@ std::vector<Piece> spline_pieces(const std::vector<Vec3>& pts) {
   std::vector<Piece> out;
   for (std::size_t i = 1; i + 2 < q.size(); ++i) {
     Piece c;
-    c.kind = Piece::Kind::spline;
+    c.kind = Piece::Kind::kSpline;
     c.a = q[i - 1];
     c.u = q[i];
     c.v = q[i + 1];
@@ -204,7 +204,7 @@ Piece helix_piece(const PathSettings& s) {
   const Vec3 e1 = (ref - ref.dot(w) * w).normalized();
   const Vec3 e2 = w.cross(e1);
   Piece h;
-  h.kind = Piece::Kind::helix;
+  h.kind = Piece::Kind::kHelix;
   h.radius = s.radius_m;
   h.a = s.center_m;
   h.u = std::cos(s.start_angle_rad) * e1 + std::sin(s.start_angle_rad) * e2;
@@ -221,17 +221,17 @@ Piece helix_piece(const PathSettings& s) {
 
 std::unique_ptr<Path> make_path(const PathSettings& s) {
   switch (s.kind) {
-    case PathKind::line: {
+    case PathKind::kLine: {
       if (s.direction.norm() < 1e-12) throw std::invalid_argument("line direction is zero");
       return std::make_unique<PiecewisePath>(
           std::vector<Piece>{line_piece(s.start_m, s.start_m + s.length_m * s.direction.normalized())});
     }
-    case PathKind::polyline:
+    case PathKind::kPolyline:
       return std::make_unique<PiecewisePath>(polyline_pieces(s.points_m, s.corner_radius_m));
-    case PathKind::helix:
+    case PathKind::kHelix:
       if (s.axis.norm() < 1e-12) throw std::invalid_argument("helix axis is zero");
       return std::make_unique<PiecewisePath>(std::vector<Piece>{helix_piece(s)});
-    case PathKind::spline:
+    case PathKind::kSpline:
       return std::make_unique<PiecewisePath>(spline_pieces(s.points_m));
   }
   throw std::invalid_argument("unknown path kind");

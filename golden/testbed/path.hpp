@@ -10,11 +10,11 @@
 namespace wf::golden {
 
 /// Which centre-line shape a path has.
-enum class PathKind { line, polyline, helix, spline };
+enum class PathKind { kLine, kPolyline, kHelix, kSpline };
 
 /// Settings of the lumen centre line ([path] in a scenario). Lengths in m.
 struct PathSettings {
-  PathKind kind = PathKind::line;
+  PathKind kind = PathKind::kLine;
   Vec3 start_m{0.0, 0.05, 0.08};   ///< line: first point
   Vec3 direction{1.0, 0.0, 0.0};   ///< line: direction (normalized on use)
   double length_m = 0.15;          ///< line: length

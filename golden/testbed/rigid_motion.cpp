@@ -15,7 +15,7 @@ double smooth_step(double x) {
 }
 
 double event_end(const RigidEvent& e, double run_end) {
-  if (e.kind == RigidKind::shift) return e.start_s + e.rise_s + e.hold_s + e.return_s;
+  if (e.kind == RigidKind::kShift) return e.start_s + e.rise_s + e.hold_s + e.return_s;
   return e.duration_s < 0.0 ? run_end : e.start_s + e.duration_s;
 }
 
@@ -23,7 +23,7 @@ double event_end(const RigidEvent& e, double run_end) {
 double profile(const RigidEvent& e, double t, double run_end) {
   const double tau = t - e.start_s;
   if (tau <= 0.0) return 0.0;
-  if (e.kind == RigidKind::breathing) {
+  if (e.kind == RigidKind::kBreathing) {
     const double end = event_end(e, run_end) - e.start_s;
     // Stop at the end of the last whole breath, so the gut comes back to rest.
     const double whole = std::floor(end / e.period_s) * e.period_s;
@@ -52,7 +52,7 @@ Rigid RigidMotion::pose(double t) const {
   for (const auto& e : events_) {
     Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
     Vec3 d = Vec3::Zero();
-    if (e.kind == RigidKind::tumble) {
+    if (e.kind == RigidKind::kTumble) {
       const double tau = std::clamp(t - e.start_s, 0.0, event_end(e, run_end_s_) - e.start_s);
       R = rotation(Vec3::UnitZ() * (e.rates_rad_s.z() * tau)) * rotation(Vec3::UnitY() * (e.rates_rad_s.y() * tau)) *
           rotation(Vec3::UnitX() * (e.rates_rad_s.x() * tau));

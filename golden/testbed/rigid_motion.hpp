@@ -10,14 +10,14 @@ namespace wf::golden {
 
 /// Time profile of one disturbance event.
 enum class RigidKind {
-  shift,      ///< rise to the full offset, hold, then optionally return (fully or partly)
-  breathing,  ///< periodic 0 -> 1 -> 0 (raised cosine) with a period, like breathing
-  tumble,     ///< rotation at constant rates about x, then y, then z (orientation sweeps)
+  kShift,      ///< rise to the full offset, hold, then optionally return (fully or partly)
+  kBreathing,  ///< periodic 0 -> 1 -> 0 (raised cosine) with a period, like breathing
+  kTumble,     ///< rotation at constant rates about x, then y, then z (orientation sweeps)
 };
 
 /// One [[gut_motion]] or [[belt_motion]] event. Times in s, lengths in m, angles in rad.
 struct RigidEvent {
-  RigidKind kind = RigidKind::shift;
+  RigidKind kind = RigidKind::kShift;
   double start_s = 0.0;            ///< when it begins
   double rise_s = 2.0;             ///< shift: time to reach the full offset
   double hold_s = 0.0;             ///< shift: time at the full offset before returning

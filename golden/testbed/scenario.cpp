@@ -36,19 +36,19 @@ void read_path(TomlReader r, PathSettings& p) {
   const std::string type = r.choice("type", "line", {"line", "polyline", "helix", "spline"});
   p.lumen_diameter_m = r.number("lumen_diameter_m", p.lumen_diameter_m, 0.005, 0.1);
   if (type == "line") {
-    p.kind = PathKind::line;
+    p.kind = PathKind::kLine;
     p.start_m = r.vec3("start_m", p.start_m, -kMaxCoord, kMaxCoord);
     p.direction = r.vec3("direction", p.direction, -kBig, kBig);
     if (p.direction.norm() < 1e-12) r.fail("direction", "must not be zero");
     p.length_m = r.required_number("length_m", 1e-6, kMaxCoord);
   } else if (type == "polyline" || type == "spline") {
-    p.kind = type == "polyline" ? PathKind::polyline : PathKind::spline;
+    p.kind = type == "polyline" ? PathKind::kPolyline : PathKind::kSpline;
     if (!r.has("points_m")) r.fail("points_m", "required key is missing");
     p.points_m = r.vec3_list("points_m", {}, -kMaxCoord, kMaxCoord);
     if (p.points_m.size() < 2) r.fail("points_m", "needs at least 2 points");
-    if (p.kind == PathKind::polyline) p.corner_radius_m = r.number("corner_radius_m", p.corner_radius_m, 0.0, kMaxCoord);
+    if (p.kind == PathKind::kPolyline) p.corner_radius_m = r.number("corner_radius_m", p.corner_radius_m, 0.0, kMaxCoord);
   } else {
-    p.kind = PathKind::helix;
+    p.kind = PathKind::kHelix;
     p.center_m = r.vec3("center_m", p.center_m, -kMaxCoord, kMaxCoord);
     p.axis = r.vec3("axis", p.axis, -kBig, kBig);
     if (p.axis.norm() < 1e-12) r.fail("axis", "must not be zero");
@@ -88,16 +88,16 @@ MotionSegment read_segment(TomlReader r) {
   const auto ramp = [&] { m.ramp_s = r.number("ramp_s", m.ramp_s, 0.0, 1e3); };
   const auto rest = [&] { m.rest_s = r.number("rest_s", 0.0, 0.0, kMaxDuration); };
   if (type == "stationary") {
-    m.kind = MotionKind::stationary;
+    m.kind = MotionKind::kStationary;
     m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
   } else if (type == "constant") {
-    m.kind = MotionKind::constant;
+    m.kind = MotionKind::kConstant;
     m.distance_m = r.required_number("distance_m", -kMaxCoord, kMaxCoord);
     speed();
     ramp();
     rest();
   } else if (type == "peristalsis") {
-    m.kind = MotionKind::peristalsis;
+    m.kind = MotionKind::kPeristalsis;
     m.distance_m = r.required_number("forward_m", 0.0, kMaxCoord);
     m.back_m = r.required_number("back_m", 0.0, kMaxCoord);
     m.cycles = static_cast<int>(r.integer("cycles", 1, 1, 100000));
@@ -105,7 +105,7 @@ MotionSegment read_segment(TomlReader r) {
     ramp();
     rest();
   } else if (type == "surge") {
-    m.kind = MotionKind::surge;
+    m.kind = MotionKind::kSurge;
     m.distance_m = r.required_number("distance_m", -kMaxCoord, kMaxCoord);
     m.cycles = static_cast<int>(r.integer("count", 1, 1, 100000));
     m.speed_mps = 0.05;
@@ -114,7 +114,7 @@ MotionSegment read_segment(TomlReader r) {
     ramp();
     rest();
   } else if (type == "scripted") {
-    m.kind = MotionKind::scripted;
+    m.kind = MotionKind::kScripted;
     if (!r.has("times_s")) r.fail("times_s", "required key is missing");
     m.times_s = r.numbers("times_s", {}, 0.0, kMaxDuration);
     m.arc_m = r.numbers("arc_m", {}, -kMaxCoord, kMaxCoord);
@@ -124,7 +124,7 @@ MotionSegment read_segment(TomlReader r) {
       if (m.times_s[i] <= m.times_s[i - 1]) r.fail("times_s", "must increase strictly");
     }
   } else {
-    m.kind = MotionKind::bursts;
+    m.kind = MotionKind::kBursts;
     m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
     m.mean_rest_s = r.number("mean_rest_s", m.mean_rest_s, 1e-3, kMaxDuration);
     m.push_min_m = r.number("push_min_m", m.push_min_m, 0.0, kMaxCoord);
@@ -145,20 +145,20 @@ RigidEvent read_event(TomlReader r) {
   e.start_s = r.number("start_s", 0.0, 0.0, kMaxDuration);
   e.pivot_m = r.vec3("pivot_m", e.pivot_m, -kMaxCoord, kMaxCoord);
   if (type == "tumble") {
-    e.kind = RigidKind::tumble;
+    e.kind = RigidKind::kTumble;
     e.rates_rad_s = r.vec3("rates_dps", Vec3::Zero(), -3600.0, 3600.0) * units::kDegToRad;
     e.duration_s = r.number("duration_s", -1.0, -1.0, kMaxDuration);
   } else {
     e.translation_m = r.vec3("translation_m", Vec3::Zero(), -kMaxCoord, kMaxCoord);
     e.rotation_rad = r.vec3("rotation_deg", Vec3::Zero(), -360.0, 360.0) * units::kDegToRad;
     if (type == "shift") {
-      e.kind = RigidKind::shift;
+      e.kind = RigidKind::kShift;
       e.rise_s = r.number("rise_s", e.rise_s, 0.0, kMaxDuration);
       e.hold_s = r.number("hold_s", e.hold_s, 0.0, kMaxDuration);
       e.return_s = r.number("return_s", e.return_s, 0.0, kMaxDuration);
       e.return_fraction = r.number("return_fraction", e.return_fraction, 0.0, 1.0);
     } else {
-      e.kind = RigidKind::breathing;
+      e.kind = RigidKind::kBreathing;
       e.period_s = r.number("period_s", e.period_s, 0.1, 1e4);
       e.duration_s = r.number("duration_s", -1.0, -1.0, kMaxDuration);
     }

@@ -148,7 +148,7 @@ ScenarioPrecision measure_precision(const RunData& run_in, const Config& config,
     model::Datapath chip;
     configure_chip(chip, config, run.imu_scale, host, ChipMethod::kOdometryImu);
     const method1::ImuCalibration cal = programmed_calibration(chip, run.imu_scale, host);
-    const auto flt = method1::to_track(method1::run_method1(run, config, method1::AhrsKind::hardware, cal));
+    const auto flt = method1::to_track(method1::run_method1(run, config, method1::AhrsKind::kHardware, cal));
     const FixedRun fx = run_fixed_method1(run, config, cal);
     out.methods.push_back(compare("odometry-imu", flt, fx));
     track_ranges(fx, out.ranges);

@@ -1,7 +1,7 @@
 // Capture and replay sessions over a SerialPort.
 #include "host/link/capture.hpp"
 
-#include "host/link/live_localizer.hpp"
+#include "golden/algorithms/localize/registry.hpp"
 #include "host/link/serial_port.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/belt_csv.hpp"
@@ -49,7 +49,7 @@ nlohmann::json stats_json(const CaptureResult& r) {
 }
 
 /// One status line; `rows` counts rows so far, the error counters are as of the last read.
-std::string status_line(const CaptureResult& r, std::size_t rows, const LiveLocalizer* loc, double t_s) {
+std::string status_line(const CaptureResult& r, std::size_t rows, const golden::LiveLocalizer* loc, double t_s) {
   std::string line = fmt::format("t={:.2f} s rows={} crc={} cobs={} dropped={} radio_lost={}", t_s, rows,
                                  r.stats.link.crc_errors, r.stats.link.cobs_errors, r.stats.dropped,
                                  r.stats.radio.lost);
@@ -60,8 +60,8 @@ std::string status_line(const CaptureResult& r, std::size_t rows, const LiveLoca
 }  // namespace
 
 CaptureResult run_capture(const CaptureOptions& options, std::ostream& log, const std::atomic<bool>* stop) {
-  std::unique_ptr<LiveLocalizer> loc;
-  if (options.localize) loc = make_live_localizer(*options.localize);
+  std::unique_ptr<golden::LiveLocalizer> loc;
+  if (options.localize) loc = golden::make_live_localizer(*options.localize);
   SerialPort port(options.port, options.baud);
   BeltStreamDecoder dec(options.codec);
   std::vector<golden::BeltSample> rows;
@@ -95,7 +95,7 @@ CaptureResult run_capture(const CaptureOptions& options, std::ostream& log, cons
       rows.push_back(d.sample);
       r.filled += d.filled ? 1 : 0;
       r.stats = dec.stats();
-      if (loc) loc->update(d);
+      if (loc) loc->update(d.sample);
       if (options.print_every > 0 && rows.size() % options.print_every == 0) {
         fmt::print(log, "{}\n", status_line(r, rows.size(), loc.get(), d.sample.t_s));
       }

@@ -17,7 +17,7 @@ struct CaptureOptions {
   std::string port;                      ///< serial device or pseudo-terminal path
   std::filesystem::path out_dir;         ///< run directory to write (belt.csv, belt_ext.csv, capture.json)
   std::uint32_t baud = 115200;           ///< line rate, baud (thesis serial_baudrate)
-  std::optional<std::string> localize;   ///< live estimator name (live_localizer.hpp), if any
+  std::optional<std::string> localize;   ///< live localizer name (golden/algorithms/localize/registry.hpp), if any
   CodecSettings codec{};                 ///< scales, camera count, gap filling
   double idle_timeout_s = 0.0;           ///< stop after this long without a byte, s; 0 = never
   std::uint64_t max_samples = 0;         ///< stop after this many samples; 0 = no limit

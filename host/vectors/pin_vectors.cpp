@@ -46,28 +46,28 @@ class Master {
     for (int k = 0; k < n; ++k) tick(std::nullopt, std::nullopt);
   }
   /// Sets the reset pin (active low).
-  void reset(bool asserted) { set(InPin::RstN, !asserted); }
+  void reset(bool asserted) { set(InPin::kRstN, !asserted); }
 
   /// One transaction: CS low, mosi bytes MSB first, expecting miso bytes and (if set) the irq level at
   /// every strobe, CS high, gap.
   void transaction(const std::vector<std::uint8_t>& mosi, const std::vector<ExpectByte>& miso,
                    std::optional<bool> irq) {
     const int h = s_.clk_per_sck_half;
-    set(InPin::CsN, false);
+    set(InPin::kCsN, false);
     for (std::size_t b = 0; b < mosi.size(); ++b) {
       for (int i = model::kByteBits - 1; i >= 0; --i) {
-        set(InPin::Mosi, ((mosi[b] >> i) & 1u) != 0);
+        set(InPin::kMosi, ((mosi[b] >> i) & 1u) != 0);
         idle(h - 1);
         const ExpectByte e = b < miso.size() ? miso[b] : std::nullopt;
         tick(e ? std::optional<bool>(((*e >> i) & 1u) != 0) : std::nullopt, irq);  // strobe before the rise
-        set(InPin::Sck, true);
+        set(InPin::kSck, true);
         idle(h);
-        set(InPin::Sck, false);
+        set(InPin::kSck, false);
       }
     }
     idle(h);
-    set(InPin::CsN, true);
-    set(InPin::Mosi, false);
+    set(InPin::kCsN, true);
+    set(InPin::kMosi, false);
     idle(s_.cs_gap_cycles);
     ++transactions_;
   }
@@ -85,18 +85,18 @@ class Master {
     PinCycle c;
     c.in = in_;
     if (miso) {
-      c.mask |= 1u << static_cast<int>(OutPin::Miso);
-      if (*miso) c.expect |= 1u << static_cast<int>(OutPin::Miso);
+      c.mask |= 1u << static_cast<int>(OutPin::kMiso);
+      if (*miso) c.expect |= 1u << static_cast<int>(OutPin::kMiso);
     }
     if (irq) {
-      c.mask |= 1u << static_cast<int>(OutPin::Irq);
-      if (*irq) c.expect |= 1u << static_cast<int>(OutPin::Irq);
+      c.mask |= 1u << static_cast<int>(OutPin::kIrq);
+      if (*irq) c.expect |= 1u << static_cast<int>(OutPin::kIrq);
     }
     cycles.push_back(c);
   }
 
   const VectorSettings& s_;
-  std::uint8_t in_ = static_cast<std::uint8_t>(1u << static_cast<int>(InPin::CsN));  // CS high, reset low
+  std::uint8_t in_ = static_cast<std::uint8_t>(1u << static_cast<int>(InPin::kCsN));  // CS high, reset low
   std::size_t transactions_ = 0;
 };
 

@@ -24,9 +24,9 @@ struct VectorSettings {
 };
 
 /// One driven pin of wf_chip, in the bit order of a vector's input word.
-enum class InPin : int { RstN = 0, Sck = 1, CsN = 2, Mosi = 3 };
+enum class InPin : int { kRstN = 0, kSck = 1, kCsN = 2, kMosi = 3 };
 /// One compared pin of wf_chip, in the bit order of a vector's expect/mask words.
-enum class OutPin : int { Miso = 0, Irq = 1 };
+enum class OutPin : int { kMiso = 0, kIrq = 1 };
 
 /// Pin names of the input word (bit k = kInPinNames[k]) and of the output word, as in rtl/wf_chip.sv.
 inline constexpr const char* kInPinNames[] = {"rst_ni", "spi_sck_i", "spi_csn_i", "spi_mosi_i"};

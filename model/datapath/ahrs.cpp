@@ -125,19 +125,23 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   }
   // normalize(acc) of step 4 and west = normalize(gm) of step 5 are independent: one call runs both.
   const auto [acc_n, west] = normalize_pair<3>(have_acc ? acc : V3{}, gm);
+  // One rejection gate per sensor (x-io's acceleration and magnetic rejection): the feedback counts when
+  // the sensor is accepted; its ignored and recovery flags say what happened.
+  const auto gated = [&](const V3& fb, std::int64_t threshold, std::int64_t& trigger, std::int64_t& timeout,
+                         std::uint32_t ignored_flag, std::uint32_t recovery_flag) {
+    bool recovered = false;
+    const bool used = accept(fb, threshold, reject_off, initialising_, s.recovery_period, trigger, timeout, recovered);
+    if (recovered) fl |= recovery_flag;
+    if (!used) return V3{};
+    fl &= ~ignored_flag;
+    return fb;
+  };
   // 4. Accelerometer feedback.
   V3 fb_acc{};
   fl |= live::AccIgnored;
-  if (have_acc) {
-    const V3 fb = feedback(acc_n.v, hg, st);
-    bool recovered = false;
-    if (accept(fb, s.acc_reject, reject_off, initialising_, s.recovery_period, acc_trigger_, acc_timeout_,
-               recovered)) {
-      fb_acc = fb;
-      fl &= ~live::AccIgnored;
-    }
-    if (recovered) fl |= live::AccRecovery;
-  }
+  if (have_acc)
+    fb_acc = gated(feedback(acc_n.v, hg, st), s.acc_reject, acc_trigger_, acc_timeout_, live::AccIgnored,
+                   live::AccRecovery);
   // 5. Magnetometer feedback: west = normalize(half gravity x mag) against the half west of R(q).
   V3 fb_mag{};
   fl |= live::MagIgnored;
@@ -145,14 +149,8 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
     if (west.zero) {
       st |= sticky::ZeroNorm;  // magnetometer parallel to gravity: no west, magnetometer ignored
     } else {
-      const V3 fb = feedback(west.v, hm, st);
-      bool recovered = false;
-      if (accept(fb, s.mag_reject, reject_off, initialising_, s.recovery_period, mag_trigger_, mag_timeout_,
-                 recovered)) {
-        fb_mag = fb;
-        fl &= ~live::MagIgnored;
-      }
-      if (recovered) fl |= live::MagRecovery;
+      fb_mag = gated(feedback(west.v, hm, st), s.mag_reject, mag_trigger_, mag_timeout_, live::MagIgnored,
+                     live::MagRecovery);
     }
   }
   // 6. Half rotation this sample: gyro * (0.5 * scale * dt) + (fb_acc + fb_mag) * (gain * dt), in F60.

@@ -77,12 +77,12 @@ def summarize(demo_dir, run):
         frame = t['frame']
         err = t['error_' + frame]
         added = ''
-        if arith == 'fixed' and (method, 'float') in tracks:
+        if arith in ('fixed', 'rtl') and (method, 'float') in tracks:
             mean, mx = added_error(rows_t, read_csv(tracks[(method, 'float')]['file']))
             added = f'{mean:.2e} / {mx:.2e}'
         rows.append((run, f'{method}/{arith}', frame, err['mean_mm'], err['max_mm'], t['drift_percent'],
                      t['heading_error']['mean_deg'], added))
-        style = dict(lw=1.0, ls='--' if arith == 'fixed' else '-')
+        style = dict(lw=1.0, ls={'fixed': '--', 'rtl': ':'}.get(arith, '-'))
         ax_t.plot([xyz(r)[0] for r in rows_t], [xyz(r)[1] for r in rows_t], label=f'{method}/{arith}', **style)
         e = error_over_time(rows_t, truth, frame)
         ax_e.plot([p[0] for p in e], [p[1] for p in e], label=f'{method}/{arith}', **style)
@@ -104,7 +104,7 @@ def main():
         sys.exit(__doc__)
     demo_dir, runs = sys.argv[1], sys.argv[2:]
     print(f"{'run':11} {'method/arith':20} {'frame':6} {'mean mm':>8} {'max mm':>8} {'drift %':>8} {'hdg deg':>8}  "
-          f"{'fixed - float mean / max mm':>28}")
+          f"{'chip - float mean / max mm':>28}")
     cosims = []
     for run in runs:
         rows, cosim = summarize(demo_dir, run)

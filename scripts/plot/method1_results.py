@@ -192,6 +192,13 @@ def main():
     write_md(results, cal_text)
 
 
+def runs_of(results, kinds):
+    """(name, kind, thesis text, hardware-AHRS figures, Madgwick figures) of the results of these kinds."""
+    for name, kind, thesis_text, _, tr in results:
+        if kind in kinds:
+            yield name, kind, thesis_text, tr["hardware"], tr["madgwick"]
+
+
 def write_md(results, cal_text):
     lines = []
     w = lines.append
@@ -218,10 +225,7 @@ def write_md(results, cal_text):
     w("")
     w("| scenario | thesis | distance error (ours) | true / estimated net distance mm | path scale | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|---|---|")
-    for name, kind, thesis_text, _, tr in results:
-        if kind not in ("line", "speed"):
-            continue
-        h, m = tr["hardware"], tr["madgwick"]
+    for name, kind, thesis_text, h, m in runs_of(results, ("line", "speed")):
         if kind == "speed":  # forth and back: compare travelled path lengths
             derr = 100 * abs(h["est_path_mm"] - h["true_path_mm"]) / max(h["true_path_mm"], 1e-9)
         else:
@@ -234,10 +238,7 @@ def write_md(results, cal_text):
     w("")
     w("| scenario | thesis | largest excursion of the estimate (ours) | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|")
-    for name, kind, thesis_text, _, tr in results:
-        if kind != "still":
-            continue
-        h, m = tr["hardware"], tr["madgwick"]
+    for name, _, thesis_text, h, m in runs_of(results, ("still",)):
         w(f"| {name} | {thesis_text} | {h['max_excursion_mm']:.3f} mm (Madgwick {m['max_excursion_mm']:.3f} mm) | "
           f"{h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
     w("")
@@ -245,10 +246,7 @@ def write_md(results, cal_text):
     w("")
     w("| scenario | thesis | mean / max / final error mm (hw) | mean error mm (Madgwick) | final error % of path | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|---|---|")
-    for name, kind, thesis_text, _, tr in results:
-        if kind != "track":
-            continue
-        h, m = tr["hardware"], tr["madgwick"]
+    for name, _, thesis_text, h, m in runs_of(results, ("track",)):
         fpct = 100 * h["final_mm"] / max(h["true_path_mm"], 1e-9)
         w(f"| {name} | {thesis_text} | {h['mean_mm']:.2f} / {h['max_mm']:.2f} / {h['final_mm']:.2f} | "
           f"{m['mean_mm']:.2f} | {fpct:.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")

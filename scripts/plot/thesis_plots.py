@@ -39,6 +39,21 @@ def methods_in(rows):
     return [k[:-5] for k in rows[0] if k.endswith('_x_mm') and not k.startswith('truth')]
 
 
+def label_axes(ax, xlabel, ylabel, title):
+    """Axis labels, title and the light grid every plot here has."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+
+
+def save(fig, out, name):
+    """Writes the figure as out/name at the resolution of every plot here and frees it."""
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, name), dpi=120)
+    plt.close(fig)
+
+
 def plot_tracks(bench, out):
     files = sorted(f for f in os.listdir(bench) if f.startswith('track_tracks_3d') and f.endswith('.csv'))
     if not files:
@@ -49,16 +64,11 @@ def plot_tracks(bench, out):
         ax.plot(column(rows, 'truth_x_mm'), column(rows, 'truth_y_mm'), 'k--', lw=1.5, label='truth')
         for m in methods_in(rows):
             ax.plot(column(rows, m + '_x_mm'), column(rows, m + '_y_mm'), label=m, **METHOD_STYLE.get(m, {}))
-        ax.set_title(name[6:-4])
-        ax.set_xlabel('x (mm)')
-        ax.set_ylabel('y (mm)')
+        label_axes(ax, 'x (mm)', 'y (mm)', name[6:-4])
         ax.set_aspect('equal', adjustable='datalim')
-        ax.grid(alpha=0.3)
     axes[0][0].legend(fontsize=8)
     fig.suptitle('Estimated tracks against truth (cf. thesis Fig 6.5)')
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'thesis_fig6_5_tracks.png'), dpi=120)
-    plt.close(fig)
+    save(fig, out, 'thesis_fig6_5_tracks.png')
 
 
 def plot_stationary(bench, out):
@@ -73,14 +83,9 @@ def plot_stationary(bench, out):
         x, y, z = column(rows, m + '_x_mm'), column(rows, m + '_y_mm'), column(rows, m + '_z_mm')
         err = [((a - d) ** 2 + (b - e) ** 2 + (c - f) ** 2) ** 0.5 for a, b, c, d, e, f in zip(x, y, z, tx, ty, tz)]
         ax.plot(t, err, label=m, **METHOD_STYLE.get(m, {}))
-    ax.set_xlabel('t (s)')
-    ax.set_ylabel('position error (mm)')
-    ax.set_title('Capsule at rest for 60 s (cf. thesis Fig 6.4)')
-    ax.grid(alpha=0.3)
+    label_axes(ax, 't (s)', 'position error (mm)', 'Capsule at rest for 60 s (cf. thesis Fig 6.4)')
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'thesis_fig6_4_stationary.png'), dpi=120)
-    plt.close(fig)
+    save(fig, out, 'thesis_fig6_4_stationary.png')
 
 
 def plot_speed(bench, out):
@@ -94,14 +99,9 @@ def plot_speed(bench, out):
         ax.plot([p[0] / 10 for p in pts], [p[1] for p in pts], 'o-', label=m, **METHOD_STYLE.get(m, {}))
     ax.plot([0.5, 7], [3.8, 5.5], 'x:', color='tab:orange', alpha=0.6, label='thesis magnetic (ends)')
     ax.plot([0.5, 7], [1.2, 3.5], 'x:', color='tab:green', alpha=0.6, label='thesis MagnetOFuse (ends)')
-    ax.set_xlabel('speed (cm/s)')
-    ax.set_ylabel('mean error (mm)')
-    ax.set_title('Error against speed (cf. thesis Table 6.1)')
-    ax.grid(alpha=0.3)
+    label_axes(ax, 'speed (cm/s)', 'mean error (mm)', 'Error against speed (cf. thesis Table 6.1)')
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'thesis_table6_1_speed.png'), dpi=120)
-    plt.close(fig)
+    save(fig, out, 'thesis_table6_1_speed.png')
 
 
 def plot_alpha(bench, out):
@@ -113,17 +113,12 @@ def plot_alpha(bench, out):
     dyn = [r for r in rows if r['alpha_min'] != r['alpha_max']]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
     axes[0].semilogx([float(r['alpha_min']) for r in fixed], [float(r['mean_mm']) for r in fixed], 'o-')
-    axes[0].set_xlabel('fixed alpha')
-    axes[0].set_ylabel('mean error (mm)')
-    axes[0].set_title('Fixed alpha (cf. Fig 6.1)')
-    axes[0].grid(alpha=0.3)
+    label_axes(axes[0], 'fixed alpha', 'mean error (mm)', 'Fixed alpha (cf. Fig 6.1)')
     axes[1].bar([r['label'] for r in dyn], [float(r['mean_mm']) for r in dyn])
     axes[1].set_ylabel('mean error (mm)')
     axes[1].set_title('Dynamic alpha ranges (cf. Fig 6.2-6.3)')
     axes[1].tick_params(axis='x', labelrotation=30, labelsize=8)
-    fig.tight_layout()
-    fig.savefig(os.path.join(out, 'thesis_fig6_1_alpha.png'), dpi=120)
-    plt.close(fig)
+    save(fig, out, 'thesis_fig6_1_alpha.png')
 
 
 def main():

@@ -78,18 +78,10 @@ BENCHMARK(BM_ModelAlone)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  wf::bench::RateReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto l = reporter.rate.find("BM_CosimLockstep");
-  const auto c = reporter.rate.find("BM_RtlChipAlone");
-  const auto m = reporter.rate.find("BM_ModelAlone");
-  if (l != reporter.rate.end() && c != reporter.rate.end() && m != reporter.rate.end()) {
+  const std::array<const char*, 3> names{"BM_CosimLockstep", "BM_RtlChipAlone", "BM_ModelAlone"};
+  return wf::bench::run_and_report_rates(argc, argv, names, [](const std::array<double, 3>& r) {
     std::printf("%s (%zu samples): lock-step %.0f samples/s, RTL chip alone %.0f samples/s, model alone %.0f "
                 "samples/s; lock-step/chip = %.2f, chip/model = %.4f\n",
-                kTracePath, bench_trace().records.size(), l->second, c->second, m->second, l->second / c->second,
-                c->second / m->second);
-  }
-  benchmark::Shutdown();
-  return 0;
+                kTracePath, bench_trace().records.size(), r[0], r[1], r[2], r[0] / r[1], r[1] / r[2]);
+  });
 }

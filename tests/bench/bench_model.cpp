@@ -70,15 +70,9 @@ BENCHMARK(BM_FloatDatapath);
 }  // namespace
 
 int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  wf::bench::RateReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
-  const auto f = reporter.rate.find("BM_FixedDatapath");
-  const auto g = reporter.rate.find("BM_FloatDatapath");
-  if (f != reporter.rate.end() && g != reporter.rate.end()) {
-    std::printf("fixed datapath %.2f M samples/s, float %.2f M samples/s, fixed/float = %.2f\n", f->second / 1e6,
-                g->second / 1e6, f->second / g->second);
-  }
-  benchmark::Shutdown();
-  return 0;
+  const std::array<const char*, 2> names{"BM_FixedDatapath", "BM_FloatDatapath"};
+  return wf::bench::run_and_report_rates(argc, argv, names, [](const std::array<double, 2>& r) {
+    std::printf("fixed datapath %.2f M samples/s, float %.2f M samples/s, fixed/float = %.2f\n", r[0] / 1e6,
+                r[1] / 1e6, r[0] / r[1]);
+  });
 }

@@ -3,6 +3,8 @@
 // remembers every benchmark's items_per_second (google-benchmark computes it from CPU time) by name.
 #include <benchmark/benchmark.h>
 
+#include <array>
+#include <cstddef>
 #include <map>
 #include <string>
 #include <vector>
@@ -21,5 +23,24 @@ class RateReporter : public benchmark::ConsoleReporter {
   }
   std::map<std::string, double> rate;  ///< benchmark name -> items per second
 };
+
+/// A benchmark program's main: runs the benchmarks, then, when every benchmark in `names` reported a rate,
+/// calls `report` with those rates (items/s, in the order of `names`) to print the ratios.
+template <std::size_t N, class Report>
+int run_and_report_rates(int argc, char** argv, const std::array<const char*, N>& names, Report report) {
+  benchmark::Initialize(&argc, argv);
+  RateReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  std::array<double, N> rates{};
+  bool all = true;
+  for (std::size_t i = 0; i < N; ++i) {
+    const auto it = reporter.rate.find(names[i]);
+    all = all && it != reporter.rate.end();
+    if (it != reporter.rate.end()) rates[i] = it->second;
+  }
+  if (all) report(rates);
+  benchmark::Shutdown();
+  return 0;
+}
 
 }  // namespace wf::bench

@@ -52,7 +52,7 @@ TEST(Evaluate, OdometryErrorsDriftAndHeading) {
   const auto t = truth();
   auto odo = track(t, 0.0, Vec3(0.001, 0, 0));
   odo.push_back(TrackSample{5.0, Vec3::Zero(), Vec3::UnitX(), kNaN});  // after the truth: not matched
-  const TrackReport r = evaluate_track(t, odo, TrackFrame::lumen, nullptr);
+  const TrackReport r = evaluate_track(t, odo, TrackFrame::kLumen, nullptr);
   EXPECT_EQ(r.samples, kN + 1);
   EXPECT_EQ(r.matched, kN);
   EXPECT_NEAR(r.lumen.mean_mm, 1.0, 1e-9);
@@ -75,13 +75,13 @@ TEST(Evaluate, RelativeMotionRejectionAgainstMagnetic) {
   const auto t = truth();
   const auto mag = track(t, 1.0, Vec3::Zero());
   const auto fuse = track(t, 0.25, Vec3::Zero());
-  const TrackReport m = evaluate_track(t, mag, TrackFrame::belt, &mag);
+  const TrackReport m = evaluate_track(t, mag, TrackFrame::kBelt, &mag);
   EXPECT_NEAR(m.belt.max_mm, 0.0, 1e-9);
   EXPECT_NEAR(m.gut.all.mean_error_mm, 5.0, 1e-9);
   EXPECT_NEAR(m.belt_motion.all.mean_error_mm, 3.0, 1e-9);
   EXPECT_NEAR(m.gut.all.rejection, 0.0, 1e-12);
   EXPECT_NEAR(m.heading.max_deg, 0.0, 1e-9);  // belt-frame heading is compared with the moment axis
-  const TrackReport f = evaluate_track(t, fuse, TrackFrame::belt, &mag);
+  const TrackReport f = evaluate_track(t, fuse, TrackFrame::kBelt, &mag);
   EXPECT_NEAR(f.gut.all.mean_error_mm, 1.25, 1e-9);
   EXPECT_NEAR(f.gut.all.rejection, 0.75, 1e-9);
   EXPECT_NEAR(f.belt_motion.all.rejection, 0.75, 1e-9);
@@ -89,17 +89,17 @@ TEST(Evaluate, RelativeMotionRejectionAgainstMagnetic) {
 }
 
 TEST(Evaluate, RejectsBadTruth) {
-  EXPECT_THROW(evaluate_track({}, {}, TrackFrame::lumen, nullptr), std::invalid_argument);
+  EXPECT_THROW(evaluate_track({}, {}, TrackFrame::kLumen, nullptr), std::invalid_argument);
   auto t = truth();
   t[5].t_s = t[4].t_s;
-  EXPECT_THROW(evaluate_track(t, {}, TrackFrame::lumen, nullptr), std::invalid_argument);
+  EXPECT_THROW(evaluate_track(t, {}, TrackFrame::kLumen, nullptr), std::invalid_argument);
 }
 
 TEST(Evaluate, FramesFromMethodNames) {
-  EXPECT_EQ(default_frame("odometry-imu"), TrackFrame::lumen);
-  EXPECT_EQ(default_frame("magnetic"), TrackFrame::belt);
-  EXPECT_EQ(default_frame("magnetofuse"), TrackFrame::belt);
-  EXPECT_EQ(default_frame("odometry-mag"), TrackFrame::belt);
+  EXPECT_EQ(default_frame("odometry-imu"), TrackFrame::kLumen);
+  EXPECT_EQ(default_frame("magnetic"), TrackFrame::kBelt);
+  EXPECT_EQ(default_frame("magnetofuse"), TrackFrame::kBelt);
+  EXPECT_EQ(default_frame("odometry-mag"), TrackFrame::kBelt);
 }
 
 TEST(Evaluate, RunDirectoryWithTracksOnDisk) {
@@ -115,7 +115,7 @@ TEST(Evaluate, RunDirectoryWithTracksOnDisk) {
   EXPECT_EQ(rep.tracks[0].method, "magnetic");
   EXPECT_EQ(rep.tracks[1].method, "magnetofuse");
   EXPECT_EQ(rep.tracks[2].method, "odometry-imu");
-  EXPECT_EQ(rep.tracks[2].frame, TrackFrame::lumen);
+  EXPECT_EQ(rep.tracks[2].frame, TrackFrame::kLumen);
   EXPECT_NEAR(rep.tracks[1].gut.all.rejection, 0.5, 1e-6);
   EXPECT_NEAR(rep.tracks[2].lumen.mean_mm, 2.0, 1e-6);
   EXPECT_NE(rep.tracks[2].magnetic_reference.find("track_magnetic_float.csv"), std::string::npos);

@@ -3,10 +3,16 @@
 // keeps the 20 ms grid, its odometry is exact, and every injected fault is counted. A second test checks
 // that a capture ends when the port hangs up.
 #include "host/link/capture.hpp"
-#include "host/link/live_localizer.hpp"
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/method1/register.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/units.hpp"
 #include "golden/common/io/belt_csv.hpp"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <atomic>
 #include <cerrno>
@@ -141,6 +147,7 @@ TEST(CaptureReplay, OverPtyWithGarbageAndDroppedFrames) {
   wf::fw::CaptureOptions co;
   co.port = b.slave_path;
   co.out_dir = dir / "out";
+  wf::golden::register_method1_localizers();
   co.localize = "odometry";
   co.print_every = 25;
   // The capture ends when the line goes quiet. (Closing the pty master instead would hang it up, but
@@ -215,11 +222,34 @@ TEST(CaptureReplay, EndsOnHangup) {
 
 TEST(LiveLocalizer, UnknownNameListsTheKnownOnes) {
   try {
-    (void)wf::fw::make_live_localizer("nope");
+    wf::golden::register_method1_localizers();
+    (void)wf::golden::make_live_localizer("nope");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("odometry"), std::string::npos);
   }
+}
+
+// Live and batch localizers share one table: the live one is found under arith "live" and has no batch
+// function, so `wcefuse localize` does not offer it; it sums camera 0's counts at dx_coef.
+TEST(LiveLocalizer, SharesTheRegistryWithTheBatchLocalizers) {
+  wf::golden::register_method1_localizers();
+  const auto* live = wf::golden::find_localizer("odometry", wf::golden::kLiveArith);
+  ASSERT_NE(live, nullptr);
+  EXPECT_TRUE(live->live);
+  EXPECT_FALSE(live->fn);
+  const auto names = wf::golden::live_localizer_names();
+  EXPECT_EQ(std::count(names.begin(), names.end(), "odometry"), 1);
+  EXPECT_EQ(std::count(names.begin(), names.end(), "odometry-imu"), 0);
+  auto odo = wf::golden::make_live_localizer("odometry");
+  wf::golden::BeltSample s;
+  s.cameras.resize(1);
+  s.cameras[0].dx = 100;
+  odo->update(s);
+  odo->update(s);
+  namespace u = wf::golden::units;
+  const double mm = 200 * wf::golden::FusionConfig{}.dx_coef * u::kMPerCm * u::kMmPerM;
+  EXPECT_NE(odo->describe().find(fmt::format("{:.1f} mm (200 counts)", mm)), std::string::npos) << odo->describe();
 }
 
 }  // namespace

@@ -137,9 +137,9 @@ double rotating_heading_rms_deg(method1::AhrsKind kind) {
   return std::sqrt(sq / static_cast<double>(cnt));
 }
 
-TEST(HardwareAhrs, TracksRotationWithNoise) { EXPECT_LT(rotating_heading_rms_deg(method1::AhrsKind::hardware), 1.0); }
+TEST(HardwareAhrs, TracksRotationWithNoise) { EXPECT_LT(rotating_heading_rms_deg(method1::AhrsKind::kHardware), 1.0); }
 
-TEST(Madgwick, TracksRotationWithNoise) { EXPECT_LT(rotating_heading_rms_deg(method1::AhrsKind::madgwick), 1.0); }
+TEST(Madgwick, TracksRotationWithNoise) { EXPECT_LT(rotating_heading_rms_deg(method1::AhrsKind::kMadgwick), 1.0); }
 
 TEST(HardwareAhrs, QuaternionNormStaysUnitOverExamLength) {
   // exam_8h length: 8 h at 50 Hz, varying rotation and noisy readings.

@@ -83,7 +83,7 @@ TEST(Method1, StraightLineDistanceErrorEqualsCameraScaleError) {
   const Config config = default_config();
   const Vec3 dir = Vec3(1, 1, 0.2).normalized();
   const RunData run = line_run(dir, 0.6, 0.01, -0.037, 5.0);
-  const auto out = method1::run_method1(run, config, method1::AhrsKind::hardware);
+  const auto out = method1::run_method1(run, config, method1::AhrsKind::kHardware);
   ASSERT_FALSE(out.empty());
   const Vec3 end = out.back().p_m;
   EXPECT_NEAR(end.norm(), 0.6 * (1 - 0.037), 0.6 * 0.001);
@@ -106,7 +106,7 @@ TEST(Method1, RelativeMotionGivesNoFalseMotion) {
     m.cameras = {cam(0, 50), cam(0, 50), cam(0, 0), cam(0, 0)};
     return m;
   });
-  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::hardware);
+  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::kHardware);
   double worst = 0;
   for (const auto& s : out) worst = std::max(worst, s.p_m.norm());
   EXPECT_LT(worst, 1e-3);
@@ -116,7 +116,7 @@ TEST(Method1, NoContactNoMotion) {
   RunData run = line_run(Vec3::UnitX(), 0.1, 0.01, 0.0, 1.0);
   for (auto& s : run.capsule)
     for (auto& c : s.cameras) c.squal = 0;
-  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::madgwick);
+  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::kMadgwick);
   EXPECT_EQ(out.back().p_m.norm(), 0.0);
 }
 
@@ -125,7 +125,7 @@ TEST(Method1, StartPositionAndFrameYaw) {
   config.odometry.start_position_mm = {10, 20, 30};
   config.odometry.frame_yaw_deg = 90;  // output x = AHRS y, output y = -AHRS x
   const RunData run = line_run(Vec3::UnitX(), 0.1, 0.01, 0.0, 4.0);
-  const auto out = method1::run_method1(run, config, method1::AhrsKind::hardware);
+  const auto out = method1::run_method1(run, config, method1::AhrsKind::kHardware);
   const Vec3 d = out.back().p_m - Vec3(0.010, 0.020, 0.030);
   EXPECT_NEAR(d.y(), 0.1, 5e-4);
   EXPECT_NEAR(d.x(), 0.0, 2e-3);
@@ -146,7 +146,7 @@ TEST(Method1, TimesFromTimerUnwrap) {
 TEST(Method1, LostFramesSkippedAndTimedByTimer) {
   RunData run = line_run(Vec3::UnitY(), 0.05, 0.01, 0.0, 3.0);
   for (std::size_t i = 0; i < run.capsule.size(); i += 7) run.capsule[i].delivered = false;
-  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::hardware);
+  const auto out = method1::run_method1(run, default_config(), method1::AhrsKind::kHardware);
   std::size_t delivered = 0;
   double last_delivered_t = 0;
   for (const auto& s : run.capsule) {
@@ -186,7 +186,7 @@ TEST(Method1, ClippedMagnetometerIsNotUsedAndYawAligns) {
   for (auto& s : run.capsule) s.mag[2] = 32747;  // clipped at the AK8963's full scale (Method 2 magnet)
   Config config = default_config();
   config.odometry.start_heading = {0, 1, 0};  // no magnetometer: yaw from the known start heading
-  const auto out = method1::run_method1(run, config, method1::AhrsKind::hardware);
+  const auto out = method1::run_method1(run, config, method1::AhrsKind::kHardware);
   for (const auto& s : out) {
     ASSERT_TRUE(s.p_m.allFinite() && s.heading.allFinite());
     ASSERT_TRUE(s.magnetometer_ignored);

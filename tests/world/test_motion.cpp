@@ -45,7 +45,7 @@ TEST(Path, LineArcLength) {
 
 TEST(Path, PolylineWithRoundedCorners) {
   PathSettings s;
-  s.kind = PathKind::polyline;
+  s.kind = PathKind::kPolyline;
   s.points_m = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0)};
   s.corner_radius_m = 0.01;
   const auto p = make_path(s);
@@ -58,7 +58,7 @@ TEST(Path, PolylineWithRoundedCorners) {
 
 TEST(Path, HelixArcLength) {
   PathSettings s;
-  s.kind = PathKind::helix;
+  s.kind = PathKind::kHelix;
   s.radius_m = 0.04;
   s.pitch_m = 0.02;
   s.turns = 1.5;
@@ -71,7 +71,7 @@ TEST(Path, HelixArcLength) {
 
 TEST(Path, SplinePassesThroughItsPoints) {
   PathSettings s;
-  s.kind = PathKind::spline;
+  s.kind = PathKind::kSpline;
   s.points_m = {Vec3(0, 0, 0.06), Vec3(0.03, 0.07, 0.08), Vec3(0.06, 0.03, 0.09), Vec3(0.11, 0.1, 0.06)};
   const auto p = make_path(s);
   EXPECT_NEAR(chord_length(*p, 20000), p->length(), 1e-7);
@@ -82,7 +82,7 @@ TEST(Path, SplinePassesThroughItsPoints) {
 
 TEST(Motion, ConstantMoveTakesDistanceOverSpeedPlusRamp) {
   MotionSegment m;
-  m.kind = MotionKind::constant;
+  m.kind = MotionKind::kConstant;
   m.distance_m = 0.15;
   m.speed_mps = 0.01;
   m.ramp_s = 0.2;
@@ -97,7 +97,7 @@ TEST(Motion, ConstantMoveTakesDistanceOverSpeedPlusRamp) {
 
 TEST(Motion, PeristalsisNetAndTravelled) {
   MotionSegment m;
-  m.kind = MotionKind::peristalsis;
+  m.kind = MotionKind::kPeristalsis;
   m.distance_m = 0.04;
   m.back_m = 0.01;
   m.cycles = 5;
@@ -109,7 +109,7 @@ TEST(Motion, PeristalsisNetAndTravelled) {
 
 TEST(Motion, ScriptedHitsItsKnotsAndStaysOnThePath) {
   MotionSegment m;
-  m.kind = MotionKind::scripted;
+  m.kind = MotionKind::kScripted;
   m.times_s = {0.0, 2.0, 5.0, 6.0};
   m.arc_m = {0.0, 0.03, 0.01, 0.5};
   Rng rng(1);

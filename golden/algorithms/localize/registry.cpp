@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <map>
+#include <stdexcept>
 #include <utility>
 
 namespace wf::golden {
@@ -17,7 +18,27 @@ std::map<std::pair<std::string, std::string>, LocalizerEntry>& table() {
 
 void register_localizer(std::string method, std::string arith, LocalizeFn fn, std::string description) {
   auto key = std::make_pair(method, arith);
-  table()[key] = LocalizerEntry{std::move(method), std::move(arith), std::move(description), std::move(fn)};
+  table()[key] = LocalizerEntry{std::move(method), std::move(arith), std::move(description), std::move(fn), {}};
+}
+
+void register_live_localizer(std::string method, LiveLocalizerFactory factory, std::string description) {
+  auto key = std::make_pair(method, std::string(kLiveArith));
+  table()[key] = LocalizerEntry{std::move(method), kLiveArith, std::move(description), {}, std::move(factory)};
+}
+
+std::unique_ptr<LiveLocalizer> make_live_localizer(const std::string& method) {
+  if (const LocalizerEntry* e = find_localizer(method, kLiveArith); e && e->live) return e->live();
+  std::string known;
+  for (const auto& n : live_localizer_names()) known += (known.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown live localizer '" + method + "' (known: " + (known.empty() ? "none" : known) +
+                              ")");
+}
+
+std::vector<std::string> live_localizer_names() {
+  std::vector<std::string> names;
+  for (const auto& [key, entry] : table())
+    if (entry.live) names.push_back(entry.method);
+  return names;
 }
 
 const LocalizerEntry* find_localizer(const std::string& method, const std::string& arith) {

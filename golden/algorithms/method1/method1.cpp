@@ -32,8 +32,8 @@ HardwareAhrsSettings hardware_ahrs_settings(const Config& c) {
 }
 
 AhrsKind parse_ahrs_kind(const std::string& name) {
-  if (name == "hardware") return AhrsKind::hardware;
-  if (name == "madgwick") return AhrsKind::madgwick;
+  if (name == "hardware") return AhrsKind::kHardware;
+  if (name == "madgwick") return AhrsKind::kMadgwick;
   throw std::invalid_argument("unknown AHRS algorithm '" + name + "' (hardware, madgwick)");
 }
 
@@ -56,7 +56,7 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
 
   HardwareAhrs hardware(hardware_ahrs_settings(config));
   Madgwick madgwick(MadgwickSettings{config.ahrs.madgwick_beta});
-  if (kind == AhrsKind::madgwick && !readings.empty())
+  if (kind == AhrsKind::kMadgwick && !readings.empty())
     madgwick.initialise(readings.front().accel_mps2, readings.front().mag_uT);
 
   Odometry odometry(Vec3::Zero());
@@ -64,7 +64,7 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
   for (std::size_t i = 0; i < readings.size(); ++i) {
     const ImuReading& r = readings[i];
     Method1Sample& o = out[i];
-    if (kind == AhrsKind::hardware) {
+    if (kind == AhrsKind::kHardware) {
       hardware.update(r.gyro_radps, r.accel_mps2, r.mag_uT, r.dt_s);
       o.q = hardware.quaternion();
       o.initialising = hardware.state().initialising;

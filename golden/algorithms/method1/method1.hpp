@@ -14,7 +14,7 @@
 namespace wf::golden::method1 {
 
 /// Which attitude filter drives the heading.
-enum class AhrsKind { hardware, madgwick };
+enum class AhrsKind { kHardware, kMadgwick };
 
 /// "hardware" / "madgwick" -> AhrsKind (throws std::invalid_argument otherwise).
 AhrsKind parse_ahrs_kind(const std::string& name);

@@ -2,6 +2,7 @@
 #include "golden/algorithms/method1/register.hpp"
 
 #include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/method1/live_odometry.hpp"
 #include "golden/algorithms/method1/method1.hpp"
 
 namespace wf::golden {
@@ -14,6 +15,9 @@ void register_method1_localizers() {
         return method1::to_track(method1::run_method1(run, config, kind));
       },
       "Method 1: IMU heading (AHRS) x side-wall camera displacement (eq 3.4-3.6)");
+  register_live_localizer(
+      "odometry", [] { return std::make_unique<method1::LiveOdometry>(); },
+      "distance along the capsule axis from camera 0's counts, as samples arrive (eq 3.5 without heading)");
 }
 
 }  // namespace wf::golden

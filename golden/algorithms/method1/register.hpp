@@ -3,7 +3,8 @@
 
 namespace wf::golden {
 
-/// Registers "odometry-imu" (float): Method 1 with the AHRS chosen by [ahrs] algorithm.
+/// Registers "odometry-imu" (float): Method 1 with the AHRS chosen by [ahrs] algorithm; and the live
+/// "odometry" estimator of `wcefuse capture --localize`.
 void register_method1_localizers();
 
 }  // namespace wf::golden

@@ -22,30 +22,42 @@ namespace {
 constexpr double kMm = units::kMmPerM;
 constexpr double kPercent = units::kPercent;
 constexpr double kSameTime_s = 1e-9;  // CSV rows: a track sample this close to a truth time is "at" it
-constexpr const char* kArith = "float";
+constexpr const char* kFloat = "float";
 const char* const kMagnetic = "magnetic";
 const char* const kFused = "magnetofuse";
 
 // All methods' tracks on one run, by column name.
 using MethodTracks = std::map<std::string, std::vector<TrackSample>>;
 
-const LocalizerEntry& localizer(const std::string& method) {
-  const LocalizerEntry* e = find_localizer(method, kArith);
-  if (e == nullptr) throw std::runtime_error("bench thesis: no localizer registered for " + method + "/" + kArith);
+// The localizer of `method` in `arith`; a method with no chip implementation at all (magnetic: the host
+// solver) runs in float whatever the bench's arithmetic.
+const LocalizerEntry& localizer(const std::string& method, const std::string& arith) {
+  const LocalizerEntry* e = find_localizer(method, arith);
+  if (e == nullptr) {
+    bool chip_method = false;
+    for (const LocalizerEntry& r : registered_localizers())
+      chip_method = chip_method || (r.method == method && r.fn && r.arith != kFloat);
+    if (!chip_method) e = find_localizer(method, kFloat);
+  }
+  if (e == nullptr || !e->fn)
+    throw std::runtime_error("bench thesis: no localizer registered for " + method + "/" + arith);
   return *e;
 }
 
-std::vector<TrackSample> localize(const std::string& method, const RunData& run, const Config& config) {
+std::vector<TrackSample> localize(const std::string& method, const RunData& run, const Config& config,
+                                  const std::string& arith) {
+  const LocalizerEntry& e = localizer(method, arith);
   LocalizeOptions lo;
   lo.method = method;
-  lo.arith = kArith;
+  lo.arith = e.arith;
   lo.quiet = true;  // the bench tabulates errors; sensor warnings would bury the progress bar
-  return localizer(method).fn(run, config, lo);
+  return e.fn(run, config, lo);
 }
 
-MethodTracks run_methods(const RunData& run, const std::vector<std::string>& methods, const Config& config) {
+MethodTracks run_methods(const RunData& run, const std::vector<std::string>& methods, const Config& config,
+                         const std::string& arith) {
   MethodTracks m;
-  for (const auto& name : methods) m[name] = localize(name, run, config);
+  for (const auto& name : methods) m[name] = localize(name, run, config, arith);
   return m;
 }
 
@@ -104,7 +116,7 @@ std::string table_number(double v) {
 MethodErrors method_errors(const std::vector<TruthSample>& truth, const MethodTracks& tracks) {
   MethodErrors out;
   // Only the lumen statistics are used, which do not depend on the frame.
-  for (const auto& [name, tr] : tracks) out[name] = eval::evaluate_track(truth, tr, eval::TrackFrame::belt, nullptr).lumen;
+  for (const auto& [name, tr] : tracks) out[name] = eval::evaluate_track(truth, tr, eval::TrackFrame::kBelt, nullptr).lumen;
   return out;
 }
 
@@ -165,7 +177,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   BenchResult r;
   r.methods = kMethod2Columns;
   for (const auto& e : o.extra_methods) r.methods.push_back(e);
-  for (const auto& m : r.methods) (void)localizer(m);  // fail before the first simulation
+  for (const auto& m : r.methods) (void)localizer(m, o.arith);  // fail before the first simulation
   std::filesystem::create_directories(o.out_dir);
   const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
   const std::vector<int> speeds_mm_s = {5, 10, 20, 30, 40, 50, 60, 70};
@@ -182,7 +194,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   {
     tick("stationary_60s");
     const RunData run = simulate_file(o, "stationary_60s");
-    const MethodTracks m = run_methods(run, r.methods, o.config);
+    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
     write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
     r.rows.push_back(mean_sd_row({"stationary 60 s (Fig 6.4)", "error mean ± sd, mm",
                                   "magnetic 1.82 ± 0.86; MagnetOFuse 0.84 ± 0.25", {}},
@@ -194,7 +206,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   for (const auto& name : tracks) {
     tick(name);
     RunData run = simulate_file(o, name);
-    const MethodTracks m = run_methods(run, r.methods, o.config);
+    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
     write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
     track_errors.push_back(method_errors(run.truth, m));
     r.rows.push_back(mean_row({"track " + name.substr(7), "mean error, mm", "", {}}, track_errors.back()));
@@ -212,7 +224,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       const std::string name = "speed_" + std::to_string(v) + "mm_s";
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodErrors e = method_errors(run.truth, run_methods(run, r.methods, o.config));
+      const MethodErrors e = method_errors(run.truth, run_methods(run, r.methods, o.config, o.arith));
       for (const auto& [mn, s] : e) sp << v << ',' << mn << ',' << s.mean_mm << '\n';
       if (v == speeds_mm_s.front()) lo = e;
       if (v == speeds_mm_s.back()) hi = e;
@@ -226,7 +238,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   {
     tick("gut_motion_shift");
     const RunData run = simulate_file(o, "gut_motion_shift");
-    const MethodTracks m = run_methods(run, r.methods, o.config);
+    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
     write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
     BenchRow row{"gut moves 4 cm up, 2 cm down (Fig 6.7)", "peak / net z shift of the estimate, mm",
                  "MagnetOFuse keeps only the net 2 cm (≈ 20 mm net)", {}};
@@ -243,7 +255,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     for (const auto& name : belts) {
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodTracks m = run_methods(run, r.methods, o.config);
+      const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
       if (name == belts.front()) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
       errors.push_back(method_errors(run.truth, m));
     }
@@ -273,7 +285,8 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       Config cfg = o.config;
       cfg.fusion.alpha_min = c.lo;
       cfg.fusion.alpha_max = c.hi;
-      const double e = method_errors(first_track.truth, {{kFused, localize(kFused, first_track, cfg)}}).at(kFused).mean_mm;
+      const MethodTracks fused = {{kFused, localize(kFused, first_track, cfg, o.arith)}};
+      const double e = method_errors(first_track.truth, fused).at(kFused).mean_mm;
       al << c.label << ',' << c.lo << ',' << c.hi << ',' << e << '\n';
       std::string& txt = c.lo == c.hi ? fixed_txt : dyn_txt;
       txt += (txt.empty() ? "" : " / ") + table_number(e);

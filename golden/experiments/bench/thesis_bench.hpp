@@ -44,6 +44,9 @@ struct BenchOptions {
   std::string out_dir = "out/bench";               ///< CSVs for the plots
   Config config;                                   ///< configuration of every method (thesis defaults)
   SimCalibration calibration;                      ///< simulator mismatch overlay
+  /// Arithmetic of the chip methods ("float", "fixed" or "rtl", as registered); the host-only magnetic
+  /// solver always runs in float.
+  std::string arith = "float";
   /// More float localizers from the registry, one column each after kMethod2Columns (the caller
   /// registers them; the Method 2 ones the bench registers itself).
   std::vector<std::string> extra_methods;

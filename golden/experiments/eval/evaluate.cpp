@@ -202,10 +202,10 @@ TrackDifference compare_tracks(const std::vector<TrackSample>& reference, const 
   return d;
 }
 
-std::string_view frame_name(TrackFrame f) { return f == TrackFrame::lumen ? "lumen" : "belt"; }
+std::string_view frame_name(TrackFrame f) { return f == TrackFrame::kLumen ? "lumen" : "belt"; }
 
 TrackFrame default_frame(std::string_view method) {
-  return method == "odometry-imu" ? TrackFrame::lumen : TrackFrame::belt;
+  return method == "odometry-imu" ? TrackFrame::kLumen : TrackFrame::kBelt;
 }
 
 TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track,
@@ -230,8 +230,8 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
     const double e = (s.p_m - t.p_lumen_m).norm() * kMilli;
     lumen.add(e);
     body.add((s.p_m - t.p_body_m).norm() * kMilli);
-    if (frame == TrackFrame::belt) belt.add((s.p_m - t.p_belt_m).norm() * kMilli);
-    const Vec3& ref = frame == TrackFrame::belt ? t.moment_belt_Am2 : t.heading_body;
+    if (frame == TrackFrame::kBelt) belt.add((s.p_m - t.p_belt_m).norm() * kMilli);
+    const Vec3& ref = frame == TrackFrame::kBelt ? t.moment_belt_Am2 : t.heading_body;
     const double a = heading_error_deg(s.heading, ref);
     if (std::isfinite(a)) heading_sum.add(a);
     if (first == npos || k < first) first = k;

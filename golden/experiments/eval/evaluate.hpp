@@ -18,8 +18,8 @@ inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 /// The frame a track's positions are expressed in.
 enum class TrackFrame {
-  lumen,  ///< odometry from the truth start point in the body axes (odometry-imu): compared as is
-  belt,   ///< magnetic solver frame (magnetic, magnetofuse, odometry-mag); equals the body frame at rest
+  kLumen,  ///< odometry from the truth start point in the body axes (odometry-imu): compared as is
+  kBelt,  ///< magnetic solver frame (magnetic, magnetofuse, odometry-mag); equals the body frame at rest
 };
 
 /// "lumen" / "belt".
@@ -66,7 +66,7 @@ struct TrackReport {
   std::string file;    ///< track file as given
   std::string method;  ///< from the file name (empty if it does not follow track_<method>_<arith>.csv)
   std::string arith;
-  TrackFrame frame = TrackFrame::belt;
+  TrackFrame frame = TrackFrame::kBelt;
   std::size_t samples = 0;  ///< rows in the track
   std::size_t matched = 0;  ///< rows matched to a truth sample
   ErrorStats lumen;         ///< |p - p_lumen|
