@@ -16,6 +16,8 @@ void setup_replay(CLI::App& app) {
   sub->add_option("--speed", opts->speed, "Playback speed: 1 real time, 0 as fast as possible")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  sub->add_option("--max-gap", opts->max_gap_s, "A longer step between sample times is sent after this long, s")
+      ->capture_default_str();
   sub->add_flag("--no-verify", [opts](std::int64_t) { opts->verify = false; },
                 "Send belt.csv even if it differs from meta.json");
   sub->callback([opts] {

@@ -17,9 +17,14 @@
 namespace wf::golden {
 namespace {
 
+// The bounds of the validation tables below. Each read_* function is the table of one section: every
+// key's range (numbers must be finite; integers within their type), then the rules between keys
+// (TomlReader::order), every message "FILE:LINE: key 'section.key': what" (docs/testbed.md).
 constexpr double kBig = 1e9;             // generic upper bound for positive quantities
 constexpr double kMaxCoord = 100.0;      // m: scenario coordinates stay within +-100 m
 constexpr double kMaxDuration = 1e6;     // s: about 11.6 days
+constexpr double kMinSamples = 2.0;      // a run needs two samples for its times to increase
+constexpr double kTimerWrapTicks = 65536.0;  // the capsule's 16-bit timer (capsule.csv columns A, B)
 
 void read_info(TomlReader r, ScenarioInfo& info) {
   if (!r.has("name")) r.fail("name", "required key is missing");
@@ -29,6 +34,8 @@ void read_info(TomlReader r, ScenarioInfo& info) {
   info.duration_s = r.required_number("duration_s", 0.02, kMaxDuration);
   info.sample_rate_hz = r.number("sample_rate_hz", info.sample_rate_hz, 1.0, 1000.0);
   info.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  r.order(info.duration_s * info.sample_rate_hz >= kMinSamples, "sample_rate_hz", "duration_s",
+          "must hold at least 2 samples at sample_rate_hz");
   r.finish();
 }
 
@@ -65,7 +72,7 @@ void read_path(TomlReader r, PathSettings& p) {
   r.finish();
 }
 
-void read_capsule(TomlReader r, CapsuleSettings& c) {
+void read_capsule(TomlReader r, CapsuleSettings& c, double sample_rate_hz) {
   c.diameter_m = r.number("diameter_m", c.diameter_m, 0.005, 0.05);
   c.length_m = r.number("length_m", c.length_m, 0.005, 0.1);
   c.has_magnet = r.boolean("magnet", c.has_magnet);
@@ -75,6 +82,14 @@ void read_capsule(TomlReader r, CapsuleSettings& c) {
   c.start_arc_m = r.number("start_arc_m", c.start_arc_m, 0.0, kMaxCoord);
   c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
   c.timer_hz = r.number("timer_hz", c.timer_hz, 1.0, 1e7);
+  r.order(c.magnet.diameter_m <= c.diameter_m, "diameter_m", "magnet_diameter_m", "the magnet must fit in the capsule (<= diameter_m)");
+  r.order(c.magnet.length_m <= c.length_m, "length_m", "magnet_length_m", "the magnet must fit in the capsule (<= length_m)");
+  // capsule.csv's time is this 16-bit timer: it must advance between two samples and wrap at most once.
+  const double ticks = c.timer_hz / sample_rate_hz;
+  if (!(ticks >= 1.0 && ticks < kTimerWrapTicks - 1.0)) {
+    r.fail("timer_hz", "must give 1 to 65534 timer ticks per sample at [scenario] sample_rate_hz (capsule.csv's "
+                       "16-bit timer is its time column); this gives " + std::to_string(ticks));
+  }
   r.finish();
 }
 
@@ -121,16 +136,21 @@ MotionSegment read_segment(TomlReader r) {
     if (m.times_s.size() != m.arc_m.size()) r.fail("arc_m", "must have as many entries as times_s");
     if (m.times_s.empty() || m.times_s.front() != 0.0) r.fail("times_s", "must start at 0");
     for (std::size_t i = 1; i < m.times_s.size(); ++i) {
-      if (m.times_s[i] <= m.times_s[i - 1]) r.fail("times_s", "must increase strictly");
+      if (m.times_s[i] <= m.times_s[i - 1])
+        r.fail("times_s", "must increase strictly: entry " + std::to_string(i) + " (" + std::to_string(m.times_s[i]) +
+                              " s) is not after entry " + std::to_string(i - 1) + " (" +
+                              std::to_string(m.times_s[i - 1]) + " s)");
     }
   } else {
     m.kind = MotionKind::bursts;
     m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
     m.mean_rest_s = r.number("mean_rest_s", m.mean_rest_s, 1e-3, kMaxDuration);
     m.push_min_m = r.number("push_min_m", m.push_min_m, 0.0, kMaxCoord);
-    m.push_max_m = r.number("push_max_m", m.push_max_m, m.push_min_m, kMaxCoord);
+    m.push_max_m = r.number("push_max_m", m.push_max_m, 0.0, kMaxCoord);
     m.speed_min_mps = r.number("speed_min_mps", m.speed_min_mps, 1e-6, 10.0);
-    m.speed_max_mps = r.number("speed_max_mps", m.speed_max_mps, m.speed_min_mps, 10.0);
+    m.speed_max_mps = r.number("speed_max_mps", m.speed_max_mps, 1e-6, 10.0);
+    r.order(m.push_min_m <= m.push_max_m, "push_min_m", "push_max_m", "push_min_m must be <= push_max_m");
+    r.order(m.speed_min_mps <= m.speed_max_mps, "speed_min_mps", "speed_max_mps", "speed_min_mps must be <= speed_max_mps");
     m.back_probability = r.number("back_probability", m.back_probability, 0.0, 1.0);
     m.back_fraction = r.number("back_fraction", m.back_fraction, 0.0, 1.0);
     ramp();
@@ -235,8 +255,9 @@ void read_ambient(TomlReader r, AmbientFieldSettings& a) {
   a.gradient_T_per_m = r.number("gradient_uT_per_m", a.gradient_T_per_m / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   a.interference_rms_T = r.number("interference_rms_uT", a.interference_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   a.interference_period_min_s = r.number("interference_period_min_s", a.interference_period_min_s, 0.01, 1e6);
-  a.interference_period_max_s =
-      r.number("interference_period_max_s", a.interference_period_max_s, a.interference_period_min_s, 1e6);
+  a.interference_period_max_s = r.number("interference_period_max_s", a.interference_period_max_s, 0.01, 1e6);
+  r.order(a.interference_period_min_s <= a.interference_period_max_s, "interference_period_min_s",
+          "interference_period_max_s", "interference_period_min_s must be <= interference_period_max_s");
   a.interference_components = static_cast<int>(r.integer("interference_components", a.interference_components, 0, 64));
   a.interference_gradient_per_m = r.number("interference_gradient_per_m", a.interference_gradient_per_m, 0.0, 100.0);
   a.reference_m = r.vec3("reference_m", a.reference_m, -kMaxCoord, kMaxCoord);
@@ -278,7 +299,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
   read_info(top.table("scenario"), sc.info);
   if (!top.has("path")) top.fail("path", "required table [path] is missing");
   read_path(top.table("path"), sc.path);
-  read_capsule(top.table("capsule"), sc.capsule);
+  read_capsule(top.table("capsule"), sc.capsule, sc.info.sample_rate_hz);
   for (auto& seg : top.table_array("motion")) sc.motion.push_back(read_segment(std::move(seg)));
   for (auto& ev : top.table_array("gut_motion")) sc.gut_motion.push_back(read_event(std::move(ev)));
   for (auto& ev : top.table_array("belt_motion")) sc.belt_motion.push_back(read_event(std::move(ev)));

@@ -27,6 +27,11 @@ void TomlReader::fail(std::string_view key, const std::string& what) const {
   fail_at(node, key, what);
 }
 
+void TomlReader::order(bool ok, std::string_view first, std::string_view second, const std::string& what) const {
+  if (ok) return;
+  fail(has(second) || !has(first) ? second : first, what);
+}
+
 bool TomlReader::has(std::string_view key) const { return table_ != nullptr && table_->contains(key); }
 
 const toml::node* TomlReader::lookup(std::string_view key) {

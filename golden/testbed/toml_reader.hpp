@@ -46,6 +46,9 @@ class TomlReader {
   TomlReader table(std::string_view key);
   /// An array of tables [[key]] (empty when absent).
   std::vector<TomlReader> table_array(std::string_view key);
+  /// A rule between two keys of this table (e.g. push_min_m <= push_max_m) on the values read, defaults
+  /// included: when `ok` is false, fails at `second` if the file sets it, else at `first`, else at the table.
+  void order(bool ok, std::string_view first, std::string_view second, const std::string& what) const;
   /// Rejects every key of the table that was not read.
   void finish() const;
 

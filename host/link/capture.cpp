@@ -11,8 +11,11 @@
 #include <fmt/ostream.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
+#include <stdexcept>
 #include <fstream>
 #include <thread>
 
@@ -123,7 +126,41 @@ CaptureResult run_capture(const CaptureOptions& options, std::ostream& log, cons
   return r;
 }
 
+std::vector<double> replay_schedule(const std::vector<double>& times_s, double sample_period_s, double max_gap_s,
+                                    const std::string& times_file, std::size_t* shortened) {
+  constexpr std::size_t kFirstDataLine = 2;  // line 1 is the header
+  const double min_step = kMinReplayStepFraction * sample_period_s;
+  std::vector<double> due;
+  due.reserve(times_s.size());
+  std::size_t n_short = 0;
+  for (std::size_t k = 0; k < times_s.size(); ++k) {
+    const std::string at = fmt::format("{}:{}: t_s", times_file, k + kFirstDataLine);
+    if (!std::isfinite(times_s[k])) throw std::runtime_error(at + ": time is not finite; cannot pace the replay");
+    if (k == 0) {
+      due.push_back(0.0);
+      continue;
+    }
+    const double step = times_s[k] - times_s[k - 1];
+    if (!(step >= min_step)) {
+      throw std::runtime_error(fmt::format(
+          "{}: time {} s is {} s after the previous row; the belt sends one sample per {} s, so a step below {} s "
+          "cannot be paced (it would send the rest at once; --speed 0 sends without pacing)",
+          at, times_s[k], step, sample_period_s, min_step));
+    }
+    if (step > max_gap_s) ++n_short;
+    due.push_back(due.back() + std::min(step, max_gap_s));
+  }
+  if (shortened != nullptr) *shortened = n_short;
+  return due;
+}
+
 std::uint64_t run_replay(const ReplayOptions& options, std::ostream& log) {
+  if (options.speed != 0.0 && !(options.speed >= kMinReplaySpeed && options.speed <= kMaxReplaySpeed))
+    throw std::runtime_error(fmt::format("--speed {}: must be 0 (no pacing) or in [{}, {}]", options.speed,
+                                         kMinReplaySpeed, kMaxReplaySpeed));
+  if (!(options.max_gap_s >= options.codec.sample_period_s && options.max_gap_s <= kMaxReplayGapS))
+    throw std::runtime_error(fmt::format("--max-gap {}: must be in [{}, {}] s", options.max_gap_s,
+                                         options.codec.sample_period_s, kMaxReplayGapS));
   golden::io::ReadOptions ro;
   ro.sample_period_s = options.codec.sample_period_s;
   if (options.verify && std::filesystem::exists(options.run_dir / "meta.json")) {
@@ -134,21 +171,35 @@ std::uint64_t run_replay(const ReplayOptions& options, std::ostream& log) {
     golden::io::read_belt_ext_csv(options.run_dir / "belt_ext.csv", samples, ro);
   }
   if (samples.empty()) throw std::runtime_error((options.run_dir / "belt.csv").string() + ": no samples to replay");
+  // The whole schedule is checked before the port is opened: nothing is sent from a run that cannot be paced.
+  std::vector<double> due_s;
+  std::size_t shortened = 0;
+  if (options.speed > 0) {
+    std::vector<double> times;
+    times.reserve(samples.size());
+    for (const auto& s : samples) times.push_back(s.t_s);
+    const bool ext = std::filesystem::exists(options.run_dir / "belt_ext.csv");
+    due_s = replay_schedule(times, options.codec.sample_period_s, options.max_gap_s,
+                            (options.run_dir / (ext ? "belt_ext.csv" : "belt.csv")).string(), &shortened);
+  }
   SerialPort port(options.port, options.baud);
   BeltStreamEncoder enc(options.codec);
   const auto start = std::chrono::steady_clock::now();
   std::uint64_t sent = 0;
-  for (const auto& s : samples) {
+  for (std::size_t k = 0; k < samples.size(); ++k) {
     if (options.speed > 0) {
       const auto due = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                   std::chrono::duration<double>(s.t_s / options.speed));
+                                   std::chrono::duration<double>(due_s[k] / options.speed));
       std::this_thread::sleep_until(due);
     }
-    port.write_all(enc.encode(s));
+    port.write_all(enc.encode(samples[k]));
     ++sent;
   }
   port.drain();
   fmt::print(log, "replayed {} samples from {}\n", sent, (options.run_dir / "belt.csv").string());
+  if (shortened > 0)
+    fmt::print(log, "{} gaps longer than {} s between samples were sent after {} s\n", shortened, options.max_gap_s,
+               options.max_gap_s);
   return sent;
 }
 

@@ -9,6 +9,7 @@
 #include <iosfwd>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace wf::fw {
 
@@ -46,7 +47,24 @@ struct ReplayOptions {
   double speed = 1.0;              ///< 1 = real time (20 ms per sample), 2 = twice as fast, 0 = no pacing
   CodecSettings codec{};           ///< scales (sample period comes from here)
   bool verify = true;              ///< check belt.csv / belt_ext.csv against meta.json when it is present
+  double max_gap_s = 1.0;          ///< a longer step between two samples' times is sent after this long, s
 };
+
+/// Smallest and largest pacing speed (0 = no pacing is allowed too): bounds every wait to max_gap / speed.
+inline constexpr double kMinReplaySpeed = 0.01;
+inline constexpr double kMaxReplaySpeed = 1000.0;
+/// Largest max_gap_s, s.
+inline constexpr double kMaxReplayGapS = 3600.0;
+/// A step between two samples' times shorter than this fraction of the sample period is refused: the
+/// belt cannot send faster than its rate, and a pacing by such times would send everything at once.
+inline constexpr double kMinReplayStepFraction = 0.5;
+
+/// When each sample is due, in s after the first one at speed 1 (docs/firmware.md, "Host: decoding,
+/// capture, replay"): times must be finite and increase by at least kMinReplayStepFraction of
+/// `sample_period_s`; a step longer than `max_gap_s` counts as `max_gap_s` (`shortened` counts them).
+/// Throws std::runtime_error naming `times_file` and its line (row k is line k + 2).
+std::vector<double> replay_schedule(const std::vector<double>& times_s, double sample_period_s, double max_gap_s,
+                                    const std::string& times_file, std::size_t* shortened);
 
 /// Sends every sample of the run as the belt would; returns the number of samples sent.
 std::uint64_t run_replay(const ReplayOptions& options, std::ostream& log);

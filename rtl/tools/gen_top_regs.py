@@ -5,6 +5,7 @@ One wf_reg instance per register (format, reset value and legal range from wf_fo
 reg_<snake_case name>. Run after registers.def changes:  python3 rtl/tools/gen_top_regs.py
 The co-simulation test CosimTop.ResetValuesMatchTheModel catches a block that was not regenerated.
 """
+import os
 import pathlib
 import re
 import sys
@@ -37,7 +38,10 @@ def main() -> int:
     text = top.read_text()
     a = text.index(BEGIN)
     b = text.index(END) + len(END)
-    top.write_text(text[:a] + "\n".join(lines) + "\n" + END + text[b:])
+    # Temporary beside it, renamed over it when complete: an interrupted run leaves wf_top.sv as it was.
+    tmp = top.with_name(f".{top.name}.tmp-{os.getpid()}")
+    tmp.write_text(text[:a] + "\n".join(lines) + "\n" + END + text[b:])
+    os.replace(tmp, top)
     print(f"gen_top_regs: {len(regs)} registers")
     return 0
 

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -220,6 +221,37 @@ TEST(LiveLocalizer, UnknownNameListsTheKnownOnes) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("odometry"), std::string::npos);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Pacing by the run's times: a regular grid is kept, a long gap is shortened to max_gap_s, and a step
+// faster than the belt can send (or a non-finite time) is refused naming the file and line.
+TEST(ReplaySchedule, GridKeptGapsBoundedAbsurdTimesRefused) {
+  constexpr double kT = 0.02;
+  std::size_t shortened = 9;
+  const auto grid = wf::fw::replay_schedule({5.0, 5.02, 5.04}, kT, 1.0, "b.csv", &shortened);
+  ASSERT_EQ(grid.size(), 3U);
+  EXPECT_DOUBLE_EQ(grid[0], 0.0);  // paced from the first sample, not from t = 0
+  EXPECT_NEAR(grid[2], 0.04, 1e-12);
+  EXPECT_EQ(shortened, 0U);
+  const auto gap = wf::fw::replay_schedule({0.0, 0.02, 1e6, 1e6 + 0.02}, kT, 1.0, "b.csv", &shortened);
+  EXPECT_NEAR(gap.back(), 0.02 + 1.0 + 0.02, 1e-9);
+  EXPECT_EQ(shortened, 1U);
+  const auto refused = [&](const std::vector<double>& t, const std::string& where) {
+    try {
+      (void)wf::fw::replay_schedule(t, kT, 1.0, "b.csv", nullptr);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  };
+  refused({0.0, 0.02, 0.02 + 1e-9}, "b.csv:4: t_s");  // everything at once
+  refused({0.0, 0.02, 0.01}, "b.csv:4: t_s");         // decreasing
+  refused({0.0, std::nan(""), 0.04}, "b.csv:3: t_s");
+  refused({0.0, 0.02, HUGE_VAL}, "b.csv:4: t_s");
 }
 
 }  // namespace

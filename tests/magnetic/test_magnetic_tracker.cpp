@@ -89,6 +89,35 @@ TEST(Tracker, FailedLmFallsBackToPso) {
   EXPECT_LT((fixes.back().pose.p_m - moved.p_m).norm(), 1e-4);
 }
 
+// A magnet outside OPT_BOUNDS: the unbounded LM polish lands outside the box; such fixes are dropped
+// (counted, warned), never output, and tracking resumes when the magnet comes back.
+TEST(Tracker, FixesOutsideTheBoundsAreDropped) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(6.0, 0.0);
+  const auto sensors = thesis_sensor_positions_m();
+  MagnetPose away = line_pose(0, 0);
+  away.p_m = Vec3(0.30, 0.05, 0.06);  // 15 cm beyond the box's x wall
+  for (auto& b : belt)
+    if (b.t_s >= 2.0 && b.t_s < 4.0) b.b_T = synth_fields(sensors, away);
+  TrackerStats st;
+  std::vector<std::string> warnings;
+  const auto fixes = localize_magnetic(belt, s, &warnings, &st);
+  EXPECT_GT(st.out_of_bounds, 0);
+  bool warned = false;
+  for (const auto& w : warnings) warned = warned || w.find("outside the search bounds") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (const auto& f : fixes) {
+    ASSERT_TRUE(f.pose.p_m.allFinite());
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_GE(f.pose.p_m(d), s.pso.lower[static_cast<std::size_t>(d)] - 1e-6) << f.t_s;
+      EXPECT_LE(f.pose.p_m(d), s.pso.upper[static_cast<std::size_t>(d)] + 1e-6) << f.t_s;
+    }
+  }
+  ASSERT_FALSE(fixes.empty());
+  EXPECT_GT(fixes.back().t_s, 5.0);  // tracking resumed after the magnet came back
+  EXPECT_LT((fixes.back().pose.p_m - line_pose(0, 0).p_m).norm(), 1e-3);
+}
+
 TEST(Health, StuckSaturatedAndMissingSensorsAreExcludedWithAWarning) {
   const MagneticSettings s = thesis_magnetic_settings();
   auto belt = line_run(3.0, 0.01, 0.3e-6);

@@ -10,5 +10,5 @@ add_library(wf_golden_magnetic
 add_library(wf::golden_magnetic ALIAS wf_golden_magnetic)
 wf_warnings(wf_golden_magnetic)
 target_include_directories(wf_golden_magnetic PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wf_golden_magnetic PUBLIC wf_golden_core Eigen3::Eigen)
+target_link_libraries(wf_golden_magnetic PUBLIC wf_golden_core Eigen3::Eigen PRIVATE fmt::fmt)
 wf_cli_uses(wf_golden_magnetic)

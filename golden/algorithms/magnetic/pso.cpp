@@ -30,10 +30,7 @@ double evaluate(const Problem& problem, const State& x, bool estimate, double bt
 
 PsoResult run_pso(const Problem& problem, const PsoSettings& s, bool estimate_strength, double bt_Tm3,
                   std::uint64_t seed) {
-  if (s.particles < 1 || s.iterations < 0) throw std::invalid_argument("run_pso: need particles >= 1");
-  for (int d = 0; d < kDims; ++d)
-    if (!(s.upper[static_cast<std::size_t>(d)] > s.lower[static_cast<std::size_t>(d)]))
-      throw std::invalid_argument("run_pso: every upper bound must exceed its lower bound");
+  check_settings(s);  // the validation table of PsoSettings (settings.hpp)
   SplitMix64 rng(seed);
   const auto np = static_cast<std::size_t>(s.particles);
   std::vector<State> x(np), v(np), pbest(np);

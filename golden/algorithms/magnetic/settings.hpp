@@ -87,6 +87,20 @@ struct MagneticSettings {
   std::uint64_t seed = 1;  ///< PSO random seed (runs are reproducible)
 };
 
+/// The validation table of each settings struct: every value finite and in its range, every lower bound
+/// below its upper bound. The file-level table ([optimizer], [magnet], [belt] in
+/// golden/common/config/load.cpp) names file, line and key and shares these limits; this one guards
+/// settings built in code. Throws std::invalid_argument "magnetic settings: pso.particles = 0: must be finite
+/// and in [1, 100000]". The tracker checks its settings once, when it is made; run_pso checks its own.
+void check_settings(const BeltGeometry& s);
+void check_settings(const MagnetSettings& s);
+void check_settings(const PsoSettings& s);
+void check_settings(const LmSettings& s);
+void check_settings(const FixPolicy& s);
+void check_settings(const HealthSettings& s);
+/// Every struct of `s`, and the health rule against the belt (min_active_sensors <= sensors).
+void check_settings(const MagneticSettings& s);
+
 /// The thesis's belt (Fig 5.12 MAG_SESNOR_COORD, cm), converted to m.
 std::vector<Vec3> thesis_sensor_positions_m();
 

@@ -4,6 +4,9 @@
 #include "golden/algorithms/magnetic/problem.hpp"
 #include "golden/algorithms/magnetic/pso.hpp"
 
+#include "golden/common/records/units.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -13,23 +16,35 @@ namespace {
 constexpr double kTimeEpsilon_s = 1e-9;    // sample times are multiples of the period: absorb rounding
 constexpr double kBoundsSlack_m = 1e-6;    // a fix this close to OPT_BOUNDS still counts as inside
 constexpr std::uint64_t kSeedStride = 0x9E3779B97F4A7C15ULL;  // decorrelates successive PSO seeds
+constexpr int kMaxOutOfBoundsWarnings = 5;  // dropped fixes named one by one; the rest only counted
+
+// The settings after their validation table (settings.hpp check_settings); throws std::invalid_argument.
+MagneticSettings checked(MagneticSettings s) {
+  check_settings(s);
+  return s;
+}
 }  // namespace
 
 MagneticTracker::MagneticTracker(MagneticSettings settings)
-    : s_(std::move(settings)),
+    : s_(checked(std::move(settings))),
       health_(static_cast<int>(s_.belt.sensor_positions_m.size()), s_.belt.full_scale_T, s_.health),
       bt_known_(dipole_constant_Tm3(s_.magnet.moment_Am2)) {}
 
 std::vector<std::string> MagneticTracker::take_warnings() { return std::exchange(warnings_, {}); }
 
+bool MagneticTracker::inside_bounds(const Vec3& p_m) const {
+  if (!p_m.allFinite()) return false;
+  for (int d = 0; d < 3; ++d) {
+    const auto k = static_cast<std::size_t>(d);
+    if (p_m(d) < s_.pso.lower[k] - kBoundsSlack_m || p_m(d) > s_.pso.upper[k] + kBoundsSlack_m) return false;
+  }
+  return true;
+}
+
 bool MagneticTracker::acceptable(const MagneticFix& fix, bool check_jump) const {
   if (!fix.pose.p_m.allFinite() || !fix.pose.h.allFinite()) return false;
   if (fix.relative_residual > s_.lm.max_relative_residual) return false;
-  for (int d = 0; d < 3; ++d) {
-    const auto k = static_cast<std::size_t>(d);
-    if (fix.pose.p_m(d) < s_.pso.lower[k] - kBoundsSlack_m || fix.pose.p_m(d) > s_.pso.upper[k] + kBoundsSlack_m)
-      return false;
-  }
+  if (!inside_bounds(fix.pose.p_m)) return false;
   if (check_jump && last_ && (fix.pose.p_m - last_->pose.p_m).norm() > s_.lm.max_jump_m) return false;
   return true;
 }
@@ -89,7 +104,7 @@ std::optional<MagneticFix> MagneticTracker::push(const BeltSample& sample, std::
   const std::vector<bool>& usable = health_.update(sample, index, &warnings_);
   window_.push_back(sample);
   window_usable_.push_back(usable);
-  const auto keep = static_cast<std::size_t>(std::max(1, s_.policy.opt_avg_sample_num));
+  const auto keep = static_cast<std::size_t>(s_.policy.opt_avg_sample_num);  // >= 1: check_settings
   while (window_.size() > keep) {
     window_.pop_front();
     window_usable_.pop_front();
@@ -123,6 +138,25 @@ std::optional<MagneticFix> MagneticTracker::push(const BeltSample& sample, std::
     return std::nullopt;
   }
   MagneticFix fix = solve(mean, use, t_mean, index);
+  if (!inside_bounds(fix.pose.p_m) || !fix.pose.h.allFinite()) {
+    // The box is the workspace: a position outside it is wrong by definition (the unbounded LM polish can
+    // run far out), so it is never output. The next LM still starts near it, clamped onto the box.
+    if (stats_.out_of_bounds++ < kMaxOutOfBoundsWarnings) {
+      warnings_.push_back("magnetic fix at belt sample " + std::to_string(index) + " dropped: position (" +
+                          std::to_string(fix.pose.p_m.x() * units::kMmPerM) + ", " +
+                          std::to_string(fix.pose.p_m.y() * units::kMmPerM) + ", " +
+                          std::to_string(fix.pose.p_m.z() * units::kMmPerM) +
+                          ") mm is outside the search bounds [optimizer] bounds_lower/bounds_upper");
+    }
+    if (fix.pose.p_m.allFinite() && fix.pose.h.allFinite()) {
+      for (int d = 0; d < 3; ++d) {
+        const auto k = static_cast<std::size_t>(d);
+        fix.pose.p_m(d) = std::clamp(fix.pose.p_m(d), s_.pso.lower[k], s_.pso.upper[k]);
+      }
+      last_ = fix;
+    }
+    return std::nullopt;
+  }
   last_ = fix;
   return fix;
 }
@@ -136,6 +170,9 @@ std::vector<MagneticFix> localize_magnetic(const std::vector<BeltSample>& belt, 
     if (warnings != nullptr)
       for (auto& w : tracker.take_warnings()) warnings->push_back(std::move(w));
   }
+  if (warnings != nullptr && tracker.stats().out_of_bounds > kMaxOutOfBoundsWarnings)
+    warnings->push_back(std::to_string(tracker.stats().out_of_bounds) +
+                        " magnetic fixes outside the search bounds were dropped in all (docs/magnetic.md, \"Fix policy\")");
   if (warnings == nullptr) tracker.take_warnings();
   if (stats != nullptr) *stats = tracker.stats();
   return fixes;

@@ -5,7 +5,10 @@
 //    by LM); the others are LM warm-started from the previous fix;
 //  - an LM fix that fails (no convergence, residual too large for the model, outside OPT_BOUNDS, or a
 //    jump larger than LmSettings::max_jump_m) is redone by PSO. If that PSO fails the checks too, the
-//    following LM fixes are kept (flagged suspect) until the next scheduled PSO.
+//    following LM fixes are kept (flagged suspect) until the next scheduled PSO;
+//  - a fix whose position is not finite or lies outside OPT_BOUNDS is never output, suspect or not: it
+//    is dropped (TrackerStats::out_of_bounds) and only its position clamped into the box is kept as the
+//    next warm start (docs/magnetic.md, "Fix policy").
 // Broken sensors are excluded per window (health.hpp).
 #include "golden/common/records/samples.hpp"
 #include "golden/algorithms/magnetic/dipole.hpp"
@@ -46,6 +49,7 @@ struct TrackerStats {
   int lm_failures = 0;     ///< LM fixes redone by PSO
   int skipped = 0;         ///< windows with too few healthy sensors
   int suspect = 0;         ///< LM fixes kept although they failed the checks (after a suspect PSO)
+  int out_of_bounds = 0;   ///< fixes dropped: position not finite or outside OPT_BOUNDS
 };
 
 /// Streaming magnetic localizer.
@@ -64,6 +68,7 @@ class MagneticTracker {
   MagneticFix solve(const std::vector<Vec3>& mean_T, const std::vector<bool>& usable, double t_s,
                     std::size_t index);
   bool acceptable(const MagneticFix& fix, bool check_jump) const;
+  bool inside_bounds(const Vec3& p_m) const;
 
   MagneticSettings s_;
   SensorHealth health_;

@@ -3,6 +3,7 @@
 // golden/common/config/thesis.toml, keys named after the thesis's variables in lower case (Fig 5.12).
 // Member defaults equal thesis.toml (a test holds them equal). Units are in the names or comments.
 #include <array>
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -89,6 +90,21 @@ struct CalibrationConfig {
   Triple imu_accel_b_mps2 = {0, 0, 0};   ///< accelerometer bias: corrected = S * raw + b, m/s^2
   std::vector<Triple> belt_offsets_uT;   ///< offset equalizer: added to each belt sensor, uT (empty: none)
 };
+
+/// Limits of the validation tables that the magnetic solver's own settings check (check_settings in
+/// golden/algorithms/magnetic/settings.hpp) states too: generous, and tight enough that a typo cannot make
+/// a run allocate without bound or never end (docs/config.md).
+namespace config_limits {
+inline constexpr double kMaxMomentAm2 = 1000.0;       ///< far above any capsule magnet (thesis: ~1 A m^2), A m^2
+inline constexpr double kMaxPsoCoefficient = 10.0;    ///< PSO c1, c2, unitless
+inline constexpr double kMaxPsoInertia = 2.0;         ///< PSO w, unitless
+inline constexpr int kMaxPsoParticles = 100000;       ///< PSO swarm size
+inline constexpr int kMaxPsoIterations = 100000;      ///< PSO iterations per run
+inline constexpr double kMaxBoundCm = 1000.0;         ///< search box position bounds, +- cm
+inline constexpr int kMaxCycle = 1000000;             ///< LM fixes between two PSO runs
+inline constexpr int kMaxAveraged = 10000;            ///< belt samples averaged per fix
+inline constexpr std::size_t kMaxBeltSensors = 1024;  ///< belt magnetometers
+}  // namespace config_limits
 
 /// The whole configuration: one member per TOML section.
 struct Config {

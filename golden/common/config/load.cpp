@@ -168,16 +168,9 @@ auto entries(std::size_t lo, std::size_t hi) {
 
 // The bounds of the validation tables: generous physical or run-time limits, far outside any sensible value
 // and tight enough that a typo cannot make a run allocate without bound or never end.
+using namespace config_limits;  // the limits the magnetic solver's own check shares
 constexpr double kMaxBeltCoordCm = 1000.0;      // a belt 20 m across is not a belt
 constexpr double kMaxPeriodS = 10.0;            // sample periods
-constexpr double kMaxMomentAm2 = 1000.0;        // far above any capsule magnet (thesis: ~0.1 A m^2)
-constexpr double kMaxPsoCoefficient = 10.0;     // c1, c2
-constexpr double kMaxPsoInertia = 2.0;          // w
-constexpr double kMaxPsoParticles = 100000.0;   // particles
-constexpr double kMaxPsoIterations = 100000.0;  // iterations
-constexpr double kMaxBoundCm = 1000.0;          // search box position bounds, cm
-constexpr double kMaxCycle = 1e6;               // LM fixes per PSO, samples averaged
-constexpr double kMaxAveraged = 10000.0;        // samples averaged per fix
 constexpr double kMaxIntervalMs = 1e6;          // between fixes
 constexpr double kMaxTimerHz = 1e9;             // capsule timer
 constexpr double kMaxFieldUt = 1e5;             // magnetometer ranges and biases, uT
@@ -188,7 +181,6 @@ constexpr double kMaxDurationS = 1e6;           // AHRS time constants
 constexpr double kMaxPositionMm = 1e6;          // odometry start position
 constexpr double kMaxUnit = 1e3;                // correction matrices, headings (any scale)
 constexpr double kMaxAccelMps2 = 1e3;           // accelerometer bias
-constexpr std::size_t kMaxBeltSensors = 1024;   // belt magnetometers
 
 /// Applies one parsed document onto the config.
 void apply_table(Config& c, const toml::table& root, const std::string& file, bool require_all) {

@@ -4,11 +4,14 @@
 #include "golden/common/io/format_error.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cstring>
+#include <optional>
 #include <vector>
 
 namespace wf::golden::io {
@@ -16,10 +19,31 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Temporaries are hidden files "<.><name>.tmp-XXXXXX": never matched by track_*.csv or *.toml globs.
+// Temporaries are hidden files "<.><name>.tmp-<pid>-XXXXXX": never matched by track_*.csv or *.toml globs.
 constexpr std::string_view kTempMark = ".tmp-";
-constexpr const char* kTempPattern = ".tmp-XXXXXX";
+constexpr std::string_view kUniqueSuffix = "XXXXXX";  // what mkstemp/mkdtemp replace
 constexpr mode_t kFileMode = 0666;  // before the umask, as fopen(..., "w") would create it
+
+// When this process started, as the file clock sees it: a temporary modified after it may belong to a
+// writer that started after us (on another machine sharing the directory), so it is never "stale".
+const fs::file_time_type kProcessStart = fs::file_time_type::clock::now();
+
+// The writer's pid in a temporary's name ".<name>.tmp-<pid>-XXXXXX", if the name has that form.
+std::optional<pid_t> temporary_owner(std::string_view name) {
+  if (name.empty() || name.front() != '.') return std::nullopt;
+  const auto mark = name.rfind(kTempMark);
+  if (mark == std::string_view::npos) return std::nullopt;
+  const std::string_view rest = name.substr(mark + kTempMark.size());
+  const auto dash = rest.find('-');
+  if (dash == std::string_view::npos || rest.size() - dash - 1 != kUniqueSuffix.size()) return std::nullopt;
+  pid_t pid = 0;
+  const auto [end, ec] = std::from_chars(rest.data(), rest.data() + dash, pid);
+  if (ec != std::errc() || end != rest.data() + dash || pid <= 0) return std::nullopt;
+  return pid;
+}
+
+// Does a process with this pid run on this machine? (EPERM: it runs, under another user.)
+bool process_alive(pid_t pid) { return ::kill(pid, 0) == 0 || errno == EPERM; }
 
 std::string os_error(const fs::path& file, const char* what) {
   return file.string() + ": " + what + ": " + std::strerror(errno);
@@ -28,8 +52,8 @@ std::string os_error(const fs::path& file, const char* what) {
 }  // namespace
 
 AtomicFile::AtomicFile(fs::path target) : target_(std::move(target)) {
-  const fs::path dir = target_.has_parent_path() ? target_.parent_path() : fs::path(".");
-  std::string pattern = (dir / ("." + target_.filename().string() + kTempPattern)).string();
+  remove_stale_temporaries(target_.has_parent_path() ? target_.parent_path() : fs::path("."));
+  std::string pattern = temporary_pattern(target_);
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
   fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
@@ -98,6 +122,31 @@ void write_file_atomic(const fs::path& file, std::string_view bytes) {
 
 bool is_temporary_name(std::string_view name) {
   return !name.empty() && name.front() == '.' && name.find(kTempMark) != std::string_view::npos;
+}
+
+std::string temporary_pattern(const fs::path& target) {
+  const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  return (dir / ("." + target.filename().string() + std::string(kTempMark) + std::to_string(::getpid()) + "-" +
+                 std::string(kUniqueSuffix)))
+      .string();
+}
+
+std::size_t remove_stale_temporaries(const fs::path& dir) noexcept {
+  std::size_t removed = 0;
+  try {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(dir, ec)) {
+      const std::string name = e.path().filename().string();
+      const auto owner = temporary_owner(name);
+      if (!owner || *owner == ::getpid() || process_alive(*owner)) continue;
+      const auto modified = fs::last_write_time(e.path(), ec);
+      if (ec || modified >= kProcessStart) continue;
+      if (fs::remove_all(e.path(), ec) > 0 && !ec) ++removed;
+    }
+  } catch (...) {
+    // best effort: a directory that cannot be listed or cleaned is left as it is
+  }
+  return removed;
 }
 
 void sync_directory(const fs::path& dir) {

@@ -45,6 +45,17 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view bytes
 /// create? Readers that list a directory skip them.
 bool is_temporary_name(std::string_view name);
 
+/// The temporary-name pattern for `target` in this process, for mkstemp/mkdtemp:
+/// "<dir>/.<name>.tmp-<pid>-XXXXXX" (the pid lets a later writer recognise a dead writer's leftovers).
+std::string temporary_pattern(const std::filesystem::path& target);
+
+/// Removes the temporaries (files or staging directories) in `dir` left by writers that were killed: a
+/// name of temporary_pattern()'s form whose process no longer runs on this machine and which was last
+/// modified before this process started. A live writer's temporary is never touched. Errors are ignored
+/// (clean-up is best effort); returns how many were removed. AtomicFile and the run-directory writer call
+/// it for the directory they write into.
+std::size_t remove_stale_temporaries(const std::filesystem::path& dir) noexcept;
+
 /// Fsyncs a directory so a rename inside it survives a crash; throws IoError.
 void sync_directory(const std::filesystem::path& dir);
 

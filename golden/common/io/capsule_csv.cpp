@@ -109,6 +109,9 @@ std::vector<CapsuleSample> read_capsule_csv(const std::filesystem::path& file, c
     const auto hi = static_cast<std::uint32_t>(r.integer(0, 0, detail::kUint8Max));
     const auto lo = static_cast<std::uint32_t>(r.integer(1, 0, detail::kUint8Max));
     const std::uint32_t ticks = hi * kByte + lo;
+    // The time column of this layout is the 16-bit timer: a lower value is a wrap, an equal one a time
+    // that does not increase (a stuck timer or a duplicated row).
+    if (!out.empty() && ticks == prev) r.fail(1, fmt::format("timer {} does not advance (same as the previous row)", ticks));
     if (!out.empty() && ticks < prev) wraps += kTimerWrap;
     prev = ticks;
     s.timer = static_cast<std::uint16_t>(ticks);

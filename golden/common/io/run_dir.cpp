@@ -47,7 +47,6 @@ constexpr int kJsonIndent = 2;
 
 // The data files a run directory may hold, in the order they are read; meta.json lists the ones present.
 constexpr std::array<const char*, 6> kDataFiles = {kScenario, kTruth, kBelt, kBeltExt, kCapsule, kCapsuleExt};
-constexpr const char* kStagePattern = ".tmp-XXXXXX";
 constexpr mode_t kDirMode = 0777;
 // Memory the samples take per byte of their CSV text, at most: a record is up to about 1.5 times its text
 // (vectors, doubles), and a growing vector holds up to twice what it uses.
@@ -65,7 +64,8 @@ std::string os_error(const fs::path& p, const char* what) { return p.string() + 
 fs::path make_stage(const fs::path& dir) {
   const fs::path parent = dir.has_parent_path() ? dir.parent_path() : fs::path(".");
   fs::create_directories(parent);
-  std::string pattern = (parent / ("." + dir.filename().string() + kStagePattern)).string();
+  remove_stale_temporaries(parent);  // staging directories of a killed simulate
+  std::string pattern = temporary_pattern(dir);
   std::vector<char> buf(pattern.begin(), pattern.end());
   buf.push_back('\0');
   if (::mkdtemp(buf.data()) == nullptr) throw IoError(os_error(dir, "cannot create a staging directory beside it"));
