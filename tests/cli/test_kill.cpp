@@ -1,7 +1,8 @@
 // The kill test: SIGKILL `simulate` and `localize` while they write, then what is left must be the old
 // state (byte for byte, accepted by the next reader) or refused by it; never a mix accepted. The kill
 // lands when the writer's temporary appears (AtomicFile / staging directory names contain ".tmp-").
-// A 600 s scenario keeps it cheap (about two seconds in all on the release build).
+// A 600 s scenario keeps it cheap (about two seconds in all on the release build). The next writer
+// into the same directory removes what the killed one left (its temporary or staging directory).
 #include "tests/cli/wcefuse_runner.hpp"
 
 #include <gtest/gtest.h>
@@ -101,6 +102,10 @@ TEST_F(Kill, SimulateKilledWhileReplacingLeavesTheOldRun) {
   const ToolResult next = run_tool({"localize", run_.string(), "-m", "odometry-imu", "-q", "-o",
                                     (root_ / "check.csv").string()}, root_);
   EXPECT_EQ(next.rc, 0) << next.err;
+  // The killed writer's staging directory is removed by the next simulate beside it.
+  const ToolResult again = run_tool({"simulate", kBaseScenario, "-o", run_.string(), "-q", "--force"}, root_);
+  EXPECT_EQ(again.rc, 0) << again.err;
+  EXPECT_FALSE(temporary_present(root_, ".run.tmp-")) << "a killed simulate's staging directory was left";
   RecordProperty("killed_mid_write", killed ? "yes" : "no");
 }
 
@@ -123,6 +128,9 @@ TEST_F(Kill, LocalizeKilledWhileWritingLeavesTheOldTrack) {
   }
   const ToolResult next = run_tool({"evaluate", long_run.string(), "--report", (root_ / "r.json").string()}, root_);
   EXPECT_EQ(next.rc, 0) << next.err;
+  // The killed writer's temporary is removed by the next writer into the run directory.
+  ASSERT_EQ(run_tool({"localize", long_run.string(), "-m", "odometry-imu", "-q"}, root_).rc, 0);
+  for (const auto& [name, bytes] : snapshot(long_run)) EXPECT_EQ(name.find(".tmp-"), std::string::npos) << name;
   RecordProperty("killed_mid_write", killed ? "yes" : "no");
 }
 

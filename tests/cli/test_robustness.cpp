@@ -207,6 +207,23 @@ TEST_F(Robustness, ThesisLayoutWithoutMetaIsAcceptedAndSaysSo) {
   EXPECT_TRUE(fs::exists(dir / kOdoTrack));
 }
 
+TEST_F(Robustness, MagneticFixesStayInsideTheSearchBounds) {
+  // The magnet travels x = 10..90 mm; a box ending at x = 40 mm: fixes beyond it are dropped, never output.
+  const fs::path run = fresh_run();
+  const fs::path cfg = settings("box.toml", "[optimizer]\nbounds_upper = [4, 15, 15, 1, 1, 1]\n");
+  const fs::path track = case_dir() / "track.csv";
+  const ToolResult r = run_tool({"localize", run.string(), "-m", "magnetic", "--config", cfg.string(), "-o", track.string()},
+                                logs());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("outside the search bounds"), std::string::npos) << r.err;
+  const auto rows = lines_of(read_bytes(track));
+  ASSERT_GT(rows.size(), 1U);
+  for (std::size_t i = 1; i < rows.size(); ++i) {
+    const double x_mm = std::stod(rows[i].substr(rows[i].find(',') + 1));
+    EXPECT_LE(x_mm, 40.001) << "line " << i + 1 << ": " << rows[i];
+  }
+}
+
 // --- settings (--config, --calibration) -------------------------------------------------------------
 
 TEST_F(Robustness, BadSettingsNameFileLineAndKey) {
@@ -221,6 +238,13 @@ TEST_F(Robustness, BadSettingsNameFileLineAndKey) {
       {"[optimizer]\npso_particles = 0\n", "pso_particles"},
       {"[optimizer]\npso_particles = 2000000000\n", "pso_particles"},
       {"[optimizer]\npso_iterations = 2000000000\n", "pso_iterations"},
+      {"[optimizer]\npso_iterations = 2e9\n", "pso_iterations"},
+      {"[optimizer]\npso_particles = 99999999999999\n", "pso_particles"},
+      {"[optimizer]\nbounds_lower = [-inf, -3, -3, -1, -1, -1]\n", "bounds_lower"},
+      {"[optimizer]\nmax_opt_cycle = 0\n", "max_opt_cycle"},
+      {"[optimizer]\nupdate_loc_interval_ms = nan\n", "update_loc_interval_ms"},
+      {"[fusion]\nalpha_max = 1.5\n", "alpha_max"},
+      {"[magnet]\nmoment_Am2 = -1\n", "moment_Am2"},
       {"[optimizer]\nbounds_upper = [inf, 15, 15, 1, 1, 1]\n", "bounds_upper"},
       {"[optimizer]\nbounds_lower = [15, -3, -3, -1, -1, -1]\nbounds_upper = [-3, 15, 15, 1, 1, 1]\n",
        "bounds_upper"},
@@ -246,6 +270,46 @@ TEST_F(Robustness, ConfigTooLargeIsRefusedBeforeReading) {
   write_bytes(big, std::string((std::size_t{4} << 20) + 1, '#'));
   expect_refused({"localize", run.string(), "-m", "odometry-imu", "-q", "--config", big.string()},
                  {"big.toml", "limit"}, run);
+}
+
+TEST_F(Robustness, ConfigFromADeviceIsRefused) {
+  const fs::path run = fresh_run();
+  expect_refused({"localize", run.string(), "-m", "odometry-imu", "-q", "--config", "/dev/zero"}, {"/dev/zero"}, run);
+}
+
+TEST_F(Robustness, InfiniteBoundsAreRefusedForTheFixedChipToo) {
+  // The fixed-point chip takes its host fixes from the same solver and the same settings table.
+  const fs::path run = fresh_run();
+  const fs::path cfg = settings("inf.toml", "[optimizer]\nbounds_upper = [inf, 15, 15, 1, 1, 1]\n");
+  expect_refused({"localize", run.string(), "-m", "magnetofuse", "--arith", "fixed", "-q", "--config", cfg.string()},
+                 {"inf.toml:2", "bounds_upper"}, run);
+}
+
+TEST_F(Robustness, ConstantTimeIsRefused) {
+  const fs::path run = fresh_run();
+  const auto lines = lines_of(read_bytes(run / "belt_ext.csv"));
+  set_field(run / "belt_ext.csv", 15, 0, lines.at(13).substr(0, lines.at(13).find(',')));  // line 15 = line 14's time
+  expect_refused({"localize", run.string(), "-m", "magnetic", "-q", "--no-verify"}, {"belt_ext.csv:15", "does not increase"},
+                 run);
+}
+
+TEST_F(Robustness, TwoLocalizeRunsIntoOneFileNeverMix) {
+  const fs::path run = fresh_run();
+  const fs::path out = case_dir() / "track.csv";
+  const fs::path la = logs() / "a", lb = logs() / "b";
+  fs::create_directories(la);
+  fs::create_directories(lb);
+  const pid_t a = wf::test::start_tool({"localize", run.string(), "-m", "odometry-imu", "-q", "-o", out.string()}, la);
+  const pid_t b = wf::test::start_tool({"localize", run.string(), "-m", "magnetofuse", "-q", "-o", out.string()}, lb);
+  ASSERT_EQ(wf::test::wait_tool(a, la).rc, 0);
+  ASSERT_EQ(wf::test::wait_tool(b, lb).rc, 0);
+  const std::string got = read_bytes(out);
+  ASSERT_EQ(run_tool({"localize", run.string(), "-m", "odometry-imu", "-q", "-o", (case_dir() / "a.csv").string()}, la).rc, 0);
+  ASSERT_EQ(run_tool({"localize", run.string(), "-m", "magnetofuse", "-q", "-o", (case_dir() / "b.csv").string()}, lb).rc, 0);
+  EXPECT_TRUE(got == read_bytes(case_dir() / "a.csv") || got == read_bytes(case_dir() / "b.csv"))
+      << "the file holds neither complete track";
+  for (const auto& e : fs::directory_iterator(case_dir()))
+    EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
 }
 
 // --- simulate -----------------------------------------------------------------------------------------
@@ -274,6 +338,46 @@ TEST_F(Robustness, SimulateIntoAUsedDirectoryNeedsForceAndForceClears) {
   EXPECT_NE(read_bytes(run / "meta.json").find("line_150mm"), std::string::npos);
   for (const auto& e : fs::directory_iterator(case_dir()))
     EXPECT_EQ(e.path().filename().string().find(".tmp-"), std::string::npos) << e.path();
+}
+
+TEST_F(Robustness, BadScenariosNameFileLineAndKey) {
+  const fs::path out = case_dir() / "out";
+  write_bytes(case_dir() / "keep.txt", "old\n");
+  const std::string text = read_bytes(kScenario);
+  struct Case {
+    std::string from, to;  ///< replace the first `from` in the scenario by `to`
+    std::string key;       ///< the key the message must name
+  };
+  const std::vector<Case> cases = {
+      {"duration_s = 17.1", "duration_s = inf", "scenario.duration_s"},
+      {"duration_s = 17.1", "duration_s = nan", "scenario.duration_s"},
+      {"duration_s = 17.1", "duration_s = 0.02\nsample_rate_hz = 50.0", "scenario.duration_s"},
+      {"seed = 1", "seed = 1.5", "scenario.seed"},
+      {"cycles = 3", "cycles = 1e9", "cycles"},
+      {"cycles = 3", "cycles = 9999999999", "cycles"},
+      {"speed_mps = 0.07", "speed_mps = -0.07", "speed_mps"},
+      {"length_m = 0.08", "length_m = 1e308", "path.length_m"},
+      {"magnet = true", "magnet = true\ntimer_hz = 1e7", "capsule.timer_hz"},
+      {"magnet = true", "magnet = true\nmagnet_diameter_m = 0.03", "capsule.magnet_diameter_m"},
+      {"magnet = true", "magnet = true\nbogus_key = 1", "capsule.bogus_key"},
+      {"[sensors.camera]", "[sensors.ambient]\ninterference_period_min_s = 50.0\ninterference_period_max_s = 5.0\n\n"
+                           "[sensors.camera]", "sensors.ambient.interference_period_max_s"},
+      {"[[motion]]\ntype = \"stationary\"", "[[motion]]\ntype = \"bursts\"\nduration_s = 1.0\npush_min_m = 0.09\n[[motion]]\ntype = \"stationary\"",
+       "push_max_m"},
+      {"[[motion]]\ntype = \"stationary\"", "[[motion]]\ntype = \"scripted\"\ntimes_s = [0.0, 2.0, 1.0]\narc_m = [0.0, 0.01, 0.02]\n"
+                                               "[[motion]]\ntype = \"stationary\"", "times_s"},
+  };
+  int n = 0;
+  for (const auto& c : cases) {
+    std::string bad = text;
+    const auto at = bad.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    bad.replace(at, c.from.size(), c.to);
+    const fs::path sc = settings("bad" + std::to_string(n++) + ".toml", bad);
+    SCOPED_TRACE(c.to);
+    expect_refused({"simulate", sc.string(), "-o", out.string(), "-q"}, {sc.filename().string() + ":", c.key}, case_dir());
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 // --- evaluate ----------------------------------------------------------------------------------------
@@ -312,6 +416,31 @@ TEST_F(Robustness, OtherRunReadersRefuseADamagedRun) {
   set_field(run / "belt.csv", 40, 0, "5");
   expect_refused({"replay", run.string(), "--port", (out / "no_such_port").string(), "--speed", "0"},
                  {"belt.csv", "meta.json"}, out);
+}
+
+TEST_F(Robustness, ReplayRefusesTimesItCannotPace) {
+  const fs::path run = fresh_run();
+  const fs::path out = case_dir() / "out";
+  fs::create_directories(out);
+  // Row 19 (line 21) comes 0.5 ms after row 18: pacing by it would send the rest at once.
+  set_field(run / "belt_ext.csv", 21, 0, "0.3605");
+  expect_refused({"replay", run.string(), "--port", (out / "no_such_port").string(), "--no-verify"},
+                 {"belt_ext.csv:21", "t_s", "cannot be paced"}, out);
+  expect_refused({"replay", run.string(), "--port", (out / "no_such_port").string(), "--speed", "1e-9"},
+                 {"--speed"}, out);
+  expect_refused({"replay", run.string(), "--port", (out / "no_such_port").string(), "--max-gap", "1e9"},
+                 {"--max-gap"}, out);
+  EXPECT_FALSE(fs::exists(out / "no_such_port"));
+}
+
+TEST_F(Robustness, CapsuleTimerThatDoesNotAdvanceIsRefused) {
+  const fs::path run = fresh_run();
+  const auto lines = lines_of(read_bytes(run / "capsule.csv"));
+  auto edited = lines;
+  edited.at(30) = edited.at(29);  // a duplicated row: the timer (the layout's time column) stands still
+  write_bytes(run / "capsule.csv", join(edited));
+  fs::remove(run / "capsule_ext.csv");  // the thesis layout alone: time comes from the timer
+  expect_refused({"localize", run.string(), "-m", "odometry-imu", "-q", "--no-verify"}, {"capsule.csv:31", "timer"}, run);
 }
 
 TEST_F(Robustness, CosimRefusesEmptyAndMalformedTraces) {

@@ -8,7 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <chrono>
 #include <csignal>
 #include <limits>
 #include <stdexcept>
@@ -109,6 +112,38 @@ TEST(AtomicFile, TwoWritersOfOneFileNeverMix) {
   a.commit();
   EXPECT_EQ(wf::test::slurp(dir / "out.txt"), "first writer\nfirst again\n");
   EXPECT_EQ(temporaries(dir.path()), 0u);
+}
+
+// A killed writer's temporaries (files and staging directories) are removed by the next writer to the
+// same directory; a live writer's temporary (this process, or a running one) and other hidden files stay.
+TEST(AtomicFile, StaleTemporariesOfDeadWritersAreRemoved) {
+  wf::test::TempDir dir;
+  const pid_t dead = ::fork();
+  if (dead == 0) ::_exit(0);
+  ASSERT_GT(dead, 0);
+  ASSERT_EQ(::waitpid(dead, nullptr, 0), dead);
+  const std::string d = std::to_string(dead);
+  const fs::path stale_file = dir / (".track_a.csv.tmp-" + d + "-Ab12Cd");
+  const fs::path stale_dir = dir / (".run.tmp-" + d + "-Zz09Yy");
+  const fs::path live = dir / (".track_b.csv.tmp-" + std::to_string(::getppid()) + "-Ab12Cd");  // a running process
+  const fs::path other = dir / ".hidden.tmp-notapid";
+  wf::test::spit(stale_file, "partial");
+  fs::create_directories(stale_dir / "inner");
+  wf::test::spit(stale_dir / "inner" / "belt.csv", "partial");
+  wf::test::spit(live, "being written");
+  wf::test::spit(other, "not ours");
+  const auto old = fs::file_time_type::clock::now() - std::chrono::hours(1);
+  for (const auto& p : {stale_file, stale_dir, live, other}) fs::last_write_time(p, old);
+  write_file_atomic(dir / "out.txt", "new\n");
+  EXPECT_FALSE(fs::exists(stale_file));
+  EXPECT_FALSE(fs::exists(stale_dir));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_EQ(wf::test::slurp(dir / "out.txt"), "new\n");
+  // A dead writer's temporary modified after this process started may be another machine's live writer.
+  wf::test::spit(stale_file, "recent");
+  EXPECT_EQ(remove_stale_temporaries(dir.path()), 0u);
+  EXPECT_TRUE(fs::exists(stale_file));
 }
 
 }  // namespace
