@@ -24,6 +24,7 @@ const std::string kBeltRow = "1.5,-2,3,4,5\n";
 const std::string kCapsuleHead =
     "timer_hi,timer_lo,optic_0_dy,optic_0_dx,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,mag_y,mag_z\n";
 const std::string kCapsuleRow = "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n";
+const std::string kCapsuleRow2 = "1,22,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n";  // 20 ticks later
 
 struct Case {
   std::string name;
@@ -89,7 +90,8 @@ TEST(Malformed, CapsuleCases) {
       {"accel beyond int16", kCapsuleHead + "1,2,0,7,20,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "accel_x"},
       {"gyro beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,-4.5,-0.01,20,0,-40\n", 2, "gyro_y"},
       {"mag beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-4916\n", 2, "mag_z"},
-      {"NaN", kCapsuleHead + kCapsuleRow + "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,NaN,0,-40\n", 3, "mag_x"},
+      {"NaN", kCapsuleHead + kCapsuleRow + "1,22,0,7,0.1,-9.8,0.2,0.01,0,-0.01,NaN,0,-40\n", 3, "mag_x"},
+      {"timer stands still", kCapsuleHead + kCapsuleRow + kCapsuleRow, 3, "timer_lo"},
       {"truncated", kCapsuleHead + kCapsuleRow.substr(0, 20), 2, ""},
   };
   for (const auto& c : cases) expect_error(kCapsule, c);
@@ -130,7 +132,7 @@ TEST(Malformed, RandomMutationsNeverCrash) {
   std::mt19937 rng(20221213);
   const std::vector<std::pair<std::string, Reader>> seeds = {
       {kBeltHead + kBeltRow + kBeltRow, kBelt},
-      {kCapsuleHead + kCapsuleRow + kCapsuleRow, kCapsule},
+      {kCapsuleHead + kCapsuleRow + kCapsuleRow2, kCapsule},
       {"t_s,x_mm,y_mm,z_mm,hx,hy,hz,alpha\n0,1,2,3,1,0,0,0.5\n0.02,1,2,3,1,0,0,\n", kTrack},
   };
   const std::string alphabet = "0123456789.,-+eE\n\r naif\x00\xff";

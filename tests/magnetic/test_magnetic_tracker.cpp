@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
 
 namespace wf::golden::magnetic {
 namespace {
@@ -90,10 +93,11 @@ TEST(Tracker, FailedLmFallsBackToPso) {
 }
 
 // A magnet outside OPT_BOUNDS: the unbounded LM polish lands outside the box; such fixes are dropped
-// (counted, warned), never output, and tracking resumes when the magnet comes back.
+// (counted, warned), never output, and tracking resumes when the magnet comes back (at the latest with
+// the next scheduled PSO: max_opt_cycle = 50 fixes after the fallback PSO at 2 s, i.e. about 7 s).
 TEST(Tracker, FixesOutsideTheBoundsAreDropped) {
   const MagneticSettings s = thesis_magnetic_settings();
-  auto belt = line_run(6.0, 0.0);
+  auto belt = line_run(9.0, 0.0);
   const auto sensors = thesis_sensor_positions_m();
   MagnetPose away = line_pose(0, 0);
   away.p_m = Vec3(0.30, 0.05, 0.06);  // 15 cm beyond the box's x wall
@@ -114,8 +118,46 @@ TEST(Tracker, FixesOutsideTheBoundsAreDropped) {
     }
   }
   ASSERT_FALSE(fixes.empty());
-  EXPECT_GT(fixes.back().t_s, 5.0);  // tracking resumed after the magnet came back
+  EXPECT_GT(fixes.back().t_s, 8.5);  // tracking resumed after the magnet came back
   EXPECT_LT((fixes.back().pose.p_m - line_pose(0, 0).p_m).norm(), 1e-3);
+}
+
+// The validation table of the settings structs: settings built in code are refused by name when the
+// tracker is made (the file-level table in the config loader names file, line and key).
+TEST(Tracker, SettingsTableRefusesBadValuesByName) {
+  const auto refused = [](MagneticSettings s, const std::string& name) {
+    try {
+      MagneticTracker t(std::move(s));
+      ADD_FAILURE() << "accepted: " << name;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  MagneticSettings s = thesis_magnetic_settings();
+  s.pso.particles = 0;
+  refused(s, "pso.particles");
+  s = thesis_magnetic_settings();
+  s.pso.iterations = 2000000000;
+  refused(s, "pso.iterations");
+  s = thesis_magnetic_settings();
+  std::swap(s.pso.lower[1], s.pso.upper[1]);
+  refused(s, "pso.lower[1]");
+  s = thesis_magnetic_settings();
+  s.pso.upper[0] = std::numeric_limits<double>::infinity();
+  refused(s, "pso.upper");
+  s = thesis_magnetic_settings();
+  s.magnet.moment_Am2 = 0.0;
+  refused(s, "magnet.moment_Am2");
+  s = thesis_magnetic_settings();
+  s.policy.opt_avg_sample_num = 0;
+  refused(s, "policy.opt_avg_sample_num");
+  s = thesis_magnetic_settings();
+  s.lm.max_jump_m = std::nan("");
+  refused(s, "lm.max_jump_m");
+  s = thesis_magnetic_settings();
+  s.health.min_active_sensors = 10;  // the belt has 9
+  refused(s, "health.min_active_sensors");
+  EXPECT_NO_THROW(check_settings(thesis_magnetic_settings()));
 }
 
 TEST(Health, StuckSaturatedAndMissingSensorsAreExcludedWithAWarning) {
