@@ -207,6 +207,18 @@ TEST(Health, TooFewSensorsSkipsTheFix) {
   EXPECT_FALSE(warnings.empty());
 }
 
+TEST(Health, MoreMagnetometersThanTheSettingsIsAnError) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(0.5, 0.0);
+  for (auto& b : belt) b.b_T.push_back(Vec3(1e-5, 0, 0));  // a 10th sensor the settings do not place
+  try {
+    localize_magnetic(belt, s, nullptr, nullptr);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor_positions_cm"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Health, NonFiniteInputIsRejectedWithItsLine) {
   const MagneticSettings s = thesis_magnetic_settings();
   auto belt = line_run(1.0, 0.0);

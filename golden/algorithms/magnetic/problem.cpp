@@ -112,8 +112,8 @@ double Problem::cost(const Vec3& p_m, const Vec3& h, double bt_Tm3) const {
     }
     return static_cast<double>(n) * sd2 - (sfx * sfx + sfy * sfy + sfz * sfz);
   }
-  std::array<double, 3> f[64];
-  if (n > 64) throw std::length_error("magnetic::Problem: adjacent mode supports at most 64 sensors");
+  std::array<double, 3> f[kMaxAdjacentSensors];
+  if (n > kMaxAdjacentSensors) throw std::length_error("magnetic::Problem: adjacent mode supports at most 64 sensors");
   for (std::size_t i = 0; i < n; ++i) {
     if (!unit_field(sx_[i] - p_m.x(), sy_[i] - p_m.y(), sz_[i] - p_m.z(), h, &f[i][0], &f[i][1], &f[i][2]))
       return std::numeric_limits<double>::infinity();
@@ -149,8 +149,8 @@ double Problem::cost_profiled(const Vec3& p_m, const Vec3& h, double* bt_out) co
     U = nn * smg;
     G = nn * sg2 - (sgx * sgx + sgy * sgy + sgz * sgz);
   } else {
-    std::array<double, 3> g[64];
-    if (n > 64) throw std::length_error("magnetic::Problem: adjacent mode supports at most 64 sensors");
+    std::array<double, 3> g[kMaxAdjacentSensors];
+    if (n > kMaxAdjacentSensors) throw std::length_error("magnetic::Problem: adjacent mode supports at most 64 sensors");
     for (std::size_t i = 0; i < n; ++i)
       if (!unit_field(sx_[i] - p_m.x(), sy_[i] - p_m.y(), sz_[i] - p_m.z(), h, &g[i][0], &g[i][1], &g[i][2]))
         return std::numeric_limits<double>::infinity();

@@ -103,6 +103,9 @@ void check_settings(const MagneticSettings& s) {
   check_settings(s.lm);
   check_settings(s.policy);
   check_settings(s.health);
+  if (s.pairs == PairMode::kAdjacent && s.belt.sensor_positions_m.size() > kMaxAdjacentSensors)
+    throw std::invalid_argument(fmt::format("magnetic settings: pairs = adjacent supports at most {} belt sensors, not {}",
+                                            kMaxAdjacentSensors, s.belt.sensor_positions_m.size()));
   if (static_cast<std::size_t>(s.health.min_active_sensors) > s.belt.sensor_positions_m.size())
     throw std::invalid_argument(fmt::format("magnetic settings: health.min_active_sensors = {} is more than the belt's {} "
                                             "sensors: no fix could ever be made",

@@ -6,6 +6,7 @@
 #include "golden/common/records/units.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,9 @@ enum class PairMode {
   kAll,       ///< every pair i<j (the thesis: 36 pairs for 9 sensors)
   kAdjacent,  ///< only pairs at the grid pitch (12 pairs on a 3x3 grid); less sensitive to field gradients
 };
+
+/// Most belt sensors PairMode::kAdjacent supports (its cost keeps per-sensor fields on the stack).
+inline constexpr std::size_t kMaxAdjacentSensors = 64;
 
 /// Converts OPT_BOUNDS (position in cm, moment unitless) to PsoSettings bounds (m, unitless).
 std::array<double, 6> bounds_from_thesis_units(const std::array<double, 6>& cm_and_unitless);

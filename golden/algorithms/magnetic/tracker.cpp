@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace wf::golden::magnetic {
@@ -101,6 +103,14 @@ MagneticFix MagneticTracker::solve(const std::vector<Vec3>& mean_T, const std::v
 
 std::optional<MagneticFix> MagneticTracker::push(const BeltSample& sample, std::size_t index) {
   check_finite(sample, index);
+  // Readings beyond the settings' belt have no position: they would be ignored without a word. (Fewer
+  // readings are sensors without a value: "missing", health.hpp.)
+  if (sample.b_T.size() > s_.belt.sensor_positions_m.size()) {
+    throw std::invalid_argument("belt sample " + std::to_string(index) + " has " + std::to_string(sample.b_T.size()) +
+                                " magnetometers but the settings' belt ([belt] sensor_positions_cm) has " +
+                                std::to_string(s_.belt.sensor_positions_m.size()) +
+                                ": give the run's belt with --config (docs/config.md)");
+  }
   const std::vector<bool>& usable = health_.update(sample, index, &warnings_);
   window_.push_back(sample);
   window_usable_.push_back(usable);
