@@ -82,8 +82,10 @@ void read_capsule(TomlReader r, CapsuleSettings& c, double sample_rate_hz) {
   c.start_arc_m = r.number("start_arc_m", c.start_arc_m, 0.0, kMaxCoord);
   c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
   c.timer_hz = r.number("timer_hz", c.timer_hz, 1.0, 1e7);
-  r.order(c.magnet.diameter_m <= c.diameter_m, "diameter_m", "magnet_diameter_m", "the magnet must fit in the capsule (<= diameter_m)");
-  r.order(c.magnet.length_m <= c.length_m, "length_m", "magnet_length_m", "the magnet must fit in the capsule (<= length_m)");
+  r.order(!c.has_magnet || c.magnet.diameter_m <= c.diameter_m, "diameter_m", "magnet_diameter_m",
+          "the magnet must fit in the capsule (<= diameter_m)");
+  r.order(!c.has_magnet || c.magnet.length_m <= c.length_m, "length_m", "magnet_length_m",
+          "the magnet must fit in the capsule (<= length_m)");
   // capsule.csv's time is this 16-bit timer: it must advance between two samples and wrap at most once.
   const double ticks = c.timer_hz / sample_rate_hz;
   if (!(ticks >= 1.0 && ticks < kTimerWrapTicks - 1.0)) {
