@@ -151,6 +151,10 @@ std::optional<MagneticFix> MagneticTracker::push(const BeltSample& sample, std::
   if (!inside_bounds(fix.pose.p_m) || !fix.pose.h.allFinite()) {
     // The box is the workspace: a position outside it is wrong by definition (the unbounded LM polish can
     // run far out), so it is never output. The next LM still starts near it, clamped onto the box.
+    if (fix.source == FixSource::kLm) {  // solve() counted it as kept; it is not
+      --stats_.lm_fixes;
+      stats_.suspect -= fix.suspect ? 1 : 0;
+    }
     if (stats_.out_of_bounds++ < kMaxOutOfBoundsWarnings) {
       warnings_.push_back("magnetic fix at belt sample " + std::to_string(index) + " dropped: position (" +
                           std::to_string(fix.pose.p_m.x() * units::kMmPerM) + ", " +

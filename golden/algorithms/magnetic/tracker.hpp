@@ -49,7 +49,7 @@ struct TrackerStats {
   int lm_failures = 0;     ///< LM fixes redone by PSO
   int skipped = 0;         ///< windows with too few healthy sensors
   int suspect = 0;         ///< LM fixes kept although they failed the checks (after a suspect PSO)
-  int out_of_bounds = 0;   ///< fixes dropped: position not finite or outside OPT_BOUNDS
+  int out_of_bounds = 0;   ///< fixes dropped: position not finite or outside OPT_BOUNDS (not in lm_fixes, suspect)
 };
 
 /// Streaming magnetic localizer.
