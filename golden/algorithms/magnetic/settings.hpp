@@ -6,6 +6,7 @@
 #include "golden/common/records/units.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -16,6 +17,9 @@ enum class PairMode {
   kAll,       ///< every pair i<j (the thesis: 36 pairs for 9 sensors)
   kAdjacent,  ///< only pairs at the grid pitch (12 pairs on a 3x3 grid); less sensitive to field gradients
 };
+
+/// Most belt sensors PairMode::kAdjacent supports (its cost keeps per-sensor fields on the stack).
+inline constexpr std::size_t kMaxAdjacentSensors = 64;
 
 /// Converts OPT_BOUNDS (position in cm, moment unitless) to PsoSettings bounds (m, unitless).
 std::array<double, 6> bounds_from_thesis_units(const std::array<double, 6>& cm_and_unitless);
@@ -86,6 +90,20 @@ struct MagneticSettings {
   HealthSettings health;
   std::uint64_t seed = 1;  ///< PSO random seed (runs are reproducible)
 };
+
+/// The validation table of each settings struct: every value finite and in its range, every lower bound
+/// below its upper bound. The file-level table ([optimizer], [magnet], [belt] in
+/// golden/common/config/load.cpp) names file, line and key and shares these limits; this one guards
+/// settings built in code. Throws std::invalid_argument "magnetic settings: pso.particles = 0: must be finite
+/// and in [1, 100000]". The tracker checks its settings once, when it is made; run_pso checks its own.
+void check_settings(const BeltGeometry& s);
+void check_settings(const MagnetSettings& s);
+void check_settings(const PsoSettings& s);
+void check_settings(const LmSettings& s);
+void check_settings(const FixPolicy& s);
+void check_settings(const HealthSettings& s);
+/// Every struct of `s`, and the health rule against the belt (min_active_sensors <= sensors).
+void check_settings(const MagneticSettings& s);
 
 /// The thesis's belt (Fig 5.12 MAG_SESNOR_COORD, cm), converted to m.
 std::vector<Vec3> thesis_sensor_positions_m();
