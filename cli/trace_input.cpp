@@ -2,15 +2,13 @@
 #include "cli/trace_input.hpp"
 
 #include "cli/command.hpp"
-#include "golden/common/config/load.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/io/format_error.hpp"
-#include "golden/common/io/run_dir.hpp"
 #include "host/chip_driver/run_trace.hpp"
-
-#include <fmt/core.h>
 
 #include <filesystem>
 #include <stdexcept>
+#include <utility>
 
 namespace wf::cli {
 
@@ -43,15 +41,12 @@ TraceInput load_trace_input(const std::string& input, const std::string& method,
     return {read_trace_file(p / kRunTraceFile), (p / kRunTraceFile).string(), ""};
   }
   const std::string m = method.empty() ? "odometry-imu" : method;
-  if (const auto note = golden::io::run_integrity_note(input, !no_verify); !note.empty())
-    fmt::print(stderr, "wcefuse: note: {}\n", note);
+  print_integrity_note(input, !no_verify);
+  const golden::Config cfg = load_cli_config(config, "");
   try {
-    const golden::Config cfg = golden::load_config(config, "");
     model::Trace t = host::make_run_trace(input, cfg, host::parse_chip_method(m), !no_verify);
     if (t.records.empty()) throw UserError(input + ": the run has no samples");
     return {std::move(t), input, m};
-  } catch (const golden::ConfigError& e) {
-    throw UserError(e.what());
   } catch (const std::invalid_argument& e) {
     throw UserError(e.what());
   }

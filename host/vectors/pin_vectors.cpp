@@ -71,9 +71,9 @@ class Master {
   }
   /// rst_ni low for reset_cycles, released, then a CS gap; the chip is back in its reset state.
   void pin_reset() {
-    in_ = pin(InPin::CsN);  // CS high, SCK and MOSI low, reset asserted
+    in_ = pin(InPin::kCsN);  // CS high, SCK and MOSI low, reset asserted
     idle(static_cast<std::size_t>(s_.reset_cycles));
-    in_ = static_cast<std::uint8_t>(in_ | pin(InPin::RstN));
+    in_ = static_cast<std::uint8_t>(in_ | pin(InPin::kRstN));
     idle(static_cast<std::size_t>(s_.cs_gap_cycles));
     proto_err_ = false;
   }
@@ -86,7 +86,7 @@ class Master {
     if (proto_err_) status = static_cast<std::uint8_t>(status | bit(ChipBit::ProtoErr));
     if (miso.empty()) miso.emplace_back();
     miso[0] = status;
-    in_ = pin(InPin::RstN);  // CS low, SCK low
+    in_ = pin(InPin::kRstN);  // CS low, SCK low
     for (std::size_t b = 0; b < mosi.size(); ++b) {
       const ExpectByte e = b < miso.size() ? miso[b] : std::nullopt;
       for (int i = model::kByteBits - 1; i >= 0; --i) {
@@ -95,11 +95,11 @@ class Master {
         if (e) sb.miso = ((*e >> i) & 1u) != 0;
         sb.irq = irq;
         sink_.spi_bit(sb, s_);
-        in_ = static_cast<std::uint8_t>(pin(InPin::RstN) | (sb.mosi ? pin(InPin::Mosi) : 0));
+        in_ = static_cast<std::uint8_t>(pin(InPin::kRstN) | (sb.mosi ? pin(InPin::kMosi) : 0));
       }
     }
     idle(static_cast<std::size_t>(s_.clk_per_sck_half));
-    in_ = static_cast<std::uint8_t>(pin(InPin::RstN) | pin(InPin::CsN));
+    in_ = static_cast<std::uint8_t>(pin(InPin::kRstN) | pin(InPin::kCsN));
     idle(static_cast<std::size_t>(s_.cs_gap_cycles));
     proto_err_ = refused;
     ++transactions_;
@@ -111,7 +111,7 @@ class Master {
  private:
   const VectorSettings& s_;
   CycleSink& sink_;
-  std::uint8_t in_ = pin(InPin::CsN);  // CS high, reset low
+  std::uint8_t in_ = pin(InPin::kCsN);  // CS high, reset low
   bool proto_err_ = false;             // the last transaction was refused
   std::size_t transactions_ = 0;
 };
@@ -119,19 +119,19 @@ class Master {
 }  // namespace
 
 std::array<PinRun, 3> spi_bit_runs(const SpiBit& b, const VectorSettings& s) {
-  const auto low = static_cast<std::uint8_t>(pin(InPin::RstN) | (b.mosi ? pin(InPin::Mosi) : 0));
+  const auto low = static_cast<std::uint8_t>(pin(InPin::kRstN) | (b.mosi ? pin(InPin::kMosi) : 0));
   PinCycle strobe{low, 0, 0};
   if (b.miso) {
-    strobe.mask = static_cast<std::uint8_t>(strobe.mask | pin(OutPin::Miso));
-    if (*b.miso) strobe.expect = static_cast<std::uint8_t>(strobe.expect | pin(OutPin::Miso));
+    strobe.mask = static_cast<std::uint8_t>(strobe.mask | pin(OutPin::kMiso));
+    if (*b.miso) strobe.expect = static_cast<std::uint8_t>(strobe.expect | pin(OutPin::kMiso));
   }
   if (b.irq) {
-    strobe.mask = static_cast<std::uint8_t>(strobe.mask | pin(OutPin::Irq));
-    if (*b.irq) strobe.expect = static_cast<std::uint8_t>(strobe.expect | pin(OutPin::Irq));
+    strobe.mask = static_cast<std::uint8_t>(strobe.mask | pin(OutPin::kIrq));
+    if (*b.irq) strobe.expect = static_cast<std::uint8_t>(strobe.expect | pin(OutPin::kIrq));
   }
   const auto h = static_cast<std::size_t>(s.clk_per_sck_half);
   return {PinRun{PinCycle{low, 0, 0}, h - 1}, PinRun{strobe, 1},
-          PinRun{PinCycle{static_cast<std::uint8_t>(low | pin(InPin::Sck)), 0, 0}, h}};
+          PinRun{PinCycle{static_cast<std::uint8_t>(low | pin(InPin::kSck)), 0, 0}, h}};
 }
 
 std::vector<VectorStep> trace_script(const model::Trace& trace, const VectorSettings& s) {

@@ -3,13 +3,20 @@
 // keeps the 20 ms grid, its odometry is exact, and every injected fault is counted. A second test checks
 // that a capture ends when the port hangs up.
 #include "host/link/capture.hpp"
-#include "host/link/live_localizer.hpp"
+#include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/method1/register.hpp"
+#include "golden/common/config/config.hpp"
+#include "golden/common/records/units.hpp"
 #include "golden/common/io/belt_csv.hpp"
 
+#include <fmt/core.h>
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,6 +148,7 @@ TEST(CaptureReplay, OverPtyWithGarbageAndDroppedFrames) {
   wf::fw::CaptureOptions co;
   co.port = b.slave_path;
   co.out_dir = dir / "out";
+  wf::golden::register_method1_localizers();
   co.localize = "odometry";
   co.print_every = 25;
   // The capture ends when the line goes quiet. (Closing the pty master instead would hang it up, but
@@ -215,11 +223,65 @@ TEST(CaptureReplay, EndsOnHangup) {
 
 TEST(LiveLocalizer, UnknownNameListsTheKnownOnes) {
   try {
-    (void)wf::fw::make_live_localizer("nope");
+    wf::golden::register_method1_localizers();
+    (void)wf::golden::make_live_localizer("nope");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("odometry"), std::string::npos);
   }
+}
+
+// Live and batch localizers share one table: the live one is found under arith "live" and has no batch
+// function, so `wcefuse localize` does not offer it; it sums camera 0's counts at dx_coef.
+TEST(LiveLocalizer, SharesTheRegistryWithTheBatchLocalizers) {
+  wf::golden::register_method1_localizers();
+  const auto* live = wf::golden::find_localizer("odometry", wf::golden::kLiveArith);
+  ASSERT_NE(live, nullptr);
+  EXPECT_TRUE(live->live);
+  EXPECT_FALSE(live->fn);
+  const auto names = wf::golden::live_localizer_names();
+  EXPECT_EQ(std::count(names.begin(), names.end(), "odometry"), 1);
+  EXPECT_EQ(std::count(names.begin(), names.end(), "odometry-imu"), 0);
+  auto odo = wf::golden::make_live_localizer("odometry");
+  wf::golden::BeltSample s;
+  s.cameras.resize(1);
+  s.cameras[0].dx = 100;
+  odo->update(s);
+  odo->update(s);
+  namespace u = wf::golden::units;
+  const double mm = 200 * wf::golden::FusionConfig{}.dx_coef * u::kMPerCm * u::kMmPerM;
+  EXPECT_NE(odo->describe().find(fmt::format("{:.1f} mm (200 counts)", mm)), std::string::npos) << odo->describe();
+}
+
+}  // namespace
+
+namespace {
+
+// Pacing by the run's times: a regular grid is kept, a long gap is shortened to max_gap_s, and a step
+// faster than the belt can send (or a non-finite time) is refused naming the file and line.
+TEST(ReplaySchedule, GridKeptGapsBoundedAbsurdTimesRefused) {
+  constexpr double kT = 0.02;
+  std::size_t shortened = 9;
+  const auto grid = wf::fw::replay_schedule({5.0, 5.02, 5.04}, kT, 1.0, "b.csv", &shortened);
+  ASSERT_EQ(grid.size(), 3U);
+  EXPECT_DOUBLE_EQ(grid[0], 0.0);  // paced from the first sample, not from t = 0
+  EXPECT_NEAR(grid[2], 0.04, 1e-12);
+  EXPECT_EQ(shortened, 0U);
+  const auto gap = wf::fw::replay_schedule({0.0, 0.02, 1e6, 1e6 + 0.02}, kT, 1.0, "b.csv", &shortened);
+  EXPECT_NEAR(gap.back(), 0.02 + 1.0 + 0.02, 1e-9);
+  EXPECT_EQ(shortened, 1U);
+  const auto refused = [&](const std::vector<double>& t, const std::string& where) {
+    try {
+      (void)wf::fw::replay_schedule(t, kT, 1.0, "b.csv", nullptr);
+      ADD_FAILURE() << "accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+    }
+  };
+  refused({0.0, 0.02, 0.02 + 1e-9}, "b.csv:4: t_s");  // everything at once
+  refused({0.0, 0.02, 0.01}, "b.csv:4: t_s");         // decreasing
+  refused({0.0, std::nan(""), 0.04}, "b.csv:3: t_s");
+  refused({0.0, 0.02, HUGE_VAL}, "b.csv:4: t_s");
 }
 
 }  // namespace

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
 
 namespace wf::golden::magnetic {
 namespace {
@@ -89,6 +92,74 @@ TEST(Tracker, FailedLmFallsBackToPso) {
   EXPECT_LT((fixes.back().pose.p_m - moved.p_m).norm(), 1e-4);
 }
 
+// A magnet outside OPT_BOUNDS: the unbounded LM polish lands outside the box; such fixes are dropped
+// (counted, warned), never output, and tracking resumes when the magnet comes back (at the latest with
+// the next scheduled PSO: max_opt_cycle = 50 fixes after the fallback PSO at 2 s, i.e. about 7 s).
+TEST(Tracker, FixesOutsideTheBoundsAreDropped) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(9.0, 0.0);
+  const auto sensors = thesis_sensor_positions_m();
+  MagnetPose away = line_pose(0, 0);
+  away.p_m = Vec3(0.30, 0.05, 0.06);  // 15 cm beyond the box's x wall
+  for (auto& b : belt)
+    if (b.t_s >= 2.0 && b.t_s < 4.0) b.b_T = synth_fields(sensors, away);
+  TrackerStats st;
+  std::vector<std::string> warnings;
+  const auto fixes = localize_magnetic(belt, s, &warnings, &st);
+  EXPECT_GT(st.out_of_bounds, 0);
+  bool warned = false;
+  for (const auto& w : warnings) warned = warned || w.find("outside the search bounds") != std::string::npos;
+  EXPECT_TRUE(warned);
+  for (const auto& f : fixes) {
+    ASSERT_TRUE(f.pose.p_m.allFinite());
+    for (int d = 0; d < 3; ++d) {
+      EXPECT_GE(f.pose.p_m(d), s.pso.lower[static_cast<std::size_t>(d)] - 1e-6) << f.t_s;
+      EXPECT_LE(f.pose.p_m(d), s.pso.upper[static_cast<std::size_t>(d)] + 1e-6) << f.t_s;
+    }
+  }
+  ASSERT_FALSE(fixes.empty());
+  EXPECT_GT(fixes.back().t_s, 8.5);  // tracking resumed after the magnet came back
+  EXPECT_LT((fixes.back().pose.p_m - line_pose(0, 0).p_m).norm(), 1e-3);
+}
+
+// The validation table of the settings structs: settings built in code are refused by name when the
+// tracker is made (the file-level table in the config loader names file, line and key).
+TEST(Tracker, SettingsTableRefusesBadValuesByName) {
+  const auto refused = [](MagneticSettings s, const std::string& name) {
+    try {
+      MagneticTracker t(std::move(s));
+      ADD_FAILURE() << "accepted: " << name;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  MagneticSettings s = thesis_magnetic_settings();
+  s.pso.particles = 0;
+  refused(s, "pso.particles");
+  s = thesis_magnetic_settings();
+  s.pso.iterations = 2000000000;
+  refused(s, "pso.iterations");
+  s = thesis_magnetic_settings();
+  std::swap(s.pso.lower[1], s.pso.upper[1]);
+  refused(s, "pso.lower[1]");
+  s = thesis_magnetic_settings();
+  s.pso.upper[0] = std::numeric_limits<double>::infinity();
+  refused(s, "pso.upper");
+  s = thesis_magnetic_settings();
+  s.magnet.moment_Am2 = 0.0;
+  refused(s, "magnet.moment_Am2");
+  s = thesis_magnetic_settings();
+  s.policy.opt_avg_sample_num = 0;
+  refused(s, "policy.opt_avg_sample_num");
+  s = thesis_magnetic_settings();
+  s.lm.max_jump_m = std::nan("");
+  refused(s, "lm.max_jump_m");
+  s = thesis_magnetic_settings();
+  s.health.min_active_sensors = 10;  // the belt has 9
+  refused(s, "health.min_active_sensors");
+  EXPECT_NO_THROW(check_settings(thesis_magnetic_settings()));
+}
+
 TEST(Health, StuckSaturatedAndMissingSensorsAreExcludedWithAWarning) {
   const MagneticSettings s = thesis_magnetic_settings();
   auto belt = line_run(3.0, 0.01, 0.3e-6);
@@ -134,6 +205,18 @@ TEST(Health, TooFewSensorsSkipsTheFix) {
   EXPECT_TRUE(localize_magnetic(belt, s, &warnings, &st).empty());
   EXPECT_GT(st.skipped, 0);
   EXPECT_FALSE(warnings.empty());
+}
+
+TEST(Health, MoreMagnetometersThanTheSettingsIsAnError) {
+  const MagneticSettings s = thesis_magnetic_settings();
+  auto belt = line_run(0.5, 0.0);
+  for (auto& b : belt) b.b_T.push_back(Vec3(1e-5, 0, 0));  // a 10th sensor the settings do not place
+  try {
+    localize_magnetic(belt, s, nullptr, nullptr);
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("sensor_positions_cm"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Health, NonFiniteInputIsRejectedWithItsLine) {
