@@ -7,3 +7,10 @@ target_include_directories(wcefuse PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(wcefuse PRIVATE WF_VERSION="${PROJECT_VERSION}" WF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 get_property(WF_CLI_LIBS GLOBAL PROPERTY WF_CLI_LIBS)
 target_link_libraries(wcefuse PRIVATE CLI11::CLI11 fmt::fmt ${WF_CLI_LIBS})
+# The verilated chip is optional (WF_WITH_VERILATOR, cmake/WfDependencies.cmake): without it the RTL
+# commands say what is missing (cli/rtl_available.hpp).
+if(TARGET wf_tb_cosim)
+  target_compile_definitions(wcefuse PRIVATE WF_HAVE_RTL=1)
+else()
+  target_compile_definitions(wcefuse PRIVATE WF_HAVE_RTL=0)
+endif()

@@ -5,12 +5,15 @@
 // given; otherwise the chip driver makes the run's trace for --method (default odometry-imu) first,
 // exactly as `wcefuse trace` would write it.
 #include "cli/command.hpp"
+#include "cli/rtl_available.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/format_error.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "host/chip_driver/run_trace.hpp"
 #include "model/record/trace_io.hpp"
+#if WF_HAVE_RTL
 #include "tb/cosim/stimulus.hpp"
+#endif
 
 #include <fmt/core.h>
 
@@ -72,7 +75,9 @@ void run_cosim(const CosimArgs& a) {
   if (a.reference != "model" && a.reference != "trace") {
     throw wf::cli::UserError("--reference must be model or trace, not " + a.reference);
   }
+  if (!wf::cli::kHaveRtl) throw wf::cli::UserError(std::string("cosim: ") + wf::cli::kNoRtlMessage);
   const wf::model::Trace trace = load_trace(a);
+#if WF_HAVE_RTL
   wf::tb::LockstepOptions opt;
   opt.fst_path = a.fst;
   const auto ref = a.reference == "model" ? wf::tb::TraceReference::kModel : wf::tb::TraceReference::kTrace;
@@ -86,6 +91,9 @@ void run_cosim(const CosimArgs& a) {
     fmt::print("first mismatch     {}\n", r.first->describe());
     throw wf::cli::UserError("RTL and model disagree", 2);
   }
+#else
+  (void)trace;
+#endif
 }
 
 void setup_cosim(CLI::App& app) {

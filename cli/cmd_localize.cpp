@@ -3,6 +3,7 @@
 #include "cli/command.hpp"
 #include "golden/common/records/units.hpp"
 #include "cli/localizers.hpp"
+#include "cli/rtl_available.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/common/io/track_csv.hpp"
@@ -46,6 +47,7 @@ double track_length_m(const std::vector<wf::golden::TrackSample>& track) {
 
 void run_localize(const LocalizeArgs& a) {
   wf::cli::register_all_localizers();
+  if (a.arith == "rtl" && !wf::cli::kHaveRtl) throw wf::cli::UserError(std::string("--arith rtl: ") + wf::cli::kNoRtlMessage);
   const auto* entry = wf::golden::find_localizer(a.method, a.arith);
   if (!entry)
     throw wf::cli::UserError("no method '" + a.method + "' with --arith " + a.arith + "; available: " +

@@ -5,10 +5,14 @@
 // static libraries, and with them their initializers.
 #include "cli/localizers.hpp"
 
+#include "cli/rtl_available.hpp"
+
 #include "host/chip_driver/chip_driver.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/method1/register.hpp"
+#if WF_HAVE_RTL
 #include "tb/cosim/rtl_host_chip.hpp"
+#endif
 
 namespace wf::cli {
 
@@ -17,7 +21,9 @@ void register_all_localizers() {
     wf::golden::register_method1_localizers();
     wf::golden::register_method2_localizers();
     wf::host::register_fixed_localizers();
-    wf::tb::register_rtl_localizers();
+#if WF_HAVE_RTL
+    wf::tb::register_rtl_localizers();  // --arith rtl; without the RTL, localize says what is missing
+#endif
     return true;
   }();
   (void)done;

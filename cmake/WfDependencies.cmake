@@ -30,4 +30,16 @@ else()
   message(FATAL_ERROR "SystemC not found: run scripts/setup.sh (libsystemc-dev)")
 endif()
 
-find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+# Verilator builds the RTL into the co-simulation, `--arith rtl` and `wcefuse system --arith rtl`.
+# WF_WITH_VERILATOR: AUTO uses it when found, ON requires it, OFF builds without it (the tool then says
+# what is missing when asked for the RTL; scripts/checks/20-no-verilator.sh builds it so).
+set(WF_WITH_VERILATOR AUTO CACHE STRING "Build the verilated RTL: AUTO (when found), ON (required) or OFF")
+set_property(CACHE WF_WITH_VERILATOR PROPERTY STRINGS AUTO ON OFF)
+if(WF_WITH_VERILATOR STREQUAL "OFF")
+  set(verilator_FOUND FALSE)
+  message(STATUS "WF_WITH_VERILATOR=OFF: no verilated RTL (cosim, --arith rtl and system --arith rtl unavailable)")
+elseif(WF_WITH_VERILATOR STREQUAL "ON")
+  find_package(verilator REQUIRED HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+else()
+  find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+endif()

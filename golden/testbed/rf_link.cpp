@@ -42,4 +42,8 @@ bool RfLink::deliver(double distance_m, Rng& rng) {
   return !bad_;
 }
 
+std::vector<CameraReport> belt_cameras(const CapsuleSample& frame) {
+  return frame.delivered ? frame.cameras : std::vector<CameraReport>(frame.cameras.size());
+}
+
 }  // namespace wf::golden

@@ -1,6 +1,7 @@
 #pragma once
 // The capsule's 433 MHz RF link: frame loss versus distance after thesis Table 4.1, in bursts
 // (a two-state Gilbert-Elliott channel whose stationary loss equals the table's).
+#include "golden/common/records/samples.hpp"
 #include "golden/testbed/rng.hpp"
 
 #include <vector>
@@ -35,5 +36,9 @@ class RfLink {
   RfLinkSettings s_;
   bool bad_ = false;
 };
+
+/// The camera counts the belt merges from a capsule frame: the frame's reports when the link delivered
+/// it, zero reports (no counts, no wall contact) when it was lost.
+std::vector<CameraReport> belt_cameras(const CapsuleSample& frame);
 
 }  // namespace wf::golden

@@ -124,7 +124,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
     BeltSample bs;
     bs.t_s = t;
     belt.measure(magnet, pose.p_belt, pose.R_belt.col(0), pose.belt, ambient, t, belt_noise, bs.b_T);
-    bs.cameras = cs.delivered ? cs.cameras : std::vector<CameraReport>(cs.cameras.size());
+    bs.cameras = belt_cameras(cs);
 
     run.truth.push_back(tr);
     run.capsule.push_back(std::move(cs));

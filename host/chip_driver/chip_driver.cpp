@@ -244,32 +244,41 @@ FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& con
   return out;
 }
 
+Method2Stream::Method2Stream(const std::vector<golden::BeltSample>& belt, const std::vector<fusion::MagFix>& fixes,
+                             const std::vector<std::size_t>& available_at, const golden::Config& config,
+                             const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip)
+    : belt_(belt),
+      method_(method),
+      chip_(run_chip(make_chip, dp_)),
+      aged_(belt, fixes, available_at, golden::method2_settings_from(config).fusion) {
+  configure_chip(*chip_, config, imu, method1::configured_calibration(config, imu), method);
+  out_.trace = empty_trace(*chip_, method_name(method));
+  out_.trace.records.reserve(belt.size());
+}
+
+std::optional<golden::TrackSample> Method2Stream::step(std::size_t k) {
+  const std::optional<fusion::MagFix>& latest = aged_.advance(k);
+  model::ChipRecord rec;
+  rec.in = chip_input(belt_[k].cameras, latest ? &*latest : nullptr);
+  rec.out = chip_->step(rec.in);
+  out_.trace.records.push_back(rec);
+  if (!latest) return std::nullopt;  // no position before the first fix (as the float track)
+  golden::TrackSample t;
+  t.t_s = belt_[k].t_s;
+  t.p_m = pos_of(rec.out);
+  t.heading = latest->h;
+  if (method_ == ChipMethod::kMagnetOFuse) t.alpha = real_of(rec.out.alpha, model::fmts::Alpha::info);
+  out_.track.push_back(t);
+  out_.row_record.push_back(out_.trace.records.size() - 1);
+  return t;
+}
+
 FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const std::vector<fusion::MagFix>& fixes,
                            const std::vector<std::size_t>& available_at, const golden::Config& config,
                            const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip) {
-  model::Datapath dp;
-  const std::unique_ptr<Chip> owned = run_chip(make_chip, dp);
-  Chip& chip = *owned;
-  configure_chip(chip, config, imu, method1::configured_calibration(config, imu), method);
-  FixedRun out;
-  out.trace = empty_trace(chip, method_name(method));
-  out.trace.records.reserve(belt.size());
-  fusion::AgedFix aged(belt, fixes, available_at, golden::method2_settings_from(config).fusion);
-  for (std::size_t k = 0; k < belt.size(); ++k) {
-    const std::optional<fusion::MagFix>& latest = aged.advance(k);
-    model::ChipRecord rec;
-    rec.in = chip_input(belt[k].cameras, latest ? &*latest : nullptr);
-    rec.out = chip.step(rec.in);
-    out.trace.records.push_back(rec);
-    if (!latest) continue;  // no position before the first fix (as the float track)
-    golden::TrackSample t;
-    t.t_s = belt[k].t_s;
-    t.p_m = pos_of(rec.out);
-    t.heading = latest->h;
-    if (method == ChipMethod::kMagnetOFuse) t.alpha = real_of(rec.out.alpha, model::fmts::Alpha::info);
-    out.track.push_back(t);
-    out.row_record.push_back(out.trace.records.size() - 1);
-  }
+  Method2Stream stream(belt, fixes, available_at, config, imu, method, make_chip);
+  for (std::size_t k = 0; k < belt.size(); ++k) stream.step(k);
+  FixedRun out = stream.take();
   return out;
 }
 

@@ -14,6 +14,8 @@
 #include "model/datapath/datapath.hpp"
 #include "model/record/trace_io.hpp"
 
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,6 +70,37 @@ FixedRun run_fixed_method1(const golden::RunData& run, const golden::Config& con
 FixedRun run_fixed_method2(const std::vector<golden::BeltSample>& belt, const std::vector<golden::fusion::MagFix>& fixes,
                            const std::vector<std::size_t>& available_at, const golden::Config& config,
                            const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip = {});
+
+/// Method 2 on the chip one belt sample at a time, for a caller that learns the belt samples and the
+/// host's fixes as time goes on (the system model, host/system); run_fixed_method2 is this over a whole
+/// run, so both run the same host steps. The vectors are the caller's and may grow between steps.
+class Method2Stream {
+ public:
+  /// Configures a fresh chip from `make_chip` (empty: the fixed-point model) for `method` (odometry-mag or
+  /// magnetofuse). `belt`, `fixes` and `available_at` (fixes sorted by the belt sample at which each
+  /// became available) must outlive the stream.
+  Method2Stream(const std::vector<golden::BeltSample>& belt, const std::vector<golden::fusion::MagFix>& fixes,
+                const std::vector<std::size_t>& available_at, const golden::Config& config,
+                const golden::ImuScale& imu, ChipMethod method, const ChipMaker& make_chip = {});
+  Method2Stream(const Method2Stream&) = delete;  // the chip may be a view of dp_
+  Method2Stream& operator=(const Method2Stream&) = delete;
+  /// Runs belt sample `k` (call for k = 0, 1, 2, ... in order, once belt[k] and every fix available at
+  /// k are in the vectors): the cameras and golden's aged fix through the chip. Returns the track row,
+  /// or nothing before the first fix (as the float track).
+  std::optional<golden::TrackSample> step(std::size_t k);
+  /// The run so far (track rows, trace, row records).
+  const FixedRun& result() const { return out_; }
+  /// Moves the run out; the stream is done.
+  FixedRun take() { return std::move(out_); }
+
+ private:
+  const std::vector<golden::BeltSample>& belt_;
+  ChipMethod method_;
+  model::Datapath dp_;
+  std::unique_ptr<Chip> chip_;
+  golden::fusion::AgedFix aged_;
+  FixedRun out_;
+};
 
 /// Whole method from run data (Method 2 runs the float magnetic solver first).
 FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method,

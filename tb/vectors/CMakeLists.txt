@@ -6,7 +6,7 @@
 # runs of a few seconds.
 find_program(WF_VERILATOR verilator)
 find_program(WF_PYTHON3 python3)
-if(WF_VERILATOR AND WF_PYTHON3)
+if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3)  # verilator_FOUND: not with WF_WITH_VERILATOR=OFF
   add_test(NAME test_vectors_verilator
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
       ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/verilator verilator

@@ -68,6 +68,7 @@ TEST(Config, ThesisTomlEqualsStructDefaults) {
   EXPECT_EQ(file.calibration.belt_offsets_uT, code.calibration.belt_offsets_uT);
   EXPECT_EQ(file.calibration.imu_accel_s, code.calibration.imu_accel_s);
   EXPECT_EQ(file.calibration.imu_accel_b_mps2, code.calibration.imu_accel_b_mps2);
+  EXPECT_EQ(file.system.fix_latency_ms, code.system.fix_latency_ms);
 }
 
 TEST(Config, ThesisValuesOfFig512) {

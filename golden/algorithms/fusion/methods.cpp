@@ -2,12 +2,14 @@
 
 namespace wf::golden::fusion {
 
+MagFix mag_fix(const magnetic::MagneticFix& fix) { return MagFix{fix.t_s, fix.pose.p_m, fix.pose.h}; }
+
 void fixes_for_fusion(const std::vector<magnetic::MagneticFix>& fixes, std::vector<MagFix>* out,
                       std::vector<std::size_t>* available_at) {
   out->clear();
   available_at->clear();
   for (const auto& f : fixes) {
-    out->push_back(MagFix{f.t_s, f.pose.p_m, f.pose.h});
+    out->push_back(mag_fix(f));
     available_at->push_back(f.last_sample);
   }
 }

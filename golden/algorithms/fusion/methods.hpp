@@ -28,6 +28,9 @@ std::vector<TrackSample> localize_method2(const std::vector<BeltSample>& belt, c
                                           Method2 method, std::vector<std::string>* warnings = nullptr,
                                           magnetic::TrackerStats* stats = nullptr);
 
+/// The fusion's view of one solver fix.
+MagFix mag_fix(const magnetic::MagneticFix& fix);
+
 /// The fusion's view of the solver's fixes, and the belt sample at which each became available.
 void fixes_for_fusion(const std::vector<magnetic::MagneticFix>& fixes, std::vector<MagFix>* out,
                       std::vector<std::size_t>* available_at);

@@ -90,6 +90,11 @@ struct CalibrationConfig {
   std::vector<Triple> belt_offsets_uT;   ///< offset equalizer: added to each belt sensor, uT (empty: none)
 };
 
+/// [system]: the timed system model around the chip (`wcefuse system`, docs/system.md).
+struct SystemConfig {
+  double fix_latency_ms = 0.0;  ///< from the belt sample that completes a fix's window to the fix's arrival at the chip, ms
+};
+
 /// The whole configuration: one member per TOML section.
 struct Config {
   FusionConfig fusion;
@@ -100,6 +105,7 @@ struct Config {
   AhrsConfig ahrs;
   OdometryConfig odometry;
   CalibrationConfig calibration;
+  SystemConfig system;
 };
 
 }  // namespace wf::golden

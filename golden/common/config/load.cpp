@@ -193,7 +193,8 @@ constexpr std::size_t kMaxBeltSensors = 1024;   // belt magnetometers
 /// Applies one parsed document onto the config.
 void apply_table(Config& c, const toml::table& root, const std::string& file, bool require_all) {
   static const std::set<std::string> sections = {"fusion",  "belt", "magnet",   "optimizer",
-                                                 "capsule", "ahrs", "odometry", "calibration"};
+                                                 "capsule", "ahrs", "odometry", "calibration",
+                                                 "system"};
   for (const auto& [k, v] : root) {
     if (!sections.count(std::string(k.str())))
       throw ConfigError(where(file, k.source()) + ": unknown section or top-level key '" +
@@ -303,6 +304,11 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("imu_accel_s", c.calibration.imu_accel_s, within(-kMaxUnit, kMaxUnit));
     s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2, within(-kMaxAccelMps2, kMaxAccelMps2));
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
+    s.finish();
+  }
+  {
+    auto s = section("system");
+    s.get("fix_latency_ms", c.system.fix_latency_ms, within(0.0, kMaxIntervalMs));
     s.finish();
   }
 }
