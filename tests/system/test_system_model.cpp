@@ -20,6 +20,8 @@
 #include <filesystem>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 /// A short Method 2 run (magnet, fixes every 100 ms, fusion moving); its link loses nothing anyway.
@@ -30,7 +32,8 @@ bool same(double a, double b) { return (std::isnan(a) && std::isnan(b)) || a == 
 
 TEST(SystemModel, ZeroLatencyLosslessEqualsLocalize) {
   const wf::golden::Config config = wf::golden::default_config();
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wf_test_system_model";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("wf_test_system_model_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   wf::golden::io::write_run_directory(dir, wf::host::simulate_world(kScenario, std::nullopt, true));
   wf::golden::io::ReadOptions read;
