@@ -1,6 +1,7 @@
 // `wcefuse simulate SCENARIO.toml -o RUN_DIR [--seed N]`: runs the simulated testbed and writes a run
 // directory (truth.csv, belt.csv, capsule.csv, scenario.toml, meta.json).
 #include "cli/command.hpp"
+#include "cli/progress.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
@@ -18,7 +19,6 @@
 namespace {
 
 constexpr double kLongRunSamples = 100000.0;  // runs this long show progress even without a TTY
-constexpr int kBarWidth = 40;                 // characters of the progress bar
 
 struct SimulateOptions {
   std::string scenario;
@@ -27,25 +27,6 @@ struct SimulateOptions {
   bool quiet = false;
   bool force = false;
 };
-
-/// A progress bar on stderr: redrawn in place on a TTY, one line per 10 % otherwise.
-wf::golden::ProgressFn make_progress(bool tty) {
-  auto last = std::make_shared<int>(-1);
-  return [tty, last](double f) {
-    const int percent = static_cast<int>(std::floor(f * wf::golden::units::kPercent));
-    if (tty) {
-      if (percent == *last) return;
-      const int filled = static_cast<int>(f * kBarWidth);
-      fmt::print(stderr, "\rsimulate [{:<{}}] {:3d}%", std::string(static_cast<std::size_t>(filled), '#'), kBarWidth,
-                 percent);
-      if (f >= 1.0) fmt::print(stderr, "\n");
-    } else {
-      if (percent / 10 == *last / 10) return;
-      fmt::print(stderr, "simulate: {:3d}%\n", percent / 10 * 10);
-    }
-    *last = percent;
-  };
-}
 
 void run_simulate(const SimulateOptions& o) {
   wf::golden::Scenario sc;
@@ -58,7 +39,7 @@ void run_simulate(const SimulateOptions& o) {
   const double samples = sc.info.duration_s * sc.info.sample_rate_hz;
   const bool tty = isatty(fileno(stderr)) != 0;
   wf::golden::ProgressFn progress;
-  if (!o.quiet && (tty || samples >= kLongRunSamples)) progress = make_progress(tty);
+  if (!o.quiet && (tty || samples >= kLongRunSamples)) progress = wf::cli::make_progress("simulate", tty);
   const wf::golden::RunData run = wf::golden::simulate(sc, seed, progress);
   wf::golden::io::write_run_directory(o.output, run, {.force = o.force});
   if (!o.quiet) {

@@ -4,6 +4,7 @@
 // RUN_DIR/track_<method>_system.csv. Reading the written files back means the system sees exactly
 // what `wcefuse localize` sees, so with zero latency its track equals `localize --arith rtl`'s.
 #include "cli/command.hpp"
+#include "cli/progress.hpp"
 #include "cli/rtl_available.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -39,8 +40,8 @@ extern "C" int sc_main(int, char**) {
 
 namespace {
 
-constexpr int kBarWidth = 40;  // characters of the progress bar
 constexpr double kLongRunSamples = 100000.0;  // runs this long show progress even without a TTY
+constexpr double kMaxLatencyMs = 1e6;         // --latency-ms range, as [system] fix_latency_ms
 
 struct SystemArgs {
   std::string scenario;
@@ -55,25 +56,6 @@ struct SystemArgs {
   bool force = false;
   bool quiet = false;
 };
-
-/// A progress bar named `what` on stderr: redrawn on a TTY, one line per 10 % otherwise.
-std::function<void(double)> make_progress(const std::string& what, bool tty) {
-  auto last = std::make_shared<int>(-1);
-  return [what, tty, last](double f) {
-    const int percent = static_cast<int>(std::floor(f * wf::golden::units::kPercent));
-    if (tty) {
-      if (percent == *last) return;
-      const int filled = static_cast<int>(f * kBarWidth);
-      fmt::print(stderr, "\r{} [{:<{}}] {:3d}%", what, std::string(static_cast<std::size_t>(filled), '#'), kBarWidth,
-                 percent);
-      if (f >= 1.0) fmt::print(stderr, "\n");
-    } else {
-      if (percent / 10 == *last / 10) return;
-      fmt::print(stderr, "{}: {:3d}%\n", what, percent / 10 * 10);
-    }
-    *last = percent;
-  };
-}
 
 /// The chip of the run: the verilated RTL or the bit-accurate model.
 wf::host::ChipMaker chip_for(const std::string& arith) {
@@ -106,7 +88,7 @@ void run_system_command(const SystemArgs& a) {
   wf::golden::RunData world;
   try {
     std::function<void(double)> sim_progress;
-    if (!a.quiet && tty) sim_progress = make_progress("simulate", tty);
+    if (!a.quiet && tty) sim_progress = wf::cli::make_progress("simulate", tty);
     world = wf::host::simulate_world(a.scenario, a.seed, a.lossless, sim_progress);
   } catch (const std::exception& e) {
     throw wf::cli::UserError(e.what());
@@ -119,7 +101,7 @@ void run_system_command(const SystemArgs& a) {
   const wf::golden::RunData run = wf::golden::io::read_run_directory(a.output, read);
 
   std::function<void(double)> progress;
-  if (!a.quiet && (tty || samples >= kLongRunSamples)) progress = make_progress("system", tty);
+  if (!a.quiet && (tty || samples >= kLongRunSamples)) progress = wf::cli::make_progress("system", tty);
   wf::host::SystemResult r;
   try {
     r = wf::host::run_system(run, config, settings, chip, progress);
@@ -151,7 +133,7 @@ void setup_system(CLI::App& app) {
       ->required();
   sub->add_option("--latency-ms", args->latency_ms,
                   "time from a fix's last belt sample to its arrival at the chip, ms (default: [system] fix_latency_ms)")
-      ->check(CLI::Range(0.0, 1e6));
+      ->check(CLI::Range(0.0, kMaxLatencyMs));
   sub->add_flag("--lossless", args->lossless, "the RF link delivers every frame (the scenario's link loss set to zero)");
   sub->add_option("--method,-m", args->method, "magnetofuse or odometry-mag")
       ->check(CLI::IsMember({"magnetofuse", "odometry-mag"}));
