@@ -6,7 +6,7 @@
 #include "cli/command.hpp"
 #include "cli/progress.hpp"
 #include "cli/rtl_available.hpp"
-#include "golden/common/config/load.hpp"
+#include "cli/run_input.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/common/io/track_csv.hpp"
 #include "golden/common/records/units.hpp"
@@ -69,12 +69,7 @@ wf::host::ChipMaker chip_for(const std::string& arith) {
 }
 
 void run_system_command(const SystemArgs& a) {
-  wf::golden::Config config;
-  try {
-    config = wf::golden::load_config(a.config, a.calibration);
-  } catch (const wf::golden::ConfigError& e) {
-    throw wf::cli::UserError(e.what());
-  }
+  const wf::golden::Config config = wf::cli::load_cli_config(a.config, a.calibration);
   wf::host::SystemSettings settings;
   try {
     settings.method = wf::host::parse_chip_method(a.method);
@@ -95,10 +90,7 @@ void run_system_command(const SystemArgs& a) {
   }
   const double samples = static_cast<double>(world.belt.size());
   wf::golden::io::write_run_directory(a.output, world, {.force = a.force});
-  wf::golden::io::ReadOptions read;
-  read.sample_period_s = config.belt.sample_period_s;
-  read.capsule_timer_hz = config.capsule.timer_hz;
-  const wf::golden::RunData run = wf::golden::io::read_run_directory(a.output, read);
+  const wf::golden::RunData run = wf::cli::read_cli_run(a.output, config, true);
 
   std::function<void(double)> progress;
   if (!a.quiet && (tty || samples >= kLongRunSamples)) progress = wf::cli::make_progress("system", tty);
