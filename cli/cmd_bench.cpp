@@ -3,6 +3,7 @@
 // compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
 #include "cli/command.hpp"
 #include "cli/localizers.hpp"
+#include "cli/rtl_available.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
@@ -62,6 +63,8 @@ std::string preamble(const wf::golden::fusion::SimCalibration& cal, const wf::go
 }
 
 void run_bench(const BenchOptions& o) {
+  if (o.arith == "rtl" && !wf::cli::kHaveRtl)
+    throw wf::cli::UserError(std::string("bench --arith rtl: ") + wf::cli::kNoRtlMessage);
   wf::golden::fusion::BenchOptions b;
   b.out_dir = o.out;
   b.scenarios_dir = o.scenarios;
