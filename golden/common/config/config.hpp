@@ -106,6 +106,11 @@ inline constexpr int kMaxAveraged = 10000;            ///< belt samples averaged
 inline constexpr std::size_t kMaxBeltSensors = 1024;  ///< belt magnetometers
 }  // namespace config_limits
 
+/// [system]: the timed system model around the chip (`wcefuse system`, docs/system.md).
+struct SystemConfig {
+  double fix_latency_ms = 0.0;  ///< from the belt sample that completes a fix's window to the fix's arrival at the chip, ms
+};
+
 /// The whole configuration: one member per TOML section.
 struct Config {
   FusionConfig fusion;
@@ -116,6 +121,7 @@ struct Config {
   AhrsConfig ahrs;
   OdometryConfig odometry;
   CalibrationConfig calibration;
+  SystemConfig system;
 };
 
 }  // namespace wf::golden
