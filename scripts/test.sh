@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, runs every test. CI (.ci/run) calls this.
 #   1. scripts/setup.sh
-#   2. `default` preset: configure, build, ctest (all labels)
+#   2. `default` preset: configure, build, ctest (all labels but `signoff`: the gate-level sign-off,
+#      docs/silicon.md, takes longer than CI may)
 #   3. every scripts/checks/*.sh (lint, synthesis, cross-builds, fuzzing), in name order
 #   4. `asan` preset: configure, build, ctest -L unit
 # Environment: WF_JOBS (parallel build jobs, default: number of cores), WF_SKIP_ASAN=1 to skip step 4.
@@ -17,8 +18,8 @@ section "default preset: build"
 cmake --preset default
 cmake --build --preset default -j "$jobs"
 
-section "default preset: ctest (all labels)"
-ctest --preset default -j "$jobs"
+section "default preset: ctest (all labels but signoff)"
+ctest --preset default -j "$jobs" -LE signoff
 
 for check in scripts/checks/*.sh; do
   [ -e "$check" ] || continue

@@ -10,7 +10,8 @@
 #      binary, default build/bin/wcefuse), gate-level simulation of the netlist (Verilator, zero-delay
 #      cell models generated from the liberty) with the vector bench tb/gate/wf_top_vectors_tb.sv:
 #      every record of the equivalence trace compared with the model, a window of each scenario dumped
-#   4. switching activity per net (vcd_activity.py) -> OpenSTA power at the needed clock (sta_power.tcl)
+#   4. OpenSTA per-instance power at the needed clock at 0 and 1 toggle per cycle (sta_power.tcl),
+#      switching activity per net (vcd_activity.py), power from both (power_from_activity.py)
 #   5. OUT_DIR/signoff.json and OUT_DIR/silicon.md (signoff_report.py); with WF_SIGNOFF_DOCS=1 also
 #      docs/silicon.md
 # TOP = one block (e.g. wf_heading, what scripts/checks/30-rtl.sh runs): steps 1 and 2 at the check
@@ -32,8 +33,21 @@ stamp() { echo "signoff: $* ($(( $(date +%s) - start )) s, load $(cut -d' ' -f1-
 
 # ---- 1. mapping -----------------------------------------------------------------------------------
 mapfile -t files < <(grep -v '^#' rtl/wf_rtl.f | sed '/^\s*$/d')
-sed "s|@FILES@|${files[*]}|; s|@TOP@|$top|g; s|@LIB@|$lib|g; s|@OUT@|$out|g" scripts/syn/signoff.ys.in > "$out/map.ys"
-nice yosys -q -l "$out/yosys.log" -s "$out/map.ys"
+# A step whose outputs are newer than its inputs is not re-run (WF_SIGNOFF_FRESH=1 re-runs every step):
+# mapping and the gate-level simulator build are deterministic and take most of the flow's time.
+fresh() {  # output input...: true when output exists and is newer than every input
+  [ "${WF_SIGNOFF_FRESH:-0}" != 1 ] || return 1
+  [ -e "$1" ] || return 1
+  local o=$1; shift
+  for i in "$@"; do [ "$i" -nt "$o" ] && return 1; done
+  return 0
+}
+if fresh "$out/$top.v" "${files[@]}" scripts/syn/signoff.ys.in; then
+  stamp "netlist $out/$top.v is newer than the RTL: mapping not re-run"
+else
+  sed "s|@FILES@|${files[*]}|; s|@TOP@|$top|g; s|@LIB@|$lib|g; s|@OUT@|$out|g" scripts/syn/signoff.ys.in > "$out/map.ys"
+  nice yosys -q -l "$out/yosys.log" -s "$out/map.ys"
+fi
 # Blocks: name = instance prefix in wf_top (everything else, the sequencer, operand mux and the latched
 # input record, is "glue").
 blocks=(calib=u_calib ahrs=u_ahrs heading=u_heading flow_accum=u_flow fusion=u_fusion mul=u_mul
@@ -66,7 +80,7 @@ check_ns=$(python3 -c "print(1e3 / $check_mhz)")
 sta_run "$check_ns" check
 stamp "timing at $check_mhz MHz: $(grep 'wf_slack total' "$out/sta_check.log")"
 if [ "$top" != wf_top ]; then
-  python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --quick
+  python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --quick
   exit 0
 fi
 
@@ -77,23 +91,49 @@ read -r -a scenarios <<< "$(setting activity scenarios)"
 equiv=$(setting activity equivalence_scenario)
 win_from=$(setting activity window_from)
 win_n=$(setting activity window_records)
+# WF_SIGNOFF_EQUIV_TRACE=FILE: compare the netlist on this trace CSV (e.g. golden/traces/line_150mm.csv)
+# instead of simulating the equivalence scenario; WF_SIGNOFF_UNTIL=equivalence: stop after the
+# comparison (the gate-level ctest, tb/gate/CMakeLists.txt, runs the flow so).
+until_step=${WF_SIGNOFF_UNTIL:-power}
 mkdir -p "$out/runs"
-for s in "${scenarios[@]}" "$equiv"; do
+if [ -n "${WF_SIGNOFF_EQUIV_TRACE:-}" ]; then
+  equiv=$(basename "$WF_SIGNOFF_EQUIV_TRACE" .csv)
+  python3 scripts/syn/trace_vectors.py "$WF_SIGNOFF_EQUIV_TRACE" "$out/runs/$equiv.vec"
+fi
+needed=("$equiv")
+[ "$until_step" = equivalence ] || needed+=("${scenarios[@]}")
+for s in "${needed[@]}"; do
   [ -e "$out/runs/$s.vec" ] && continue
   nice "$wcefuse" simulate "golden/scenarios/$s.toml" -o "$out/runs/$s" -q
   nice "$wcefuse" trace "$out/runs/$s" -o "$out/runs/$s/trace.csv" --method "$method" > /dev/null
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done
 python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
+# The simulation netlist: every internal vector split into single-bit nets (Yosys splitnets). Verilator
+# 5 evaluates a combinational cycle once, without iterating to a fixed point; a vector whose bit k is
+# computed from its bit k-1 (a carry chain named as one bus) is such a cycle to it, and left stale
+# values in the unsplit netlist (every output field wrong). With single-bit nets there is no cycle and
+# Verilator orders the cells by their real dependencies. Net names stay those of the timing netlist
+# (`u_mul.a_i[3]`), so the activity of a net applies to the same net in OpenSTA.
+if ! fresh "$out/${top}_sim.v" "$out/$top.v"; then
+  sed "s|@LIB@|$lib|g; s|@IN@|$out/$top.v|g; s|@OUT@|$out/${top}_sim.v|g; s|@TOP@|$top|g" \
+    scripts/syn/simnet.ys.in > "$out/simnet.ys"
+  nice yosys -q -l "$out/simnet.log" -s "$out/simnet.ys"
+fi
 # Verilator, not Icarus: Icarus runs the 47k-cell netlist at a few cycles per second (zero-delay
 # event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
 # The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.
-nice verilator --binary --timing --trace -O1 -Wno-fatal -Wno-lint -Wno-style -Wno-UNOPTFLAT -j 2 \
-  -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
-  --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
-  rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/$top.v" tb/gate/wf_top_vectors_tb.sv > "$out/verilator.log" 2>&1 \
-  || { tail -30 "$out/verilator.log"; exit 1; }
-stamp "gate-level simulator built"
+# Only the netlist's nets are traced (depth 2: bench, DUT), not the pins inside each cell model.
+if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv; then
+  stamp "gate-level simulator is newer than the netlist: not rebuilt"
+else
+  nice verilator --binary --timing --trace --trace-depth 2 -O1 -Wno-fatal -Wno-lint -Wno-style \
+    -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
+    --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
+    rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
+    > "$out/verilator.log" 2>&1 || { tail -30 "$out/verilator.log"; exit 1; }
+  stamp "gate-level simulator built"
+fi
 nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$equiv.vec" > "$out/equivalence.log"
 cat "$out/equivalence.log"
 stamp "gate-level equivalence on $equiv"
@@ -101,30 +141,38 @@ stamp "gate-level equivalence on $equiv"
 if ! grep -q '^mismatches 0$' "$out/equivalence.log"; then
   echo "signoff: gate-level simulation disagrees with the model on $equiv"; exit 1
 fi
+[ "$until_step" = equivalence ] && { stamp "stopped after the equivalence check"; exit 0; }
 cps=$(awk '/^cycles_per_sample/ {print $2}' "$out/equivalence.log")
 clock_mhz=$(python3 -c "print($cps * $sample_hz / 1e6)")
 need_ns=$(python3 -c "print(1e3 / $clock_mhz)")
 sta_run "$need_ns" needed
 
 # ---- 4. activity and power ------------------------------------------------------------------------
-for s in "${scenarios[@]}"; do
-  nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$s.vec" +vcd="$out/runs/$s.vcd" +vcd_from="$win_from" \
-    +max=$(( win_from + win_n )) > "$out/runs/$s.sim.log"
-  python3 scripts/syn/vcd_activity.py "$out/runs/$s.vcd" "$out/runs/$s.activity" --period-ns 1000 --scope dut
-  rm -f "$out/runs/$s.vcd"
-  cat > "$out/power_$s.tcl" <<TCL
+# OpenSTA once at the needed clock (per-instance power at 0 and at 1 toggle per cycle), then per
+# scenario: a window of the trace dumped, toggles per net, power = idle + toggles x (unit - idle).
+cat > "$out/power.tcl" <<TCL
 set lib $lib
 set netlist $out/$top.v
 set period_ns $need_ns
-set activity $out/runs/$s.activity
 source $PWD/scripts/syn/sta_power.tcl
 TCL
-  nice sta -no_splash -exit "$out/power_$s.tcl" > "$out/power_$s.log" 2>&1
-  stamp "power on $s: $(grep wf_activity "$out/power_$s.log")"
+nice sta -no_splash -exit "$out/power.tcl" > "$out/power.log" 2>&1
+if grep -q '^Error' "$out/power.log"; then grep '^Error' "$out/power.log" | head; exit 1; fi
+for s in "${scenarios[@]}"; do
+  nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$s.vec" +vcd="$out/runs/$s.vcd" +vcd_from="$win_from" \
+    +max=$(( win_from + win_n )) > "$out/runs/$s.sim.log"
+  if ! grep -q '^mismatches 0$' "$out/runs/$s.sim.log"; then
+    echo "signoff: gate-level simulation disagrees with the model on $s"; cat "$out/runs/$s.sim.log"; exit 1
+  fi
+  python3 scripts/syn/vcd_activity.py "$out/runs/$s.vcd" "$out/runs/$s.activity" --period-ns 1000 --scope dut
+  rm -f "$out/runs/$s.vcd"
+  python3 scripts/syn/power_from_activity.py "$out/power.log" "$out/$top.v" "$out/runs/$s.activity" \
+    "$out/area.json" "$out/power_$s.json"
+  stamp "power on $s"
 done
 
 # ---- 5. report ------------------------------------------------------------------------------------
-python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --clock-mhz "$clock_mhz" \
+python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --clock-mhz "$clock_mhz" \
   --cycles-per-sample "$cps" --scenarios "${scenarios[@]}" --equivalence "$equiv" \
   --elapsed "$(( $(date +%s) - start ))" ${WF_SIGNOFF_DOCS:+--docs docs/silicon.md}
 stamp "done: $out/signoff.json"
