@@ -108,7 +108,7 @@ for s in "${needed[@]}"; do
   nice "$wcefuse" trace "$out/runs/$s" -o "$out/runs/$s/trace.csv" --method "$method" > /dev/null
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done
-python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
+fresh "$out/cells_fn.v" "$lib" scripts/syn/liberty_models.py || python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
 # The simulation netlist: every internal vector split into single-bit nets (Yosys splitnets). Verilator
 # 5 evaluates a combinational cycle once, without iterating to a fixed point; a vector whose bit k is
 # computed from its bit k-1 (a carry chain named as one bus) is such a cycle to it, and left stale

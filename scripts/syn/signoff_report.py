@@ -9,6 +9,8 @@ import shutil
 import tomllib
 from pathlib import Path
 
+from netlist_area import liberty_cells
+
 
 def slacks(log):
     """{block: worst setup slack ns} from a sta_timing.tcl log."""
@@ -100,6 +102,10 @@ def main():
                        "flops": a["flops"], "fmax_mhz": round(fmax[b], 3) if b in fmax else None}
                    for b, a in area["blocks"].items()},
         "flow_seconds": args.elapsed,
+        "flops_by_type": {c: sum(a["by_type"].get(c, 0) for a in area["blocks"].values())
+                          for c in ("DFFSR", "DFFPOSX1", "DFFNEGX1")},
+        "cell_area_um2": {c: a for c, (a, _) in liberty_cells(cfg["library"]["liberty"]).items()},
+        "ge_area_um2": area["ge_area_um2"],
     })
     json.dump(res, open(out / "signoff.json", "w"), indent=1)
     (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log)))
@@ -119,7 +125,9 @@ def markdown(r, cfg, crit):
         "ahrs": "the operand register file and the latched copies (flops are over a third of its area); "
                 "narrower state formats",
         "fusion": "narrower position and moment formats; sharing the normalizer with the AHRS",
-        "registers": "settings registers as wide as their formats need (most are 32 bits)",
+        "registers": "each setting register is already as wide as its format (wf_reg W = the format's "
+                     "width from rtl/wf_formats_pkg.sv); narrower formats (the trade-off study), and flops "
+                     "without reset for settings the host always writes",
         "mul": "an iterative radix-4 multiplier (17 cycles per product) instead of the 34 x 34 array: "
                "at the needed clock there is room for it",
         "calib": "narrower calibration scales; the latched copies of the calibrated vectors",
@@ -196,6 +204,13 @@ def markdown(r, cfg, crit):
     L.append(f"| **total** | {r['cells']} | {r['ge']:.0f} | {r['flops']} | {r['fmax_mhz']:.1f} | " +
              " | ".join(f"{scen[s]['total_uw']:.3f}" for s in names) + " | " +
              " | ".join(f"{scen[s]['energy_nj_per_sample']:.1f}" for s in names) + " | |\n")
+    flop_ge = {c: r["cell_area_um2"][c] / r["ge_area_um2"] for c in ("DFFSR", "DFFPOSX1")}
+    L.append(f"Every flip-flop is a DFFSR ({r['flops_by_type'].get('DFFSR', 0)} of {r['flops']}: every RTL "
+             f"flop has an asynchronous reset), {flop_ge['DFFSR']:.1f} GE each against "
+             f"{flop_ge['DFFPOSX1']:.1f} GE for a DFFPOSX1 without reset: flops take "
+             f"{r['flops'] * flop_ge['DFFSR'] / 1e3:.1f} kGE of the {r['ge'] / 1e3:.1f} kGE, and each one that "
+             f"needs no reset value (an operand written before it is read) would save "
+             f"{flop_ge['DFFSR'] - flop_ge['DFFPOSX1']:.1f} GE.\n")
     L.append("Blocks are the instances of `wf_top` (`u_calib`, `u_ahrs`, ...); `registers` are the settings "
              "registers (`u_reg_*`), `glue` is `wf_top`'s own logic (sequencer, operand multiplexer, the "
              "latched input record, status). A block's fmax is that of the worst path ending in its flops.\n")
