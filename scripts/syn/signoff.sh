@@ -35,6 +35,7 @@ stamp() { echo "signoff: $* ($(( $(date +%s) - start )) s, load $(cut -d' ' -f1-
 mapfile -t files < <(grep -v '^#' rtl/wf_rtl.f | sed '/^\s*$/d')
 # A step whose outputs are newer than its inputs is not re-run (WF_SIGNOFF_FRESH=1 re-runs every step):
 # mapping and the gate-level simulator build are deterministic and take most of the flow's time.
+reused=()   # steps not re-run (their outputs were newer than their inputs), named in the report
 fresh() {  # output input...: true when output exists and is newer than every input
   [ "${WF_SIGNOFF_FRESH:-0}" != 1 ] || return 1
   [ -e "$1" ] || return 1
@@ -44,6 +45,7 @@ fresh() {  # output input...: true when output exists and is newer than every in
 }
 if fresh "$out/$top.v" "${files[@]}" scripts/syn/signoff.ys.in; then
   stamp "netlist $out/$top.v is newer than the RTL: mapping not re-run"
+  reused+=(mapping)
 else
   sed "s|@FILES@|${files[*]}|; s|@TOP@|$top|g; s|@LIB@|$lib|g; s|@OUT@|$out|g" scripts/syn/signoff.ys.in > "$out/map.ys"
   nice yosys -q -l "$out/yosys.log" -s "$out/map.ys"
@@ -115,7 +117,9 @@ fresh "$out/cells_fn.v" "$lib" scripts/syn/liberty_models.py || python3 scripts/
 # values in the unsplit netlist (every output field wrong). With single-bit nets there is no cycle and
 # Verilator orders the cells by their real dependencies. Net names stay those of the timing netlist
 # (`u_mul.a_i[3]`), so the activity of a net applies to the same net in OpenSTA.
-if ! fresh "$out/${top}_sim.v" "$out/$top.v"; then
+if fresh "$out/${top}_sim.v" "$out/$top.v"; then
+  reused+=(simulation-netlist)
+else
   sed "s|@LIB@|$lib|g; s|@IN@|$out/$top.v|g; s|@OUT@|$out/${top}_sim.v|g; s|@TOP@|$top|g" \
     scripts/syn/simnet.ys.in > "$out/simnet.ys"
   nice yosys -q -l "$out/simnet.log" -s "$out/simnet.ys"
@@ -124,10 +128,13 @@ fi
 # event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
 # The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.
 # Only the netlist's nets are traced (depth 2: bench, DUT), not the pins inside each cell model.
+# -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the split netlist still disagreed with
+# the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier).
 if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
+  reused+=(simulator-build)
 else
-  nice verilator --binary --timing --trace --trace-depth 2 -O1 -Wno-fatal -Wno-lint -Wno-style \
+  nice verilator --binary --timing --trace --trace-depth 2 -O1 -fno-dfg -Wno-fatal -Wno-lint -Wno-style \
     -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
     --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
     rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
@@ -174,5 +181,5 @@ done
 # ---- 5. report ------------------------------------------------------------------------------------
 python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --clock-mhz "$clock_mhz" \
   --cycles-per-sample "$cps" --scenarios "${scenarios[@]}" --equivalence "$equiv" \
-  --elapsed "$(( $(date +%s) - start ))" ${WF_SIGNOFF_DOCS:+--docs docs/silicon.md}
+  --elapsed "$(( $(date +%s) - start ))" --reused "${reused[@]}" ${WF_SIGNOFF_DOCS:+--docs docs/silicon.md}
 stamp "done: $out/signoff.json"

@@ -39,6 +39,7 @@ def main():
     ap.add_argument("--scenarios", nargs="*", default=[])
     ap.add_argument("--equivalence")
     ap.add_argument("--elapsed", type=int, default=0, help="wall time of the flow (s)")
+    ap.add_argument("--reused", nargs="*", default=[], help="steps not re-run in this invocation")
     ap.add_argument("--docs", help="also copy the report here")
     args = ap.parse_args()
     out = Path(args.out)
@@ -102,6 +103,7 @@ def main():
                        "flops": a["flops"], "fmax_mhz": round(fmax[b], 3) if b in fmax else None}
                    for b, a in area["blocks"].items()},
         "flow_seconds": args.elapsed,
+        "flow_steps_reused": args.reused,
         "flops_by_type": {c: sum(a["by_type"].get(c, 0) for a in area["blocks"].values())
                           for c in ("DFFSR", "DFFPOSX1", "DFFNEGX1")},
         "cell_area_um2": {c: a for c, (a, _) in liberty_cells(cfg["library"]["liberty"]).items()},
@@ -166,7 +168,9 @@ def markdown(r, cfg, crit):
                  f"{p['energy_nj_per_sample'] / goals['max_nj_per_sample']:.1f}) |")
     L.append(f"| gate-level mismatches ({r['gate_level_trace']}, {r['gate_level_records']} records) | "
              f"{r['gate_level_mismatches']} | 0 |")
-    L.append(f"| flow wall time | {r['flow_seconds']} s | ≤ 600 s |\n")
+    reused = f" (not re-run, outputs were up to date: {', '.join(r['flow_steps_reused'])})" \
+        if r["flow_steps_reused"] else ""
+    L.append(f"| flow wall time of this run | {r['flow_seconds']} s{reused} | ≤ 600 s |\n")
     if not names:
         L.append("Power and energy were not measured in this run (the flow stopped before the activity "
                  "simulations).\n")
