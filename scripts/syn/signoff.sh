@@ -111,12 +111,11 @@ for s in "${needed[@]}"; do
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done
 fresh "$out/cells_fn.v" "$lib" scripts/syn/liberty_models.py || python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
-# The simulation netlist: every internal vector split into single-bit nets (Yosys splitnets). Verilator
-# 5 evaluates a combinational cycle once, without iterating to a fixed point; a vector whose bit k is
-# computed from its bit k-1 (a carry chain named as one bus) is such a cycle to it, and left stale
-# values in the unsplit netlist (every output field wrong). With single-bit nets there is no cycle and
-# Verilator orders the cells by their real dependencies. Net names stay those of the timing netlist
-# (`u_mul.a_i[3]`), so the activity of a net applies to the same net in OpenSTA.
+# The simulation netlist: every internal vector split into single-bit nets (Yosys splitnets), so that
+# Verilator sees no apparent combinational cycle through a bus (a carry chain named as one bus; Verilator
+# 5 evaluates such a cycle once, without iterating). Splitting alone did not make the run match the
+# model: -fno-dfg below did (whether the split is still needed with it was not tested). Net names stay
+# those of the timing netlist (`u_mul.a_i[3]`), so the activity of a net applies to the same net there.
 if fresh "$out/${top}_sim.v" "$out/$top.v"; then
   reused+=(simulation-netlist)
 else
@@ -128,8 +127,9 @@ fi
 # event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
 # The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.
 # Only the netlist's nets are traced (depth 2: bench, DUT), not the pins inside each cell model.
-# -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the split netlist still disagreed with
-# the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier).
+# -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the netlist (split or not) disagreed with
+# the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier); Icarus with
+# the same cell models agreed, so the netlist was right and the simulator wrong.
 if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
