@@ -9,6 +9,8 @@ import shutil
 import tomllib
 from pathlib import Path
 
+from netlist_area import liberty_cells
+
 
 def slacks(log):
     """{block: worst setup slack ns} from a sta_timing.tcl log."""
@@ -26,29 +28,18 @@ def critical_path(log):
     return log[start: log.find("\n", end) + 1]
 
 
-def power(log, block_of):
-    """(design totals, per-block totals) in W: internal, switching, leakage, total."""
-    tot = re.search(r"^Total\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)", log, re.M)
-    design = [float(x) for x in tot.groups()]
-    blocks = {}
-    for m in re.finditer(r"^\s*(\d\S*e[-+]\d+)\s+(\S+)\s+(\S+)\s+(\S+)\s+(\S+)\s*$", log, re.M):
-        b = block_of.get(m.group(5), "glue")
-        acc = blocks.setdefault(b, [0.0] * 4)
-        for k in range(4):
-            acc[k] += float(m.group(k + 1))
-    return design, blocks
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", required=True)
     ap.add_argument("--settings", required=True)
+    ap.add_argument("--top", default="wf_top", help="the mapped top (its netlist is OUT_DIR/TOP.v)")
     ap.add_argument("--quick", action="store_true", help="one block: area and timing only")
     ap.add_argument("--clock-mhz", type=float)
     ap.add_argument("--cycles-per-sample", type=int)
     ap.add_argument("--scenarios", nargs="*", default=[])
     ap.add_argument("--equivalence")
     ap.add_argument("--elapsed", type=int, default=0, help="wall time of the flow (s)")
+    ap.add_argument("--reused", nargs="*", default=[], help="steps not re-run in this invocation")
     ap.add_argument("--docs", help="also copy the report here")
     args = ap.parse_args()
     out = Path(args.out)
@@ -61,7 +52,7 @@ def main():
     fmax = {b: 1e3 / (check_ns - s) for b, s in s_check.items()}
     total = area["total"]
     res = {
-        "netlist": next(p.name for p in out.glob("*.v") if p.name not in ("cells_fn.v",)),
+        "netlist": f"{args.top}.v",
         "area_um2": round(total["area_um2"], 1),
         "ge": round(total["ge"], 1),
         "cells": total["cells"],
@@ -80,20 +71,20 @@ def main():
     mism = int(re.search(r"^mismatches (\d+)", eq, re.M).group(1))
     recs = int(re.search(r"^records (\d+)", eq, re.M).group(1))
     sample_hz = cfg["clock"]["sample_hz"]
-    block_of = {i: b for b, names in area["instances"].items() for i in names}
     per_scen = {}
     for s in args.scenarios:
-        if not (out / f"power_{s}.log").exists():
+        if not (out / f"power_{s}.json").exists():
             continue   # the flow stopped before this scenario's power (reported as not measured)
-        design, blocks = power((out / f"power_{s}.log").read_text(), block_of)
+        p = json.load(open(out / f"power_{s}.json"))
         act_head = (out / "runs" / f"{s}.activity").read_text().split("\n", 1)[0]
         per_scen[s] = {
-            "internal_uw": design[0] * 1e6, "switching_uw": design[1] * 1e6,
-            "leakage_uw": design[2] * 1e6, "total_uw": design[3] * 1e6,
-            "energy_nj_per_sample": design[3] / sample_hz * 1e9,
-            "dynamic_nj_per_sample": (design[0] + design[1]) / sample_hz * 1e9,
+            "internal_uw": p["internal_w"] * 1e6, "switching_uw": p["switching_w"] * 1e6,
+            "leakage_uw": p["leakage_w"] * 1e6, "total_uw": p["total_w"] * 1e6,
+            "energy_nj_per_sample": p["total_w"] / sample_hz * 1e9,
+            "dynamic_nj_per_sample": (p["internal_w"] + p["switching_w"]) / sample_hz * 1e9,
             "activity_window": act_head.lstrip("# "),
-            "blocks_uw": {b: v[3] * 1e6 for b, v in blocks.items()},
+            "instances_without_activity": p["instances_without_activity"],
+            "blocks_uw": {b: v * 1e6 for b, v in p["blocks_w"].items()},
         }
     first = per_scen[next(iter(per_scen))] if per_scen else None
     res.update({
@@ -112,6 +103,11 @@ def main():
                        "flops": a["flops"], "fmax_mhz": round(fmax[b], 3) if b in fmax else None}
                    for b, a in area["blocks"].items()},
         "flow_seconds": args.elapsed,
+        "flow_steps_reused": args.reused,
+        "flops_by_type": {c: sum(a["by_type"].get(c, 0) for a in area["blocks"].values())
+                          for c in ("DFFSR", "DFFPOSX1", "DFFNEGX1")},
+        "cell_area_um2": {c: a for c, (a, _) in liberty_cells(cfg["library"]["liberty"]).items()},
+        "ge_area_um2": area["ge_area_um2"],
     })
     json.dump(res, open(out / "signoff.json", "w"), indent=1)
     (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log)))
@@ -131,7 +127,9 @@ def markdown(r, cfg, crit):
         "ahrs": "the operand register file and the latched copies (flops are over a third of its area); "
                 "narrower state formats",
         "fusion": "narrower position and moment formats; sharing the normalizer with the AHRS",
-        "registers": "settings registers as wide as their formats need (most are 32 bits)",
+        "registers": "each setting register is already as wide as its format (wf_reg W = the format's "
+                     "width from rtl/wf_formats_pkg.sv); narrower formats (the trade-off study), and flops "
+                     "without reset for settings the host always writes",
         "mul": "an iterative radix-4 multiplier (17 cycles per product) instead of the 34 x 34 array: "
                "at the needed clock there is room for it",
         "calib": "narrower calibration scales; the latched copies of the calibrated vectors",
@@ -144,7 +142,11 @@ def markdown(r, cfg, crit):
     L.append("Generated by `scripts/syn/signoff.sh` (settings `scripts/syn/signoff.toml`) from the mapped netlist "
              "of `wf_top`; do not edit by hand. Tools: Yosys 0.23 (`synth`, `dfflibmap -liberty`, `abc -liberty`), "
              "OpenSTA (typical corner, the liberty's only one), Verilator on the netlist with zero-delay cell "
-             "models generated from the liberty (`scripts/syn/liberty_models.py`). Library: Debian "
+             "models generated from the liberty (`scripts/syn/liberty_models.py`), built with `-fno-dfg` "
+             "(Verilator 5.006's data-flow-graph optimizer miscomputed the netlist: every field wrong, while "
+             "Icarus on the same netlist agreed with the model) and with internal buses split into "
+             "single-bit nets (`scripts/syn/simnet.ys.in`). "
+             "Library: Debian "
              "`qflow-tech-osu018` (`osu018_stdcells.lib`); 1 GE = one NAND2X1 "
              f"({cfg['library']['ge_cell']}, 24 µm²).\n")
     L.append("## Whole chip\n")
@@ -167,7 +169,14 @@ def markdown(r, cfg, crit):
                  f"{p['energy_nj_per_sample'] / goals['max_nj_per_sample']:.1f}) |")
     L.append(f"| gate-level mismatches ({r['gate_level_trace']}, {r['gate_level_records']} records) | "
              f"{r['gate_level_mismatches']} | 0 |")
-    L.append(f"| flow wall time | {r['flow_seconds']} s | ≤ 600 s |\n")
+    reused = f" (not re-run, outputs were up to date: {', '.join(r['flow_steps_reused'])})" \
+        if r["flow_steps_reused"] else ""
+    L.append(f"| flow wall time of this run | {r['flow_seconds']} s{reused} | ≤ 600 s |\n")
+    L.append(f"The needed clock is the most cycles per sample seen on the equivalence trace "
+             f"({r['gate_level_trace']}); other inputs take more (docs/rtl.md, the datapath's worst case), "
+             "and the clock-driven part of the power (the flops' clock pins, most of the internal power) "
+             "grows in proportion to the clock. Activity windows: "
+             + "; ".join(f"{s} {scen[s]['activity_window']}" for s in names) + ".\n")
     if not names:
         L.append("Power and energy were not measured in this run (the flow stopped before the activity "
                  "simulations).\n")
@@ -182,8 +191,15 @@ def markdown(r, cfg, crit):
              f"{r['sample_hz']:.0f} Hz |\n|---|---|---|")
     L.append(f"| microcontroller | {th['microcontroller_mw']} mW | {mcu_nj / 1e3:.1f} µJ |")
     L.append(f"| radio | {th['radio_mw']} mW | {radio_nj / 1e3:.1f} µJ |")
-    L.append(f"| this chip, {names[0]} | {p0['total_uw']:.2f} µW | {p0['energy_nj_per_sample']:.1f} nJ "
-             f"({mcu_nj / p0['energy_nj_per_sample']:.0f} × below the microcontroller) |\n")
+    for s in names:
+        p = scen[s]
+        L.append(f"| this chip, {s} | {p['total_uw']:.2f} µW | {p['energy_nj_per_sample']:.1f} nJ "
+                 f"({mcu_nj / p['energy_nj_per_sample']:.0f} × below the microcontroller) |")
+    L.append("")
+    L.append("The chip does the microcontroller's work (the localization datapath), so its figure is the one "
+             "to set against the microcontroller's. It does not replace the radio: what would cut the "
+             "radio's share is sending less per sample (the pose the chip computes instead of the raw "
+             "sensor record), which this report does not measure.\n")
     L.append("## Per block\n")
     hdr = "| block | cells | GE | flops | fmax MHz | " + " | ".join(f"µW {s}" for s in names) + \
           " | " + " | ".join(f"nJ/sample {s}" for s in names) + " | what would cut it |"
@@ -198,6 +214,13 @@ def markdown(r, cfg, crit):
     L.append(f"| **total** | {r['cells']} | {r['ge']:.0f} | {r['flops']} | {r['fmax_mhz']:.1f} | " +
              " | ".join(f"{scen[s]['total_uw']:.3f}" for s in names) + " | " +
              " | ".join(f"{scen[s]['energy_nj_per_sample']:.1f}" for s in names) + " | |\n")
+    flop_ge = {c: r["cell_area_um2"][c] / r["ge_area_um2"] for c in ("DFFSR", "DFFPOSX1")}
+    L.append(f"Every flip-flop is a DFFSR ({r['flops_by_type'].get('DFFSR', 0)} of {r['flops']}: every RTL "
+             f"flop has an asynchronous reset), {flop_ge['DFFSR']:.1f} GE each against "
+             f"{flop_ge['DFFPOSX1']:.1f} GE for a DFFPOSX1 without reset: flops take "
+             f"{r['flops'] * flop_ge['DFFSR'] / 1e3:.1f} kGE of the {r['ge'] / 1e3:.1f} kGE, and each one that "
+             f"needs no reset value (an operand written before it is read) would save "
+             f"{flop_ge['DFFSR'] - flop_ge['DFFPOSX1']:.1f} GE.\n")
     L.append("Blocks are the instances of `wf_top` (`u_calib`, `u_ahrs`, ...); `registers` are the settings "
              "registers (`u_reg_*`), `glue` is `wf_top`'s own logic (sequencer, operand multiplexer, the "
              "latched input record, status). A block's fmax is that of the worst path ending in its flops.\n")
@@ -206,11 +229,19 @@ def markdown(r, cfg, crit):
     L.append("- **Timing**: ideal clock, inputs and outputs at zero external delay, no wire-load model (the "
              "liberty has none): wires add only the pins' capacitance. fmax = 1 / (check period − slack).")
     L.append(f"- **Activity**: the golden scenarios are simulated (`wcefuse simulate`, `wcefuse trace`), the "
-             f"netlist runs the trace in the vector bench `tb/gate/wf_top_vectors_tb.sv`, and records "
+             f"netlist runs the trace in the vector bench `tb/gate/wf_top_vectors_tb.sv` (every record compared "
+             f"with the model there too), and records "
              f"{cfg['activity']['window_from']} .. {cfg['activity']['window_from'] + cfg['activity']['window_records'] - 1} "
-             "are dumped; every net bit's toggles per cycle and duty go to OpenSTA "
-             "(`set_power_activity -pins`), `report_power` at the needed clock. Energy per sample = power / "
-             "sample rate (the chip clocked continuously at the needed clock).")
+             "are dumped; every net bit's toggles per clock cycle are counted (`scripts/syn/vcd_activity.py`).")
+    L.append("- **Power**: the 2019 OpenSTA of Debian cannot take per-net activities (`set_power_activity -pins` "
+             "calls a missing procedure, and its activity propagation overwrites every pin from the primary "
+             "inputs), so OpenSTA reports each instance's power at the needed clock twice, at 0 and at 1 "
+             "toggle per cycle on every output (`scripts/syn/sta_power.tcl`), and each instance's power is "
+             "idle + a × (unit − idle) with a its output net's measured toggles per cycle "
+             "(`scripts/syn/power_from_activity.py`; internal and switching power are linear in the toggle "
+             "rate; a full or half adder takes the mean of its two outputs; internal power of input pins is "
+             "scaled with the output's rate). Energy per sample = power / sample rate (the chip clocked "
+             "continuously at the needed clock).")
     L.append("- **Not modelled**: the clock tree (ideal clock; the flops' clock-pin internal power is counted), "
              "I/O pads, SRAM (there is none: all state is flops), wires beyond pin capacitance (no wire-load "
              "model, no placement), glitches (zero-delay simulation counts only functional toggles), the "
@@ -228,6 +259,17 @@ def markdown(r, cfg, crit):
              "iterative multiplier, narrower settings registers and formats, no latched input record); "
              "clock gating of idle blocks, which removes the flops' clock power in the blocks that are not "
              "running. The trade-off study sweeps these.\n")
+    L.append("## Running the sign-off\n")
+    L.append("- Whole flow: `bash scripts/syn/signoff.sh OUT_DIR` (needs `build/bin/wcefuse`, or `WCEFUSE=path`) "
+             "writes OUT_DIR/wf_top.v (the netlist OpenSTA reads), OUT_DIR/wf_top_sim.v (the same netlist with "
+             "single-bit nets, simulated), OUT_DIR/signoff.json and OUT_DIR/silicon.md; `WF_SIGNOFF_DOCS=1` "
+             "also writes this page. A step whose outputs are newer than its inputs is not re-run "
+             "(`WF_SIGNOFF_FRESH=1` forces every step).")
+    L.append("- Netlist against the model only: `ctest --test-dir build -L signoff` (`test_gate_level`: maps, "
+             "builds the netlist with Verilator, replays golden/traces/line_150mm.csv, 0 mismatches "
+             "required). Not run by `scripts/test.sh`: the Verilator build of the netlist takes about "
+             "7 CPU-minutes.")
+    L.append("- In CI: `scripts/checks/35-signoff-quick.sh` maps and times one block (`wf_heading`).\n")
     L.append("## Critical path (typical corner)\n")
     L.append("```\n" + crit.strip() + "\n```\n")
     return "\n".join(L)
