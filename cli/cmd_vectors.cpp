@@ -2,6 +2,7 @@
 // rtl/wf_chip.sv (docs/chip-pins.md, "Vector files"): hex files, vectors.stil and manifest.json, streamed
 // by host/vectors. A trace's expected outputs are its recorded ones; the corner set's come from the model.
 #include "cli/command.hpp"
+#include "cli/rtl_available.hpp"
 #include "cli/trace_input.hpp"
 #include "golden/common/io/format_error.hpp"
 #include "golden/common/io/sha256.hpp"
@@ -10,7 +11,9 @@
 #include "host/vectors/pin_vectors.hpp"
 #include "host/vectors/vector_files.hpp"
 #include "model/record/trace_io.hpp"
+#if WF_HAVE_RTL
 #include "tb/cosim/stimulus.hpp"
+#endif
 
 #include <fmt/core.h>
 
@@ -39,8 +42,14 @@ std::string trace_hash(const wf::model::Trace& t) {
   return wf::golden::io::sha256_hex(os.str());
 }
 
-/// The corner set: the co-simulation's directed corners (tb/cosim) inside host::corner_stream.
+/// The corner set: the co-simulation's directed corners (tb/cosim) inside host::corner_stream. The corner
+/// stimulus lives in the co-simulation library, so a build without the verilated RTL has no corner set.
 std::vector<wf::host::VectorStep> corner_script(wf::host::ScriptReach& reach, wf::model::Trace& records) {
+#if !WF_HAVE_RTL
+  (void)reach;
+  (void)records;
+  throw wf::cli::UserError(std::string("vectors --corners: ") + wf::cli::kNoRtlMessage);
+#else
   const wf::tb::Stimulus base = wf::tb::corner_stimulus();
   wf::host::ModelStream s;
   s.inputs = base.inputs;
@@ -50,6 +59,7 @@ std::vector<wf::host::VectorStep> corner_script(wf::host::ScriptReach& reach, wf
     if (st.kind == wf::host::VectorStep::Kind::kSample) records.records.push_back(st.record);
   }
   return script;
+#endif
 }
 
 void run_vectors(const VectorArgs& a) {

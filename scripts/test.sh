@@ -14,8 +14,16 @@ bash scripts/setup.sh
 
 section() { printf '\n=== %s ===\n' "$*"; }
 
+# ccache, shared by the build trees of this checkout (the hash ignores the build directory): the
+# no-Verilator check (scripts/checks/20-no-verilator.sh) then recompiles only what its options change.
+launcher=()
+if command -v ccache > /dev/null; then
+  export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
+
 section "default preset: build"
-cmake --preset default
+cmake --preset default "${launcher[@]}"
 cmake --build --preset default -j "$jobs"
 
 section "default preset: ctest (all labels but signoff)"

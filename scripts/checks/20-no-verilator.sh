@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # wcefuse builds and runs without Verilator: configures build-noverilator with -DWF_WITH_VERILATOR=OFF,
 # builds only the wcefuse target (cheap with ccache after the default build), and checks that the RTL
-# commands (cosim, localize/bench/system --arith rtl) say what is missing while the rest works.
+# commands (cosim, vectors --corners, localize/bench/system --arith rtl) say what is missing while the rest works.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 dir=${WF_NO_VERILATOR_BUILD:-build-noverilator}
@@ -32,6 +32,7 @@ expect_missing() {
 expect_missing "$bin" cosim golden/traces/corners.csv
 expect_missing "$bin" localize "$tmp/run" --method magnetofuse --arith rtl
 expect_missing "$bin" system golden/scenarios/speed_70mm_s.toml -o "$tmp/sys" --arith rtl
+expect_missing "$bin" vectors --corners -o "$tmp/vec"
 expect_missing "$bin" bench thesis --arith rtl -o "$tmp/bench" --results "" --no-plots
 # ... and the rest runs: the fixed-point chip, in localize and in the system model.
 "$bin" localize "$tmp/run" --method odometry-mag --arith fixed -q > /dev/null

@@ -473,6 +473,28 @@ TEST_F(Robustness, CosimRefusesEmptyAndMalformedTraces) {
   EXPECT_FALSE(fs::exists(fst));
 }
 
+// The two newest readers: `system` reads a scenario like `simulate`, `vectors` a trace or a run directory
+// like `cosim`; both refuse damaged input by name and write nothing.
+TEST_F(Robustness, SystemAndVectorsRefuseDamagedInputs) {
+  const fs::path dir = case_dir();
+  std::string bad = read_bytes(kScenario);
+  const auto at = bad.find("duration_s = 17.1");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, std::string("duration_s = 17.1").size(), "duration_s = inf");
+  const fs::path sc = settings("bad_system.toml", bad);
+  expect_refused({"system", sc.string(), "-o", (dir / "sys").string(), "--arith", "fixed", "-q"},
+                 {"bad_system.toml:", "scenario.duration_s"}, dir);
+  EXPECT_FALSE(fs::exists(dir / "sys"));
+  write_bytes(dir / "empty.csv", "");
+  expect_refused({"vectors", (dir / "empty.csv").string(), "-o", (dir / "v").string()}, {"empty.csv"}, dir);
+  EXPECT_FALSE(fs::exists(dir / "v"));
+  const fs::path run = fresh_run();
+  keep_rows(run / "belt.csv", 200);
+  expect_refused({"vectors", run.string(), "--method", "magnetofuse", "-o", (dir / "v").string()},
+                 {"belt.csv", "meta.json"}, run);
+  EXPECT_FALSE(fs::exists(dir / "v"));
+}
+
 TEST_F(Robustness, PrecisionWithNoScenarioIsAnError) {
   const fs::path dir = case_dir();
   const fs::path out = dir / "precision.md";
