@@ -495,6 +495,25 @@ TEST_F(Robustness, SystemAndVectorsRefuseDamagedInputs) {
   EXPECT_FALSE(fs::exists(dir / "v"));
 }
 
+// `bench thesis` reads its scenarios from --scenarios: a damaged one is named before anything runs, and
+// neither the results page nor the tables are written.
+TEST_F(Robustness, BenchRefusesADamagedScenario) {
+  const fs::path dir = case_dir();
+  const fs::path scenarios = dir / "scenarios";
+  fs::create_directories(scenarios);
+  for (const auto& e : fs::directory_iterator("golden/scenarios"))
+    if (e.path().extension() == ".toml") fs::copy_file(e.path(), scenarios / e.path().filename());
+  std::string bad = read_bytes(scenarios / "tracks_3d_1.toml");
+  const auto at = bad.find("duration_s = ");
+  ASSERT_NE(at, std::string::npos);
+  bad.replace(at, bad.find('\n', at) - at, "duration_s = inf");
+  write_bytes(scenarios / "tracks_3d_1.toml", bad);
+  expect_refused({"bench", "thesis", "--scenarios", scenarios.string(), "-o", (dir / "out").string(), "--results",
+                  (dir / "results.md").string(), "--no-plots"},
+                 {"tracks_3d_1.toml:", "scenario.duration_s"}, scenarios);
+  EXPECT_FALSE(fs::exists(dir / "results.md"));
+}
+
 TEST_F(Robustness, PrecisionWithNoScenarioIsAnError) {
   const fs::path dir = case_dir();
   const fs::path out = dir / "precision.md";
