@@ -4,7 +4,7 @@
 #   2. `default` preset: configure, build, ctest (all labels but `signoff`: the gate-level sign-off,
 #      docs/silicon.md, takes longer than CI may)
 #   3. every scripts/checks/*.sh (lint, synthesis, cross-builds, fuzzing), in name order
-#   4. `asan` preset: configure, build, ctest -L unit
+#   4. `asan` preset (built without the verilated RTL): configure, build, ctest -L unit
 # Environment: WF_JOBS (parallel build jobs, default: number of cores), WF_SKIP_ASAN=1 to skip step 4.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,7 +12,8 @@ cd "$(dirname "$0")/.."
 jobs=${WF_JOBS:-$(nproc)}
 bash scripts/setup.sh
 
-section() { printf '\n=== %s ===\n' "$*"; }
+# Each section's banner carries the time since the start, so a slow CI run shows where the time went.
+section() { printf '\n=== %s (at %dm%02ds) ===\n' "$*" $((SECONDS / 60)) $((SECONDS % 60)); }
 
 # ccache, shared by the build trees of this checkout (the hash ignores the build directory): the
 # no-Verilator check (scripts/checks/20-no-verilator.sh) then recompiles only what its options change.
