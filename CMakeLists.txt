@@ -25,6 +25,7 @@ include(WfWarnings)
 include(WfDependencies)
 include(WfSubdirs)
 include(WfTesting)
+include(WfFormats)
 
 if(WF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

@@ -1,5 +1,6 @@
 // AHRS; operation sequence: docs/model.md, "ahrs". Every product is exact until its cast.
 #include "model/datapath/ahrs.hpp"
+#include "model/formats/rules.hpp"
 
 #include "model/datapath/normalize.hpp"
 #include "model/datapath/cast_sites.hpp"
@@ -12,7 +13,7 @@ using V3 = std::array<std::int64_t, 3>;
 constexpr int kUF = fmts::Unit::F;      // 30
 constexpr int kQF = fmts::Quat::F;      // 30
 constexpr int kPF = 2 * kUF;            // product of two Unit / Quat values
-static_assert(fmts::Quat::F == fmts::Unit::F && fmts::GainDt::F == kUF && fmts::Threshold::F == kUF);
+// Quat, GainDt and Threshold share the Unit LSB (model/formats/rules.hpp).
 
 /// a x b of two Unit vectors, exact in F60, cast to Unit.
 V3 cross_unit(const V3& a, const V3& b, std::uint32_t& st) {
@@ -155,7 +156,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   }
   // 6. Half rotation this sample: gyro * (0.5 * scale * dt) + (fb_acc + fb_mag) * (gain * dt), in F60.
   constexpr int kGyroF = fmts::ImuCal::F + fmts::GyroScale::F;  // 48
-  static_assert(kPF >= kGyroF);
+  // kPF >= kGyroF: a rule of model/formats/rules.hpp.
   V3 th{};
   for (int i = 0; i < 3; ++i) {
     const std::int64_t fb = fb_acc[i] + fb_mag[i];  // two Unit values: 33 bits, exact in int64

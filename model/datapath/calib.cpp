@@ -1,5 +1,6 @@
 // Calibration; operation sequence: docs/model.md, "calib".
 #include "model/datapath/calib.hpp"
+#include "model/formats/rules.hpp"
 
 #include "model/datapath/cast_sites.hpp"
 
@@ -22,7 +23,7 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
   // Clips collect in a local word (a register) and reach the caller's sticky status once, at the end.
   std::uint32_t status = 0;
   constexpr int kOffF = fmts::ImuOffset::F;
-  static_assert(fmts::ImuCal::F == kOffF && fmts::ImuRaw::F == 0);
+  // ImuCal has the offset LSB and ImuRaw is integer (model/formats/rules.hpp).
   CalibOut out;
   for (int i = 0; i < 3; ++i) {
     // raw - offset is exact in ImuCal (one more integer bit than either operand): never clips.
@@ -38,7 +39,7 @@ CalibOut CalibBlock::step(const std::array<std::int64_t, 3>& acc, const std::arr
   }
   constexpr int kSF = fmts::MagScale::F;
   constexpr int kBShift = kSF - fmts::MagOffset::F;
-  static_assert(kBShift >= 0);
+  // kBShift >= 0: a rule of model/formats/rules.hpp.
   for (int i = 0; i < 3; ++i) {
     std::int64_t sum = s.mag_b[i] * (std::int64_t{1} << kBShift);  // 42 bits at most (site::CalibMag)
     for (int j = 0; j < 3; ++j) sum += s.mag_s[3 * i + j] * mag[j];

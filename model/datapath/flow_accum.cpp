@@ -1,5 +1,6 @@
 // Flow accumulation; operation sequence: docs/model.md, "flow_accum".
 #include "model/datapath/flow_accum.hpp"
+#include "model/formats/rules.hpp"
 
 #include "model/datapath/cast_sites.hpp"
 
@@ -27,7 +28,7 @@ FlowOut FlowAccum::step(const std::array<CameraIn, kCameras>& cams, const FlowSe
   }
   const std::int64_t mag = out.d_mx < 0 ? -out.d_mx : out.d_mx;
   constexpr int kAlign = fmts::Dmx::F - fmts::Dist::F;  // Dmx has the finer LSB
-  static_assert(kAlign >= 0);
+  // kAlign >= 0: a rule of model/formats/rules.hpp.
   dist_ = site::FlowDist::apply(dist_ * (std::int64_t{1} << kAlign) + mag, status, sticky::SatFlow);
   out.dist = dist_;
   status_out |= status;

@@ -1,5 +1,6 @@
 // Complementary fusion; operation sequence: docs/model.md, "fusion".
 #include "model/datapath/fusion.hpp"
+#include "model/formats/rules.hpp"
 
 #include "model/datapath/normalize.hpp"
 #include "model/datapath/cast_sites.hpp"
@@ -9,7 +10,7 @@ namespace wf::model {
 namespace {
 constexpr int kPosF = fmts::Pos::F;
 constexpr int kFixShift = kPosF - fmts::FixPos::F;  // FixPos -> Pos is an exact left shift
-static_assert(kFixShift >= 0);
+// kFixShift >= 0: a rule of model/formats/rules.hpp.
 }  // namespace
 
 FusionSettings FusionSettings::from(const RegisterFile& r) {

@@ -5,7 +5,14 @@
 #include "model/fx/format.hpp"
 #include "model/fx/modes.hpp"
 
+#include <cstddef>
 #include <cstdint>
+#include <iterator>
+#include <string_view>
+
+// The build may compile an alternative formats set (a word-length sweep point): the CMake option
+// WF_FORMATS_DEF names its file and defines WF_FORMATS_DEF_FILE for every target (docs/model.md,
+// "Alternative formats"). It must hold the same formats, in the same order, as formats.def.
 
 namespace wf::model {
 
@@ -46,16 +53,46 @@ namespace fmts {
     static constexpr FormatInfo info{#N, W, I, S != 0, Quant::Q, Ovf::O, U, D};         \
     static constexpr int F = (W) - (I);                                                 \
   };
+#ifdef WF_FORMATS_DEF_FILE
+#include WF_FORMATS_DEF_FILE
+#else
 #include "model/formats/formats.def"
+#endif
 #undef WF_FORMAT
 }  // namespace fmts
+
+#ifdef WF_FORMATS_DEF_FILE
+/// The names of formats.def, in its order: an alternative set must define exactly these.
+inline constexpr const char* kBaseFormatNames[] = {
+#define WF_FORMAT(N, W, I, S, Q, O, U, D) #N,
+#include "model/formats/formats.def"
+#undef WF_FORMAT
+};
+#endif
 
 /// All formats, in definition order (for the SV generator, the docs and the record).
 inline constexpr FormatInfo kFormats[] = {
 #define WF_FORMAT(N, W, I, S, Q, O, U, D) fmts::N::info,
+#ifdef WF_FORMATS_DEF_FILE
+#include WF_FORMATS_DEF_FILE
+#else
 #include "model/formats/formats.def"
+#endif
 #undef WF_FORMAT
 };
+
+#ifdef WF_FORMATS_DEF_FILE
+/// True when the alternative set names the formats of formats.def, in the same order.
+constexpr bool same_names_as_base() {
+  if (std::size(kFormats) != std::size(kBaseFormatNames)) return false;
+  for (std::size_t k = 0; k < std::size(kFormats); ++k) {
+    if (std::string_view(kFormats[k].name) != kBaseFormatNames[k]) return false;
+  }
+  return true;
+}
+static_assert(same_names_as_base(), "WF_FORMATS_DEF: the alternative set must define the formats of "
+                                    "model/formats/formats.def, in the same order (only widths and modes change)");
+#endif
 
 /// Register addresses of the datapath (registers.def order).
 enum class Reg : std::uint8_t {

@@ -5,7 +5,7 @@ if(NOT verilator_FOUND)
   message(STATUS "tb/cosim: Verilator not found, RTL co-simulation skipped")
   return()
 endif()
-if(NOT EXISTS ${PROJECT_SOURCE_DIR}/rtl/wf_formats_pkg.sv)
+if(NOT WF_FORMATS_DEF AND NOT EXISTS ${WF_FORMATS_PKG_SV})  # an alternative set's package is made by the build
   message(STATUS "tb/cosim: rtl/wf_formats_pkg.sv not generated yet, RTL co-simulation skipped")
   return()
 endif()

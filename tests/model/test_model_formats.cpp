@@ -2,11 +2,15 @@
 // generated SystemVerilog package being current.
 #include "model/datapath/registers.hpp"
 #include "model/formats/cast.hpp"
+#include "model/formats/rules.hpp"
 #include "model/formats/sv_package.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <vector>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -103,6 +107,44 @@ TEST(ModelFormats, GeneratedSvPackageIsCurrent) {
   std::stringstream ss;
   ss << in.rdbuf();
   EXPECT_EQ(ss.str(), sv_package_text()) << "rebuild target wf_formats_pkg and commit rtl/wf_formats_pkg.sv";
+}
+
+/// The compiled formats with one format's integer bits changed (fraction bits move the other way).
+std::vector<FormatInfo> with_integer_bits(std::string_view name, int i) {
+  std::vector<FormatInfo> out(std::begin(kFormats), std::end(kFormats));
+  const auto it = std::find_if(out.begin(), out.end(), [&](const FormatInfo& f) { return name == f.name; });
+  EXPECT_NE(it, out.end()) << name;
+  if (it != out.end()) it->i = i;
+  return out;
+}
+
+TEST(ModelFormatRules, TheChipsFormatsKeepEveryRule) { EXPECT_EQ(first_broken_rule(kFormats), -1); }
+
+TEST(ModelFormatRules, EachKindOfBreakIsFound) {
+  // Quat one fraction bit coarser than Unit: the AHRS could no longer add them unshifted.
+  const auto quat = with_integer_bits("Quat", fmts::Quat::info.i + 1);
+  const int broken = first_broken_rule(quat);
+  ASSERT_GE(broken, 0);
+  EXPECT_EQ(kFormatRules[broken].left[0], "Quat");
+  // Pos coarser than FixPos: a host fix would need a right shift (a rounding the fusion does not have).
+  const auto pos = with_integer_bits("Pos", fmts::Pos::info.w - fmts::FixPos::F + 1);
+  ASSERT_GE(first_broken_rule(pos), 0);
+  EXPECT_EQ(kFormatRules[first_broken_rule(pos)].left[0], "Pos");
+  // A finer Pos keeps the rule (kAtLeast), a finer Dist than Dmx does not.
+  EXPECT_EQ(first_broken_rule(with_integer_bits("Pos", fmts::Pos::info.i - 2)), -1);
+  const auto dist = with_integer_bits("Dist", fmts::Dist::info.w - fmts::Dmx::F - 1);
+  ASSERT_GE(first_broken_rule(dist), 0);
+  EXPECT_EQ(kFormatRules[first_broken_rule(dist)].left[0], "Dmx");
+}
+
+TEST(ModelFormatRules, AMissingFormatBreaksTheRulesNamingIt) {
+  std::vector<FormatInfo> no_unit;
+  for (const FormatInfo& f : kFormats) {
+    if (std::string_view(f.name) != "Unit") no_unit.push_back(f);
+  }
+  const int broken = first_broken_rule(no_unit);
+  ASSERT_GE(broken, 0);
+  EXPECT_FALSE(rule_names_exist(no_unit, kFormatRules[broken]));
 }
 
 }  // namespace

@@ -1,0 +1,38 @@
+#pragma once
+// A word-length sweep point: overrides of some formats (widths, modes), the formats set they make, its
+// check against the datapath's format rules (model/formats/rules.hpp), and the formats-set file the
+// build compiles for it (cmake -DWF_FORMATS_DEF; docs/model.md, "Alternative formats").
+#include "golden/testbed/toml_reader.hpp"
+#include "model/formats/formats.hpp"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace wf::host {
+
+/// One format's changes in a sweep point; an unset field keeps the chip's value.
+struct FormatOverride {
+  std::string name;                ///< format name, as in model/formats/formats.def
+  std::optional<int> w;            ///< total bits
+  std::optional<int> i;            ///< integer bits, sign included
+  std::optional<model::Quant> quant;  ///< rounding when bits are dropped
+  std::optional<model::Ovf> ovf;      ///< behaviour when a value does not fit
+};
+
+/// Reads the overrides of a `[formats]` table: one sub-table per format, keys w, i, quant, ovf. Unknown
+/// formats or keys, widths outside 1..64 and WRAP (the datapath never wraps) are ScenarioError naming
+/// the file, line and key.
+std::vector<FormatOverride> read_format_overrides(golden::TomlReader formats);
+
+/// The chip's formats with the overrides applied. Throws ScenarioError when the set breaks a format
+/// rule, naming the rule's sides, their fraction bits and the datapath step that needs it.
+std::vector<model::FormatInfo> formats_with_overrides(const std::vector<FormatOverride>& overrides,
+                                                      const std::string& file);
+
+/// A formats-set file: base_def (the text of formats.def) with every WF_FORMAT line's width, integer
+/// bits and modes taken from set (same names, same order); comments and descriptions kept.
+std::string formats_def_text(std::string_view base_def, const std::vector<model::FormatInfo>& set);
+
+}  // namespace wf::host

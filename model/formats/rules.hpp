@@ -1,0 +1,85 @@
+#pragma once
+// The relations between formats that the datapath's arithmetic relies on (docs/model.md, "Format rules"):
+// where two values are added without a shift, one is shifted by a fixed amount, or a product is cut to a
+// narrower LSB. They are written down once, here; the build checks the compiled set against them
+// (static_assert below) and a word-length sweep checks every alternative set before it builds it.
+#include "model/formats/formats.hpp"
+
+#include <array>
+#include <cstddef>
+#include <span>
+#include <string_view>
+
+namespace wf::model {
+
+/// How the two sides of a format rule compare.
+enum class RuleRelation : std::uint8_t {
+  kEqual,    ///< same LSB: the datapath adds or moves the raw words without a shift
+  kAtLeast,  ///< left side has at least the right side's fraction bits: the datapath shifts left by the difference
+};
+
+/// One rule: sum of the left formats' fraction bits RELATION sum of the right formats' (unused names: "").
+struct FormatRule {
+  std::array<std::string_view, 2> left;   ///< formats whose F add up to the left side
+  RuleRelation relation;                  ///< how the sides must compare
+  std::array<std::string_view, 2> right;  ///< formats whose F add up to the right side
+  const char* why;                        ///< which step of the datapath needs it
+};
+
+/// Every format rule of the datapath (the model's blocks and the RTL assume each one).
+inline constexpr FormatRule kFormatRules[] = {
+    {{"ImuRaw", ""}, RuleRelation::kEqual, {"", ""}, "raw IMU codes are integers (calibration, eq 3.3)"},
+    {{"ImuCal", ""}, RuleRelation::kEqual, {"ImuOffset", ""}, "calibration subtracts the offset exactly: raw - offset"},
+    {{"MagScale", ""}, RuleRelation::kAtLeast, {"MagOffset", ""}, "S*raw + b aligns b to the product's LSB by a left shift"},
+    {{"Quat", ""}, RuleRelation::kEqual, {"Unit", ""}, "the AHRS adds quaternion and unit-vector products unshifted"},
+    {{"GainDt", ""}, RuleRelation::kEqual, {"Unit", ""}, "the AHRS scales the feedback by gain*dt on the Unit LSB"},
+    {{"Threshold", ""}, RuleRelation::kEqual, {"Unit", ""}, "rejection compares |feedback|^2 with the threshold unshifted"},
+    {{"Unit", "Unit"}, RuleRelation::kAtLeast, {"ImuCal", "GyroScale"},
+     "the gyro half angle joins the AHRS's Unit*Unit products by a left shift"},
+    {{"Pos", ""}, RuleRelation::kAtLeast, {"FixPos", ""}, "a host fix enters the fusion as an exact left shift"},
+    {{"Dmx", ""}, RuleRelation::kAtLeast, {"Dist", ""}, "|D_mx| is added to the distance (Dmx has the finer LSB)"},
+};
+
+/// Fraction bits of the format named name in formats (0 for ""; -1000 when no format has that name).
+constexpr int fraction_bits_of(std::span<const FormatInfo> formats, std::string_view name) {
+  if (name.empty()) return 0;
+  for (const FormatInfo& f : formats) {
+    if (name == f.name) return f.f();
+  }
+  return -1000;
+}
+
+/// True when every format the rule names exists in formats.
+constexpr bool rule_names_exist(std::span<const FormatInfo> formats, const FormatRule& rule) {
+  for (const std::string_view n : rule.left) {
+    if (fraction_bits_of(formats, n) == -1000) return false;
+  }
+  for (const std::string_view n : rule.right) {
+    if (fraction_bits_of(formats, n) == -1000) return false;
+  }
+  return true;
+}
+
+/// True when the formats satisfy the rule (false also when a name is missing).
+constexpr bool rule_holds(std::span<const FormatInfo> formats, const FormatRule& rule) {
+  if (!rule_names_exist(formats, rule)) return false;
+  const int left = fraction_bits_of(formats, rule.left[0]) + fraction_bits_of(formats, rule.left[1]);
+  const int right = fraction_bits_of(formats, rule.right[0]) + fraction_bits_of(formats, rule.right[1]);
+  return rule.relation == RuleRelation::kEqual ? left == right : left >= right;
+}
+
+/// Index of the first rule the formats break, or -1 when all hold.
+constexpr int first_broken_rule(std::span<const FormatInfo> formats) {
+  for (std::size_t k = 0; k < std::size(kFormatRules); ++k) {
+    if (!rule_holds(formats, kFormatRules[k])) return static_cast<int>(k);
+  }
+  return -1;
+}
+
+// The compiled formats (formats.def, or the set a sweep point names) must satisfy every rule; a sweep checks
+// a set before building it and says which rule breaks (model/formats/rules.hpp).
+static_assert(first_broken_rule(kFormats) == -1,
+              "the formats break a rule of kFormatRules (model/formats/rules.hpp): check the set with "
+              "model::first_broken_rule");
+
+}  // namespace wf::model
