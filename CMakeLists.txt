@@ -24,6 +24,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 include(WfWarnings)
 include(WfDependencies)
 include(WfSubdirs)
+include(WfLibrary)
 include(WfTesting)
 
 if(WF_SANITIZE)

@@ -8,9 +8,6 @@ add_custom_command(
   DEPENDS ${WF_THESIS_TOML} ${CMAKE_CURRENT_SOURCE_DIR}/embed_toml.cmake
   COMMENT "Embedding golden/common/config/thesis.toml")
 
-add_library(wf_golden_config STATIC load.cpp ${WF_THESIS_TOML_CPP})
-add_library(wf::golden_config ALIAS wf_golden_config)
-wf_warnings(wf_golden_config)
-target_include_directories(wf_golden_config PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(wf_golden_config PRIVATE tomlplusplus::tomlplusplus wf::golden_io)
-wf_cli_uses(wf_golden_config)
+wf_library(wf_golden_config STATIC ALIAS wf::golden_config
+  SOURCES load.cpp ${WF_THESIS_TOML_CPP}
+  PRIVATE tomlplusplus::tomlplusplus wf::golden_io)

@@ -1,0 +1,21 @@
+# wf_library(<target> [STATIC] [ALIAS <ns::name>] SOURCES <file>... [PUBLIC <dep>...] [PRIVATE <dep>...]):
+# one project library the usual way: warnings are errors (wf_warnings), headers are included from the
+# repository root, and the `wcefuse` tool links it (wf_cli_uses). Extra settings follow the call.
+function(wf_library target)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "STATIC" "ALIAS" "SOURCES;PUBLIC;PRIVATE")
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "wf_library(${target}): unexpected arguments ${arg_UNPARSED_ARGUMENTS}")
+  endif()
+  if(arg_STATIC)
+    add_library(${target} STATIC ${arg_SOURCES})
+  else()
+    add_library(${target} ${arg_SOURCES})
+  endif()
+  if(arg_ALIAS)
+    add_library(${arg_ALIAS} ALIAS ${target})
+  endif()
+  wf_warnings(${target})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(${target} PUBLIC ${arg_PUBLIC} PRIVATE ${arg_PRIVATE})
+  wf_cli_uses(${target})
+endfunction()
