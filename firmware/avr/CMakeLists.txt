@@ -33,7 +33,9 @@ function(wf_avr_image name)
     -Wl,-Map=${CMAKE_BINARY_DIR}/bin/${name}.map)
 endfunction()
 
-wf_avr_image(wf_capsule ${WF_FW}/avr/main_capsule.c ${WF_FW}/capsule/wf_capsule.c)
-wf_avr_image(wf_belt ${WF_FW}/avr/main_belt.c ${WF_FW}/belt/wf_belt.c)
+wf_avr_image(wf_capsule ${WF_FW}/avr/main_image.c ${WF_FW}/capsule/wf_capsule.c)
+target_compile_definitions(wf_capsule PRIVATE WF_IMAGE_CAPSULE=1)
+wf_avr_image(wf_belt ${WF_FW}/avr/main_image.c ${WF_FW}/belt/wf_belt.c)
+target_compile_definitions(wf_belt PRIVATE WF_IMAGE_BELT=1)
 wf_avr_image(wf_belt_sim ${WF_FW}/avr/main_belt_sim.c ${WF_FW}/belt/wf_belt.c ${WF_FW}/capsule/wf_capsule.c
              ${WF_FW}/sim/wf_sim_devices.c ${WF_FW}/sim/wf_sim_table.c)

@@ -3,6 +3,8 @@
 
 #include "firmware/hal/wf_devices.h"
 
+#include <string.h>
+
 /** Thesis belt period, ms. */
 #define WF_BELT_DEFAULT_PERIOD_MS 20u
 
@@ -34,19 +36,11 @@ static wf_hal_status mag_write(wf_belt* b, uint8_t addr, uint8_t reg, uint8_t va
 }
 
 uint8_t wf_belt_init(wf_belt* b, const wf_hal* hal, const wf_belt_settings* s) {
+  memset(b, 0, sizeof *b); /* counters, flags and buffers start at zero; mux_selected 0 = unknown */
   b->hal = hal;
   b->s = *s;
   if (b->s.nmag < 1u || b->s.nmag > WF_MAX_MAGS) b->s.nmag = WF_MAX_MAGS;
-  b->seq = 0;
-  b->mux_selected = 0;
-  b->mag_errors = 0;
   wf_link_rx_init(&b->radio_rx, b->radio_buf, (uint16_t)sizeof b->radio_buf);
-  b->radio_bad_payload = 0;
-  b->radio_lost = 0;
-  b->have_capsule = 0;
-  b->capsule_fresh = 0;
-  b->last_capsule_seq = 0;
-  b->capsule_len = 0;
   uint8_t failed = 0;
   for (uint8_t i = 0; i < b->s.nmag; ++i) {
     const uint8_t a = b->s.mag_addr[i];
@@ -60,7 +54,7 @@ uint8_t wf_belt_init(wf_belt* b, const wf_hal* hal, const wf_belt_settings* s) {
     st |= mag_write(b, a, (uint8_t)(WF_LIS3MDL_REG_CTRL1 + 3u), WF_LIS3MDL_CTRL4);
     if (st != 0 || who != WF_LIS3MDL_WHO_AM_I) ++failed;
   }
-  b->next_ms = hal->millis(hal->ctx) + b->s.period_ms;
+  wf_period_start(hal, &b->next_ms, b->s.period_ms);
   return failed;
 }
 
@@ -136,9 +130,5 @@ void wf_belt_poll(wf_belt* b) {
       wf_belt_radio_byte(b, (uint8_t)c);
     }
   }
-  const uint32_t now = b->hal->millis(b->hal->ctx);
-  if ((int32_t)(now - b->next_ms) < 0) return;
-  b->next_ms += b->s.period_ms;
-  if ((int32_t)(now - b->next_ms) >= 0) b->next_ms = now + b->s.period_ms;
-  wf_belt_sample(b);
+  if (wf_period_due(b->hal, &b->next_ms, b->s.period_ms)) wf_belt_sample(b);
 }

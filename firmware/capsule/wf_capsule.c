@@ -3,6 +3,8 @@
 
 #include "firmware/hal/wf_devices.h"
 
+#include <string.h>
+
 /** Heartbeat interval: 50 periods of 20 ms = 1 s. */
 #define WF_CAPSULE_DEFAULT_HEARTBEAT 50u
 /** Thesis side-wall cameras report every 20 ms. */
@@ -35,23 +37,10 @@ static void wait_ms(const wf_hal* hal, uint32_t ms) {
 }
 
 int8_t wf_capsule_init(wf_capsule* c, const wf_hal* hal, const wf_capsule_settings* s) {
+  memset(c, 0, sizeof *c); /* counters, flags, camera counts and IMU readings start at zero */
   c->hal = hal;
   c->s = *s;
   if (c->s.ncam < 1u || c->s.ncam > WF_MAX_CAMERAS) c->s.ncam = WF_MAX_CAMERAS;
-  c->seq = 0;
-  c->idle_periods = 0;
-  c->flags = 0;
-  c->frames_sent = 0;
-  c->cam_errors = 0;
-  c->imu_errors = 0;
-  for (uint8_t k = 0; k < WF_MAX_CAMERAS; ++k) {
-    c->pend_dx[k] = 0;
-    c->pend_dy[k] = 0;
-    c->cum_dx[k] = 0;
-    c->cum_dy[k] = 0;
-    c->squal[k] = 0;
-  }
-  for (uint8_t k = 0; k < 9u; ++k) c->imu[k] = 0;
 
   /* Wake, I2C master on (AK8963 behind it), SPI only; AK8963 to 16-bit continuous mode; then SLV0
    * reads its 7 data bytes into EXT_SENS_DATA every sample, so one burst returns all 9 axes. */
@@ -70,7 +59,7 @@ int8_t wf_capsule_init(wf_capsule* c, const wf_hal* hal, const wf_capsule_settin
   uint8_t who_rx[2] = {0u, 0u};
   st |= c->hal->spi_transfer(c->hal->ctx, who_tx, who_rx, 2u);
   c->imu_ok = (uint8_t)(st == 0 && who_rx[1] == WF_MPU_WHO_AM_I);
-  c->next_ms = hal->millis(hal->ctx) + c->s.period_ms;
+  wf_period_start(hal, &c->next_ms, c->s.period_ms);
   return c->imu_ok ? 0 : -1;
 }
 
@@ -173,10 +162,5 @@ void wf_capsule_sample(wf_capsule* c) {
 }
 
 void wf_capsule_poll(wf_capsule* c) {
-  const uint32_t now = c->hal->millis(c->hal->ctx);
-  if ((int32_t)(now - c->next_ms) < 0) return;
-  c->next_ms += c->s.period_ms;
-  /* After a long stall, skip missed periods rather than bursting samples. */
-  if ((int32_t)(now - c->next_ms) >= 0) c->next_ms = now + c->s.period_ms;
-  wf_capsule_sample(c);
+  if (wf_period_due(c->hal, &c->next_ms, c->s.period_ms)) wf_capsule_sample(c);
 }

@@ -30,6 +30,26 @@ typedef struct {
   uint32_t (*millis)(void* ctx);
 } wf_hal;
 
+/** Starts a sample clock: the first sample is due one period after now. */
+static inline void wf_period_start(const wf_hal* hal, uint32_t* next_ms, uint16_t period_ms) {
+  *next_ms = hal->millis(hal->ctx) + period_ms;
+}
+
+/** 1 when `now_ms` is at or after `t_ms` on the wrapping millisecond clock (within half its range). */
+static inline uint8_t wf_clock_reached(uint32_t now_ms, uint32_t t_ms) {
+  return ((now_ms - t_ms) & 0x80000000UL) == 0u;
+}
+
+/** 1 when a sample is due by the HAL clock, advancing `*next_ms` by one period (after a long stall it
+ *  skips the missed periods rather than bursting samples); 0 when not yet. */
+static inline uint8_t wf_period_due(const wf_hal* hal, uint32_t* next_ms, uint16_t period_ms) {
+  const uint32_t now = hal->millis(hal->ctx);
+  if (!wf_clock_reached(now, *next_ms)) return 0u;
+  *next_ms += period_ms;
+  if (wf_clock_reached(now, *next_ms)) *next_ms = now + period_ms;
+  return 1u;
+}
+
 #ifdef __cplusplus
 }
 #endif
