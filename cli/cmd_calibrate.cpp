@@ -61,14 +61,14 @@ void setup_calibrate(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   sub->add_option("-o,--output", args->output, "Calibration file to write (TOML, [calibration])");
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml")->check(CLI::ExistingFile);
+  wf::cli::add_config_option(*sub, args->config);
   sub->add_option("--field-uT", args->field_uT,
                   "Local geomagnetic magnitude, uT: scales S so |corrected| equals it (default: det S = 1)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--belt-samples", args->belt_samples,
                   "Belt samples (no magnet near) for the offset equalizer; 0 = none")
       ->check(CLI::NonNegativeNumber);
-  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
+  wf::cli::add_no_verify_flag(*sub, args->no_verify);
   sub->callback([args] { run_calibrate(*args); });
 }
 

@@ -22,17 +22,14 @@
 namespace {
 
 struct CosimArgs {
-  std::string input;
-  std::string method;
-  std::string config;
+  wf::cli::TraceInputArgs in;
   std::string reference = "model";
   std::string fst = "cosim_mismatch.fst";
-  bool no_verify = false;  ///< made traces: skip the meta.json check of the run's files
 };
 
 /// The trace to co-simulate (cli/trace_input.hpp).
 wf::model::Trace load_trace(const CosimArgs& a) {
-  wf::cli::TraceInput t = wf::cli::load_trace_input(a.input, a.method, a.config, a.no_verify);
+  wf::cli::TraceInput t = wf::cli::load_trace_input(a.in);
   if (!t.method.empty()) {
     fmt::print("trace              made by the chip model ({}), {} records\n", t.method, t.trace.records.size());
   }
@@ -67,17 +64,12 @@ void run_cosim(const CosimArgs& a) {
 void setup_cosim(CLI::App& app) {
   auto args = std::make_shared<CosimArgs>();
   auto* sub = app.add_subcommand("cosim", "Co-simulate the RTL against the fixed model on a chip trace");
-  sub->add_option("input", args->input, "Run directory (its trace.csv, or the trace made for --method) or "
-                                        "trace file (.csv / .hex)")->required();
-  sub->add_option("--method,-m", args->method,
-                  "Run directory only: make the trace of this chip method (odometry-imu, odometry-mag, "
-                  "magnetofuse); default: RUN_DIR/trace.csv if present, else odometry-imu");
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (made traces)")
-      ->check(CLI::ExistingFile);
+  wf::cli::add_trace_input_options(*sub, args->in,
+                                   "Run directory (its trace.csv, or the trace made for --method) or trace file "
+                                   "(.csv / .hex)")
+      ->required();
   sub->add_option("--reference", args->reference, "Expected outputs: model (re-run) or trace (recorded)");
   sub->add_option("--fst", args->fst, "FST waveform written around the first mismatch");
-  sub->add_flag("--no-verify", args->no_verify,
-                "Made traces: do not check the run's files against meta.json (for a file edited on purpose)");
   sub->callback([args] { run_cosim(*args); });
 }
 

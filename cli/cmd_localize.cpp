@@ -97,13 +97,11 @@ void setup_localize(CLI::App& app) {
       ->required();
   sub->add_option("--arith", args->arith, "Arithmetic: float (golden), fixed (bit-accurate model), rtl")
       ->check(CLI::IsMember({"float", "fixed", "rtl"}));
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (docs/config.md)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--calibration", args->calibration, "Calibration file from `wcefuse calibrate`")
-      ->check(CLI::ExistingFile);
+  wf::cli::add_config_option(*sub, args->config);
+  wf::cli::add_calibration_option(*sub, args->calibration);
   sub->add_option("-o,--output", args->output, "Track file (default RUN_DIR/track_<method>_<arith>.csv)");
-  sub->add_flag("--quiet,-q", args->quiet, "No progress output");
-  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
+  wf::cli::add_quiet_flag(*sub, args->quiet);
+  wf::cli::add_no_verify_flag(*sub, args->no_verify);
   sub->callback([args] { run_localize(*args); });
 }
 

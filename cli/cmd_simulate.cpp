@@ -55,7 +55,7 @@ void setup_simulate(CLI::App& app) {
       ->required();
   sub->add_flag("--force", opts->force, "replace a non-empty run directory (its old tracks and reports go)");
   sub->add_option("--seed", opts->seed, "random seed (default: [scenario] seed)");
-  sub->add_flag("-q,--quiet", opts->quiet, "no progress bar and no summary line");
+  wf::cli::add_quiet_flag(*sub, opts->quiet);
   sub->callback([opts] { run_simulate(*opts); });
 }
 

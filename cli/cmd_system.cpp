@@ -132,12 +132,10 @@ void setup_system(CLI::App& app) {
   sub->add_option("--arith", args->arith, "the chip: rtl (verilated wf_top) or fixed (bit-accurate model)")
       ->check(CLI::IsMember({"rtl", "fixed"}));
   sub->add_option("--seed", args->seed, "random seed (default: [scenario] seed)");
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (docs/config.md)")
-      ->check(CLI::ExistingFile);
-  sub->add_option("--calibration", args->calibration, "Calibration file from `wcefuse calibrate`")
-      ->check(CLI::ExistingFile);
+  wf::cli::add_config_option(*sub, args->config);
+  wf::cli::add_calibration_option(*sub, args->calibration);
   sub->add_flag("--force", args->force, "replace a non-empty run directory");
-  sub->add_flag("-q,--quiet", args->quiet, "no progress bar and no summary");
+  wf::cli::add_quiet_flag(*sub, args->quiet);
   sub->callback([args] { run_system_command(*args); });
 }
 

@@ -52,9 +52,9 @@ void setup_trace(CLI::App& app) {
   sub->add_option("run_dir", args->run_dir, "Run directory (from `wcefuse simulate`)")->required();
   sub->add_option("-o,--output", args->output, "Trace file")->required();
   sub->add_option("--method,-m", args->method, "Chip method: odometry-imu, odometry-mag, magnetofuse");
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml");
+  wf::cli::add_config_option(*sub, args->config);
   sub->add_flag("--hex", args->hex, "Hex ($readmemh) instead of CSV");
-  sub->add_flag("--no-verify", args->no_verify, "Read the run even if its files differ from meta.json");
+  wf::cli::add_no_verify_flag(*sub, args->no_verify);
   sub->callback([args] { run_trace(*args); });
 }
 

@@ -25,11 +25,8 @@
 namespace {
 
 struct VectorArgs {
-  std::string input;
+  wf::cli::TraceInputArgs in;
   std::string output;
-  std::string method;
-  std::string config;
-  bool no_verify = false;
   bool corners = false;
   std::string source_dir = WF_SOURCE_DIR;
   wf::host::VectorSettings settings;
@@ -70,7 +67,7 @@ void run_vectors(const VectorArgs& a) {
   std::vector<wf::host::VectorStep> script;
   std::string reach_line;
   if (a.corners) {
-    if (!a.input.empty()) throw wf::cli::UserError("--corners takes no trace or run directory");
+    if (!a.in.input.empty()) throw wf::cli::UserError("--corners takes no trace or run directory");
     wf::host::ScriptReach reach;
     wf::model::Trace records;
     script = corner_script(reach, records);
@@ -80,8 +77,8 @@ void run_vectors(const VectorArgs& a) {
     reach_line = fmt::format("registers clamped {}/{}, refused transactions {}, pin resets {}", reach.regs_clamped,
                              reach.regs_clampable, reach.refused, reach.pin_resets);
   } else {
-    if (a.input.empty()) throw wf::cli::UserError("give a trace, a run directory or --corners");
-    const wf::cli::TraceInput in = wf::cli::load_trace_input(a.input, a.method, a.config, a.no_verify);
+    if (a.in.input.empty()) throw wf::cli::UserError("give a trace, a run directory or --corners");
+    const wf::cli::TraceInput in = wf::cli::load_trace_input(a.in);
     if (!in.method.empty()) {
       fmt::print("trace made by the chip model ({}), {} records\n", in.method, in.trace.records.size());
     }
@@ -124,19 +121,13 @@ void run_vectors(const VectorArgs& a) {
 void setup_vectors(CLI::App& app) {
   auto args = std::make_shared<VectorArgs>();
   auto* sub = app.add_subcommand("vectors", "Write pin-level test vectors of wf_chip from a chip trace");
-  sub->add_option("input", args->input,
-                  "Chip trace (CSV from `wcefuse trace`, golden/traces/*.csv, or .hex) or run directory "
-                  "(its trace.csv, or the trace made for --method)");
+  wf::cli::add_trace_input_options(*sub, args->in,
+                                   "Chip trace (CSV from `wcefuse trace`, golden/traces/*.csv, or .hex) or run "
+                                   "directory (its trace.csv, or the trace made for --method)");
   sub->add_option("-o,--output", args->output, "Output directory")->required();
   sub->add_flag("--corners", args->corners,
                 "The corner set instead of a trace: register extremes, an unmapped address, a pin reset, the "
                 "directed corner stream; expected outputs from the fixed model");
-  sub->add_option("--method,-m", args->method,
-                  "Run directory only: make the trace of this chip method (odometry-imu, odometry-mag, "
-                  "magnetofuse); default: RUN_DIR/trace.csv if present, else odometry-imu");
-  sub->add_option("--config", args->config, "TOML overrides of golden/common/config/thesis.toml (made traces)")
-      ->check(CLI::ExistingFile);
-  sub->add_flag("--no-verify", args->no_verify, "Made traces: do not check the run's files against meta.json");
   sub->add_option("--samples", args->settings.max_samples, "Use only the first N records (0 = all)");
   sub->add_option("--period-ns", args->settings.period_ns, "Tester period of one vector [ns]");
   sub->add_option("--sck-half", args->settings.clk_per_sck_half, "clk cycles per SCK phase");

@@ -26,6 +26,15 @@ struct CommandRegistration {
   CommandRegistration(std::string name, CommandSetup setup);
 };
 
+/// Adds `--config FILE`: TOML overrides of golden/common/config/thesis.toml (docs/config.md); the file must exist.
+CLI::Option* add_config_option(CLI::App& sub, std::string& config, const std::string& note = "");
+/// Adds `--calibration FILE`: a calibration file from `wcefuse calibrate`; the file must exist.
+CLI::Option* add_calibration_option(CLI::App& sub, std::string& calibration);
+/// Adds `--no-verify`: read a run even if its files differ from meta.json.
+CLI::Option* add_no_verify_flag(CLI::App& sub, bool& no_verify);
+/// Adds `-q,--quiet`: no progress bar and no summary.
+CLI::Option* add_quiet_flag(CLI::App& sub, bool& quiet);
+
 /// A user-facing failure: printed as "wcefuse: <message>" and exits with `exit_code`.
 struct UserError : std::runtime_error {
   explicit UserError(const std::string& message, int exit_code = 1)

@@ -30,8 +30,22 @@ model::Trace read_trace_file(const std::filesystem::path& p) {
 
 }  // namespace
 
-TraceInput load_trace_input(const std::string& input, const std::string& method, const std::string& config,
-                            bool no_verify) {
+CLI::Option* add_trace_input_options(CLI::App& sub, TraceInputArgs& args, const std::string& input_help) {
+  CLI::Option* input = sub.add_option("input", args.input, input_help);
+  sub.add_option("--method,-m", args.method,
+                 "Run directory only: make the trace of this chip method (odometry-imu, odometry-mag, "
+                 "magnetofuse); default: RUN_DIR/trace.csv if present, else odometry-imu");
+  add_config_option(sub, args.config, "made traces");
+  sub.add_flag("--no-verify", args.no_verify,
+               "Made traces: do not check the run's files against meta.json (for a file edited on purpose)");
+  return input;
+}
+
+TraceInput load_trace_input(const TraceInputArgs& a) {
+  const std::string& input = a.input;
+  const std::string& method = a.method;
+  const std::string& config = a.config;
+  const bool no_verify = a.no_verify;
   const std::filesystem::path p(input);
   if (!std::filesystem::is_directory(p)) {
     if (!method.empty()) throw UserError("--method applies to a run directory, not to a trace file");
