@@ -36,6 +36,11 @@ struct Builder {
     s = target;
   }
   void rest(double dt) { t += std::max(dt, 0.0); }
+  /// One move of `ds` at the segment's speed and ramp, then the segment's rest.
+  void step(double ds, const MotionSegment& seg) {
+    move(ds, seg.speed_mps, seg.ramp_s);
+    rest(seg.rest_s);
+  }
 };
 
 }  // namespace
@@ -74,22 +79,16 @@ ArcMotion::ArcMotion(const std::vector<MotionSegment>& segments, double s_start,
         b.rest(seg.duration_s);
         break;
       case MotionKind::kConstant:
-        b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
-        b.rest(seg.rest_s);
+        b.step(seg.distance_m, seg);
         break;
       case MotionKind::kPeristalsis:
         for (int c = 0; c < seg.cycles; ++c) {
-          b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
-          b.rest(seg.rest_s);
-          b.move(-seg.back_m, seg.speed_mps, seg.ramp_s);
-          b.rest(seg.rest_s);
+          b.step(seg.distance_m, seg);
+          b.step(-seg.back_m, seg);
         }
         break;
       case MotionKind::kSurge:
-        for (int c = 0; c < seg.cycles; ++c) {
-          b.move(seg.distance_m, seg.speed_mps, seg.ramp_s);
-          b.rest(seg.rest_s);
-        }
+        for (int c = 0; c < seg.cycles; ++c) b.step(seg.distance_m, seg);
         break;
       case MotionKind::kScripted: {
         if (seg.times_s.size() != seg.arc_m.size() || seg.times_s.empty()) {
@@ -110,11 +109,12 @@ ArcMotion::ArcMotion(const std::vector<MotionSegment>& segments, double s_start,
       case MotionKind::kBursts: {
         const double t_end = b.t + seg.duration_s;
         while (b.t < t_end) {
-          b.rest(rng.exponential(seg.mean_rest_s));
+          const BurstSettings& p = seg.bursts;
+          b.rest(rng.exponential(p.mean_rest_s));
           if (b.t >= t_end) break;
-          const double push = rng.uniform(seg.push_min_m, seg.push_max_m);
-          const double speed = rng.uniform(seg.speed_min_mps, seg.speed_max_mps);
-          const double back = rng.uniform() < seg.back_probability ? seg.back_fraction * push : 0.0;
+          const double push = rng.uniform(p.push_m.lo, p.push_m.hi);
+          const double speed = rng.uniform(p.speed_mps.lo, p.speed_mps.hi);
+          const double back = rng.uniform() < p.back_probability ? p.back_fraction * push : 0.0;
           const double needed = (push + back) / speed + 2.0 * seg.ramp_s;
           if (b.t + needed > t_end) break;
           b.move(push, speed, seg.ramp_s);

@@ -12,6 +12,22 @@ namespace wf::golden {
 /// What one motion segment does.
 enum class MotionKind { kStationary, kConstant, kPeristalsis, kSurge, kScripted, kBursts };
 
+/// A closed interval a value is drawn uniformly from, in the units of the field that holds it.
+struct UniformRange {
+  double lo = 0.0;
+  double hi = 0.0;
+};
+
+/// A bursts segment (a long exam): rest ~ exponential(mean_rest_s), push length and speed uniform in their
+/// ranges, and with probability back_probability a step back of back_fraction of the push.
+struct BurstSettings {
+  double mean_rest_s = 120.0;               ///< mean rest between pushes, s
+  UniformRange push_m{0.01, 0.08};          ///< push length, m
+  UniformRange speed_mps{0.005, 0.03};      ///< push speed, m/s
+  double back_probability = 0.2;            ///< chance of a step back after a push
+  double back_fraction = 0.3;               ///< step back as a fraction of the push
+};
+
 /// One [[motion]] segment of a scenario. Lengths in m, times in s, speeds in m/s, angles in rad.
 struct MotionSegment {
   MotionKind kind = MotionKind::kStationary;
@@ -22,19 +38,11 @@ struct MotionSegment {
   double back_m = 0.0;           ///< peristalsis: backward distance per cycle
   int cycles = 1;                ///< peristalsis cycles / surge pushes
   double rest_s = 0.0;           ///< peristalsis / surge: rest after each move
-  std::vector<double> times_s;   ///< scripted: knot times relative to the segment start (first 0)
-  std::vector<double> arc_m;     ///< scripted: arc offsets at the knots relative to the segment start
+  std::vector<double> times_s{}; ///< scripted: knot times relative to the segment start (first 0)
+  std::vector<double> arc_m{};   ///< scripted: arc offsets at the knots relative to the segment start
   double roll_rate_rad_s = 0.0;  ///< roll rate about the capsule axis during the segment
   bool squeeze = false;          ///< the gut contracts around the capsule: every camera touches the wall
-  // bursts (a long exam): rest ~ exponential(mean_rest_s), push length uniform, speed uniform,
-  // and with probability back_probability a step back of back_fraction of the push.
-  double mean_rest_s = 120.0;
-  double push_min_m = 0.01;
-  double push_max_m = 0.08;
-  double speed_min_mps = 0.005;
-  double speed_max_mps = 0.03;
-  double back_probability = 0.2;
-  double back_fraction = 0.3;
+  BurstSettings bursts{};        ///< bursts: how the pushes are drawn
 };
 
 /// One smooth move: from rest at s0 to rest at s0 + ds, peak speed v, ramps of r seconds.

@@ -18,7 +18,7 @@ struct PathSettings {
   Vec3 start_m{0.0, 0.05, 0.08};   ///< line: first point
   Vec3 direction{1.0, 0.0, 0.0};   ///< line: direction (normalized on use)
   double length_m = 0.15;          ///< line: length
-  std::vector<Vec3> points_m;      ///< polyline / spline: points the centre line passes through
+  std::vector<Vec3> points_m{};    ///< polyline / spline: points the centre line passes through
   double corner_radius_m = 0.01;   ///< polyline: fillet radius at each corner (shrunk to fit short legs)
   Vec3 center_m{0.05, 0.05, 0.08}; ///< helix: point on its axis at the height of the first path point
   Vec3 axis{0.0, 0.0, 1.0};        ///< helix: axis direction

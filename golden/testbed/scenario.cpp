@@ -95,6 +95,18 @@ void read_capsule(TomlReader r, CapsuleSettings& c, double sample_rate_hz) {
   r.finish();
 }
 
+/// The keys `<name>_min<unit>` and `<name>_max<unit>`, each in [lo, hi], with min <= max.
+UniformRange read_range(TomlReader& r, const std::string& name, const std::string& unit, UniformRange def,
+                        double lo, double hi) {
+  const std::string min_key = name + "_min" + unit;
+  const std::string max_key = name + "_max" + unit;
+  UniformRange out;
+  out.lo = r.number(min_key, def.lo, lo, hi);
+  out.hi = r.number(max_key, def.hi, lo, hi);
+  r.order(out.lo <= out.hi, min_key, max_key, min_key + " must be <= " + max_key);
+  return out;
+}
+
 MotionSegment read_segment(TomlReader r) {
   MotionSegment m;
   const std::string type =
@@ -146,15 +158,12 @@ MotionSegment read_segment(TomlReader r) {
   } else {
     m.kind = MotionKind::kBursts;
     m.duration_s = r.required_number("duration_s", 0.0, kMaxDuration);
-    m.mean_rest_s = r.number("mean_rest_s", m.mean_rest_s, 1e-3, kMaxDuration);
-    m.push_min_m = r.number("push_min_m", m.push_min_m, 0.0, kMaxCoord);
-    m.push_max_m = r.number("push_max_m", m.push_max_m, 0.0, kMaxCoord);
-    m.speed_min_mps = r.number("speed_min_mps", m.speed_min_mps, 1e-6, 10.0);
-    m.speed_max_mps = r.number("speed_max_mps", m.speed_max_mps, 1e-6, 10.0);
-    r.order(m.push_min_m <= m.push_max_m, "push_min_m", "push_max_m", "push_min_m must be <= push_max_m");
-    r.order(m.speed_min_mps <= m.speed_max_mps, "speed_min_mps", "speed_max_mps", "speed_min_mps must be <= speed_max_mps");
-    m.back_probability = r.number("back_probability", m.back_probability, 0.0, 1.0);
-    m.back_fraction = r.number("back_fraction", m.back_fraction, 0.0, 1.0);
+    BurstSettings& p = m.bursts;
+    p.mean_rest_s = r.number("mean_rest_s", p.mean_rest_s, 1e-3, kMaxDuration);
+    p.push_m = read_range(r, "push", "_m", p.push_m, 0.0, kMaxCoord);
+    p.speed_mps = read_range(r, "speed", "_mps", p.speed_mps, 1e-6, 10.0);
+    p.back_probability = r.number("back_probability", p.back_probability, 0.0, 1.0);
+    p.back_fraction = r.number("back_fraction", p.back_fraction, 0.0, 1.0);
     ramp();
   }
   r.finish();
