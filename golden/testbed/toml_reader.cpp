@@ -108,21 +108,31 @@ std::string TomlReader::choice(std::string_view key, std::string def,
   fail(key, "'" + v + "' is not one of: " + list);
 }
 
-Vec3 TomlReader::vec3(std::string_view key, const Vec3& def, double lo, double hi) {
+const toml::array* TomlReader::array(std::string_view key, const std::string& what) {
   const toml::node* n = lookup(key);
-  if (n == nullptr) return def;
+  if (n == nullptr) return nullptr;
   const auto* a = n->as_array();
-  if (a == nullptr || a->size() != 3) fail_at(n, key, "expected an array of 3 numbers");
+  if (a == nullptr) fail_at(n, key, what);
+  return a;
+}
+
+Vec3 TomlReader::as_vec3(const toml::node& node, std::string_view key, double lo, double hi,
+                         const std::string& what) const {
+  const auto* a = node.as_array();
+  if (a == nullptr || a->size() != 3) fail_at(&node, key, what);
   Vec3 v;
   for (int i = 0; i < 3; ++i) v[i] = as_number(*a->get(static_cast<std::size_t>(i)), key, lo, hi);
   return v;
 }
 
-std::vector<double> TomlReader::numbers(std::string_view key, std::vector<double> def, double lo, double hi) {
+Vec3 TomlReader::vec3(std::string_view key, const Vec3& def, double lo, double hi) {
   const toml::node* n = lookup(key);
-  if (n == nullptr) return def;
-  const auto* a = n->as_array();
-  if (a == nullptr) fail_at(n, key, "expected an array of numbers");
+  return n == nullptr ? def : as_vec3(*n, key, lo, hi, "expected an array of 3 numbers");
+}
+
+std::vector<double> TomlReader::numbers(std::string_view key, std::vector<double> def, double lo, double hi) {
+  const toml::array* a = array(key, "expected an array of numbers");
+  if (a == nullptr) return def;
   std::vector<double> out;
   out.reserve(a->size());
   for (const auto& e : *a) out.push_back(as_number(e, key, lo, hi));
@@ -130,18 +140,11 @@ std::vector<double> TomlReader::numbers(std::string_view key, std::vector<double
 }
 
 std::vector<Vec3> TomlReader::vec3_list(std::string_view key, std::vector<Vec3> def, double lo, double hi) {
-  const toml::node* n = lookup(key);
-  if (n == nullptr) return def;
-  const auto* a = n->as_array();
-  if (a == nullptr) fail_at(n, key, "expected an array of [x, y, z] arrays");
+  const std::string what = "expected an array of [x, y, z] arrays";
+  const toml::array* a = array(key, what);
+  if (a == nullptr) return def;
   std::vector<Vec3> out;
-  for (const auto& e : *a) {
-    const auto* p = e.as_array();
-    if (p == nullptr || p->size() != 3) fail_at(&e, key, "expected an array of [x, y, z] arrays");
-    Vec3 v;
-    for (int i = 0; i < 3; ++i) v[i] = as_number(*p->get(static_cast<std::size_t>(i)), key, lo, hi);
-    out.push_back(v);
-  }
+  for (const auto& e : *a) out.push_back(as_vec3(e, key, lo, hi, what));
   return out;
 }
 

@@ -59,6 +59,10 @@ class TomlReader {
   const toml::node* lookup(std::string_view key);
   [[noreturn]] void fail_at(const toml::node* node, std::string_view key, const std::string& what) const;
   double as_number(const toml::node& node, std::string_view key, double lo, double hi) const;
+  // The array at `key` (null when absent); fails with `what` when the key holds anything else.
+  const toml::array* array(std::string_view key, const std::string& what);
+  // `node` as [x, y, z] with components in [lo, hi]; fails with `what` when it is not 3 numbers.
+  Vec3 as_vec3(const toml::node& node, std::string_view key, double lo, double hi, const std::string& what) const;
   std::string dotted(std::string_view key) const;
 
   const toml::table* table_;
