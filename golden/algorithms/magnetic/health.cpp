@@ -36,54 +36,51 @@ void check_finite(const BeltSample& sample, std::size_t sample_index) {
 SensorHealth::SensorHealth(int n, double full_scale_T, const HealthSettings& s)
     : s_(s),
       saturation_T_(full_scale_T * s.saturation_fraction),
-      prev_(static_cast<std::size_t>(n), Vec3::Zero()),
-      have_prev_(static_cast<std::size_t>(n), false),
-      same_count_(static_cast<std::size_t>(n), 0),
-      fault_(static_cast<std::size_t>(n), SensorFault::kNone),
-      usable_(static_cast<std::size_t>(n), true),
-      warn_count_(static_cast<std::size_t>(n), 0) {}
+      track_(static_cast<std::size_t>(n)),
+      usable_(static_cast<std::size_t>(n), true) {}
 
 const std::vector<bool>& SensorHealth::update(const BeltSample& sample, std::size_t index,
                                               std::vector<std::string>* warnings) {
-  const std::size_t n = fault_.size();
+  const std::size_t n = track_.size();
   // Which sensors changed since the last sample: "stuck" only counts while someone else moves.
   std::vector<bool> changed(n, false);
   int n_changed = 0;
   for (std::size_t i = 0; i < n && i < sample.b_T.size(); ++i) {
-    changed[i] = !have_prev_[i] || sample.b_T[i] != prev_[i];
+    changed[i] = !track_[i].have_prev || sample.b_T[i] != track_[i].prev;
     n_changed += changed[i] ? 1 : 0;
   }
   for (std::size_t i = 0; i < n; ++i) {
+    Track& t = track_[i];
     SensorFault f = SensorFault::kNone;
     if (i >= sample.b_T.size() || sample.b_T[i].isZero(0.0)) {
       f = SensorFault::kMissing;
     } else {
       const Vec3& b = sample.b_T[i];
       if (!changed[i] && n_changed > 0) {
-        ++same_count_[i];
+        ++t.same_count;
       } else if (changed[i]) {
-        same_count_[i] = 0;
+        t.same_count = 0;
       }
-      if (same_count_[i] >= s_.stuck_samples) f = SensorFault::kStuck;
+      if (t.same_count >= s_.stuck_samples) f = SensorFault::kStuck;
       if (b.cwiseAbs().maxCoeff() >= saturation_T_) f = SensorFault::kSaturated;
-      prev_[i] = b;
-      have_prev_[i] = true;
+      t.prev = b;
+      t.have_prev = true;
     }
-    if (f != fault_[i] && warnings != nullptr && warn_count_[i] <= kMaxWarningsPerSensor) {
-      ++warn_count_[i];
+    if (f != t.fault && warnings != nullptr && t.warn_count <= kMaxWarningsPerSensor) {
+      ++t.warn_count;
       std::string msg = "magnetometer " + std::to_string(i) + ": ";
       if (f == SensorFault::kNone) {
-        msg += std::string("recovered from ") + fault_name(fault_[i]);
+        msg += std::string("recovered from ") + fault_name(t.fault);
       } else {
         msg += std::string(fault_name(f)) + ", excluded";
         if (f == SensorFault::kSaturated)
           msg += " (|B| axis >= " + std::to_string(saturation_T_ * units::kUtPerT) + " uT)";
       }
       msg += " at belt sample " + std::to_string(index) + " (t = " + std::to_string(sample.t_s) + " s)";
-      if (warn_count_[i] > kMaxWarningsPerSensor) msg += "; further changes of this sensor are not reported";
+      if (t.warn_count > kMaxWarningsPerSensor) msg += "; further changes of this sensor are not reported";
       warnings->push_back(msg);
     }
-    fault_[i] = f;
+    t.fault = f;
     usable_[i] = f == SensorFault::kNone;
   }
   return usable_;

@@ -41,17 +41,21 @@ class SensorHealth {
   const std::vector<bool>& update(const BeltSample& sample, std::size_t sample_index,
                                   std::vector<std::string>* warnings);
   /// Current fault of sensor `i`.
-  SensorFault fault(int i) const { return fault_[static_cast<std::size_t>(i)]; }
+  SensorFault fault(int i) const { return track_[static_cast<std::size_t>(i)].fault; }
 
  private:
+  // What the health check remembers of one magnetometer between samples.
+  struct Track {
+    Vec3 prev = Vec3::Zero();                 // last reading, T
+    bool have_prev = false;                   // a reading has been seen
+    int same_count = 0;                       // samples unchanged while others changed
+    SensorFault fault = SensorFault::kNone;   // fault in the last sample
+    int warn_count = 0;                       // warnings issued for this sensor
+  };
   HealthSettings s_;
   double saturation_T_;
-  std::vector<Vec3> prev_;
-  std::vector<bool> have_prev_;
-  std::vector<int> same_count_;
-  std::vector<SensorFault> fault_;
+  std::vector<Track> track_;
   std::vector<bool> usable_;
-  std::vector<int> warn_count_;
 };
 
 }  // namespace wf::golden::magnetic
