@@ -11,6 +11,15 @@ namespace wf::golden::method1 {
 namespace {
 /// Fewer delivered frames than this and calibrate_run() uses every frame of the run.
 constexpr std::size_t kMinDeliveredForCalibration = 100;
+
+/// Stores a successful fit as a calibration's matrix S and offset b (corrected = S * raw + b); a failed
+/// fit leaves them as they are.
+void store_fit(const EllipsoidFit& fit, Matrix3& s, Triple& b) {
+  if (!fit.ok) return;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = fit.S(r, c);
+  b = {fit.b.x(), fit.b.y(), fit.b.z()};
+}
 }  // namespace
 
 EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnitude) {
@@ -123,31 +132,22 @@ CalibrationConfig calibrate_run(const RunData& run, double field_uT, EllipsoidFi
   std::size_t delivered = 0;
   for (const auto& s : run.capsule) delivered += s.delivered ? 1 : 0;
   const bool use_all = delivered < kMinDeliveredForCalibration;
-  std::vector<Vec3> mag_uT;
-  mag_uT.reserve(run.capsule.size());
-  for (const auto& s : run.capsule) {
-    if (!s.delivered && !use_all) continue;
-    mag_uT.push_back(Vec3(s.mag[0], s.mag[1], s.mag[2]) * (run.imu_scale.mag_T_per_lsb * units::kUtPerT));
-  }
-  const EllipsoidFit fit = fit_ellipsoid(mag_uT, field_uT);
-  if (fit.ok) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        cal.imu_mag_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = fit.S(r, c);
-    cal.imu_mag_b_uT = {fit.b.x(), fit.b.y(), fit.b.z()};
-  }
+  // One sensor's readings of the samples used, scaled from raw LSB.
+  const auto cloud = [&](std::array<std::int16_t, 3> CapsuleSample::*sensor, double scale) {
+    std::vector<Vec3> out;
+    out.reserve(run.capsule.size());
+    for (const auto& s : run.capsule) {
+      if (!s.delivered && !use_all) continue;
+      const auto& raw = s.*sensor;
+      out.push_back(Vec3(raw[0], raw[1], raw[2]) * scale);
+    }
+    return out;
+  };
+  const EllipsoidFit fit = fit_ellipsoid(cloud(&CapsuleSample::mag, run.imu_scale.mag_T_per_lsb * units::kUtPerT), field_uT);
+  store_fit(fit, cal.imu_mag_s, cal.imu_mag_b_uT);
   // Accelerometer: the same fit on the specific force of the sweep (|f| = g while the rotation is slow).
-  std::vector<Vec3> accel;
-  accel.reserve(run.capsule.size());
-  for (const auto& s : run.capsule)
-    if (s.delivered || use_all) accel.push_back(Vec3(s.accel[0], s.accel[1], s.accel[2]) * run.imu_scale.accel_mps2_per_lsb);
-  const EllipsoidFit afit = fit_ellipsoid(accel, gravity_mps2);
-  if (afit.ok) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c)
-        cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = afit.S(r, c);
-    cal.imu_accel_b_mps2 = {afit.b.x(), afit.b.y(), afit.b.z()};
-  }
+  const EllipsoidFit afit = fit_ellipsoid(cloud(&CapsuleSample::accel, run.imu_scale.accel_mps2_per_lsb), gravity_mps2);
+  store_fit(afit, cal.imu_accel_s, cal.imu_accel_b_mps2);
   cal.imu_gyro_bias_dps = gyro_bias_from_still_start(run.capsule, run.imu_scale, still_s);
   cal.belt_offsets_uT = belt_offset_equalizer(run.belt);
   if (fit_out) *fit_out = fit;
