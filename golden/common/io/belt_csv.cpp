@@ -3,6 +3,7 @@
 
 #include "golden/common/io/detail/csv_reader.hpp"
 #include "golden/common/io/detail/csv_writer.hpp"
+#include "golden/common/io/detail/ext_csv.hpp"
 #include "golden/common/io/detail/layout.hpp"
 
 #include <fmt/format.h>
@@ -107,12 +108,7 @@ std::string write_belt_ext_csv(const std::filesystem::path& file, const std::vec
   check_belt_shape(file, belt);
   detail::CsvWriter w(file);
   w.header(belt_ext_header(belt_cameras(belt)));
-  for (const BeltSample& s : belt) {
-    w.fixed(s.t_s, detail::kTimeDecimals, "t_s");
-    for (const CameraReport& c : s.cameras) w.integer(c.squal);
-    w.end_row();
-  }
-  return w.close();
+  return detail::write_ext_rows(w, belt, [](detail::CsvWriter&, const BeltSample&) {});
 }
 
 void read_belt_ext_csv(const std::filesystem::path& file, std::vector<BeltSample>& belt,
@@ -120,16 +116,7 @@ void read_belt_ext_csv(const std::filesystem::path& file, std::vector<BeltSample
   detail::CsvReader r(file, options);
   const std::size_t cams = belt.empty() ? r.header().size() - 1 : belt.front().cameras.size();
   detail::expect_header(r, belt_ext_header(cams));
-  std::size_t i = 0;
-  while (r.next()) {
-    if (i >= belt.size()) r.fail(detail::CsvReader::npos, fmt::format("more rows than belt.csv ({})", belt.size()));
-    belt[i].t_s = r.time(0, i == 0 ? detail::kNoPreviousTime : belt[i - 1].t_s);
-    for (std::size_t c = 0; c < cams; ++c) {
-      belt[i].cameras[c].squal = static_cast<std::uint8_t>(r.integer(1 + c, 0, detail::kUint8Max));
-    }
-    ++i;
-  }
-  if (i != belt.size()) r.fail_file(fmt::format("{} rows, belt.csv has {}", i, belt.size()));
+  detail::read_ext_rows(r, belt, "belt.csv", 0, cams, [](detail::CsvReader&, BeltSample&) {});
 }
 
 }  // namespace wf::golden::io

@@ -3,6 +3,7 @@
 
 #include "golden/common/io/detail/csv_reader.hpp"
 #include "golden/common/io/detail/csv_writer.hpp"
+#include "golden/common/io/detail/ext_csv.hpp"
 #include "golden/common/io/detail/layout.hpp"
 
 #include <fmt/format.h>
@@ -145,13 +146,8 @@ std::string write_capsule_ext_csv(const std::filesystem::path& file, const std::
   check_capsule_shape(file, capsule);
   detail::CsvWriter w(file);
   w.header(capsule_ext_header(capsule.front().cameras.size()));
-  for (const CapsuleSample& s : capsule) {
-    w.fixed(s.t_s, detail::kTimeDecimals, "t_s");
-    w.integer(s.delivered ? 1 : 0);
-    for (const CameraReport& c : s.cameras) w.integer(c.squal);
-    w.end_row();
-  }
-  return w.close();
+  return detail::write_ext_rows(w, capsule,
+                                [](detail::CsvWriter& cw, const CapsuleSample& s) { cw.integer(s.delivered ? 1 : 0); });
 }
 
 void read_capsule_ext_csv(const std::filesystem::path& file, std::vector<CapsuleSample>& capsule,
@@ -160,19 +156,8 @@ void read_capsule_ext_csv(const std::filesystem::path& file, std::vector<Capsule
   const std::size_t cams = capsule.empty() ? r.header().size() - std::min<std::size_t>(2, r.header().size())
                                            : capsule.front().cameras.size();
   detail::expect_header(r, capsule_ext_header(cams));
-  std::size_t i = 0;
-  while (r.next()) {
-    if (i >= capsule.size()) {
-      r.fail(detail::CsvReader::npos, fmt::format("more rows than capsule.csv ({})", capsule.size()));
-    }
-    capsule[i].t_s = r.time(0, i == 0 ? detail::kNoPreviousTime : capsule[i - 1].t_s);
-    capsule[i].delivered = r.integer(1, 0, 1) == 1;
-    for (std::size_t c = 0; c < cams; ++c) {
-      capsule[i].cameras[c].squal = static_cast<std::uint8_t>(r.integer(2 + c, 0, detail::kUint8Max));
-    }
-    ++i;
-  }
-  if (i != capsule.size()) r.fail_file(fmt::format("{} rows, capsule.csv has {}", i, capsule.size()));
+  detail::read_ext_rows(r, capsule, "capsule.csv", 1, cams,
+                        [](detail::CsvReader& cr, CapsuleSample& s) { s.delivered = cr.integer(1, 0, 1) == 1; });
 }
 
 }  // namespace wf::golden::io
