@@ -14,6 +14,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace wf::golden::fusion {
 
@@ -44,20 +45,20 @@ const LocalizerEntry& localizer(const std::string& method, const std::string& ar
   return *e;
 }
 
-std::vector<TrackSample> localize(const std::string& method, const RunData& run, const Config& config,
-                                  const std::string& arith) {
-  const LocalizerEntry& e = localizer(method, arith);
+// The bench's localizers by column, each looked up in the registry once per bench.
+using Localizers = std::vector<std::pair<std::string, LocalizerEntry>>;
+
+std::vector<TrackSample> localize(const LocalizerEntry& e, const RunData& run, const Config& config) {
   LocalizeOptions lo;
-  lo.method = method;
+  lo.method = e.method;
   lo.arith = e.arith;
   lo.quiet = true;  // the bench tabulates errors; sensor warnings would bury the progress bar
   return e.fn(run, config, lo);
 }
 
-MethodTracks run_methods(const RunData& run, const std::vector<std::string>& methods, const Config& config,
-                         const std::string& arith) {
+MethodTracks run_methods(const RunData& run, const Localizers& localizers, const Config& config) {
   MethodTracks m;
-  for (const auto& name : methods) m[name] = localize(name, run, config, arith);
+  for (const auto& [name, e] : localizers) m[name] = localize(e, run, config);
   return m;
 }
 
@@ -177,7 +178,8 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   BenchResult r;
   r.methods = kMethod2Columns;
   for (const auto& e : o.extra_methods) r.methods.push_back(e);
-  for (const auto& m : r.methods) (void)localizer(m, o.arith);  // fail before the first simulation
+  Localizers localizers;  // looked up before the first simulation, so an unknown method fails at once
+  for (const auto& m : r.methods) localizers.emplace_back(m, localizer(m, o.arith));
   std::filesystem::create_directories(o.out_dir);
   const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
   const std::vector<int> speeds_mm_s = {5, 10, 20, 30, 40, 50, 60, 70};
@@ -194,7 +196,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   {
     tick("stationary_60s");
     const RunData run = simulate_file(o, "stationary_60s");
-    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
+    const MethodTracks m = run_methods(run, localizers, o.config);
     write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
     r.rows.push_back(mean_sd_row({"stationary 60 s (Fig 6.4)", "error mean ± sd, mm",
                                   "magnetic 1.82 ± 0.86; MagnetOFuse 0.84 ± 0.25", {}},
@@ -206,7 +208,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   for (const auto& name : tracks) {
     tick(name);
     RunData run = simulate_file(o, name);
-    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
+    const MethodTracks m = run_methods(run, localizers, o.config);
     write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
     track_errors.push_back(method_errors(run.truth, m));
     r.rows.push_back(mean_row({"track " + name.substr(7), "mean error, mm", "", {}}, track_errors.back()));
@@ -224,7 +226,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       const std::string name = "speed_" + std::to_string(v) + "mm_s";
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodErrors e = method_errors(run.truth, run_methods(run, r.methods, o.config, o.arith));
+      const MethodErrors e = method_errors(run.truth, run_methods(run, localizers, o.config));
       for (const auto& [mn, s] : e) sp << v << ',' << mn << ',' << s.mean_mm << '\n';
       if (v == speeds_mm_s.front()) lo = e;
       if (v == speeds_mm_s.back()) hi = e;
@@ -238,7 +240,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   {
     tick("gut_motion_shift");
     const RunData run = simulate_file(o, "gut_motion_shift");
-    const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
+    const MethodTracks m = run_methods(run, localizers, o.config);
     write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
     BenchRow row{"gut moves 4 cm up, 2 cm down (Fig 6.7)", "peak / net z shift of the estimate, mm",
                  "MagnetOFuse keeps only the net 2 cm (≈ 20 mm net)", {}};
@@ -255,7 +257,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     for (const auto& name : belts) {
       tick(name);
       const RunData run = simulate_file(o, name);
-      const MethodTracks m = run_methods(run, r.methods, o.config, o.arith);
+      const MethodTracks m = run_methods(run, localizers, o.config);
       if (name == belts.front()) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
       errors.push_back(method_errors(run.truth, m));
     }
@@ -281,11 +283,12 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     BenchRow dyn{"alpha dynamic 0.01-0.1 / 0.001-0.2 (Fig 6.2-6.3)", "MagnetOFuse mean error on track 1, mm",
                  "alpha_min matters little in normal motion", {}};
     std::string fixed_txt, dyn_txt;
+    const LocalizerEntry& fused_localizer = localizer(kFused, o.arith);
     for (const auto& c : cases) {
       Config cfg = o.config;
       cfg.fusion.alpha_min = c.lo;
       cfg.fusion.alpha_max = c.hi;
-      const MethodTracks fused = {{kFused, localize(kFused, first_track, cfg, o.arith)}};
+      const MethodTracks fused = {{kFused, localize(fused_localizer, first_track, cfg)}};
       const double e = method_errors(first_track.truth, fused).at(kFused).mean_mm;
       al << c.label << ',' << c.lo << ',' << c.hi << ',' << e << '\n';
       std::string& txt = c.lo == c.hi ? fixed_txt : dyn_txt;
