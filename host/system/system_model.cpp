@@ -63,83 +63,84 @@ void guarded(Context& ctx, F&& body) {
   }
 }
 
-/// The capsule: at every sample period it reads its IMU and cameras and sends frame k.
-class Capsule : public sc::sc_module {
+/// One module of the chain: a single SystemC thread that runs body() under guarded().
+class Stage : public sc::sc_module {
  public:
-  sc::sc_fifo_out<Frame> out;  ///< to the RF link
-  Capsule(const sc::sc_module_name& name, Context& ctx) : sc::sc_module(name), ctx_(ctx) {
-    SC_HAS_PROCESS(Capsule);
+  Stage(const sc::sc_module_name& name, Context& ctx) : sc::sc_module(name), ctx_(ctx) {
+    SC_HAS_PROCESS(Stage);
     SC_THREAD(run);
   }
 
+ protected:
+  /// What the thread does; returns when the module's input is done (or never, blocked on a FIFO).
+  virtual void body() = 0;
+  Context& ctx_;
+
  private:
   void run() {
-    guarded(ctx_, [this] {
-      for (std::size_t k = 0; k < ctx_.run.capsule.size(); ++k) {
-        const sc::sc_time t_k = ctx_.period * static_cast<double>(k);
-        if (t_k > sc::sc_time_stamp()) sc::wait(t_k - sc::sc_time_stamp());
-        out.write(Frame{k, true});
-      }
-    });
+    guarded(ctx_, [this] { body(); });
   }
-  Context& ctx_;
+};
+
+/// The capsule: at every sample period it reads its IMU and cameras and sends frame k.
+class Capsule : public Stage {
+ public:
+  sc::sc_fifo_out<Frame> out;  ///< to the RF link
+  Capsule(const sc::sc_module_name& name, Context& ctx) : Stage(name, ctx) {}
+
+ private:
+  void body() override {
+    for (std::size_t k = 0; k < ctx_.run.capsule.size(); ++k) {
+      const sc::sc_time t_k = ctx_.period * static_cast<double>(k);
+      if (t_k > sc::sc_time_stamp()) sc::wait(t_k - sc::sc_time_stamp());
+      out.write(Frame{k, true});
+    }
+  }
 };
 
 /// The 433 MHz link: frame k arrives or is lost as golden's Gilbert-Elliott channel decided when the
 /// world was simulated (CapsuleSample::delivered; golden/testbed/rf_link.hpp). Air time is far below
 /// the sample period and is not modelled.
-class RfLink : public sc::sc_module {
+class RfLink : public Stage {
  public:
   sc::sc_fifo_in<Frame> in;    ///< from the capsule
   sc::sc_fifo_out<Frame> out;  ///< to the belt's receiver
-  RfLink(const sc::sc_module_name& name, Context& ctx) : sc::sc_module(name), ctx_(ctx) {
-    SC_HAS_PROCESS(RfLink);
-    SC_THREAD(run);
-  }
+  RfLink(const sc::sc_module_name& name, Context& ctx) : Stage(name, ctx) {}
 
  private:
-  void run() {
-    guarded(ctx_, [this] {
-      for (;;) {
-        Frame f = in.read();
-        f.delivered = ctx_.run.capsule[f.k].delivered;
-        ++ctx_.result.frames_sent;
-        if (!f.delivered) ++ctx_.result.frames_lost;
-        out.write(f);
-      }
-    });
+  void body() override {
+    for (;;) {
+      Frame f = in.read();
+      f.delivered = ctx_.run.capsule[f.k].delivered;
+      ++ctx_.result.frames_sent;
+      if (!f.delivered) ++ctx_.result.frames_lost;
+      out.write(f);
+    }
   }
-  Context& ctx_;
 };
 
 /// The belt: in each frame slot it samples its magnetometers and merges the slot's camera counts
 /// (golden::belt_cameras: zero counts for a lost frame), then sends the belt sample to the host.
-class Belt : public sc::sc_module {
+class Belt : public Stage {
  public:
   sc::sc_fifo_in<Frame> in;               ///< from the RF link
   sc::sc_fifo_out<std::size_t> out;       ///< belt sample index, to the host (the sample is in `samples`)
   std::vector<golden::BeltSample> samples;  ///< what the belt sent, in order
-  Belt(const sc::sc_module_name& name, Context& ctx) : sc::sc_module(name), ctx_(ctx) {
-    SC_HAS_PROCESS(Belt);
-    SC_THREAD(run);
-  }
+  Belt(const sc::sc_module_name& name, Context& ctx) : Stage(name, ctx) {}
 
  private:
-  void run() {
-    guarded(ctx_, [this] {
-      for (;;) {
-        const Frame f = in.read();
-        if (f.k >= ctx_.run.belt.size()) throw std::invalid_argument("the run has fewer belt than capsule samples");
-        golden::BeltSample s = ctx_.run.belt[f.k];  // the recorded magnetometer fields of this slot
-        golden::CapsuleSample frame = ctx_.run.capsule[f.k];
-        frame.delivered = f.delivered;
-        s.cameras = golden::belt_cameras(frame);
-        samples.push_back(std::move(s));
-        out.write(f.k);
-      }
-    });
+  void body() override {
+    for (;;) {
+      const Frame f = in.read();
+      if (f.k >= ctx_.run.belt.size()) throw std::invalid_argument("the run has fewer belt than capsule samples");
+      golden::BeltSample s = ctx_.run.belt[f.k];  // the recorded magnetometer fields of this slot
+      golden::CapsuleSample frame = ctx_.run.capsule[f.k];
+      frame.delivered = f.delivered;
+      s.cameras = golden::belt_cameras(frame);
+      samples.push_back(std::move(s));
+      out.write(f.k);
+    }
   }
-  Context& ctx_;
 };
 
 /// A fix on its way from the host to the chip.
@@ -175,40 +176,34 @@ class FixLink {
 
 /// The host: the belt offset equalizer and the magnetic solver (golden::magnetic::MagneticTracker, a
 /// fix every update_loc_interval_ms), one belt sample at a time; each fix leaves on the FixLink.
-class Host : public sc::sc_module {
+class Host : public Stage {
  public:
   sc::sc_fifo_in<std::size_t> in;    ///< belt samples
   sc::sc_fifo_out<std::size_t> out;  ///< the same samples, to the chip driver
   Host(const sc::sc_module_name& name, Context& ctx, const Belt& belt, FixLink& fixes)
-      : sc::sc_module(name),
-        ctx_(ctx),
+      : Stage(name, ctx),
         belt_(belt),
         fixes_(fixes),
         tracker_(golden::method2_settings_from(ctx.config).magnetic),
         latency_(ctx.settings.fix_latency_s, sc::SC_SEC) {
-    SC_HAS_PROCESS(Host);
-    SC_THREAD(run);
   }
 
  private:
-  void run() {
-    guarded(ctx_, [this] {
-      for (;;) {
-        const std::size_t k = in.read();
-        ctx_.belt.push_back(golden::equalized_belt({belt_.samples[k]}, ctx_.config.calibration).front());
-        const auto t0 = std::chrono::steady_clock::now();
-        const std::optional<golden::magnetic::MagneticFix> fix = tracker_.push(ctx_.belt.back(), k);
-        ctx_.result.solver_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        tracker_.take_warnings();  // localize prints them; the system run counts fixes only
-        if (fix) {
-          ++ctx_.result.fixes;
-          fixes_.send(golden::fusion::mag_fix(*fix), latency_);
-        }
-        out.write(k);
+  void body() override {
+    for (;;) {
+      const std::size_t k = in.read();
+      ctx_.belt.push_back(golden::equalized_belt({belt_.samples[k]}, ctx_.config.calibration).front());
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::optional<golden::magnetic::MagneticFix> fix = tracker_.push(ctx_.belt.back(), k);
+      ctx_.result.solver_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      tracker_.take_warnings();  // localize prints them; the system run counts fixes only
+      if (fix) {
+        ++ctx_.result.fixes;
+        fixes_.send(golden::fusion::mag_fix(*fix), latency_);
       }
-    });
+      out.write(k);
+    }
   }
-  Context& ctx_;
   const Belt& belt_;
   FixLink& fixes_;
   golden::magnetic::MagneticTracker tracker_;
@@ -218,41 +213,35 @@ class Host : public sc::sc_module {
 /// The chip and the host's chip driver that feeds it (host::Method2Stream): every belt sample, the
 /// fixes that have arrived join the driver's list, and the sample's cameras and the aged fix go
 /// through the chip.
-class ChipNode : public sc::sc_module {
+class ChipNode : public Stage {
  public:
   sc::sc_fifo_in<std::size_t> in;  ///< belt samples from the host
   ChipNode(const sc::sc_module_name& name, Context& ctx, FixLink& fixes, const ChipMaker& chip,
            const std::function<void(double)>& progress)
-      : sc::sc_module(name),
-        ctx_(ctx),
+      : Stage(name, ctx),
         fixes_(fixes),
         progress_(progress),
         stream_(ctx.belt, ctx.fixes, ctx.available_at, ctx.config, ctx.run.imu_scale, ctx.settings.method, chip) {
-    SC_HAS_PROCESS(ChipNode);
-    SC_THREAD(run);
   }
   /// The driver's run (track, trace).
   const FixedRun& result() const { return stream_.result(); }
 
  private:
-  void run() {
-    guarded(ctx_, [this] {
-      for (;;) {
-        const std::size_t k = in.read();
-        for (const PendingFix& p : fixes_.take_arrived()) {
-          ctx_.fixes.push_back(p.fix);
-          ctx_.available_at.push_back(k);
-          ctx_.fix_delay_sum_s += (sc::sc_time_stamp() - p.made).to_seconds();
-          ++ctx_.result.fixes_delivered;
-        }
-        stream_.step(k);
-        const std::size_t n = ctx_.run.capsule.size();
-        if (progress_ && (k % (n / kProgressSteps + 1) == 0 || k + 1 == n))
-          progress_(static_cast<double>(k + 1) / static_cast<double>(n));
+  void body() override {
+    for (;;) {
+      const std::size_t k = in.read();
+      for (const PendingFix& p : fixes_.take_arrived()) {
+        ctx_.fixes.push_back(p.fix);
+        ctx_.available_at.push_back(k);
+        ctx_.fix_delay_sum_s += (sc::sc_time_stamp() - p.made).to_seconds();
+        ++ctx_.result.fixes_delivered;
       }
-    });
+      stream_.step(k);
+      const std::size_t n = ctx_.run.capsule.size();
+      if (progress_ && (k % (n / kProgressSteps + 1) == 0 || k + 1 == n))
+        progress_(static_cast<double>(k + 1) / static_cast<double>(n));
+    }
   }
-  Context& ctx_;
   FixLink& fixes_;
   std::function<void(double)> progress_;
   Method2Stream stream_;

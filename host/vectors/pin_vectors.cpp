@@ -136,22 +136,18 @@ std::array<PinRun, 3> spi_bit_runs(const SpiBit& b, const VectorSettings& s) {
 
 std::vector<VectorStep> trace_script(const model::Trace& trace, const VectorSettings& s) {
   std::vector<VectorStep> script;
-  for (int k = 0; k < model::kRegCount; ++k) {
-    VectorStep w;
-    w.kind = VectorStep::Kind::kWriteReg;
-    w.addr = k;
-    w.raw = trace.regs[static_cast<std::size_t>(k)];
-    script.push_back(w);
-  }
-  if (s.read_back_regs) {
+  // One step of `kind` per register, in address order, carrying the trace's value.
+  const auto every_reg = [&](VectorStep::Kind kind) {
     for (int k = 0; k < model::kRegCount; ++k) {
-      VectorStep r;
-      r.kind = VectorStep::Kind::kReadReg;
-      r.addr = k;
-      r.raw = trace.regs[static_cast<std::size_t>(k)];
-      script.push_back(r);
+      VectorStep st;
+      st.kind = kind;
+      st.addr = k;
+      st.raw = trace.regs[static_cast<std::size_t>(k)];
+      script.push_back(st);
     }
-  }
+  };
+  every_reg(VectorStep::Kind::kWriteReg);
+  if (s.read_back_regs) every_reg(VectorStep::Kind::kReadReg);
   const std::size_t n = s.program_only       ? 0
                         : s.max_samples == 0 ? trace.records.size()
                                              : std::min(s.max_samples, trace.records.size());

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <sstream>
 #include <stdexcept>
@@ -62,6 +63,37 @@ std::string trim_lead(const std::string& s, std::size_t n) {
 
 int hex_digits(const FormatInfo& f) { return (f.w + 3) / 4; }
 
+/// One record's field values, in fields.def order.
+using FieldValues = std::array<std::int64_t, kFieldCount>;
+
+/// Reads a trace text of either form: blank lines are skipped, lines starting with `lead` are header
+/// lines, and every other line goes to `parse(text, line)`, which returns the record's field values or
+/// nothing for a line that holds no record (the CSV column names).
+template <class Parse>
+Trace read_trace_lines(std::istream& is, const std::string& lead, Parse&& parse) {
+  Trace t;
+  RegsSeen seen{};
+  std::string s;
+  int line = 0;
+  while (std::getline(is, s)) {
+    ++line;
+    if (s.empty()) continue;
+    if (s.rfind(lead, 0) == 0) {
+      read_header(trim_lead(s, lead.size()), t, seen, line);
+      continue;
+    }
+    const std::optional<FieldValues> v = parse(s, line);
+    if (!v) continue;
+    try {
+      t.records.push_back(unflatten(*v));
+    } catch (const std::invalid_argument& e) {
+      fail(line, e.what());
+    }
+  }
+  check_all_regs(seen);
+  return t;
+}
+
 }  // namespace
 
 void write_trace_csv(std::ostream& os, const Trace& t) {
@@ -76,26 +108,16 @@ void write_trace_csv(std::ostream& os, const Trace& t) {
 }
 
 Trace read_trace_csv(std::istream& is) {
-  Trace t;
-  RegsSeen seen{};
-  std::string s;
-  int line = 0;
   bool have_columns = false;
-  while (std::getline(is, s)) {
-    ++line;
-    if (s.empty()) continue;
-    if (s[0] == '#') {
-      read_header(trim_lead(s, 1), t, seen, line);
-      continue;
-    }
+  return read_trace_lines(is, "#", [&](const std::string& s, int line) -> std::optional<FieldValues> {
     if (!have_columns) {
       std::string expect;
       for (int k = 0; k < kFieldCount; ++k) expect += std::string(k ? "," : "") + kFields[k].name;
       if (s != expect) fail(line, "column names differ from the record's (fields.def)");
       have_columns = true;
-      continue;
+      return std::nullopt;
     }
-    std::array<std::int64_t, kFieldCount> v{};
+    FieldValues v{};
     std::size_t pos = 0;
     for (int k = 0; k < kFieldCount; ++k) {
       const std::size_t end = s.find(',', pos);
@@ -107,14 +129,8 @@ Trace read_trace_csv(std::istream& is) {
       if ((end == std::string::npos) != (k == kFieldCount - 1)) fail(line, "wrong number of columns");
       pos = end + 1;
     }
-    try {
-      t.records.push_back(unflatten(v));
-    } catch (const std::invalid_argument& e) {
-      fail(line, e.what());
-    }
-  }
-  check_all_regs(seen);
-  return t;
+    return v;
+  });
 }
 
 void write_trace_hex(std::ostream& os, const Trace& t) {
@@ -134,18 +150,8 @@ void write_trace_hex(std::ostream& os, const Trace& t) {
 }
 
 Trace read_trace_hex(std::istream& is) {
-  Trace t;
-  RegsSeen seen{};
-  std::string s;
-  int line = 0;
-  while (std::getline(is, s)) {
-    ++line;
-    if (s.empty()) continue;
-    if (s.rfind("//", 0) == 0) {
-      read_header(trim_lead(s, 2), t, seen, line);
-      continue;
-    }
-    std::array<std::int64_t, kFieldCount> v{};
+  return read_trace_lines(is, "//", [](const std::string& s, int line) -> std::optional<FieldValues> {
+    FieldValues v{};
     std::size_t pos = 0;
     for (int k = 0; k < kFieldCount; ++k) {
       const FormatInfo& f = *kFields[k].format;
@@ -167,14 +173,8 @@ Trace read_trace_hex(std::istream& is) {
       }
     }
     if (pos != s.size()) fail(line, "trailing characters");
-    try {
-      t.records.push_back(unflatten(v));
-    } catch (const std::invalid_argument& e) {
-      fail(line, e.what());
-    }
-  }
-  check_all_regs(seen);
-  return t;
+    return v;
+  });
 }
 
 }  // namespace wf::model

@@ -31,6 +31,12 @@ def read_csv(path):
     return rows
 
 
+def bench_rows(bench, name):
+    """The rows of the bench's CSV `name`, or None when the bench did not write it."""
+    path = os.path.join(bench, name)
+    return read_csv(path) if os.path.exists(path) else None
+
+
 def column(rows, key):
     return [float(r[key]) if r[key] not in ('', 'nan') else float('nan') for r in rows]
 
@@ -60,7 +66,7 @@ def plot_tracks(bench, out):
         return
     fig, axes = plt.subplots(1, len(files), figsize=(4.2 * len(files), 4.2), squeeze=False)
     for ax, name in zip(axes[0], files):
-        rows = read_csv(os.path.join(bench, name))
+        rows = bench_rows(bench, name)
         ax.plot(column(rows, 'truth_x_mm'), column(rows, 'truth_y_mm'), 'k--', lw=1.5, label='truth')
         for m in methods_in(rows):
             ax.plot(column(rows, m + '_x_mm'), column(rows, m + '_y_mm'), label=m, **METHOD_STYLE.get(m, {}))
@@ -72,10 +78,9 @@ def plot_tracks(bench, out):
 
 
 def plot_stationary(bench, out):
-    path = os.path.join(bench, 'track_stationary_60s.csv')
-    if not os.path.exists(path):
+    rows = bench_rows(bench, 'track_stationary_60s.csv')
+    if rows is None:
         return
-    rows = read_csv(path)
     t = column(rows, 't_s')
     fig, ax = plt.subplots(figsize=(7, 3.6))
     tx, ty, tz = column(rows, 'truth_x_mm'), column(rows, 'truth_y_mm'), column(rows, 'truth_z_mm')
@@ -89,10 +94,9 @@ def plot_stationary(bench, out):
 
 
 def plot_speed(bench, out):
-    path = os.path.join(bench, 'speed.csv')
-    if not os.path.exists(path):
+    rows = bench_rows(bench, 'speed.csv')
+    if rows is None:
         return
-    rows = read_csv(path)
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for m in sorted({r['method'] for r in rows}):
         pts = sorted((float(r['speed_mm_s']), float(r['mean_mm'])) for r in rows if r['method'] == m)
@@ -105,10 +109,9 @@ def plot_speed(bench, out):
 
 
 def plot_alpha(bench, out):
-    path = os.path.join(bench, 'alpha.csv')
-    if not os.path.exists(path):
+    rows = bench_rows(bench, 'alpha.csv')
+    if rows is None:
         return
-    rows = read_csv(path)
     fixed = [r for r in rows if r['alpha_min'] == r['alpha_max']]
     dyn = [r for r in rows if r['alpha_min'] != r['alpha_max']]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
