@@ -23,20 +23,25 @@ namespace fx = wf::fx;
 /// Samples processed per benchmark iteration.
 constexpr int n_samples = 256;
 
-// Formats of the kernel (the same in fx and sc_fixed).
-using In = fx::sfixed<18, 4, fx::RND, fx::SAT>;        ///< magnetometer reading
-using Coef = fx::sfixed<18, 2, fx::RND, fx::SAT>;      ///< calibration matrix entry
-using Bias = fx::sfixed<18, 4, fx::RND, fx::SAT>;      ///< hard-iron bias
-using Prod = fx::sfixed<24, 6, fx::RND, fx::SAT>;      ///< one product M_ij x_j
-using Acc = fx::sfixed<26, 8, fx::RND, fx::SAT>;       ///< running sum
-using Out = fx::sfixed<20, 6, fx::RND_CONV, fx::SAT>;  ///< calibrated output
-
-using ScIn = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
-using ScCoef = sc_dt::sc_fixed<18, 2, sc_dt::SC_RND, sc_dt::SC_SAT>;
-using ScBias = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
-using ScProd = sc_dt::sc_fixed<24, 6, sc_dt::SC_RND, sc_dt::SC_SAT>;
-using ScAcc = sc_dt::sc_fixed<26, 8, sc_dt::SC_RND, sc_dt::SC_SAT>;
-using ScOut = sc_dt::sc_fixed<20, 6, sc_dt::SC_RND_CONV, sc_dt::SC_SAT>;
+// Formats of the kernel, the same in fx and in sc_fixed.
+/// fx::fixed formats.
+struct FxFormats {
+  using In = fx::sfixed<18, 4, fx::RND, fx::SAT>;        ///< magnetometer reading
+  using Coef = fx::sfixed<18, 2, fx::RND, fx::SAT>;      ///< calibration matrix entry
+  using Bias = fx::sfixed<18, 4, fx::RND, fx::SAT>;      ///< hard-iron bias
+  using Prod = fx::sfixed<24, 6, fx::RND, fx::SAT>;      ///< one product M_ij x_j
+  using Acc = fx::sfixed<26, 8, fx::RND, fx::SAT>;       ///< running sum
+  using Out = fx::sfixed<20, 6, fx::RND_CONV, fx::SAT>;  ///< calibrated output
+};
+/// SystemC sc_fixed formats.
+struct ScFormats {
+  using In = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
+  using Coef = sc_dt::sc_fixed<18, 2, sc_dt::SC_RND, sc_dt::SC_SAT>;
+  using Bias = sc_dt::sc_fixed<18, 4, sc_dt::SC_RND, sc_dt::SC_SAT>;
+  using Prod = sc_dt::sc_fixed<24, 6, sc_dt::SC_RND, sc_dt::SC_SAT>;
+  using Acc = sc_dt::sc_fixed<26, 8, sc_dt::SC_RND, sc_dt::SC_SAT>;
+  using Out = sc_dt::sc_fixed<20, 6, sc_dt::SC_RND_CONV, sc_dt::SC_SAT>;
+};
 
 /// Shared random inputs: a near-identity soft-iron matrix, a bias and n_samples readings.
 struct Inputs {
@@ -81,53 +86,37 @@ void bm_double(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * n_samples);
 }
 
-void bm_fx(benchmark::State& state) {
-  const Inputs& in = inputs();
-  std::array<std::array<Coef, 3>, 3> m;
-  std::array<Bias, 3> b;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i][j] = Coef(in.m[i][j]);
-    b[i] = Bias(in.b[i]);
-  }
-  std::vector<std::array<In, 3>> x(n_samples);
-  for (int k = 0; k < n_samples; ++k)
-    for (int j = 0; j < 3; ++j) x[k][j] = In(in.x[k][j]);
-  std::vector<std::array<Out, 3>> y(n_samples);
-  for (auto _ : state) {
-    for (int k = 0; k < n_samples; ++k) {
-      for (int i = 0; i < 3; ++i) {
-        Acc acc = Prod(m[i][0] * x[k][0]);
-        acc = acc + Prod(m[i][1] * x[k][1]);
-        acc = acc + Prod(m[i][2] * x[k][2]);
-        y[k][i] = acc + b[i];
-      }
+/// The benchmark's inputs in the formats of F (FxFormats or ScFormats), and the kernel in them.
+template <class F>
+struct Operands {
+  std::array<std::array<typename F::Coef, 3>, 3> m;
+  std::array<typename F::Bias, 3> b;
+  std::vector<std::array<typename F::In, 3>> x;
+  explicit Operands(const Inputs& in) : x(n_samples) {
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) m[i][j] = typename F::Coef(in.m[i][j]);
+      b[i] = typename F::Bias(in.b[i]);
     }
-    benchmark::DoNotOptimize(y.data());
-    benchmark::ClobberMemory();
+    for (int k = 0; k < n_samples; ++k)
+      for (int j = 0; j < 3; ++j) x[k][j] = typename F::In(in.x[k][j]);
   }
-  state.SetItemsProcessed(state.iterations() * n_samples);
-}
+  /// Output i of sample k: row i of M times x_k plus b_i, cast after every operation.
+  typename F::Out y(int k, int i) const {
+    typename F::Acc acc = typename F::Prod(m[i][0] * x[k][0]);
+    acc = acc + typename F::Prod(m[i][1] * x[k][1]);
+    acc = acc + typename F::Prod(m[i][2] * x[k][2]);
+    return acc + b[i];
+  }
+};
 
-void bm_sc_fixed(benchmark::State& state) {
-  const Inputs& in = inputs();
-  std::array<std::array<ScCoef, 3>, 3> m;
-  std::array<ScBias, 3> b;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) m[i][j] = in.m[i][j];
-    b[i] = in.b[i];
-  }
-  std::vector<std::array<ScIn, 3>> x(n_samples);
-  for (int k = 0; k < n_samples; ++k)
-    for (int j = 0; j < 3; ++j) x[k][j] = in.x[k][j];
-  std::vector<std::array<ScOut, 3>> y(n_samples);
+/// The kernel in fx (FxFormats) or sc_fixed (ScFormats).
+template <class F>
+void bm_fixed(benchmark::State& state) {
+  const Operands<F> op(inputs());
+  std::vector<std::array<typename F::Out, 3>> y(n_samples);
   for (auto _ : state) {
     for (int k = 0; k < n_samples; ++k) {
-      for (int i = 0; i < 3; ++i) {
-        ScAcc acc = ScProd(m[i][0] * x[k][0]);
-        acc = acc + ScProd(m[i][1] * x[k][1]);
-        acc = acc + ScProd(m[i][2] * x[k][2]);
-        y[k][i] = acc + b[i];
-      }
+      for (int i = 0; i < 3; ++i) y[k][i] = op.y(k, i);
     }
     benchmark::DoNotOptimize(y.data());
     benchmark::ClobberMemory();
@@ -138,18 +127,11 @@ void bm_sc_fixed(benchmark::State& state) {
 /// Checks once that fx and sc_fixed compute the same bits on the benchmark's data (else the
 /// comparison would be meaningless).
 bool same_results() {
-  const Inputs& in = inputs();
+  const Operands<FxFormats> f(inputs());
+  const Operands<ScFormats> sc(inputs());
   for (int k = 0; k < n_samples; ++k) {
     for (int i = 0; i < 3; ++i) {
-      Acc acc = Prod(Coef(in.m[i][0]) * In(in.x[k][0]));
-      acc = acc + Prod(Coef(in.m[i][1]) * In(in.x[k][1]));
-      acc = acc + Prod(Coef(in.m[i][2]) * In(in.x[k][2]));
-      const Out y = acc + Bias(in.b[i]);
-      ScAcc sacc = ScProd(ScCoef(in.m[i][0]) * ScIn(in.x[k][0]));
-      sacc = sacc + ScProd(ScCoef(in.m[i][1]) * ScIn(in.x[k][1]));
-      sacc = sacc + ScProd(ScCoef(in.m[i][2]) * ScIn(in.x[k][2]));
-      const ScOut sy = sacc + ScBias(in.b[i]);
-      if (y.to_double() != sy.to_double()) return false;
+      if (f.y(k, i).to_double() != sc.y(k, i).to_double()) return false;
     }
   }
   return true;
@@ -204,8 +186,8 @@ extern "C" int sc_main(int argc, char** argv) {
     return 1;
   }
   benchmark::RegisterBenchmark("magcal_3x3/double", bm_double);
-  benchmark::RegisterBenchmark("magcal_3x3/fx", bm_fx);
-  benchmark::RegisterBenchmark("magcal_3x3/sc_fixed", bm_sc_fixed);
+  benchmark::RegisterBenchmark("magcal_3x3/fx", bm_fixed<FxFormats>);
+  benchmark::RegisterBenchmark("magcal_3x3/sc_fixed", bm_fixed<ScFormats>);
   std::unique_ptr<benchmark::BenchmarkReporter> inner;
   if (json) {
     inner = std::make_unique<benchmark::JSONReporter>();

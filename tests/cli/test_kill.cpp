@@ -12,16 +12,10 @@
 #include <string>
 #include <thread>
 
+namespace wf::test {
 namespace {
 
 namespace fs = std::filesystem;
-using wf::test::read_bytes;
-using wf::test::run_tool;
-using wf::test::snapshot;
-using wf::test::start_tool;
-using wf::test::ToolResult;
-using wf::test::wait_tool;
-using wf::test::write_bytes;
 
 constexpr const char* kBaseScenario = "golden/scenarios/line_150mm.toml";
 constexpr const char* kLongDuration = "duration_s = 600.0";  // long enough to be caught while writing
@@ -135,3 +129,4 @@ TEST_F(Kill, LocalizeKilledWhileWritingLeavesTheOldTrack) {
 }
 
 }  // namespace
+}  // namespace wf::test

@@ -12,14 +12,10 @@
 #include <string>
 #include <vector>
 
+namespace wf::test {
 namespace {
 
 namespace fs = std::filesystem;
-using wf::test::read_bytes;
-using wf::test::run_tool;
-using wf::test::snapshot;
-using wf::test::ToolResult;
-using wf::test::write_bytes;
 
 constexpr const char* kScenario = "golden/scenarios/speed_70mm_s.toml";  // 17 s, magnet: every method
 constexpr const char* kFusedTrack = "track_magnetofuse_float.csv";
@@ -526,3 +522,4 @@ TEST_F(Robustness, PrecisionWithNoScenarioIsAnError) {
 }
 
 }  // namespace
+}  // namespace wf::test

@@ -6,6 +6,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <initializer_list>
 
 namespace wf::golden {
 namespace {
@@ -110,43 +111,43 @@ TEST(Config, UnknownKeyNamesFileLineAndKey) {
   EXPECT_EQ(c.fusion.alpha_min, Config{}.fusion.alpha_min);  // nothing applied on error
 }
 
-TEST(Config, UnknownSection) {
-  Config c;
-  const std::string e = error_of([&] { apply_config_text(c, "\n[fuson]\nalpha_min = 0.1\n", "y.toml"); });
-  EXPECT_NE(e.find("y.toml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("fuson"), std::string::npos) << e;
+/// A configuration text the loader must refuse, and what its error must name.
+struct Refused {
+  const char* text;   // the TOML, read as "t.toml"
+  const char* where;  // "t.toml:line" the error names ("" = not checked)
+  const char* key;    // the key the error names
+};
+
+/// Each text is refused with an error naming its place and key.
+void expect_refused(std::initializer_list<Refused> cases) {
+  for (const Refused& k : cases) {
+    Config c;
+    const std::string e = error_of([&] { apply_config_text(c, k.text, "t.toml"); });
+    EXPECT_NE(e.find(k.where), std::string::npos) << k.text << " -> " << e;
+    EXPECT_NE(e.find(k.key), std::string::npos) << k.text << " -> " << e;
+  }
 }
 
+TEST(Config, UnknownSection) { expect_refused({{"\n[fuson]\nalpha_min = 0.1\n", "t.toml:2", "fuson"}}); }
+
 TEST(Config, WrongTypeNamesFileLineAndKey) {
-  Config c;
-  std::string e = error_of([&] { apply_config_text(c, "[optimizer]\n\npso_particles = 1.5\n", "z.toml"); });
-  EXPECT_NE(e.find("z.toml:3"), std::string::npos) << e;
-  EXPECT_NE(e.find("pso_particles"), std::string::npos) << e;
-  e = error_of([&] { apply_config_text(c, "[belt]\nsensor_positions_cm = [[1, 2], [3, 4, 5]]\n", "z.toml"); });
-  EXPECT_NE(e.find("sensor_positions_cm[0]"), std::string::npos) << e;
-  e = error_of([&] { apply_config_text(c, "[ahrs]\ngain = \"high\"\n", "z.toml"); });
-  EXPECT_NE(e.find("z.toml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("gain"), std::string::npos) << e;
+  expect_refused({
+      {"[optimizer]\n\npso_particles = 1.5\n", "t.toml:3", "pso_particles"},
+      {"[belt]\nsensor_positions_cm = [[1, 2], [3, 4, 5]]\n", "", "sensor_positions_cm[0]"},
+      {"[ahrs]\ngain = \"high\"\n", "t.toml:2", "gain"},
+  });
 }
 
 TEST(Config, BadValueNamesKey) {
-  Config c;
-  std::string e = error_of([&] { apply_config_text(c, "[fusion]\ndx_coef = -1\n", "v.toml"); });
-  EXPECT_NE(e.find("v.toml:2"), std::string::npos) << e;
-  EXPECT_NE(e.find("dx_coef"), std::string::npos) << e;
-  e = error_of([&] { apply_config_text(c, "[ahrs]\nalgorithm = \"kalman\"\n", "v.toml"); });
-  EXPECT_NE(e.find("algorithm"), std::string::npos) << e;
-  e = error_of([&] { apply_config_text(c, "[capsule]\ntimer_hz = nan\n", "v.toml"); });
-  EXPECT_NE(e.find("timer_hz"), std::string::npos) << e;
+  expect_refused({
+      {"[fusion]\ndx_coef = -1\n", "t.toml:2", "dx_coef"},
+      {"[ahrs]\nalgorithm = \"kalman\"\n", "", "algorithm"},
+      {"[capsule]\ntimer_hz = nan\n", "", "timer_hz"},
+  });
 }
 
 TEST(Config, ValidationTableNamesFileLineAndKey) {
-  struct Case {
-    const char* text;
-    const char* where;  // "file:line"
-    const char* key;
-  };
-  const Case cases[] = {
+  expect_refused({
       {"[fusion]\nalpha_min = nan\n", "t.toml:2", "alpha_min"},
       {"[fusion]\nalpha_min = 0.5\nalpha_max = 0.2\n", "t.toml:3", "alpha_max"},
       {"[fusion]\nalpha_min = 0.5\n", "t.toml:2", "alpha_min"},  // above the default alpha_max
@@ -159,13 +160,7 @@ TEST(Config, ValidationTableNamesFileLineAndKey) {
       {"[calibration]\nimu_gyro_bias_dps = [1e9, 0, 0]\n", "t.toml:2", "imu_gyro_bias_dps"},
       {"[belt]\nsensor_positions_cm = []\n", "t.toml:2", "sensor_positions_cm"},
       {"[ahrs]\ngain = -inf\n", "t.toml:2", "gain"},
-  };
-  for (const Case& k : cases) {
-    Config c;
-    const std::string e = error_of([&] { apply_config_text(c, k.text, "t.toml"); });
-    EXPECT_NE(e.find(k.where), std::string::npos) << k.text << " -> " << e;
-    EXPECT_NE(e.find(k.key), std::string::npos) << k.text << " -> " << e;
-  }
+  });
 }
 
 TEST(Config, SyntaxErrorNamesLine) {

@@ -7,6 +7,7 @@
 #include "tb/cosim/rtl_chip.hpp"
 #include "tb/cosim/stimulus.hpp"
 
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -63,34 +64,28 @@ TEST(CosimTop, OutOfRangeWritesClampAndFlag) {
   EXPECT_TRUE(chip.write_reg(wf::tb::kCtrlAddr + 1, 0)) << "an unmapped address must raise reg_err_o";
 }
 
-/// A stream of `n` copies of one input after `lead` samples at rest.
-wf::tb::Stimulus hold(const wf::model::ChipInput& in, std::size_t lead, std::size_t n) {
-  wf::tb::Stimulus s;
+/// The capsule at rest: level (1 g on z) in a fixed field, no rotation.
+wf::model::ChipInput at_rest() {
   wf::model::ChipInput rest;
   rest.accel = {0, 0, 16384};
   rest.mag = {300, 0, 200};
-  s.inputs.assign(lead, rest);
-  s.inputs.insert(s.inputs.end(), n, in);
-  return s;
+  return rest;
 }
 
-TEST(CosimTop, SmallGyroRate) {
-  wf::model::ChipInput in;
-  in.accel = {0, 0, 16384};
-  in.mag = {300, 0, 200};
-  in.gyro = {100, -50, 25};
-  const LockstepReport r = run(hold(in, 3, 20), "gyro");
+/// Three samples at rest, then 20 turning at the raw gyro rate `gyro`: the RTL must match the model.
+void expect_held_rate_matches(const std::array<std::int64_t, 3>& gyro, const char* name) {
+  wf::tb::Stimulus s;
+  s.inputs.assign(3, at_rest());
+  wf::model::ChipInput in = at_rest();
+  in.gyro = gyro;
+  s.inputs.insert(s.inputs.end(), 20, in);
+  const LockstepReport r = run(s, name);
   EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
 }
 
-TEST(CosimTop, GyroOverRange) {
-  wf::model::ChipInput in;
-  in.accel = {0, 0, 16384};
-  in.mag = {300, 0, 200};
-  in.gyro = {32767, -32768, 32767};
-  const LockstepReport r = run(hold(in, 3, 20), "overrange");
-  EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
-}
+TEST(CosimTop, SmallGyroRate) { expect_held_rate_matches({100, -50, 25}, "gyro"); }
+
+TEST(CosimTop, GyroOverRange) { expect_held_rate_matches({32767, -32768, 32767}, "overrange"); }
 
 TEST(CosimTop, CornerCases) {
   const LockstepReport r = run(wf::tb::corner_stimulus(), "corner");

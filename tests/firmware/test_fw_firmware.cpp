@@ -32,12 +32,19 @@ std::vector<wf_capsule_frame> capsule_frames(const std::vector<std::uint8_t>& by
   return out;
 }
 
-TEST(Capsule, SendsOnMotionAndHeartbeatOnly) {
+/// A capsule with the default settings, initialized on a fake board whose clock runs freely.
+class Capsule : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    board.free_running = true;
+    ASSERT_EQ(wf_capsule_init(&cap, &board.hal, &s), 0);
+  }
   FakeBoard board;
-  board.free_running = true;
-  wf_capsule cap;
+  wf_capsule cap{};
   const wf_capsule_settings s = wf_capsule_default_settings();
-  ASSERT_EQ(wf_capsule_init(&cap, &board.hal, &s), 0);
+};
+
+TEST_F(Capsule, SendsOnMotionAndHeartbeatOnly) {
   board.free_running = false;
   EXPECT_GE(board.dev.spi_writes, 10u);  // IMU configured
   for (int k = 0; k < 9; ++k) board.dev.imu[k] = static_cast<std::int16_t>(1000 * k - 4000);
@@ -72,12 +79,7 @@ TEST(Capsule, SendsOnMotionAndHeartbeatOnly) {
   EXPECT_EQ(frames[1].cum_dx[2], static_cast<std::uint16_t>(-5));
 }
 
-TEST(Capsule, CameraFailureIsFlaggedAndCounted) {
-  FakeBoard board;
-  board.free_running = true;
-  wf_capsule cap;
-  const wf_capsule_settings s = wf_capsule_default_settings();
-  ASSERT_EQ(wf_capsule_init(&cap, &board.hal, &s), 0);
+TEST_F(Capsule, CameraFailureIsFlaggedAndCounted) {
   board.dev.ncam = 3;  // camera 3 stops answering
   board.dev.cam_dx[0] = 1;
   wf_capsule_sample(&cap);

@@ -253,4 +253,14 @@ void run_shape() {
   check_shape<FW, FI, FS>(std::make_index_sequence<28>{});
 }
 
+/// A shape of the differential tests: FW bits, FI integer bits (the signedness is the test's).
+template <int FW, int FI>
+struct Shape {};
+
+/// Runs run_shape for every listed shape, each with signedness FS, in order.
+template <bool FS, int... FW, int... FI>
+void run_shapes(Shape<FW, FI>...) {
+  (run_shape<FW, FI, FS>(), ...);
+}
+
 }  // namespace wf::fx::test

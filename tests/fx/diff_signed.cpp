@@ -5,44 +5,19 @@ namespace wf::fx::test {
 namespace {
 
 TEST(FxVsSystemC, SignedNarrow) {
-  run_shape<2, 1, true>();
-  run_shape<2, -4, true>();
-  run_shape<2, 6, true>();
-  run_shape<3, 0, true>();
-  run_shape<4, 2, true>();
-  run_shape<5, -1, true>();
-  run_shape<7, 3, true>();
-  run_shape<8, 8, true>();
-  run_shape<8, 12, true>();
-  run_shape<9, 1, true>();
-  run_shape<12, -3, true>();
-  run_shape<13, 5, true>();
+  run_shapes<true>(Shape<2, 1>{}, Shape<2, -4>{}, Shape<2, 6>{}, Shape<3, 0>{}, Shape<4, 2>{}, Shape<5, -1>{},
+                   Shape<7, 3>{}, Shape<8, 8>{}, Shape<8, 12>{}, Shape<9, 1>{}, Shape<12, -3>{},
+                   Shape<13, 5>{});
 }
 
 TEST(FxVsSystemC, SignedMedium) {
-  run_shape<16, 1, true>();
-  run_shape<16, 16, true>();
-  run_shape<16, 20, true>();
-  run_shape<17, 9, true>();
-  run_shape<20, -4, true>();
-  run_shape<24, 4, true>();
-  run_shape<31, 7, true>();
-  run_shape<32, 1, true>();
-  run_shape<32, 36, true>();
-  run_shape<33, 17, true>();
+  run_shapes<true>(Shape<16, 1>{}, Shape<16, 16>{}, Shape<16, 20>{}, Shape<17, 9>{}, Shape<20, -4>{},
+                   Shape<24, 4>{}, Shape<31, 7>{}, Shape<32, 1>{}, Shape<32, 36>{}, Shape<33, 17>{});
 }
 
 TEST(FxVsSystemC, SignedWide) {
-  run_shape<40, -2, true>();
-  run_shape<48, 10, true>();
-  run_shape<53, 3, true>();
-  run_shape<57, 61, true>();
-  run_shape<63, 31, true>();
-  run_shape<64, 1, true>();
-  run_shape<64, -4, true>();
-  run_shape<64, 68, true>();
-  run_shape<64, 32, true>();
-  run_shape<64, 64, true>();
+  run_shapes<true>(Shape<40, -2>{}, Shape<48, 10>{}, Shape<53, 3>{}, Shape<57, 61>{}, Shape<63, 31>{},
+                   Shape<64, 1>{}, Shape<64, -4>{}, Shape<64, 68>{}, Shape<64, 32>{}, Shape<64, 64>{});
 }
 
 }  // namespace

@@ -5,29 +5,14 @@ namespace wf::fx::test {
 namespace {
 
 TEST(FxVsSystemC, UnsignedNarrow) {
-  run_shape<2, 0, false>();
-  run_shape<2, 6, false>();
-  run_shape<3, -2, false>();
-  run_shape<5, 5, false>();
-  run_shape<8, 0, false>();
-  run_shape<8, 12, false>();
-  run_shape<12, 4, false>();
-  run_shape<16, -4, false>();
-  run_shape<16, 16, false>();
+  run_shapes<false>(Shape<2, 0>{}, Shape<2, 6>{}, Shape<3, -2>{}, Shape<5, 5>{}, Shape<8, 0>{}, Shape<8, 12>{},
+                    Shape<12, 4>{}, Shape<16, -4>{}, Shape<16, 16>{});
 }
 
 TEST(FxVsSystemC, UnsignedWide) {
-  run_shape<23, 11, false>();
-  run_shape<31, 31, false>();
-  run_shape<32, 0, false>();
-  run_shape<40, 44, false>();
-  run_shape<47, 13, false>();
-  run_shape<63, 1, false>();
-  run_shape<63, 67, false>();
-  run_shape<64, 0, false>();
-  run_shape<64, -4, false>();
-  run_shape<64, 68, false>();
-  run_shape<64, 33, false>();
+  run_shapes<false>(Shape<23, 11>{}, Shape<31, 31>{}, Shape<32, 0>{}, Shape<40, 44>{}, Shape<47, 13>{},
+                    Shape<63, 1>{}, Shape<63, 67>{}, Shape<64, 0>{}, Shape<64, -4>{}, Shape<64, 68>{},
+                    Shape<64, 33>{});
 }
 
 }  // namespace

@@ -10,11 +10,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
 #include <functional>
 #include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
 
 namespace wf::golden::io {
 namespace {
@@ -48,6 +52,42 @@ void expect_error(const Reader& read, const Case& c, const ReadOptions& opt = {}
   }
 }
 
+/// `row` (a data line of the file whose header line is `head`) with the field under `column` set to `value`.
+std::string with_field(const std::string& head, const std::string& row, const std::string& column,
+                       const std::string& value) {
+  const auto split = [](const std::string& line) {
+    std::vector<std::string> out(1);
+    for (char ch : line.substr(0, line.find('\n'))) {
+      if (ch == ',') {
+        out.emplace_back();
+      } else {
+        out.back() += ch;
+      }
+    }
+    return out;
+  };
+  const std::vector<std::string> names = split(head);
+  std::vector<std::string> fields = split(row);
+  const auto at = std::find(names.begin(), names.end(), column);
+  if (at == names.end() || fields.size() != names.size()) throw std::invalid_argument("no column " + column);
+  fields[static_cast<std::size_t>(at - names.begin())] = value;
+  std::string out;
+  for (const auto& f : fields) out += (out.empty() ? "" : ",") + f;
+  return out + "\n";
+}
+
+/// A valid row with one field made bad: the reader must name that column on line 2.
+struct BadField {
+  std::string name;
+  std::string column;
+  std::string value;
+};
+
+void expect_bad_fields(const Reader& read, const std::string& head, const std::string& row,
+                       const std::vector<BadField>& fields) {
+  for (const auto& f : fields) expect_error(read, {f.name, head + with_field(head, row, f.column, f.value), 2, f.column});
+}
+
 const Reader kBelt = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_belt_csv(p, o); };
 const Reader kCapsule = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_capsule_csv(p, o); };
 const Reader kTruth = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_truth_csv(p, o); };
@@ -61,22 +101,23 @@ TEST(Malformed, BeltCases) {
       {"truncated last line", kBeltHead + kBeltRow + "1.5,-2,3", 3, ""},
       {"missing field", kBeltHead + kBeltRow + "1.5,-2,3,4\n", 3, "optic_0_dy"},
       {"extra field", kBeltHead + "1.5,-2,3,4,5,6\n", 2, ""},
-      {"non-numeric", kBeltHead + "1.5,abc,3,4,5\n", 2, "mag_0_y"},
-      {"trailing garbage", kBeltHead + "1.5,2x,3,4,5\n", 2, "mag_0_y"},
-      {"NaN", kBeltHead + "nan,2,3,4,5\n", 2, "mag_0_x"},
-      {"inf", kBeltHead + "1,-inf,3,4,5\n", 2, "mag_0_y"},
-      {"huge exponent", kBeltHead + "1,2,1e999,4,5\n", 2, "mag_0_z"},
-      {"empty field", kBeltHead + "1,,3,4,5\n", 2, "mag_0_y"},
-      {"int8 overflow", kBeltHead + "1,2,3,128,5\n", 2, "optic_0_dx"},
-      {"int8 underflow", kBeltHead + "1,2,3,4,-129\n", 2, "optic_0_dy"},
-      {"fractional count", kBeltHead + "1,2,3,4.5,5\n", 2, "optic_0_dx"},
       {"empty line", kBeltHead + kBeltRow + "\n" + kBeltRow, 3, ""},
-      {"binary garbage", kBeltHead + std::string("1,2,\x00\xff\x01,4,5\n", 13), 2, "mag_0_z"},
-      {"plus sign", kBeltHead + "+1,2,3,4,5\n", 2, "mag_0_x"},
-      {"space", kBeltHead + "1, 2,3,4,5\n", 2, "mag_0_y"},
       {"semicolons", "mag_0_x;mag_0_y;mag_0_z;optic_0_dx;optic_0_dy\n", 1, "mag_0_x"},
   };
   for (const auto& c : cases) expect_error(kBelt, c);
+  expect_bad_fields(kBelt, kBeltHead, kBeltRow,
+                    {{"non-numeric", "mag_0_y", "abc"},
+                     {"trailing garbage", "mag_0_y", "2x"},
+                     {"NaN", "mag_0_x", "nan"},
+                     {"inf", "mag_0_y", "-inf"},
+                     {"huge exponent", "mag_0_z", "1e999"},
+                     {"empty field", "mag_0_y", ""},
+                     {"int8 overflow", "optic_0_dx", "128"},
+                     {"int8 underflow", "optic_0_dy", "-129"},
+                     {"fractional count", "optic_0_dx", "4.5"},
+                     {"binary garbage", "mag_0_z", std::string("\x00\xff\x01", 3)},
+                     {"plus sign", "mag_0_x", "+1"},
+                     {"space", "mag_0_y", " 2"}});
 }
 
 TEST(Malformed, CapsuleCases) {
@@ -84,17 +125,18 @@ TEST(Malformed, CapsuleCases) {
       {"too few columns", "timer_hi,timer_lo\n", 0, ""},
       {"wrong header", "timer_lo,timer_hi,optic_0_dy,optic_0_dx,accel_x,accel_y,accel_z,gyro_x,gyro_y,gyro_z,mag_x,"
                        "mag_y,mag_z\n", 1, "timer_hi"},
-      {"timer byte > 255", kCapsuleHead + "256,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "timer_hi"},
-      {"negative timer byte", kCapsuleHead + "1,-2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "timer_lo"},
-      {"camera > int8", kCapsuleHead + "1,2,0,200,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "optic_0_dx"},
-      {"accel beyond int16", kCapsuleHead + "1,2,0,7,20,-9.8,0.2,0.01,0,-0.01,20,0,-40\n", 2, "accel_x"},
-      {"gyro beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,-4.5,-0.01,20,0,-40\n", 2, "gyro_y"},
-      {"mag beyond int16", kCapsuleHead + "1,2,0,7,0.1,-9.8,0.2,0.01,0,-0.01,20,0,-4916\n", 2, "mag_z"},
       {"NaN", kCapsuleHead + kCapsuleRow + "1,22,0,7,0.1,-9.8,0.2,0.01,0,-0.01,NaN,0,-40\n", 3, "mag_x"},
       {"timer stands still", kCapsuleHead + kCapsuleRow + kCapsuleRow, 3, "timer_lo"},
       {"truncated", kCapsuleHead + kCapsuleRow.substr(0, 20), 2, ""},
   };
   for (const auto& c : cases) expect_error(kCapsule, c);
+  expect_bad_fields(kCapsule, kCapsuleHead, kCapsuleRow,
+                    {{"timer byte > 255", "timer_hi", "256"},
+                     {"negative timer byte", "timer_lo", "-2"},
+                     {"camera > int8", "optic_0_dx", "200"},
+                     {"accel beyond int16", "accel_x", "20"},
+                     {"gyro beyond int16", "gyro_y", "-4.5"},
+                     {"mag beyond int16", "mag_z", "-4916"}});
 }
 
 TEST(Malformed, TruthAndTrackCases) {

@@ -103,24 +103,29 @@ TEST(Problem, AdjacentPairsOfTheThesisGrid) {
   EXPECT_EQ(p.residual_count(), 24);
 }
 
-TEST(Problem, ProfiledStrengthRecoversTheMoment) {
+/// Runs `check(problem, truth, rng)` in both pair modes, each on the exact fields of a random pose of
+/// strength `bt_Tm3` (T m^3) drawn from a generator seeded with `seed`, every sensor active.
+template <class Check>
+void for_each_pair_mode(std::uint64_t seed, double bt_Tm3, Check&& check) {
   const auto sensors = thesis_sensor_positions_m();
-  SplitMix64 rng(5);
+  SplitMix64 rng(seed);
   for (PairMode mode : {PairMode::kAll, PairMode::kAdjacent}) {
-    const MagnetPose truth = random_pose(rng, 0.73e-7);
+    const MagnetPose truth = random_pose(rng, bt_Tm3);
     const Problem p(sensors, synth_fields(sensors, truth), std::vector<bool>(9, true), mode);
-    double bt = 0.0;
-    EXPECT_NEAR(p.cost_profiled(truth.p_m, truth.h, &bt), 0.0, 1e-12 * p.measurement_cost());
-    EXPECT_NEAR(bt, truth.bt_Tm3, 1e-9 * truth.bt_Tm3);
+    check(p, truth, rng);
   }
 }
 
+TEST(Problem, ProfiledStrengthRecoversTheMoment) {
+  for_each_pair_mode(5, 0.73e-7, [](const Problem& p, const MagnetPose& truth, SplitMix64&) {
+    double bt = 0.0;
+    EXPECT_NEAR(p.cost_profiled(truth.p_m, truth.h, &bt), 0.0, 1e-12 * p.measurement_cost());
+    EXPECT_NEAR(bt, truth.bt_Tm3, 1e-9 * truth.bt_Tm3);
+  });
+}
+
 TEST(Problem, ResidualJacobianMatchesFiniteDifferences) {
-  const auto sensors = thesis_sensor_positions_m();
-  SplitMix64 rng(6);
-  for (PairMode mode : {PairMode::kAll, PairMode::kAdjacent}) {
-    const MagnetPose truth = random_pose(rng, 1e-7);
-    const Problem p(sensors, synth_fields(sensors, truth), std::vector<bool>(9, true), mode);
+  for_each_pair_mode(6, 1e-7, [](const Problem& p, const MagnetPose&, SplitMix64& rng) {
     const MagnetPose q = random_pose(rng, 1e-7);
     ResidualJacobian rj, plus, minus;
     p.residuals(q, &rj, true);
@@ -142,7 +147,7 @@ TEST(Problem, ResidualJacobianMatchesFiniteDifferences) {
       const Eigen::VectorXd fd = (plus.r - minus.r) / (2 * e);
       EXPECT_LT((rj.J.col(c) - fd).norm(), 1e-6 * (rj.J.col(c).norm() + 1e-30)) << "column " << c;
     }
-  }
+  });
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -125,38 +127,30 @@ TEST(Tracker, FixesOutsideTheBoundsAreDropped) {
 // The validation table of the settings structs: settings built in code are refused by name when the
 // tracker is made (the file-level table in the config loader names file, line and key).
 TEST(Tracker, SettingsTableRefusesBadValuesByName) {
-  const auto refused = [](MagneticSettings s, const std::string& name) {
+  struct Case {
+    std::string name;                          // the setting the error must name
+    std::function<void(MagneticSettings&)> spoil;  // makes the thesis settings bad in that setting
+  };
+  const std::vector<Case> cases = {
+      {"pso.particles", [](MagneticSettings& s) { s.pso.particles = 0; }},
+      {"pso.iterations", [](MagneticSettings& s) { s.pso.iterations = 2000000000; }},
+      {"pso.lower[1]", [](MagneticSettings& s) { std::swap(s.pso.lower[1], s.pso.upper[1]); }},
+      {"pso.upper", [](MagneticSettings& s) { s.pso.upper[0] = std::numeric_limits<double>::infinity(); }},
+      {"magnet.moment_Am2", [](MagneticSettings& s) { s.magnet.moment_Am2 = 0.0; }},
+      {"policy.opt_avg_sample_num", [](MagneticSettings& s) { s.policy.opt_avg_sample_num = 0; }},
+      {"lm.max_jump_m", [](MagneticSettings& s) { s.lm.max_jump_m = std::nan(""); }},
+      {"health.min_active_sensors", [](MagneticSettings& s) { s.health.min_active_sensors = 10; }},  // belt has 9
+  };
+  for (const Case& c : cases) {
+    MagneticSettings s = thesis_magnetic_settings();
+    c.spoil(s);
     try {
       MagneticTracker t(std::move(s));
-      ADD_FAILURE() << "accepted: " << name;
+      ADD_FAILURE() << "accepted: " << c.name;
     } catch (const std::invalid_argument& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(c.name), std::string::npos) << e.what();
     }
-  };
-  MagneticSettings s = thesis_magnetic_settings();
-  s.pso.particles = 0;
-  refused(s, "pso.particles");
-  s = thesis_magnetic_settings();
-  s.pso.iterations = 2000000000;
-  refused(s, "pso.iterations");
-  s = thesis_magnetic_settings();
-  std::swap(s.pso.lower[1], s.pso.upper[1]);
-  refused(s, "pso.lower[1]");
-  s = thesis_magnetic_settings();
-  s.pso.upper[0] = std::numeric_limits<double>::infinity();
-  refused(s, "pso.upper");
-  s = thesis_magnetic_settings();
-  s.magnet.moment_Am2 = 0.0;
-  refused(s, "magnet.moment_Am2");
-  s = thesis_magnetic_settings();
-  s.policy.opt_avg_sample_num = 0;
-  refused(s, "policy.opt_avg_sample_num");
-  s = thesis_magnetic_settings();
-  s.lm.max_jump_m = std::nan("");
-  refused(s, "lm.max_jump_m");
-  s = thesis_magnetic_settings();
-  s.health.min_active_sensors = 10;  // the belt has 9
-  refused(s, "health.min_active_sensors");
+  }
   EXPECT_NO_THROW(check_settings(thesis_magnetic_settings()));
 }
 

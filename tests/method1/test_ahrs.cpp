@@ -30,27 +30,30 @@ void still_readings(const Quaternion& q, const SyntheticWorld& w, Vec3& accel, V
   mag = method1::rotate_inverse(q, test::earth_field_uT(w));
 }
 
-TEST(HardwareAhrs, StationaryConvergesToTrueAttitude) {
-  std::mt19937 rng(7);
+/// Runs `check(truth, accel, mag, trial)` on the still readings of 20 random attitudes drawn with `seed`.
+template <class Check>
+void for_still_attitudes(unsigned seed, Check&& check) {
+  std::mt19937 rng(seed);
   SyntheticWorld w;
   for (int trial = 0; trial < 20; ++trial) {
     const Quaternion truth = random_attitude(rng);
     Vec3 a, m;
     still_readings(truth, w, a, m);
+    check(truth, a, m, trial);
+  }
+}
+
+TEST(HardwareAhrs, StationaryConvergesToTrueAttitude) {
+  for_still_attitudes(7, [](const Quaternion& truth, const Vec3& a, const Vec3& m, int trial) {
     method1::HardwareAhrs ahrs;
     for (int i = 0; i < 50 * 10; ++i) ahrs.update(Vec3::Zero(), a, m, 0.02);
     EXPECT_FALSE(ahrs.state().initialising);
     EXPECT_LT(test::attitude_error_deg(ahrs.quaternion(), truth), 0.05) << "trial " << trial;
-  }
+  });
 }
 
 TEST(Madgwick, StationaryConvergesToTrueAttitude) {
-  std::mt19937 rng(8);
-  SyntheticWorld w;
-  for (int trial = 0; trial < 20; ++trial) {
-    const Quaternion truth = random_attitude(rng);
-    Vec3 a, m;
-    still_readings(truth, w, a, m);
+  for_still_attitudes(8, [](const Quaternion& truth, const Vec3& a, const Vec3& m, int trial) {
     method1::Madgwick f;  // from the identity: slow (beta), but it must get there
     for (int i = 0; i < 50 * 120; ++i) f.update(Vec3::Zero(), a, m, 0.02);
     // The normalised gradient step never shrinks: at rest Madgwick chatters by about beta*dt (0.11 deg).
@@ -58,7 +61,7 @@ TEST(Madgwick, StationaryConvergesToTrueAttitude) {
     method1::Madgwick g;
     g.initialise(a, m);
     EXPECT_LT(test::attitude_error_deg(g.quaternion(), truth), 1e-5);
-  }
+  });
 }
 
 TEST(Madgwick, GradientMatchesFiniteDifferences) {

@@ -9,7 +9,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <random>
+#include <utility>
 
 namespace wf::model {
 namespace {
@@ -168,85 +170,83 @@ TEST(ModelHeading, NearSingularQuaternionSaturatesAndFlags) {
   EXPECT_EQ(h[2], 0);
 }
 
-TEST(ModelFusion, PureOdometryWithoutFix) {
+/// A fusion block under the settings of a register file (start() applies the test's writes and resets
+/// the block), with the sticky status its steps collect.
+class ModelFusion : public ::testing::Test {
+ protected:
+  void start(std::initializer_list<std::pair<Reg, std::int64_t>> writes = {}) {
+    for (const auto& [r, raw] : writes) rf.write(r, raw);
+    s = FusionSettings::from(rf);
+    f.reset(s);
+  }
+  FusionOut step(std::int64_t d_mx, const std::array<std::int64_t, 3>& heading, const ChipInput& in) {
+    return f.step(d_mx, heading, in, s, st);
+  }
   RegisterFile rf;
-  FusionSettings s = FusionSettings::from(rf);
+  FusionSettings s;
   FusionBlock f;
-  f.reset(s);
   std::uint32_t st = 0;
+};
+
+TEST_F(ModelFusion, PureOdometryWithoutFix) {
+  start();
   ChipInput in;
   const std::int64_t d = std::int64_t{1} << 30;  // 2^-6 m
   const std::array<std::int64_t, 3> h = {0, 1 << 30, 0};
   FusionOut o;
-  for (int k = 0; k < 10; ++k) o = f.step(d, h, in, s, st);
+  for (int k = 0; k < 10; ++k) o = step(d, h, in);
   EXPECT_DOUBLE_EQ(real(o.pos[1], fmts::Pos::info), 10.0 / 64);
   EXPECT_EQ(o.pos[0], 0);
   EXPECT_FALSE(o.fix_used);
   EXPECT_EQ(st, 0u);
 }
 
-TEST(ModelFusion, AlphaRampAndComplementaryUpdate) {
-  RegisterFile rf;
-  rf.write(Reg::FuseEnable, 1);
-  rf.write(Reg::DirSource, 1);
-  const FusionSettings s = FusionSettings::from(rf);
-  FusionBlock f;
-  f.reset(s);
-  std::uint32_t st = 0;
+TEST_F(ModelFusion, AlphaRampAndComplementaryUpdate) {
+  start({{Reg::FuseEnable, 1}, {Reg::DirSource, 1}});
   ChipInput in;
   in.fix_valid = 1;
   in.fix_moment = {0, 0, 1 << 30};
   in.fix_pos = {1 << 26, 0, 0};  // 0.125 m
-  FusionOut o = f.step(0, {}, in, s, st);  // first fix: taken as the position
+  FusionOut o = step(0, {}, in);  // first fix: taken as the position
   EXPECT_DOUBLE_EQ(real(o.pos[0], fmts::Pos::info), 0.125);
   EXPECT_TRUE(o.fix_used && o.have_direction);
   // 35 counts of 0.035 mm along +z: alpha halfway between min and max
   bool clip = false;
   const std::int64_t d = to_raw(35 * 3.5e-5, fmts::Dmx::info, clip);
   in.fix_pos = {0, 0, 0};
-  o = f.step(d, {}, in, s, st);
+  o = step(d, {}, in);
   const double a = 0.01 + 0.09 * 0.5;
   EXPECT_NEAR(real(o.alpha, fmts::Alpha::info), a, 1e-7);
   EXPECT_NEAR(real(o.pos[0], fmts::Pos::info), (1 - a) * 0.125, 1e-8);
   EXPECT_NEAR(real(o.pos[2], fmts::Pos::info), (1 - a) * 35 * 3.5e-5, 1e-8);
   // large displacement: alpha capped at alpha_max
-  o = f.step(d * 10, {}, in, s, st);
+  o = step(d * 10, {}, in);
   EXPECT_EQ(o.alpha, s.alpha_max);
   EXPECT_EQ(st, 0u);
 }
 
-TEST(ModelFusion, InnovationClipsAndFlagsOnlyThen) {
-  RegisterFile rf;
-  rf.write(Reg::FuseEnable, 1);
-  const FusionSettings s = FusionSettings::from(rf);
-  FusionBlock f;
-  f.reset(s);
-  std::uint32_t st = 0;
+TEST_F(ModelFusion, InnovationClipsAndFlagsOnlyThen) {
+  start({{Reg::FuseEnable, 1}});
   ChipInput fix;
   fix.fix_valid = 1;
   fix.fix_moment = {1 << 30, 0, 0};
-  f.step(0, {}, fix, s, st);  // first fix at the origin
+  step(0, {}, fix);  // first fix at the origin
   const ChipInput none;
   const std::array<std::int64_t, 3> hx = {1 << 30, 0, 0};
   FusionOut o;
-  for (int k = 0; k < 300; ++k) o = f.step(fmts::Dmx::info.max_raw(), hx, none, s, st);  // 9.4 m of odometry
+  for (int k = 0; k < 300; ++k) o = step(fmts::Dmx::info.max_raw(), hx, none);  // 9.4 m of odometry
   EXPECT_EQ(st, 0u);
   EXPECT_GT(real(o.pos[0], fmts::Pos::info), 9.0);
   fix.fix_pos = {-(std::int64_t{1} << 31), 0, 0};  // -4 m: innovation -13.4 m exceeds Innov (+-8 m)
-  o = f.step(0, hx, fix, s, st);
+  o = step(0, hx, fix);
   EXPECT_EQ(st, sticky::SatFusion);
 }
 
-TEST(ModelFusion, ZeroMomentKeepsTheDirectionAndFlags) {
-  RegisterFile rf;
-  rf.write(Reg::DirSource, 1);
-  const FusionSettings s = FusionSettings::from(rf);
-  FusionBlock f;
-  f.reset(s);
-  std::uint32_t st = 0;
+TEST_F(ModelFusion, ZeroMomentKeepsTheDirectionAndFlags) {
+  start({{Reg::DirSource, 1}});
   ChipInput in;
   in.fix_valid = 1;  // zero moment
-  const FusionOut o = f.step(1 << 20, {}, in, s, st);
+  const FusionOut o = step(1 << 20, {}, in);
   EXPECT_EQ(st, sticky::ZeroNorm);
   EXPECT_FALSE(o.have_direction);
   EXPECT_EQ(o.pos, (std::array<std::int64_t, 3>{}));

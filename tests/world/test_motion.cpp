@@ -24,8 +24,10 @@ double chord_length(const Path& p, int n) {
   return sum;
 }
 
-/// Finite-difference tangent agrees with the reported one and has unit length.
-void expect_tangents(const Path& p) {
+/// The path is parametrized by arc length: the chords over a fine subdivision add up to its length, and
+/// the finite-difference tangent has unit length and agrees with the reported one.
+void expect_arc_parametrized(const Path& p) {
+  EXPECT_NEAR(chord_length(p, 20000), p.length(), 1e-7);
   for (int i = 1; i < 50; ++i) {
     const double s = p.length() * i / 50.0;
     const double h = 1e-6;
@@ -36,58 +38,49 @@ void expect_tangents(const Path& p) {
 }
 
 TEST(Path, LineArcLength) {
-  PathSettings s;
-  s.length_m = 0.3;
+  const PathSettings s{.length_m = 0.3};
   const auto p = make_path(s);
   EXPECT_DOUBLE_EQ(p->length(), 0.3);
   EXPECT_NEAR((p->at(0.1).p - s.start_m).norm(), 0.1, 1e-15);
 }
 
 TEST(Path, PolylineWithRoundedCorners) {
-  PathSettings s;
-  s.kind = PathKind::kPolyline;
-  s.points_m = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0)};
-  s.corner_radius_m = 0.01;
+  const PathSettings s{.kind = PathKind::kPolyline,
+                       .points_m = {Vec3(0, 0, 0), Vec3(0.1, 0, 0), Vec3(0.1, 0.1, 0)},
+                       .corner_radius_m = 0.01};
   const auto p = make_path(s);
   // Two legs shortened by the fillet's tangent length r, plus a quarter circle.
   EXPECT_NEAR(p->length(), 0.2 - 2 * 0.01 + 0.5 * std::numbers::pi * 0.01, 1e-12);
-  EXPECT_NEAR(chord_length(*p, 20000), p->length(), 1e-7);
   EXPECT_NEAR((p->at(p->length()).p - s.points_m.back()).norm(), 0.0, 1e-12);
-  expect_tangents(*p);
+  expect_arc_parametrized(*p);
 }
 
 TEST(Path, HelixArcLength) {
-  PathSettings s;
-  s.kind = PathKind::kHelix;
-  s.radius_m = 0.04;
-  s.pitch_m = 0.02;
-  s.turns = 1.5;
+  const PathSettings s{.kind = PathKind::kHelix, .radius_m = 0.04, .pitch_m = 0.02, .turns = 1.5};
   const auto p = make_path(s);
   EXPECT_NEAR(p->length(), 1.5 * std::hypot(2 * std::numbers::pi * 0.04, 0.02), 1e-12);
-  EXPECT_NEAR(chord_length(*p, 20000), p->length(), 1e-7);
   EXPECT_NEAR(p->at(p->length()).p.z() - p->at(0).p.z(), 0.03, 1e-12);
-  expect_tangents(*p);
+  expect_arc_parametrized(*p);
 }
 
 TEST(Path, SplinePassesThroughItsPoints) {
-  PathSettings s;
-  s.kind = PathKind::kSpline;
-  s.points_m = {Vec3(0, 0, 0.06), Vec3(0.03, 0.07, 0.08), Vec3(0.06, 0.03, 0.09), Vec3(0.11, 0.1, 0.06)};
+  const PathSettings s{
+      .kind = PathKind::kSpline,
+      .points_m = {Vec3(0, 0, 0.06), Vec3(0.03, 0.07, 0.08), Vec3(0.06, 0.03, 0.09), Vec3(0.11, 0.1, 0.06)}};
   const auto p = make_path(s);
-  EXPECT_NEAR(chord_length(*p, 20000), p->length(), 1e-7);
   EXPECT_NEAR((p->at(0).p - s.points_m.front()).norm(), 0.0, 1e-12);
   EXPECT_NEAR((p->at(p->length()).p - s.points_m.back()).norm(), 0.0, 1e-12);
-  expect_tangents(*p);
+  expect_arc_parametrized(*p);
+}
+
+/// The segment compiled alone, starting at `s_start` on a path of `path_length` (m), no initial roll.
+ArcMotion compile(const MotionSegment& m, double s_start = 0.0, double path_length = 1.0) {
+  Rng rng(1);
+  return ArcMotion({m}, s_start, path_length, 0.0, rng);
 }
 
 TEST(Motion, ConstantMoveTakesDistanceOverSpeedPlusRamp) {
-  MotionSegment m;
-  m.kind = MotionKind::kConstant;
-  m.distance_m = 0.15;
-  m.speed_mps = 0.01;
-  m.ramp_s = 0.2;
-  Rng rng(1);
-  const ArcMotion a({m}, 0.0, 1.0, 0.0, rng);
+  const ArcMotion a = compile({.kind = MotionKind::kConstant, .distance_m = 0.15, .speed_mps = 0.01, .ramp_s = 0.2});
   EXPECT_NEAR(a.end_time(), 15.2, 1e-12);
   EXPECT_NEAR(a.arc(15.2), 0.15, 1e-12);
   EXPECT_NEAR(a.arc(7.6), 0.075, 1e-12);  // symmetric profile
@@ -96,37 +89,23 @@ TEST(Motion, ConstantMoveTakesDistanceOverSpeedPlusRamp) {
 }
 
 TEST(Motion, PeristalsisNetAndTravelled) {
-  MotionSegment m;
-  m.kind = MotionKind::kPeristalsis;
-  m.distance_m = 0.04;
-  m.back_m = 0.01;
-  m.cycles = 5;
-  Rng rng(1);
-  const ArcMotion a({m}, 0.0, 1.0, 0.0, rng);
+  const ArcMotion a =
+      compile({.kind = MotionKind::kPeristalsis, .distance_m = 0.04, .back_m = 0.01, .cycles = 5});
   EXPECT_NEAR(a.arc(a.end_time()), 0.15, 1e-12);
   EXPECT_NEAR(a.travelled(a.end_time()), 0.25, 1e-12);
 }
 
 TEST(Motion, ScriptedHitsItsKnotsAndStaysOnThePath) {
-  MotionSegment m;
-  m.kind = MotionKind::kScripted;
-  m.times_s = {0.0, 2.0, 5.0, 6.0};
-  m.arc_m = {0.0, 0.03, 0.01, 0.5};
-  Rng rng(1);
-  const ArcMotion a({m}, 0.02, 0.1, 0.0, rng);
+  const ArcMotion a =
+      compile({.kind = MotionKind::kScripted, .times_s = {0.0, 2.0, 5.0, 6.0}, .arc_m = {0.0, 0.03, 0.01, 0.5}}, 0.02, 0.1);
   EXPECT_NEAR(a.arc(2.0), 0.05, 1e-12);
   EXPECT_NEAR(a.arc(5.0), 0.03, 1e-12);
   EXPECT_NEAR(a.arc(6.0), 0.1, 1e-12);  // clipped at the end of the path
 }
 
 TEST(RigidMotion, ShiftReturnsByItsFraction) {
-  RigidEvent e;
-  e.start_s = 1.0;
-  e.rise_s = 2.0;
-  e.hold_s = 1.0;
-  e.return_s = 2.0;
-  e.return_fraction = 0.5;
-  e.translation_m = Vec3(0, 0, 0.04);
+  const RigidEvent e{.start_s = 1.0, .rise_s = 2.0, .hold_s = 1.0, .return_s = 2.0, .return_fraction = 0.5,
+                     .translation_m = Vec3(0, 0, 0.04)};
   const RigidMotion g({e}, 100.0);
   EXPECT_NEAR(g.pose(0.5).d.z(), 0.0, 1e-15);
   EXPECT_NEAR(g.pose(3.5).d.z(), 0.04, 1e-12);
