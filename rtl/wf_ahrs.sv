@@ -300,14 +300,18 @@ module wf_ahrs #(
   logic        [4*32-1:0]       norm_v;
   logic        [4*UnitW-1:0]    norm_u;
   logic signed [MulW-1:0]       norm_a, norm_b;
-  always_comb begin
-    norm_v = '0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_norm_v
+    logic [4*32-1:0] norm_v_c;
+    norm_v_c = '0;
     case (src)
-      SrcAcc: for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
-      SrcC:   for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
-      SrcGm:  for (int i = 0; i < 3; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
-      default: for (int i = 0; i < 4; i++) norm_v[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
+      SrcAcc: for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
+      SrcC:   for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
+      SrcGm:  for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
+      default: for (int i = 0; i < 4; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
     endcase
+    norm_v = norm_v_c;
   end
   // The isqrt formats (mantissa, seed table, Newton steps) are wf_normalize's own package defaults.
   wf_normalize #(
@@ -328,13 +332,19 @@ module wf_ahrs #(
   logic signed [RW-1:0]   opa, opb;
   // Register operands through constant part-selects only: a plain 32:1 mux per operand.
   logic signed [RW-1:0] ra, rb;
-  always_comb begin
-    ra = '0;
-    rb = '0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_ra
+    logic signed [RW-1:0] ra_c;
+    logic signed [RW-1:0] rb_c;
+    ra_c = '0;
+    rb_c = '0;
     for (int k = 0; k < 32; k++) begin
-      if (a_sel[4:0] == 5'(k)) ra = $signed(r_q[RW*k +: RW]);
-      if (b_sel[4:0] == 5'(k)) rb = $signed(r_q[RW*k +: RW]);
+      if (a_sel[4:0] == 5'(k)) ra_c = $signed(r_q[RW*k +: RW]);
+      if (b_sel[4:0] == 5'(k)) rb_c = $signed(r_q[RW*k +: RW]);
     end
+    ra = ra_c;
+    rb = rb_c;
   end
   // fb_acc + fb_mag, the feedback sum of the half-angle step.
   logic [3*RW-1:0] fsum;
@@ -383,14 +393,18 @@ module wf_ahrs #(
   logic signed [GainW+1:0] ramp_wide;
   logic signed [GainW-1:0] ramp;
   logic                    ramp_ovf;
-  always_comb begin
-    over = 1'b0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_over
+    logic over_c;
+    over_c = 1'b0;
     for (int i = 0; i < 3; i++) begin
       if ((CalW + 2)'($signed(gyro_i[CalW*i +: CalW])) > (CalW + 2)'(gyro_range_i) ||
           -((CalW + 2)'($signed(gyro_i[CalW*i +: CalW]))) > (CalW + 2)'(gyro_range_i)) begin
-        over = 1'b1;
+        over_c = 1'b1;
       end
     end
+    over = over_c;
   end
   assign ramp_wide = (over ? (GainW + 2)'(gain_init_i) : (GainW + 2)'(gain_q)) - (GainW + 2)'(gain_step_i);
   wf_fx_resize #(.InW(GainW + 2), .InF(GainF), .OutW(GainW), .OutF(GainF), .Quant(GainQuant), .Ovf(GainOvf))
@@ -408,24 +422,14 @@ module wf_ahrs #(
   assign trig_in = acc_sel_mag ? mag_trig_q : acc_trig_q;
   assign tout_in = acc_sel_mag ? mag_tout_q : acc_tout_q;
   assign thr     = acc_sel_mag ? mag_reject_i : acc_reject_i;
-  always_comb begin
-    used0     = init_q | reject_off_q | (acc_q <= (AccW'(thr) <<< ThrShift));
-    trig_step = used0 ? (trig_in - TrigW'(9)) : (trig_in + TrigW'(1));
-    recovered = 1'b0;
-    used      = used0;
-    if (trig_step > tout_in) begin
-      tout_out  = '0;
-      recovered = ~used0;
-      used      = 1'b1;
-    end else begin
-      tout_out = period_s;
-    end
-    // Clamp to [0, period] without reading trig_out back: Icarus 11 makes an always_comb sensitive to a
-    // variable it both writes and reads, and re-runs it for ever at time 0.
-    if (trig_step < 0) trig_out = '0;
-    else if (trig_step > period_s) trig_out = period_s;
-    else trig_out = trig_step;
-  end
+  // Continuous assignments, so that no value is set twice (docs/chip-pins.md, "Icarus").
+  assign used0     = init_q | reject_off_q | (acc_q <= (AccW'(thr) <<< ThrShift));
+  assign trig_step = used0 ? (trig_in - TrigW'(9)) : (trig_in + TrigW'(1));
+  assign recovered = (trig_step > tout_in) && !used0;
+  assign used      = used0 || (trig_step > tout_in);
+  assign tout_out  = (trig_step > tout_in) ? '0 : period_s;
+  // Clamp to [0, period].
+  assign trig_out  = (trig_step < 0) ? '0 : (trig_step > period_s) ? period_s : trig_step;
 
   // ---- sequencer -------------------------------------------------------------------------------
   logic cond_true;
@@ -438,161 +442,203 @@ module wf_ahrs #(
     endcase
   end
 
-  always_comb begin
-    state_d      = state_q;
-    pc_d         = pc_q;
-    r_d          = r_q;
-    acc_d        = acc_q;
-    gain_d       = gain_q;
-    init_d       = init_q;
-    rate_rec_d   = rate_rec_q;
-    acc_trig_d   = acc_trig_q;
-    mag_trig_d   = mag_trig_q;
-    acc_tout_d   = acc_tout_q;
-    mag_tout_d   = mag_tout_q;
-    fl_d         = fl_q;
-    sat_d        = sat_q;
-    zero_d       = zero_q;
-    restart_d    = restart_q;
-    dot_nonneg_d = dot_nonneg_q;
-    norm_zero_d  = norm_zero_q;
-    reject_off_d = reject_off_q;
-    norm_start   = 1'b0;
-    done         = 1'b0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_state
+    state_e state_d_c;
+    logic [PcW-1:0] pc_d_c;
+    logic [32*RW-1:0] r_d_c;
+    logic signed [AccW-1:0] acc_d_c;
+    logic signed [GainW-1:0] gain_d_c;
+    logic init_d_c;
+    logic rate_rec_d_c;
+    logic signed [TrigW-1:0] acc_trig_d_c;
+    logic signed [TrigW-1:0] mag_trig_d_c;
+    logic signed [TrigW-1:0] acc_tout_d_c;
+    logic signed [TrigW-1:0] mag_tout_d_c;
+    logic [5:0] fl_d_c;
+    logic sat_d_c;
+    logic zero_d_c;
+    logic restart_d_c;
+    logic dot_nonneg_d_c;
+    logic norm_zero_d_c;
+    logic reject_off_d_c;
+    logic norm_start_c;
+    logic done_c;
+    state_d_c      = state_q;
+    pc_d_c         = pc_q;
+    r_d_c          = r_q;
+    acc_d_c        = acc_q;
+    gain_d_c       = gain_q;
+    init_d_c       = init_q;
+    rate_rec_d_c   = rate_rec_q;
+    acc_trig_d_c   = acc_trig_q;
+    mag_trig_d_c   = mag_trig_q;
+    acc_tout_d_c   = acc_tout_q;
+    mag_tout_d_c   = mag_tout_q;
+    fl_d_c         = fl_q;
+    sat_d_c        = sat_q;
+    zero_d_c       = zero_q;
+    restart_d_c    = restart_q;
+    dot_nonneg_d_c = dot_nonneg_q;
+    norm_zero_d_c  = norm_zero_q;
+    reject_off_d_c = reject_off_q;
+    norm_start_c   = 1'b0;
+    done_c         = 1'b0;
     case (state_q)
       StIdle: begin
         if (start_i) begin
-          state_d = StStart;
+          state_d_c = StStart;
         end
       end
       StStart: begin
-        sat_d     = 1'b0;
-        zero_d    = 1'b0;
-        restart_d = over;
-        init_d    = init_q;
+        sat_d_c     = 1'b0;
+        zero_d_c    = 1'b0;
+        restart_d_c = over;
+        init_d_c    = init_q;
         if (over) begin
-          gain_d     = gain_init_i;
-          init_d     = 1'b1;
-          rate_rec_d = 1'b1;
-          acc_trig_d = '0;
-          mag_trig_d = '0;
-          acc_tout_d = period_s;
-          mag_tout_d = period_s;
+          gain_d_c     = gain_init_i;
+          init_d_c     = 1'b1;
+          rate_rec_d_c = 1'b1;
+          acc_trig_d_c = '0;
+          mag_trig_d_c = '0;
+          acc_tout_d_c = period_s;
+          mag_tout_d_c = period_s;
         end
         if (over || init_q) begin
-          gain_d = ramp;
-          sat_d  = ramp_ovf;
+          gain_d_c = ramp;
+          sat_d_c  = ramp_ovf;
           if (ramp < gain_i || gain_i == '0) begin
-            gain_d     = gain_i;
-            init_d     = 1'b0;
-            rate_rec_d = 1'b0;
+            gain_d_c     = gain_i;
+            init_d_c     = 1'b0;
+            rate_rec_d_c = 1'b0;
           end
         end
-        reject_off_d = (gain_i == '0) || (period_i == '0);
+        reject_off_d_c = (gain_i == '0) || (period_i == '0);
         for (int i = 0; i < 3; i++) begin
-          r_d[RW*(32'(OFA0) + i) +: RW] = '0;
-          r_d[RW*(32'(OFM0) + i) +: RW] = '0;
+          r_d_c[RW*(32'(OFA0) + i) +: RW] = '0;
+          r_d_c[RW*(32'(OFM0) + i) +: RW] = '0;
         end
-        fl_d    = '0;
-        fl_d[FlAccIgn] = 1'b1;
-        fl_d[FlMagIgn] = 1'b1;
-        pc_d    = '0;
-        state_d = StRun;
+        fl_d_c    = '0;
+        fl_d_c[FlAccIgn] = 1'b1;
+        fl_d_c[FlMagIgn] = 1'b1;
+        pc_d_c    = '0;
+        state_d_c = StRun;
       end
       StRun: begin
-        pc_d = pc_q + PcW'(1);
+        pc_d_c = pc_q + PcW'(1);
         case (op)
           OpMac: begin
-            acc_d = mac;
+            acc_d_c = mac;
             if (wr) begin
               for (int k = 0; k < 32; k++) begin
-                if (a_dst == 5'(k)) r_d[RW*k +: RW] = wdata;
+                if (a_dst == 5'(k)) r_d_c[RW*k +: RW] = wdata;
               end
-              sat_d = sat_q | wovf;
+              sat_d_c = sat_q | wovf;
             end
           end
           OpJmpIf: begin
             if (cond_true) begin
-              pc_d = target;
+              pc_d_c = target;
             end
           end
           OpNorm: begin
-            norm_start = 1'b1;
-            pc_d       = pc_q;
-            state_d    = StNormWait;
+            norm_start_c = 1'b1;
+            pc_d_c       = pc_q;
+            state_d_c    = StNormWait;
           end
           OpSaveSign: begin
-            dot_nonneg_d = (acc_q >= 0);
+            dot_nonneg_d_c = (acc_q >= 0);
           end
           OpAcceptAcc, OpAcceptMag: begin
             if (acc_sel_mag) begin
-              mag_trig_d = trig_out;
-              mag_tout_d = tout_out;
+              mag_trig_d_c = trig_out;
+              mag_tout_d_c = tout_out;
             end else begin
-              acc_trig_d = trig_out;
-              acc_tout_d = tout_out;
+              acc_trig_d_c = trig_out;
+              acc_tout_d_c = tout_out;
             end
             if (used) begin
               for (int i = 0; i < 3; i++) begin
                 if (acc_sel_mag) begin
-                  r_d[RW*(32'(OFM0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+                  r_d_c[RW*(32'(OFM0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
                 end else begin
-                  r_d[RW*(32'(OFA0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
+                  r_d_c[RW*(32'(OFA0) + i) +: RW] = r_q[RW*(32'(OC0) + i) +: RW];
                 end
               end
-              fl_d[acc_sel_mag ? FlMagIgn : FlAccIgn] = 1'b0;
+              fl_d_c[acc_sel_mag ? FlMagIgn : FlAccIgn] = 1'b0;
             end
             if (recovered) begin
-              fl_d[acc_sel_mag ? FlMagRec : FlAccRec] = 1'b1;
+              fl_d_c[acc_sel_mag ? FlMagRec : FlAccRec] = 1'b1;
             end
           end
           default: begin  // OpEnd
-            fl_d[FlInit]    = init_q;
-            fl_d[FlRateRec] = rate_rec_q;
-            pc_d    = '0;
-            done    = 1'b1;
-            state_d = StIdle;
+            fl_d_c[FlInit]    = init_q;
+            fl_d_c[FlRateRec] = rate_rec_q;
+            pc_d_c    = '0;
+            done_c    = 1'b1;
+            state_d_c = StIdle;
           end
         endcase
       end
       StNormWait: begin
         if (norm_done) begin
-          state_d = StNormWr;
+          state_d_c = StNormWr;
         end
       end
       StNormWr: begin
-        norm_zero_d = norm_zero;
+        norm_zero_d_c = norm_zero;
         if (norm_zero) begin
-          zero_d = 1'b1;
+          zero_d_c = 1'b1;
         end
         case (dst)
-          DstV: for (int i = 0; i < 3; i++) r_d[RW*(32'(OV0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
-          DstC: for (int i = 0; i < 3; i++) r_d[RW*(32'(OC0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+          DstV: for (int i = 0; i < 3; i++) r_d_c[RW*(32'(OV0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+          DstC: for (int i = 0; i < 3; i++) r_d_c[RW*(32'(OC0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
           default: begin
             if (!norm_zero) begin
-              for (int i = 0; i < 4; i++) r_d[RW*(32'(OQ0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
+              for (int i = 0; i < 4; i++) r_d_c[RW*(32'(OQ0) + i) +: RW] = RW'($signed(norm_u[UnitW*i +: UnitW]));
             end
           end
         endcase
-        pc_d    = pc_q + PcW'(1);
-        state_d = StRun;
+        pc_d_c    = pc_q + PcW'(1);
+        state_d_c = StRun;
       end
-      default: state_d = StIdle;
+      default: state_d_c = StIdle;
     endcase
     if (init_i) begin
-      r_d[RW*OQ0[4:0] +: RW] = RW'(1) <<< QuatF;
-      r_d[RW*OQ1[4:0] +: RW] = '0;
-      r_d[RW*OQ2[4:0] +: RW] = '0;
-      r_d[RW*OQ3[4:0] +: RW] = '0;
-      gain_d     = gain_init_i;
-      init_d     = 1'b1;
-      rate_rec_d = 1'b0;
-      acc_trig_d = '0;
-      mag_trig_d = '0;
-      acc_tout_d = period_s;
-      mag_tout_d = period_s;
-      fl_d       = '0;
+      r_d_c[RW*OQ0[4:0] +: RW] = RW'(1) <<< QuatF;
+      r_d_c[RW*OQ1[4:0] +: RW] = '0;
+      r_d_c[RW*OQ2[4:0] +: RW] = '0;
+      r_d_c[RW*OQ3[4:0] +: RW] = '0;
+      gain_d_c     = gain_init_i;
+      init_d_c     = 1'b1;
+      rate_rec_d_c = 1'b0;
+      acc_trig_d_c = '0;
+      mag_trig_d_c = '0;
+      acc_tout_d_c = period_s;
+      mag_tout_d_c = period_s;
+      fl_d_c       = '0;
     end
+    state_d      = state_d_c;
+    pc_d         = pc_d_c;
+    r_d          = r_d_c;
+    acc_d        = acc_d_c;
+    gain_d       = gain_d_c;
+    init_d       = init_d_c;
+    rate_rec_d   = rate_rec_d_c;
+    acc_trig_d   = acc_trig_d_c;
+    mag_trig_d   = mag_trig_d_c;
+    acc_tout_d   = acc_tout_d_c;
+    mag_tout_d   = mag_tout_d_c;
+    fl_d         = fl_d_c;
+    sat_d        = sat_d_c;
+    zero_d       = zero_d_c;
+    restart_d    = restart_d_c;
+    dot_nonneg_d = dot_nonneg_d_c;
+    norm_zero_d  = norm_zero_d_c;
+    reject_off_d = reject_off_d_c;
+    norm_start   = norm_start_c;
+    done         = done_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -61,8 +61,6 @@ module wf_calib #(
   // Step k = 3*i + j: row i, column j.
   logic [1:0] row, col;
   always_comb begin
-    row = 2'd0;
-    col = 2'd0;
     case (step)
       4'd0: begin row = 2'd0; col = 2'd0; end
       4'd1: begin row = 2'd0; col = 2'd1; end
@@ -128,28 +126,17 @@ module wf_calib #(
   logic [3*MagW-1:0] mag_q, mag_d;
   logic                        sat_q, sat_d;
 
-  always_comb begin
-    mac_d  = mac_q;
-    acc_d  = acc_q;
-    gyro_d = gyro_q;
-    mag_d  = mag_q;
-    sat_d  = sat_q;
-    if (start_i && !busy) begin
-      sat_d = 1'b0;
-    end
-    if (busy) begin
-      if (step == 4'd0) begin
-        acc_d  = acc_cast;
-        gyro_d = gyro_cast;
-        sat_d  = sat_d | (|off_ovf);
-      end
-      if (col == 2'd2) begin
-        mag_d[MagW*row +: MagW] = mag_clipped ? '0 : mag_cast;
-        sat_d      = sat_d | (mag_ovf & ~mag_clipped);
-      end else begin
-        mac_d = sum;
-      end
-    end
+  // Next state as continuous assignments, not an always_comb that sets a default and then ORs into it:
+  // no intermediate value reaches another process (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  logic sat_step;
+  assign sat_step = busy && (((step == 4'd0) && (|off_ovf)) || ((col == 2'd2) && mag_ovf && !mag_clipped));
+  assign sat_d    = (start_i && !busy) ? 1'b0 : (sat_q | sat_step);
+  assign mac_d    = (busy && (col != 2'd2)) ? sum : mac_q;
+  assign acc_d    = (busy && (step == 4'd0)) ? acc_cast : acc_q;
+  assign gyro_d   = (busy && (step == 4'd0)) ? gyro_cast : gyro_q;
+  for (genvar i = 0; i < 3; i++) begin : g_mag
+    assign mag_d[MagW*i +: MagW] = (busy && (col == 2'd2) && (row == 2'(i))) ? (mag_clipped ? '0 : mag_cast)
+                                                                           : mag_q[MagW*i +: MagW];
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

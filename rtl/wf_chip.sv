@@ -102,13 +102,17 @@ module wf_chip (
                         | (8'(err_q) << wf_formats_pkg::ChipProtoErr));
 
   // Next byte to send after cnt_q whole bytes: register value bytes or output record bytes, else 0.
-  always_comb begin
-    tx_next = '0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_tx_next
+    logic [7:0] tx_next_c;
+    tx_next_c = '0;
     if (cmd_q == wf_formats_pkg::CmdReadReg && cnt_q >= CntW'(2) && cnt_q <= RegLastByte) begin
-      tx_next = rdata_q[8 * (32'(RegLastByte) - 32'(cnt_q)) +: 8];
+      tx_next_c = rdata_q[8 * (32'(RegLastByte) - 32'(cnt_q)) +: 8];
     end else if (cmd_q == wf_formats_pkg::CmdReadOut && cnt_q >= CntW'(1) && cnt_q <= CntW'(OutBytes)) begin
-      tx_next = out_q[8 * (OutBytes - 32'(cnt_q)) +: 8];
+      tx_next_c = out_q[8 * (OutBytes - 32'(cnt_q)) +: 8];
     end
+    tx_next = tx_next_c;
   end
 
   // One slice per output field, sign- or zero-extended to its byte slot; the slots tile the record.
@@ -150,78 +154,97 @@ module wf_chip (
   assign in_valid  = in_pend_q;
   assign out_ready = out_valid && !out_full_q;
 
-  always_comb begin
-    bit_d      = bit_q;
-    rx_d       = rx_q;
-    cnt_d      = cnt_q;
-    cmd_d      = cmd_q;
-    tx_d       = tx_q;
-    refused_d  = refused_q;
-    addr_d     = addr_q;
-    wdata_d    = wdata_q;
-    wpend_d    = wpend_q;
-    raddr_d    = raddr_q;
-    rlatch_d   = 1'b0;
-    rdata_d    = rdata_q;
-    in_d       = in_q;
-    in_pend_d  = in_pend_q;
-    out_d      = out_q;
-    out_full_d = out_full_q;
-    err_d      = err_q;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_ctrl
+    logic [2:0] bit_d_c;
+    logic [7:0] rx_d_c;
+    logic [CntW-1:0] cnt_d_c;
+    logic [7:0] cmd_d_c;
+    logic [7:0] tx_d_c;
+    logic refused_d_c;
+    logic [wf_formats_pkg::RegAddrW-1:0] addr_d_c;
+    logic [31:0] wdata_d_c;
+    logic wpend_d_c;
+    logic [wf_formats_pkg::RegAddrW-1:0] raddr_d_c;
+    logic rlatch_d_c;
+    logic [31:0] rdata_d_c;
+    logic [InBits-1:0] in_d_c;
+    logic in_pend_d_c;
+    logic [OutBits-1:0] out_d_c;
+    logic out_full_d_c;
+    logic err_d_c;
+    bit_d_c      = bit_q;
+    rx_d_c       = rx_q;
+    cnt_d_c      = cnt_q;
+    cmd_d_c      = cmd_q;
+    tx_d_c       = tx_q;
+    refused_d_c  = refused_q;
+    addr_d_c     = addr_q;
+    wdata_d_c    = wdata_q;
+    wpend_d_c    = wpend_q;
+    raddr_d_c    = raddr_q;
+    rlatch_d_c   = 1'b0;
+    rdata_d_c    = rdata_q;
+    in_d_c       = in_q;
+    in_pend_d_c  = in_pend_q;
+    out_d_c      = out_q;
+    out_full_d_c = out_full_q;
+    err_d_c      = err_q;
 
     // datapath side
     if (rlatch_q) begin
-      rdata_d = reg_rdata;
-      if (reg_err) err_d = 1'b1;
+      rdata_d_c = reg_rdata;
+      if (reg_err) err_d_c = 1'b1;
     end
     if (reg_we && reg_ready) begin
-      wpend_d = 1'b0;
-      if (reg_err) err_d = 1'b1;
+      wpend_d_c = 1'b0;
+      if (reg_err) err_d_c = 1'b1;
     end
-    if (in_valid && in_ready) in_pend_d = 1'b0;
+    if (in_valid && in_ready) in_pend_d_c = 1'b0;
     if (out_ready) begin
-      out_d      = out_rec;
-      out_full_d = 1'b1;
+      out_d_c      = out_rec;
+      out_full_d_c = 1'b1;
     end
 
     // SPI side
     if (cs_fall) begin
-      bit_d     = '0;
-      cnt_d     = '0;
-      cmd_d     = wf_formats_pkg::CmdNop;
-      tx_d      = status_byte;
-      refused_d = 1'b0;
-      err_d     = 1'b0;  // reported in this status byte
+      bit_d_c     = '0;
+      cnt_d_c     = '0;
+      cmd_d_c     = wf_formats_pkg::CmdNop;
+      tx_d_c      = status_byte;
+      refused_d_c = 1'b0;
+      err_d_c     = 1'b0;  // reported in this status byte
     end
     if (sck_rise) begin
-      rx_d  = byte_in;
-      bit_d = bit_q + 3'd1;
+      rx_d_c  = byte_in;
+      bit_d_c = bit_q + 3'd1;
       if (bit_q == 3'd7) begin
-        if (cnt_q != CntMax) cnt_d = cnt_q + CntW'(1);
+        if (cnt_q != CntMax) cnt_d_c = cnt_q + CntW'(1);
         if (cnt_q == '0) begin
-          cmd_d = byte_in;
+          cmd_d_c = byte_in;
         end else begin
           case (cmd_q)
             wf_formats_pkg::CmdWriteReg: begin
               if (wpend_q) begin
-                refused_d = 1'b1;
+                refused_d_c = 1'b1;
               end else if (cnt_q == CntW'(1)) begin
-                addr_d = byte_in;
+                addr_d_c = byte_in;
               end else if (cnt_q <= RegLastByte) begin
-                wdata_d = {wdata_q[23:0], byte_in};
+                wdata_d_c = {wdata_q[23:0], byte_in};
               end
             end
             wf_formats_pkg::CmdReadReg: begin
               if (cnt_q == CntW'(1)) begin
-                raddr_d  = byte_in;
-                rlatch_d = 1'b1;
+                raddr_d_c  = byte_in;
+                rlatch_d_c = 1'b1;
               end
             end
             wf_formats_pkg::CmdWriteIn: begin
               if (in_pend_q) begin
-                refused_d = 1'b1;
+                refused_d_c = 1'b1;
               end else if (cnt_q <= CntW'(InBytes)) begin
-                in_d = {in_q[InBits-9:0], byte_in};
+                in_d_c = {in_q[InBits-9:0], byte_in};
               end
             end
             default: ;
@@ -230,33 +253,50 @@ module wf_chip (
       end
     end
     if (sck_fall) begin
-      tx_d = (bit_q == '0) ? tx_next : {tx_q[6:0], 1'b0};
+      tx_d_c = (bit_q == '0) ? tx_next : {tx_q[6:0], 1'b0};
     end
     if (cs_rise) begin
       if (bit_q != '0 || refused_q) begin
-        err_d = 1'b1;
+        err_d_c = 1'b1;
       end else begin
         case (cmd_q)
           wf_formats_pkg::CmdNop: ;
           wf_formats_pkg::CmdWriteReg: begin
-            if (cnt_q == RegCmdLen) wpend_d = 1'b1;
-            else err_d = 1'b1;
+            if (cnt_q == RegCmdLen) wpend_d_c = 1'b1;
+            else err_d_c = 1'b1;
           end
           wf_formats_pkg::CmdReadReg: begin
-            if (cnt_q != RegCmdLen) err_d = 1'b1;
+            if (cnt_q != RegCmdLen) err_d_c = 1'b1;
           end
           wf_formats_pkg::CmdWriteIn: begin
-            if (cnt_q == InCmdLen) in_pend_d = 1'b1;
-            else err_d = 1'b1;
+            if (cnt_q == InCmdLen) in_pend_d_c = 1'b1;
+            else err_d_c = 1'b1;
           end
           wf_formats_pkg::CmdReadOut: begin
-            if (cnt_q == OutCmdLen && out_full_q) out_full_d = 1'b0;
-            else err_d = 1'b1;
+            if (cnt_q == OutCmdLen && out_full_q) out_full_d_c = 1'b0;
+            else err_d_c = 1'b1;
           end
-          default: err_d = 1'b1;
+          default: err_d_c = 1'b1;
         endcase
       end
     end
+    bit_d      = bit_d_c;
+    rx_d       = rx_d_c;
+    cnt_d      = cnt_d_c;
+    cmd_d      = cmd_d_c;
+    tx_d       = tx_d_c;
+    refused_d  = refused_d_c;
+    addr_d     = addr_d_c;
+    wdata_d    = wdata_d_c;
+    wpend_d    = wpend_d_c;
+    raddr_d    = raddr_d_c;
+    rlatch_d   = rlatch_d_c;
+    rdata_d    = rdata_d_c;
+    in_d       = in_d_c;
+    in_pend_d  = in_pend_d_c;
+    out_d      = out_d_c;
+    out_full_d = out_full_d_c;
+    err_d      = err_d_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -59,19 +59,29 @@ module wf_flow_accum #(
     recip_const = RecipW'((num + (den >> 1)) / den);
   endfunction
 
-  // Contact and the exact count sum (combinational on the held inputs).
-  logic signed [SumW-1:0] sum;
-  logic        [NW-1:0]   n_contact;
-  always_comb begin
-    sum       = '0;
-    n_contact = '0;
+  // Contact and the exact count sum (combinational on the held inputs), {n_contact, sum}. A function,
+  // not an always_comb that accumulates into its own outputs: no intermediate value reaches another
+  // process (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  function automatic logic [NW+SumW-1:0] contact_sum(input logic [NumCams*CountW-1:0] dx,
+                                                     input logic [NumCams*SqualW-1:0] squal,
+                                                     input logic [SqualW-1:0]         squal_min,
+                                                     input logic [NumCams-1:0]        mask);
+    logic signed [SumW-1:0] acc;
+    logic        [NW-1:0]   cnt;
+    acc = '0;
+    cnt = '0;
     for (int c = 0; c < NumCams; c++) begin
-      if (cam_mask_i[c] && (squal_i[SqualW*c +: SqualW] >= squal_min_i)) begin
-        sum       = sum + SumW'($signed(dx_i[CountW*c +: CountW]));
-        n_contact = n_contact + NW'(1);
+      if (mask[c] && (squal[SqualW*c +: SqualW] >= squal_min)) begin
+        acc = acc + SumW'($signed(dx[CountW*c +: CountW]));
+        cnt = cnt + NW'(1);
       end
     end
-  end
+    contact_sum = {cnt, acc};
+  endfunction
+
+  logic signed [SumW-1:0] sum;
+  logic        [NW-1:0]   n_contact;
+  assign {n_contact, sum} = contact_sum(dx_i, squal_i, squal_min_i, cam_mask_i);
 
   logic [1:0] step;
   logic       busy;
@@ -90,13 +100,17 @@ module wf_flow_accum #(
 
   assign mul_a_o = (step == 2'd0) ? MulW'(sum) : MulW'(mean_q);
   logic signed [RecipW-1:0] recip;
-  always_comb begin
-    recip = '0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_recip
+    logic signed [RecipW-1:0] recip_c;
+    recip_c = '0;
     for (int k = 1; k <= NumCams; k++) begin
       if (n_contact == NW'(k)) begin
-        recip = recip_const(k);
+        recip_c = recip_const(k);
       end
     end
+    recip = recip_c;
   end
 
   assign mul_b_o = (step == 2'd0) ? MulW'(recip) : MulW'(dx_coef_i);
@@ -132,36 +146,46 @@ module wf_flow_accum #(
   logic have_contact;
   assign have_contact = (n_contact != '0);
 
-  always_comb begin
-    mean_d   = mean_q;
-    d_mx_d   = d_mx_q;
-    dist_d   = dist_q;
-    sat_d    = sat_q;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_next
+    logic signed [MeanW-1:0] mean_d_c;
+    logic signed [DmxW-1:0] d_mx_d_c;
+    logic signed [DistW-1:0] dist_d_c;
+    logic sat_d_c;
+    mean_d_c   = mean_q;
+    d_mx_d_c   = d_mx_q;
+    dist_d_c   = dist_q;
+    sat_d_c    = sat_q;
     if (start_i && !busy) begin
-      sat_d = 1'b0;
+      sat_d_c = 1'b0;
     end
     if (busy) begin
       case (step)
         2'd0: begin
-          mean_d   = p0_cast;
-          sat_d    = sat_q | (p0_ovf & have_contact);
+          mean_d_c   = p0_cast;
+          sat_d_c    = sat_q | (p0_ovf & have_contact);
         end
         2'd1: begin
-          d_mx_d = have_contact ? p1_cast : '0;
-          sat_d  = sat_q | (p1_ovf & have_contact);
+          d_mx_d_c = have_contact ? p1_cast : '0;
+          sat_d_c  = sat_q | (p1_ovf & have_contact);
         end
         2'd2: begin
-          dist_d = dist_cast;
-          sat_d  = sat_q | dist_ovf;
+          dist_d_c = dist_cast;
+          sat_d_c  = sat_q | dist_ovf;
         end
         default: begin
-          dist_d = dist_q;
+          dist_d_c = dist_q;
         end
       endcase
     end
     if (init_i) begin
-      dist_d = '0;
+      dist_d_c = '0;
     end
+    mean_d = mean_d_c;
+    d_mx_d = d_mx_d_c;
+    dist_d = dist_d_c;
+    sat_d  = sat_d_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

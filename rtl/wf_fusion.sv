@@ -122,19 +122,25 @@ module wf_fusion #(
   wf_fx_resize #(.InW(PosW + 2), .InF(PosF), .OutW(InnovW), .OutF(InnovF), .Quant(InnovQuant), .Ovf(InnovOvf))
     u_cast_innov (.in_i (innov_wide), .out_o (innov), .ovf_o (innov_ovf));
 
-  always_comb begin
-    mul_a_o = MulW'(d_mx_i);
-    mul_b_o = MulW'(dir_sel);
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_mul
+    logic signed [MulW-1:0] mul_a_o_c;
+    logic signed [MulW-1:0] mul_b_o_c;
+    mul_a_o_c = MulW'(d_mx_i);
+    mul_b_o_c = MulW'(dir_sel);
     if (state_q == StNorm) begin
-      mul_a_o = norm_a;
-      mul_b_o = norm_b;
+      mul_a_o_c = norm_a;
+      mul_b_o_c = norm_b;
     end else if (step == 3'd3) begin
-      mul_a_o = MulW'(alpha_slope_i);
-      mul_b_o = MulW'(mag);
+      mul_a_o_c = MulW'(alpha_slope_i);
+      mul_b_o_c = MulW'(mag);
     end else if (step >= 3'd4) begin
-      mul_a_o = MulW'(alpha_q);
-      mul_b_o = MulW'(innov);
+      mul_a_o_c = MulW'(alpha_q);
+      mul_b_o_c = MulW'(innov);
     end
+    mul_a_o = mul_a_o_c;
+    mul_b_o = mul_b_o_c;
   end
 
   // Step 0..2: D_i and pred_i.
@@ -170,87 +176,115 @@ module wf_fusion #(
   assign take_first = (fuse_mode_i != 2'd0) && fix_valid_i && !have_fix_q;
   assign fusing     = (fuse_mode_i == 2'd1) && fix_valid_i && have_fix_q;
 
-  always_comb begin
-    state_d       = state_q;
-    pos_d         = pos_q;
-    pred_d        = pred_q;
-    dir_d         = dir_q;
-    have_dir_d    = have_dir_q;
-    have_fix_d    = have_fix_q;
-    alpha_d       = alpha_q;
-    sat_d         = sat_q;
-    zero_d        = zero_q;
-    used_d        = used_q;
-    first_d       = first_q;
-    norm_start    = 1'b0;
-    seq_start     = 1'b0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_state
+    state_e state_d_c;
+    logic [3*PosW-1:0] pos_d_c;
+    logic [3*PosW-1:0] pred_d_c;
+    logic [3*UnitW-1:0] dir_d_c;
+    logic have_dir_d_c;
+    logic have_fix_d_c;
+    logic signed [AlphaW-1:0] alpha_d_c;
+    logic sat_d_c;
+    logic zero_d_c;
+    logic used_d_c;
+    logic first_d_c;
+    logic norm_start_c;
+    logic seq_start_c;
+    state_d_c       = state_q;
+    pos_d_c         = pos_q;
+    pred_d_c        = pred_q;
+    dir_d_c         = dir_q;
+    have_dir_d_c    = have_dir_q;
+    have_fix_d_c    = have_fix_q;
+    alpha_d_c       = alpha_q;
+    sat_d_c         = sat_q;
+    zero_d_c        = zero_q;
+    used_d_c        = used_q;
+    first_d_c       = first_q;
+    norm_start_c    = 1'b0;
+    seq_start_c     = 1'b0;
     case (state_q)
       StIdle: begin
         if (start_i) begin
-          sat_d  = 1'b0;
-          zero_d = 1'b0;
-          used_d = 1'b0;
+          sat_d_c  = 1'b0;
+          zero_d_c = 1'b0;
+          used_d_c = 1'b0;
           if (fix_valid_i) begin
-            norm_start = 1'b1;
-            state_d    = StNorm;
+            norm_start_c = 1'b1;
+            state_d_c    = StNorm;
           end else begin
-            seq_start = 1'b1;
-            state_d   = StSeq;
+            seq_start_c = 1'b1;
+            state_d_c   = StSeq;
           end
         end
       end
       StNorm: begin
         if (norm_done) begin
-          state_d = StLatch;
+          state_d_c = StLatch;
         end
       end
       StLatch: begin
         // The normalization result is registered: latch it, then run the sequence.
         if (norm_zero) begin
-          zero_d = 1'b1;
+          zero_d_c = 1'b1;
         end else begin
-          dir_d      = norm_u;
-          have_dir_d = 1'b1;
+          dir_d_c      = norm_u;
+          have_dir_d_c = 1'b1;
         end
-        seq_start = 1'b1;
-        state_d   = StSeq;
+        seq_start_c = 1'b1;
+        state_d_c   = StSeq;
       end
       StSeq: begin
         if (seq_busy) begin
           if (step < 3'd3) begin
-            pred_d[PosW*comp +: PosW] = pred_cast;
-            sat_d        = sat_d | d_ovf | pred_ovf;
+            pred_d_c[PosW*comp +: PosW] = pred_cast;
+            sat_d_c        = sat_d_c | d_ovf | pred_ovf;
           end else if (step == 3'd3) begin
-            alpha_d = (alpha_sum > alpha_max_i) ? alpha_max_i : alpha_sum;  // alpha of this sample
-            sat_d   = sat_d | ramp_ovf | alpha_ovf;
+            alpha_d_c = (alpha_sum > alpha_max_i) ? alpha_max_i : alpha_sum;  // alpha of this sample
+            sat_d_c   = sat_d_c | ramp_ovf | alpha_ovf;
           end else if (take_first) begin
-            pos_d[PosW*comp +: PosW] = PosW'(p_mag);
+            pos_d_c[PosW*comp +: PosW] = PosW'(p_mag);
           end else if (fusing) begin
-            pos_d[PosW*comp +: PosW] = fuse_cast;
-            sat_d       = sat_d | innov_ovf | fuse_ovf;
+            pos_d_c[PosW*comp +: PosW] = fuse_cast;
+            sat_d_c       = sat_d_c | innov_ovf | fuse_ovf;
           end else begin
-            pos_d[PosW*comp +: PosW] = pred_q[PosW*comp +: PosW];
+            pos_d_c[PosW*comp +: PosW] = pred_q[PosW*comp +: PosW];
           end
         end
         if (seq_last) begin
-          used_d  = take_first | fusing;
-          first_d = take_first;
+          used_d_c  = take_first | fusing;
+          first_d_c = take_first;
           if (take_first) begin
-            have_fix_d = 1'b1;
+            have_fix_d_c = 1'b1;
           end
-          state_d = StIdle;
+          state_d_c = StIdle;
         end
       end
-      default: state_d = StIdle;
+      default: state_d_c = StIdle;
     endcase
     if (init_i) begin
       for (int i = 0; i < 3; i++) begin
-        pos_d[PosW*i +: PosW] = PosW'($signed(start_pos_i[FixW*i +: FixW])) <<< FixShift;
+        pos_d_c[PosW*i +: PosW] = PosW'($signed(start_pos_i[FixW*i +: FixW])) <<< FixShift;
       end
-      dir_d      = '0;
-      have_dir_d = 1'b0;
-      have_fix_d = 1'b0;
+      dir_d_c      = '0;
+      have_dir_d_c = 1'b0;
+      have_fix_d_c = 1'b0;
     end
+    state_d    = state_d_c;
+    pos_d      = pos_d_c;
+    pred_d     = pred_d_c;
+    dir_d      = dir_d_c;
+    have_dir_d = have_dir_d_c;
+    have_fix_d = have_fix_d_c;
+    alpha_d    = alpha_d_c;
+    sat_d      = sat_d_c;
+    zero_d     = zero_d_c;
+    used_d     = used_d_c;
+    first_d    = first_d_c;
+    norm_start = norm_start_c;
+    seq_start  = seq_start_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -46,43 +46,57 @@ module wf_heading #(
   logic       neg, first, last_term;
   assign axis = (axis_i == 2'd3) ? 2'd2 : axis_i;
 
-  always_comb begin
-    op_a      = 2'd0;
-    op_b      = 2'd0;
-    neg       = 1'b0;
-    first     = 1'b0;
-    last_term = 1'b0;
-    comp      = 2'd0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_decode
+    logic [1:0] op_a_c;
+    logic [1:0] op_b_c;
+    logic neg_c;
+    logic first_c;
+    logic last_term_c;
+    logic [1:0] comp_c;
+    op_a_c      = 2'd0;
+    op_b_c      = 2'd0;
+    neg_c       = 1'b0;
+    first_c     = 1'b0;
+    last_term_c = 1'b0;
+    comp_c      = 2'd0;
     case ({axis, step})
       // axis x: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd0, 3'd0}: begin op_a = 2'd0; op_b = 2'd0; first = 1'b1; comp = 2'd0; end
-      {2'd0, 3'd1}: begin op_a = 2'd1; op_b = 2'd1; comp = 2'd0; end
-      {2'd0, 3'd2}: begin op_a = 2'd2; op_b = 2'd2; neg = 1'b1; comp = 2'd0; end
-      {2'd0, 3'd3}: begin op_a = 2'd3; op_b = 2'd3; neg = 1'b1; last_term = 1'b1; comp = 2'd0; end
-      {2'd0, 3'd4}: begin op_a = 2'd1; op_b = 2'd2; first = 1'b1; comp = 2'd1; end
-      {2'd0, 3'd5}: begin op_a = 2'd0; op_b = 2'd3; last_term = 1'b1; comp = 2'd1; end
-      {2'd0, 3'd6}: begin op_a = 2'd1; op_b = 2'd3; first = 1'b1; comp = 2'd2; end
-      {2'd0, 3'd7}: begin op_a = 2'd0; op_b = 2'd2; neg = 1'b1; last_term = 1'b1; comp = 2'd2; end
+      {2'd0, 3'd0}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd0; end
+      {2'd0, 3'd1}: begin op_a_c = 2'd1; op_b_c = 2'd1; comp_c = 2'd0; end
+      {2'd0, 3'd2}: begin op_a_c = 2'd2; op_b_c = 2'd2; neg_c = 1'b1; comp_c = 2'd0; end
+      {2'd0, 3'd3}: begin op_a_c = 2'd3; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd0; end
+      {2'd0, 3'd4}: begin op_a_c = 2'd1; op_b_c = 2'd2; first_c = 1'b1; comp_c = 2'd1; end
+      {2'd0, 3'd5}: begin op_a_c = 2'd0; op_b_c = 2'd3; last_term_c = 1'b1; comp_c = 2'd1; end
+      {2'd0, 3'd6}: begin op_a_c = 2'd1; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd2; end
+      {2'd0, 3'd7}: begin op_a_c = 2'd0; op_b_c = 2'd2; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd2; end
       // axis y: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd1, 3'd0}: begin op_a = 2'd1; op_b = 2'd2; first = 1'b1; comp = 2'd0; end
-      {2'd1, 3'd1}: begin op_a = 2'd0; op_b = 2'd3; neg = 1'b1; last_term = 1'b1; comp = 2'd0; end
-      {2'd1, 3'd2}: begin op_a = 2'd0; op_b = 2'd0; first = 1'b1; comp = 2'd1; end
-      {2'd1, 3'd3}: begin op_a = 2'd1; op_b = 2'd1; neg = 1'b1; comp = 2'd1; end
-      {2'd1, 3'd4}: begin op_a = 2'd2; op_b = 2'd2; comp = 2'd1; end
-      {2'd1, 3'd5}: begin op_a = 2'd3; op_b = 2'd3; neg = 1'b1; last_term = 1'b1; comp = 2'd1; end
-      {2'd1, 3'd6}: begin op_a = 2'd2; op_b = 2'd3; first = 1'b1; comp = 2'd2; end
-      {2'd1, 3'd7}: begin op_a = 2'd0; op_b = 2'd1; last_term = 1'b1; comp = 2'd2; end
+      {2'd1, 3'd0}: begin op_a_c = 2'd1; op_b_c = 2'd2; first_c = 1'b1; comp_c = 2'd0; end
+      {2'd1, 3'd1}: begin op_a_c = 2'd0; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd0; end
+      {2'd1, 3'd2}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd1; end
+      {2'd1, 3'd3}: begin op_a_c = 2'd1; op_b_c = 2'd1; neg_c = 1'b1; comp_c = 2'd1; end
+      {2'd1, 3'd4}: begin op_a_c = 2'd2; op_b_c = 2'd2; comp_c = 2'd1; end
+      {2'd1, 3'd5}: begin op_a_c = 2'd3; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd1; end
+      {2'd1, 3'd6}: begin op_a_c = 2'd2; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd2; end
+      {2'd1, 3'd7}: begin op_a_c = 2'd0; op_b_c = 2'd1; last_term_c = 1'b1; comp_c = 2'd2; end
       // axis z: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd2, 3'd0}: begin op_a = 2'd1; op_b = 2'd3; first = 1'b1; comp = 2'd0; end
-      {2'd2, 3'd1}: begin op_a = 2'd0; op_b = 2'd2; last_term = 1'b1; comp = 2'd0; end
-      {2'd2, 3'd2}: begin op_a = 2'd2; op_b = 2'd3; first = 1'b1; comp = 2'd1; end
-      {2'd2, 3'd3}: begin op_a = 2'd0; op_b = 2'd1; neg = 1'b1; last_term = 1'b1; comp = 2'd1; end
-      {2'd2, 3'd4}: begin op_a = 2'd0; op_b = 2'd0; first = 1'b1; comp = 2'd2; end
-      {2'd2, 3'd5}: begin op_a = 2'd1; op_b = 2'd1; neg = 1'b1; comp = 2'd2; end
-      {2'd2, 3'd6}: begin op_a = 2'd2; op_b = 2'd2; neg = 1'b1; comp = 2'd2; end
-      {2'd2, 3'd7}: begin op_a = 2'd3; op_b = 2'd3; last_term = 1'b1; comp = 2'd2; end
-      default: begin op_a = 2'd0; op_b = 2'd0; end
+      {2'd2, 3'd0}: begin op_a_c = 2'd1; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd0; end
+      {2'd2, 3'd1}: begin op_a_c = 2'd0; op_b_c = 2'd2; last_term_c = 1'b1; comp_c = 2'd0; end
+      {2'd2, 3'd2}: begin op_a_c = 2'd2; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd1; end
+      {2'd2, 3'd3}: begin op_a_c = 2'd0; op_b_c = 2'd1; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd1; end
+      {2'd2, 3'd4}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd2; end
+      {2'd2, 3'd5}: begin op_a_c = 2'd1; op_b_c = 2'd1; neg_c = 1'b1; comp_c = 2'd2; end
+      {2'd2, 3'd6}: begin op_a_c = 2'd2; op_b_c = 2'd2; neg_c = 1'b1; comp_c = 2'd2; end
+      {2'd2, 3'd7}: begin op_a_c = 2'd3; op_b_c = 2'd3; last_term_c = 1'b1; comp_c = 2'd2; end
+      default: begin op_a_c = 2'd0; op_b_c = 2'd0; end
     endcase
+    op_a      = op_a_c;
+    op_b      = op_b_c;
+    neg       = neg_c;
+    first     = first_c;
+    last_term = last_term_c;
+    comp      = comp_c;
   end
 
   assign mul_a_o = MulW'($signed(q_i[QuatW*op_a +: QuatW]));
@@ -120,20 +134,28 @@ module wf_heading #(
   logic [3*HeadW-1:0]           h_q, h_d;
   logic                         sat_q, sat_d;
 
-  always_comb begin
-    acc_d = acc_q;
-    h_d   = h_q;
-    sat_d = sat_q;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_next
+    logic signed [AccW-1:0] acc_d_c;
+    logic [3*HeadW-1:0] h_d_c;
+    logic sat_d_c;
+    acc_d_c = acc_q;
+    h_d_c   = h_q;
+    sat_d_c = sat_q;
     if (start_i && !busy) begin
-      sat_d = 1'b0;
+      sat_d_c = 1'b0;
     end
     if (busy) begin
-      acc_d = sum;
+      acc_d_c = sum;
       if (last_term) begin
-        h_d[HeadW*comp +: HeadW] = h_cast;
-        sat_d                    = sat_q | h_ovf;
+        h_d_c[HeadW*comp +: HeadW] = h_cast;
+        sat_d_c                    = sat_q | h_ovf;
       end
     end
+    acc_d = acc_d_c;
+    h_d   = h_d_c;
+    sat_d = sat_d_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

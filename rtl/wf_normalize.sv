@@ -88,19 +88,25 @@ module wf_normalize #(
   assign sc_shift = sc_wide >>> s_q;
   assign scaled   = UnitW'(sc_shift);
 
-  always_comb begin
-    mul_a_o = MulW'(v_sel);
-    mul_b_o = MulW'(v_sel);
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_mul
+    logic signed [MulW-1:0] mul_a_o_c;
+    logic signed [MulW-1:0] mul_b_o_c;
+    mul_a_o_c = MulW'(v_sel);
+    mul_b_o_c = MulW'(v_sel);
     if (in_newton) begin
       case (nsub)
-        2'd0:    begin mul_a_o = MulW'($signed({1'b0, mant_q})); mul_b_o = MulW'(y_q); end
-        2'd1:    begin mul_a_o = MulW'(t_q); mul_b_o = MulW'(y_q); end
-        default: begin mul_a_o = MulW'(y_q); mul_b_o = MulW'(t_q); end
+        2'd0:    begin mul_a_o_c = MulW'($signed({1'b0, mant_q})); mul_b_o_c = MulW'(y_q); end
+        2'd1:    begin mul_a_o_c = MulW'(t_q); mul_b_o_c = MulW'(y_q); end
+        default: begin mul_a_o_c = MulW'(y_q); mul_b_o_c = MulW'(t_q); end
       endcase
     end else if (in_out) begin
-      mul_a_o = MulW'(scaled);
-      mul_b_o = MulW'(y_q);
+      mul_a_o_c = MulW'(scaled);
+      mul_b_o_c = MulW'(y_q);
     end
+    mul_a_o = mul_a_o_c;
+    mul_b_o = mul_b_o_c;
   end
 
   // The Newton casts (IsqrtY) and the output cast (Unit).
@@ -128,59 +134,80 @@ module wf_normalize #(
   logic [SeedBits-1:0] top;
   logic [SeedBits-1:0] idx;
   // Bit length by binary search (PW halving steps instead of one test per bit of x): a simulator
-  // evaluates this on every cycle, and the search is also the shallower circuit.
-  logic [XW-1:0] len_rest;
-  always_comb begin
-    p_len    = '0;
-    len_rest = x_q;
+  // evaluates this on every cycle, and the search is also the shallower circuit. A function, not an
+  // always_comb that adds into its own result: no intermediate value reaches another process (Icarus 11
+  // loops on those: docs/chip-pins.md, "Icarus").
+  function automatic logic [PW-1:0] bit_len(input logic [XW-1:0] x);
+    logic [PW-1:0] len;
+    logic [XW-1:0] rest;
+    len  = '0;
+    rest = x;
     for (int lvl = PW - 1; lvl >= 0; lvl--) begin
-      if ((len_rest >> (1 << lvl)) != '0) begin
-        p_len    = p_len + PW'(1 << lvl);
-        len_rest = len_rest >> (1 << lvl);
+      if ((rest >> (1 << lvl)) != '0) begin
+        len  = len + PW'(1 << lvl);
+        rest = rest >> (1 << lvl);
       end
     end
-    p_len = p_len + PW'(len_rest[0]);
-    s_new    = SW'((p_len + PW'(1)) >> 1);
-    // x / 4^s in IsqrtMant, rounded half up (exact when 2s <= MantW), saturated below 1.
-    x_ext    = {x_q, MantW'(0)} + ((s_new == '0) ? '0 : ((XW + MantW)'(1) << (2 * s_new - 1)));
-    x_al     = x_ext >> (2 * s_new);
-    mant_new = (x_al[XW+MantW-1:MantW] != '0) ? '1 : x_al[MantW-1:0];
-    top      = mant_new[MantW-1 -: SeedBits];
-    idx      = top - SeedBits'(SeedFirst);
-  end
+    bit_len = len + PW'(rest[0]);
+  endfunction
+
+  assign p_len    = bit_len(x_q);
+  assign s_new    = SW'((p_len + PW'(1)) >> 1);
+  // x / 4^s in IsqrtMant, rounded half up (exact when 2s <= MantW), saturated below 1.
+  assign x_ext    = {x_q, MantW'(0)} + ((s_new == '0) ? '0 : ((XW + MantW)'(1) << (2 * s_new - 1)));
+  assign x_al     = x_ext >> (2 * s_new);
+  assign mant_new = (x_al[XW+MantW-1:MantW] != '0) ? '1 : x_al[MantW-1:0];
+  assign top      = mant_new[MantW-1 -: SeedBits];
+  assign idx      = top - SeedBits'(SeedFirst);
 
   logic [SeedW-1:0] seed;
   assign seed = (32'(idx) < SeedCount) ? SeedTable[SeedW * idx +: SeedW] : '0;  // zero input only
 
-  always_comb begin
-    x_d    = x_q;
-    s_d    = s_q;
-    mant_d = mant_q;
-    y_d    = y_q;
-    t_d    = t_q;
-    u_d    = u_q;
-    zero_d = zero_q;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_next
+    logic [XW-1:0] x_d_c;
+    logic [SW-1:0] s_d_c;
+    logic [MantW-1:0] mant_d_c;
+    logic signed [YW-1:0] y_d_c;
+    logic signed [YW-1:0] t_d_c;
+    logic [N*UnitW-1:0] u_d_c;
+    logic zero_d_c;
+    x_d_c    = x_q;
+    s_d_c    = s_q;
+    mant_d_c = mant_q;
+    y_d_c    = y_q;
+    t_d_c    = t_q;
+    u_d_c    = u_q;
+    zero_d_c = zero_q;
     if (start_i && !busy) begin
-      x_d = '0;
+      x_d_c = '0;
     end
     if (busy) begin
       if (in_sq) begin
-        x_d = x_q + XW'($unsigned(mul_p_i));
+        x_d_c = x_q + XW'($unsigned(mul_p_i));
       end else if (in_shift) begin
-        s_d    = s_new;
-        mant_d = mant_new;
-        y_d    = YW'(seed) <<< (YF - SeedF);
-        zero_d = (x_q == '0);
+        s_d_c    = s_new;
+        mant_d_c = mant_new;
+        y_d_c    = YW'(seed) <<< (YF - SeedF);
+        zero_d_c = (x_q == '0);
       end else if (in_newton) begin
         case (nsub)
-          2'd0:    t_d = c_my;
-          2'd1:    t_d = c_h;
-          default: y_d = c_yh;
+          2'd0:    t_d_c = c_my;
+          2'd1:    t_d_c = c_h;
+          default: y_d_c = c_yh;
         endcase
       end else if (in_out) begin
-        u_d[UnitW*comp[CompW-1:0] +: UnitW] = zero_q ? '0 : c_u;
+        u_d_c[UnitW*comp[CompW-1:0] +: UnitW] = zero_q ? '0 : c_u;
       end
     end
+    x_d    = x_d_c;
+    s_d    = s_d_c;
+    mant_d = mant_d_c;
+    y_d    = y_d_c;
+    t_d    = t_d_c;
+    u_d    = u_d_c;
+    zero_d = zero_d_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin

@@ -27,16 +27,22 @@ module wf_reg #(
   assign hi   = ext(Hi);
 
   logic [W-1:0] clamped;
-  always_comb begin
-    clamped = W'(wide);
-    clamp_o = 1'b0;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_clamp
+    logic [W-1:0] clamped_c;
+    logic clamp_o_c;
+    clamped_c = W'(wide);
+    clamp_o_c = 1'b0;
     if (wide < lo) begin
-      clamped = Lo;
-      clamp_o = we_i;
+      clamped_c = Lo;
+      clamp_o_c = we_i;
     end else if (wide > hi) begin
-      clamped = Hi;
-      clamp_o = we_i;
+      clamped_c = Hi;
+      clamp_o_c = we_i;
     end
+    clamped = clamped_c;
+    clamp_o = clamp_o_c;
   end
 
   logic [W-1:0] q_q, q_d;

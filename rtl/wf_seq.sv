@@ -17,23 +17,14 @@ module wf_seq #(
   logic             busy_q, busy_d;
   logic [StepW-1:0] step_q, step_d;
 
-  always_comb begin
-    busy_d = busy_q;
-    step_d = step_q;
-    done_o = 1'b0;
-    if (busy_q) begin
-      if (step_q == Last) begin
-        busy_d = 1'b0;
-        step_d = '0;
-        done_o = 1'b1;
-      end else begin
-        step_d = step_q + StepW'(1);
-      end
-    end else if (start_i) begin
-      busy_d = 1'b1;
-      step_d = '0;
-    end
-  end
+  // Continuous assignments, not an always_comb that sets defaults and then overrides them: in Icarus 11
+  // the intermediate values are events that wake the blocks reading done_o, and two such blocks woke each
+  // other for ever (docs/chip-pins.md, "Icarus").
+  logic at_last;
+  assign at_last = (step_q == Last);
+  assign done_o  = busy_q && at_last;
+  assign busy_d  = busy_q ? !at_last : start_i;
+  assign step_d  = busy_q ? (at_last ? '0 : step_q + StepW'(1)) : (start_i ? '0 : step_q);
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin

@@ -675,48 +675,54 @@ module wf_top (
   );
 
   // ---- sequencing and sticky status ------------------------------------------------------------------
-  always_comb begin
-    state_d  = state_q;
-    status_d = status_q;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_state
+    state_e state_d_c;
+    logic [wf_formats_pkg::SelectW-1:0] status_d_c;
+    state_d_c  = state_q;
+    status_d_c = status_q;
     case (state_q)
-      StInit:     state_d = StIdle;
-      StIdle:     if (accept) state_d = StCalibGo;
-      StCalibGo:  state_d = StCalib;
-      StCalib:    if (calib_done) state_d = StAhrsGo;
-      StAhrsGo:   state_d = StAhrs;
-      StAhrs:     if (ahrs_done) state_d = StHeadGo;
-      StHeadGo:   state_d = StHead;
-      StHead:     if (head_done) state_d = StFlowGo;
-      StFlowGo:   state_d = StFlow;
-      StFlow:     if (flow_done) state_d = StFusionGo;
-      StFusionGo: state_d = StFusion;
+      StInit:     state_d_c = StIdle;
+      StIdle:     if (accept) state_d_c = StCalibGo;
+      StCalibGo:  state_d_c = StCalib;
+      StCalib:    if (calib_done) state_d_c = StAhrsGo;
+      StAhrsGo:   state_d_c = StAhrs;
+      StAhrs:     if (ahrs_done) state_d_c = StHeadGo;
+      StHeadGo:   state_d_c = StHead;
+      StHead:     if (head_done) state_d_c = StFlowGo;
+      StFlowGo:   state_d_c = StFlow;
+      StFlow:     if (flow_done) state_d_c = StFusionGo;
+      StFusionGo: state_d_c = StFusion;
       StFusion: begin
         if (fus_done) begin
-          state_d = StOut;
+          state_d_c = StOut;
         end
       end
-      StOut:      if (out_ready_i) state_d = StIdle;
-      default:    state_d = StIdle;
+      StOut:      if (out_ready_i) state_d_c = StIdle;
+      default:    state_d_c = StIdle;
     endcase
     // Flags of calib .. flow_accum, final once the fusion starts.
     if (fusion_go) begin
-      status_d[wf_formats_pkg::StickySatCalib]    = status_q[wf_formats_pkg::StickySatCalib] | calib_sat;
-      status_d[wf_formats_pkg::StickySatAhrs]     = status_q[wf_formats_pkg::StickySatAhrs] | ahrs_sat;
-      status_d[wf_formats_pkg::StickySatHeading]  = status_q[wf_formats_pkg::StickySatHeading] | head_sat;
-      status_d[wf_formats_pkg::StickySatFlow]     = status_q[wf_formats_pkg::StickySatFlow] | flow_sat;
-      status_d[wf_formats_pkg::StickyGyroRestart] = status_q[wf_formats_pkg::StickyGyroRestart] | ahrs_restart;
-      status_d[wf_formats_pkg::StickyZeroNorm]    = status_q[wf_formats_pkg::StickyZeroNorm] | ahrs_zero;
+      status_d_c[wf_formats_pkg::StickySatCalib]    = status_q[wf_formats_pkg::StickySatCalib] | calib_sat;
+      status_d_c[wf_formats_pkg::StickySatAhrs]     = status_q[wf_formats_pkg::StickySatAhrs] | ahrs_sat;
+      status_d_c[wf_formats_pkg::StickySatHeading]  = status_q[wf_formats_pkg::StickySatHeading] | head_sat;
+      status_d_c[wf_formats_pkg::StickySatFlow]     = status_q[wf_formats_pkg::StickySatFlow] | flow_sat;
+      status_d_c[wf_formats_pkg::StickyGyroRestart] = status_q[wf_formats_pkg::StickyGyroRestart] | ahrs_restart;
+      status_d_c[wf_formats_pkg::StickyZeroNorm]    = status_q[wf_formats_pkg::StickyZeroNorm] | ahrs_zero;
     end
     // The fusion's flags are registered at its last step: shown in StOut (status_out), absorbed here.
-    if (state_q == StOut && state_d == StIdle) begin
-      status_d = status_out;
+    if (state_q == StOut && state_d_c == StIdle) begin
+      status_d_c = status_out;
     end
     if (reg_wr_q && reg_waddr_q < StatusAddr && (|reg_clamp)) begin
-      status_d[wf_formats_pkg::StickyRegClamp] = 1'b1;
+      status_d_c[wf_formats_pkg::StickyRegClamp] = 1'b1;
     end
     if (status_clear) begin
-      status_d = '0;
+      status_d_c = '0;
     end
+    state_d  = state_d_c;
+    status_d = status_d_c;
   end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
@@ -731,13 +737,19 @@ module wf_top (
 
   // ---- output record ----------------------------------------------------------------------------------
   logic [wf_formats_pkg::SelectW-1:0] status_out, flags_out;
-  always_comb begin
-    status_out = status_q;
-    status_out[wf_formats_pkg::StickySatFusion] = status_q[wf_formats_pkg::StickySatFusion] | fus_sat;
-    status_out[wf_formats_pkg::StickyZeroNorm]  = status_q[wf_formats_pkg::StickyZeroNorm] | fus_zero;
-    flags_out = wf_formats_pkg::SelectW'(ahrs_flags);
-    flags_out[wf_formats_pkg::LiveFixUsed]       = fix_used;
-    flags_out[wf_formats_pkg::LiveHaveDirection] = have_dir;
+  // Block-local results, each output assigned once: no intermediate value reaches another process
+  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
+  always_comb begin : p_out
+    logic [wf_formats_pkg::SelectW-1:0] status_out_c;
+    logic [wf_formats_pkg::SelectW-1:0] flags_out_c;
+    status_out_c = status_q;
+    status_out_c[wf_formats_pkg::StickySatFusion] = status_q[wf_formats_pkg::StickySatFusion] | fus_sat;
+    status_out_c[wf_formats_pkg::StickyZeroNorm]  = status_q[wf_formats_pkg::StickyZeroNorm] | fus_zero;
+    flags_out_c = wf_formats_pkg::SelectW'(ahrs_flags);
+    flags_out_c[wf_formats_pkg::LiveFixUsed]       = fix_used;
+    flags_out_c[wf_formats_pkg::LiveHaveDirection] = have_dir;
+    status_out = status_out_c;
+    flags_out  = flags_out_c;
   end
 
   assign out_valid_o = (state_q == StOut);

@@ -13,12 +13,10 @@ if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3)  # verilator_FOUND: not with
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_vectors_verilator PROPERTIES LABELS cosim TIMEOUT 900
     PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
-  # Icarus 11 runs the reset and register programming set (30 900 cycles: 39 writes, 39 read-backs;
-  # about 11 s) but not yet a sample: vvp stops advancing in the first cycle of wf_calib's pass
-  # (docs/chip-pins.md, "Icarus"), so the Icarus test uses the program-only set.
+  # The same 3-sample set on Icarus 11 (about 40 s of vvp per run, three runs; docs/chip-pins.md, "Icarus").
   add_test(NAME test_vectors_icarus
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
-      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv program ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
+      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_vectors_icarus PROPERTIES LABELS cosim TIMEOUT 900
     PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
