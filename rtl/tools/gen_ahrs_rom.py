@@ -17,37 +17,35 @@ def cross(a, b, dst, ct):  # dst = a x b
 def dot(a, b):
     for i in range(3):
         mac(f'{a}{i}', f'{b}{i}', first=1 if i == 0 else 0)
+def feedback(v_src, half, accept, skip_norm_label, zero_exit=None):
+    """Normalize the measurement into V (v_src), feedback C = V x half with its dot-product sign, C
+    normalized when the dot is negative, |C|^2 and the rejection step (accept); zero_exit: where to
+    jump when the normalized vector was zero."""
+    ctl('OpNorm', src=v_src, dst='DstV')
+    if zero_exit:
+        ctl('OpJmpIf', cond='CondNormZero', target=zero_exit)
+    cross('V', half, 'C', 'CtUnit')
+    dot('V', half)
+    ctl('OpSaveSign')
+    ctl('OpJmpIf', cond='CondDotNonNeg', target=skip_norm_label)
+    ctl('OpNorm', src='SrcC', dst='DstC')
+    label(skip_norm_label)
+    dot('C', 'C')
+    ctl(accept)
 # half gravity
 mac('Q1', 'Q3', first=1); mac('Q0', 'Q2', neg=1, wr='HG0', ct='CtUnit')
 mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', wr='HG1', ct='CtUnit')
 mac('Q0', 'Q0', first=1, half=1); mac('Q3', 'Q3', wr='HG2', ct='CtUnit')
 # accelerometer
 ctl('OpJmpIf', cond='CondAccZero', target='L_MAG')
-ctl('OpNorm', src='SrcAcc', dst='DstV')
-cross('V', 'HG', 'C', 'CtUnit')
-dot('V', 'HG')
-ctl('OpSaveSign')
-ctl('OpJmpIf', cond='CondDotNonNeg', target='L_ACC_MAG2')
-ctl('OpNorm', src='SrcC', dst='DstC')
-label('L_ACC_MAG2')
-dot('C', 'C')
-ctl('OpAcceptAcc')
+feedback('SrcAcc', 'HG', 'OpAcceptAcc', 'L_ACC_MAG2')
 label('L_MAG')
 ctl('OpJmpIf', cond='CondMagZero', target='L_TH')
 mac('Q1', 'Q2', first=1); mac('Q0', 'Q3', wr='HM0', ct='CtUnit')
 mac('Q0', 'Q0', first=1, half=1); mac('Q2', 'Q2', wr='HM1', ct='CtUnit')
 mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', neg=1, wr='HM2', ct='CtUnit')
 cross('HG', 'MAG', 'GM', 'CtGm')
-ctl('OpNorm', src='SrcGm', dst='DstV')
-ctl('OpJmpIf', cond='CondNormZero', target='L_TH')
-cross('V', 'HM', 'C', 'CtUnit')
-dot('V', 'HM')
-ctl('OpSaveSign')
-ctl('OpJmpIf', cond='CondDotNonNeg', target='L_MAG_MAG2')
-ctl('OpNorm', src='SrcC', dst='DstC')
-label('L_MAG_MAG2')
-dot('C', 'C')
-ctl('OpAcceptMag')
+feedback('SrcGm', 'HM', 'OpAcceptMag', 'L_MAG_MAG2', zero_exit='L_TH')
 label('L_TH')
 for i in range(3):
     mac(f'GYRO{i}', 'GSCALE', first=1, shl=1)
