@@ -139,21 +139,11 @@ module wf_calib #(
                                                                            : mag_q[MagW*i +: MagW];
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      mac_q  <= '0;
-      acc_q  <= '0;
-      gyro_q <= '0;
-      mag_q  <= '0;
-      sat_q  <= 1'b0;
-    end else begin
-      mac_q  <= mac_d;
-      acc_q  <= acc_d;
-      gyro_q <= gyro_d;
-      mag_q  <= mag_d;
-      sat_q  <= sat_d;
-    end
-  end
+  wf_dff #(.W(AccW + 6 * CalW + 3 * MagW + 1)) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({mac_d, acc_d, gyro_d, mag_d, sat_d}),
+    .q_o ({mac_q, acc_q, gyro_q, mag_q, sat_q})
+  );
 
   assign acc_o  = acc_q;
   assign gyro_o = gyro_q;

@@ -188,19 +188,11 @@ module wf_flow_accum #(
     sat_d  = sat_d_c;
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      mean_q   <= '0;
-      d_mx_q   <= '0;
-      dist_q   <= '0;
-      sat_q    <= 1'b0;
-    end else begin
-      mean_q   <= mean_d;
-      d_mx_q   <= d_mx_d;
-      dist_q   <= dist_d;
-      sat_q    <= sat_d;
-    end
-  end
+  wf_dff #(.W(MeanW + DmxW + DistW + 1)) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({mean_d, d_mx_d, dist_d, sat_d}),
+    .q_o ({mean_q, d_mx_q, dist_q, sat_q})
+  );
 
   assign d_mx_o = d_mx_q;
   assign dist_o = dist_q;

@@ -158,17 +158,11 @@ module wf_heading #(
     sat_d = sat_d_c;
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      acc_q <= '0;
-      h_q   <= '0;
-      sat_q <= 1'b0;
-    end else begin
-      acc_q <= acc_d;
-      h_q   <= h_d;
-      sat_q <= sat_d;
-    end
-  end
+  wf_dff #(.W(AccW + 3 * HeadW + 1)) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({acc_d, h_d, sat_d}),
+    .q_o ({acc_q, h_q, sat_q})
+  );
 
   assign h_o    = h_q;
   assign sat_o  = sat_q;

@@ -210,25 +210,11 @@ module wf_normalize #(
     zero_d = zero_d_c;
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      x_q    <= '0;
-      s_q    <= '0;
-      mant_q <= '0;
-      y_q    <= '0;
-      t_q    <= '0;
-      u_q    <= '0;
-      zero_q <= 1'b0;
-    end else begin
-      x_q    <= x_d;
-      s_q    <= s_d;
-      mant_q <= mant_d;
-      y_q    <= y_d;
-      t_q    <= t_d;
-      u_q    <= u_d;
-      zero_q <= zero_d;
-    end
-  end
+  wf_dff #(.W(XW + SW + MantW + 2 * YW + N * UnitW + 1)) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({x_d, s_d, mant_d, y_d, t_d, u_d, zero_d}),
+    .q_o ({x_q, s_q, mant_q, y_q, t_q, u_q, zero_q})
+  );
 
   // Bits that are provably sign copies (|v_i| / 2^s <= 1) or zero (comp < N).
   logic unused_bits;

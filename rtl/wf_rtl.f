@@ -2,6 +2,7 @@
 # scripts/syn/synth.sh). wf_formats_pkg.sv is generated from model/formats/*.def.
 rtl/wf_formats_pkg.sv
 rtl/wf_fx_resize.sv
+rtl/wf_dff.sv
 rtl/wf_seq.sv
 rtl/wf_mul.sv
 rtl/wf_reg.sv

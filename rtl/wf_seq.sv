@@ -26,15 +26,11 @@ module wf_seq #(
   assign busy_d  = busy_q ? !at_last : start_i;
   assign step_d  = busy_q ? (at_last ? '0 : step_q + StepW'(1)) : (start_i ? '0 : step_q);
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      busy_q <= 1'b0;
-      step_q <= '0;
-    end else begin
-      busy_q <= busy_d;
-      step_q <= step_d;
-    end
-  end
+  wf_dff #(.W(1 + StepW)) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({busy_d, step_d}),
+    .q_o ({busy_q, step_q})
+  );
 
   assign busy_o = busy_q;
   assign step_o = step_q;

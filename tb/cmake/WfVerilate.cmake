@@ -11,6 +11,8 @@ include_guard(GLOBAL)
 # The RTL file list in dependency order, shared with scripts/checks/30-rtl.sh and scripts/syn/.
 function(wf_rtl_sources out_var)
   file(STRINGS ${PROJECT_SOURCE_DIR}/rtl/wf_rtl.f lines REGEX "^[^#].*\\.sv$")
+  # A file added to the list re-runs the configure step, not only a changed one.
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/rtl/wf_rtl.f)
   set(files "")
   foreach(line IN LISTS lines)
     string(STRIP "${line}" line)
