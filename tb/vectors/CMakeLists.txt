@@ -13,7 +13,7 @@ if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3)  # verilator_FOUND: not with
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_vectors_verilator PROPERTIES LABELS cosim TIMEOUT 900
     PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
-  # The same 3-sample set on Icarus 11 (about 40 s of vvp per run, three runs; docs/chip-pins.md, "Icarus").
+  # The same 3-sample set on Icarus 11 (about 15 CPU-s of vvp per run, three runs; docs/chip-pins.md, "Icarus").
   add_test(NAME test_vectors_icarus
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
       ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
