@@ -20,7 +20,8 @@ module wf_chip (
   localparam int OutBits  = 8 * OutBytes;
   localparam int CntW     = 8;  // bytes of a transaction, saturating; the longest has 1 + OutBytes
   localparam int RegBytes = wf_formats_pkg::RegValueBytes;
-  localparam logic [CntW-1:0] CntMax      = '1;
+  // All ones written out: Yosys 0.23 gives a localparam set to '1 the value 1 (docs/chip-pins.md).
+  localparam logic [CntW-1:0] CntMax      = {CntW{1'b1}};
   localparam logic [CntW-1:0] RegLastByte = CntW'(1 + RegBytes);  // index of the last value byte
   localparam logic [CntW-1:0] RegCmdLen   = CntW'(2 + RegBytes);  // command, address, value
   localparam logic [CntW-1:0] InCmdLen    = CntW'(1 + InBytes);

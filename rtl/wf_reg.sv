@@ -5,7 +5,8 @@ module wf_reg #(
   parameter bit            Signed = 1'b1,
   parameter logic [W-1:0]  Reset  = '0,
   parameter logic [W-1:0]  Lo     = '0,
-  parameter logic [W-1:0]  Hi     = '1
+  // All ones written out: Yosys 0.23 reads a parameter default of '1 as 1 (docs/chip-pins.md).
+  parameter logic [W-1:0]  Hi     = {W{1'b1}}
 ) (
   input  logic               clk_i,
   input  logic               rst_ni,
