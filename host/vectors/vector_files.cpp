@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -54,13 +55,29 @@ class HashedStream {
   std::string buf_;
 };
 
-/// Appends n lines of one hex digit.
-void put_hex(HashedStream& f, unsigned digit, std::size_t n) {
-  const char line[2] = {"0123456789abcdef"[digit & 0xfu], '\n'};
+/// Appends the vectors.hex words of n cycles equal to c: one line of three hex digits per run of at most
+/// kHexRunMax cycles (layout in vector_files.hpp), formatted from a table, not per digit.
+void put_hex_runs(HashedStream& f, const PinCycle& c, std::size_t n) {
+  static constexpr char kDigits[] = "0123456789abcdef";
+  const unsigned low = static_cast<unsigned>(c.in & 0xfu) |
+                       (static_cast<unsigned>(c.expect & 0x3u) << kHexExpectShift) |
+                       (static_cast<unsigned>(c.mask & 0x3u) << kHexMaskShift);
+  const char lo[2] = {kDigits[(low >> 4) & 0xfu], kDigits[low & 0xfu]};
   std::string& b = f.buf();
-  for (std::size_t k = 0; k < n; ++k) b.append(line, 2);
+  const std::size_t full = n / kHexRunMax;
+  if (full > 0) {
+    const char line[4] = {kDigits[kHexRunMax - 1], lo[0], lo[1], '\n'};
+    for (std::size_t k = 0; k < full; ++k) b.append(line, 4);
+  }
+  if (const std::size_t rest = n % kHexRunMax; rest > 0) {
+    const char line[4] = {kDigits[rest - 1], lo[0], lo[1], '\n'};
+    b.append(line, 4);
+  }
   f.maybe_flush();
 }
+
+/// Words put_hex_runs writes for n cycles.
+std::size_t hex_words(std::size_t n) { return (n + kHexRunMax - 1) / kHexRunMax; }
 
 /// STIL characters of one cycle's inputs ("0"/"1", kInPinNames order) and outputs ("L"/"H"/"X").
 std::string stil_in(const PinCycle& p) {
@@ -87,6 +104,49 @@ std::string macro_name(const SpiBit& b) {
   return std::string("b") + (b.mosi ? '1' : '0') + stil_expect(b.miso) + stil_expect(b.irq);
 }
 
+/// The bits of one SPI byte, MSB first.
+constexpr std::size_t kBitsPerByte = model::kByteBits;
+using SpiByte = std::array<SpiBit, kBitsPerByte>;
+
+/// Bits of a byte macro: kWrite = MOSI `value`, MISO not compared, irq low (command and data bytes the
+/// master writes); kRead / kReadIrq = MOSI 0, MISO expected `value`, irq low / high (read-backs, records).
+enum class ByteKind { kWrite, kRead, kReadIrq };
+SpiByte byte_bits(ByteKind k, unsigned value) {
+  SpiByte bits{};
+  for (int i = 0; i < model::kByteBits; ++i) {
+    const bool v = ((value >> (model::kByteBits - 1 - i)) & 1u) != 0;
+    SpiBit& b = bits[static_cast<std::size_t>(i)];
+    b.mosi = k == ByteKind::kWrite && v;
+    if (k != ByteKind::kWrite) b.miso = v;
+    b.irq = k == ByteKind::kReadIrq;
+  }
+  return bits;
+}
+/// Byte macro name: "Bw" + two hex digits + "L" (kWrite), "Br..L" (kRead), "Br..H" (kReadIrq).
+std::string byte_macro_name(ByteKind k, unsigned value) {
+  return fmt::format("B{}{:02x}{}", k == ByteKind::kWrite ? 'w' : 'r', value, k == ByteKind::kReadIrq ? 'H' : 'L');
+}
+/// The byte macro a byte's bits are, if any.
+std::optional<std::string> byte_macro(const SpiByte& bits) {
+  unsigned mosi = 0;
+  unsigned miso = 0;
+  bool all_x = true;
+  bool all_set = true;
+  for (const SpiBit& b : bits) {
+    mosi = (mosi << 1) | (b.mosi ? 1u : 0u);
+    miso = (miso << 1) | (b.miso.value_or(false) ? 1u : 0u);
+    all_x = all_x && !b.miso;
+    all_set = all_set && b.miso.has_value();
+  }
+  const std::optional<bool> irq = bits[0].irq;
+  for (const SpiBit& b : bits) {
+    if (b.irq != irq) return std::nullopt;
+  }
+  if (all_x && irq == false) return byte_macro_name(ByteKind::kWrite, mosi);
+  if (all_set && mosi == 0 && irq) return byte_macro_name(*irq ? ByteKind::kReadIrq : ByteKind::kRead, miso);
+  return std::nullopt;
+}
+
 /// One V (with `first`: also starts clk_i's pulse waveform), as a Loop when n > 1.
 void put_vector(std::string& os, const PinCycle& c, std::size_t n, bool first) {
   const std::string v = std::string("V { ") + (first ? "clk_i = P; " : "") + "pins_in = " + stil_in(c) +
@@ -99,8 +159,9 @@ void put_vector(std::string& os, const PinCycle& c, std::size_t n, bool first) {
 }
 
 /// Everything of vectors.stil before the Pattern's statements: IEEE 1450-1999 (STIL 1.0) header,
-/// signals, the waveform table, one macro per kind of SPI bit (MOSI 0/1 x MISO L/H/X x irq L/H/X),
-/// burst and exec.
+/// signals, the waveform table, one macro per kind of SPI bit (MOSI 0/1 x MISO L/H/X x irq L/H/X) and
+/// one per byte of each ByteKind (written out as V statements, not as calls of the bit macros), burst
+/// and exec.
 std::string stil_head(const VectorSettings& s, const VectorProvenance& p) {
   const double t = s.period_ns;
   std::ostringstream os;
@@ -135,6 +196,19 @@ std::string stil_head(const VectorSettings& s, const VectorProvenance& p) {
       }
     }
   }
+  // One SPI byte: 8 bits as above. Most of a set is record and register bytes, so a byte macro call
+  // instead of 8 bit calls is what keeps vectors.stil small.
+  for (const ByteKind k : {ByteKind::kWrite, ByteKind::kRead, ByteKind::kReadIrq}) {
+    for (unsigned v = 0; v < 256; ++v) {
+      std::string body;
+      for (const SpiBit& b : byte_bits(k, v)) {
+        for (const PinRun& r : spi_bit_runs(b, s)) {
+          if (r.n > 0) put_vector(body, r.cycle, r.n, false);
+        }
+      }
+      os << "  " << byte_macro_name(k, v) << " {\n" << body << "  }\n";
+    }
+  }
   os << "}\n\n";
   os << "Pattern wf_chip_pattern {\n  W wft;\n";
   return os.str();
@@ -163,15 +237,34 @@ std::string rtl_hash(const fs::path& source_dir) {
 
 struct VectorFileWriter::Impl {
   Impl(const fs::path& d, const VectorSettings& st, VectorProvenance pr)
-      : dir(d), s(st), p(std::move(pr)), in(d / "inputs.hex"), expect(d / "expect.hex"), mask(d / "mask.hex"),
-        stil(d / "vectors.stil") {
+      : dir(d), s(st), p(std::move(pr)), vec(d / "vectors.hex"), stil(d / "vectors.stil") {
     stil.buf() += stil_head(s, p);
   }
-  /// Hex lines of n cycles.
+  /// Adds n cycles to the pending vectors.hex run, writing the previous run out if c differs from it.
   void hex(const PinCycle& c, std::size_t n) {
-    put_hex(in, c.in, n);
-    put_hex(expect, c.expect, n);
-    put_hex(mask, c.mask, n);
+    if (hex_n > 0 && !(hex_run == c)) flush_hex();
+    hex_run = c;
+    hex_n += n;
+  }
+  /// Writes the pending vectors.hex run.
+  void flush_hex() {
+    if (hex_n == 0) return;
+    put_hex_runs(vec, hex_run, hex_n);
+    words += hex_words(hex_n);
+    hex_n = 0;
+  }
+  /// Writes the pending SPI bits: one byte macro call for a byte of a ByteKind, else one call per bit.
+  void flush_bits() {
+    if (bits_n == 0) return;
+    std::optional<std::string> m;
+    if (bits_n == kBitsPerByte) m = byte_macro(bits);
+    if (m) {
+      stil.buf() += "  M " + *m + ";\n";
+    } else {
+      for (std::size_t i = 0; i < bits_n; ++i) stil.buf() += "  M " + macro_name(bits[i]) + ";\n";
+    }
+    bits_n = 0;
+    stil.maybe_flush();
   }
   /// Writes the pending run of equal cycles as one V or Loop.
   void flush_run() {
@@ -184,10 +277,15 @@ struct VectorFileWriter::Impl {
   fs::path dir;
   VectorSettings s;
   VectorProvenance p;
-  HashedStream in, expect, mask, stil;
+  HashedStream vec, stil;
+  PinCycle hex_run;        // pending vectors.hex run
+  std::size_t hex_n = 0;   // its length (any; written as words of at most kHexRunMax cycles)
+  std::size_t words = 0;   // vectors.hex words written
   PinCycle run;            // pending STIL run
   std::size_t run_n = 0;   // its length
   bool first = true;       // no V written yet (the first starts clk_i)
+  SpiByte bits{};          // pending SPI bits: the bits of a transaction arrive without cycles between
+  std::size_t bits_n = 0;  // them and start at a byte boundary, so every 8 pending bits are one byte
 };
 
 VectorFileWriter::VectorFileWriter(const fs::path& dir, const VectorSettings& s, VectorProvenance p) {
@@ -199,6 +297,7 @@ VectorFileWriter::~VectorFileWriter() = default;
 
 void VectorFileWriter::cycles(const PinCycle& c, std::size_t n) {
   if (n == 0) return;
+  impl_->flush_bits();
   impl_->hex(c, n);
   if (impl_->run_n > 0 && !(impl_->run == c)) impl_->flush_run();
   impl_->run = c;
@@ -219,13 +318,15 @@ void VectorFileWriter::spi_bit(const SpiBit& b, const VectorSettings& s) {
     }
     return;
   }
-  w.stil.buf() += "  M " + macro_name(b) + ";\n";
-  w.stil.maybe_flush();
+  w.bits[w.bits_n++] = b;
+  if (w.bits_n == kBitsPerByte) w.flush_bits();
 }
 
 fs::path VectorFileWriter::finish(const VectorCounts& c) {
   Impl& w = *impl_;
+  w.flush_bits();
   w.flush_run();
+  w.flush_hex();
   w.stil.buf() += "}\n";
   const VectorProvenance& p = w.p;
   const VectorSettings& s = w.s;
@@ -241,6 +342,8 @@ fs::path VectorFileWriter::finish(const VectorCounts& c) {
   m["clk_per_sck_half"] = s.clk_per_sck_half;
   m["cycles"] = c.cycles;
   m["vectors"] = c.cycles;
+  m["hex_words"] = w.words;
+  m["hex_run_max"] = kHexRunMax;
   m["samples"] = c.samples;
   m["transactions"] = c.transactions;
   m["program_cycles"] = c.program_cycles;
@@ -252,9 +355,7 @@ fs::path VectorFileWriter::finish(const VectorCounts& c) {
                    {"live_missed", p.coverage.live_missed}};
   m["input_pins"] = std::vector<std::string>(std::begin(kInPinNames), std::end(kInPinNames));
   m["output_pins"] = std::vector<std::string>(std::begin(kOutPinNames), std::end(kOutPinNames));
-  m["files"]["inputs.hex"] = w.in.commit();
-  m["files"]["expect.hex"] = w.expect.commit();
-  m["files"]["mask.hex"] = w.mask.commit();
+  m["files"]["vectors.hex"] = w.vec.commit();
   m["files"]["vectors.stil"] = w.stil.commit();
   golden::io::write_file_atomic(w.dir / "manifest.json", m.dump(2) + "\n");
   return w.dir / "manifest.json";

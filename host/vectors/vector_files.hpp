@@ -1,15 +1,25 @@
 #pragma once
 // Writes a vector set as files a bench and a tester read (docs/chip-pins.md, "Vector files"):
-// inputs.hex / expect.hex / mask.hex ($readmemh, one hex digit per clk cycle), vectors.stil
+// vectors.hex ($readmemh, one 12-bit word per run of up to 16 equal clk cycles), vectors.stil
 // (IEEE 1450 STIL 1.0, one macro per kind of SPI bit) and manifest.json (versions, hashes, counts, period).
 #include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 namespace wf::host {
+
+/// vectors.hex word layout (three hex digits per line): bits 3:0 the driven pins (InPin order), bits 5:4
+/// the expected outputs and bits 7:6 their compare mask (OutPin order), bits 11:8 the run length minus 1.
+/// An SPI bit is three runs (3 + 1 + 4 cycles at ClkPerSckHalf 4), so the runs, not the cycles, set the size.
+inline constexpr int kHexExpectShift = 4;
+/// Bit position of the mask in a vectors.hex word.
+inline constexpr int kHexMaskShift = 6;
+/// Longest run one vectors.hex word holds [clk cycles] (a 4-bit count field); longer runs take several words.
+inline constexpr std::size_t kHexRunMax = 16;
 
 /// Provenance written into the manifest.
 struct VectorProvenance {
@@ -28,7 +38,7 @@ std::string formats_hash();
 std::string rtl_hash(const std::filesystem::path& source_dir);
 
 /// Streams a vector set into the files of `dir` while it is generated (bounded memory, every file
-/// written atomically): the three hex files and vectors.stil, then finish() writes manifest.json.
+/// written atomically): vectors.hex and vectors.stil, then finish() writes manifest.json.
 class VectorFileWriter : public CycleSink {
  public:
   /// Creates `dir` if needed and opens the temporaries; throws golden::io::IoError.

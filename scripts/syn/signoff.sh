@@ -16,6 +16,10 @@
 #      docs/silicon.md
 # TOP = one block (e.g. wf_heading, what scripts/checks/30-rtl.sh runs): steps 1 and 2 at the check
 # clock only.
+# TOP = wf_chip (the pin-level chip, docs/chip-pins.md): steps 1 and 2, then the simulation netlist
+# OUT_DIR/wf_chip_sim.v and the cell models OUT_DIR/cells_fn.v; with WF_SIGNOFF_VECTORS=VEC_DIR (a
+# directory of `wcefuse vectors`) also the pin-level vector bench on the netlist (tb/vectors/run.sh
+# VEC_DIR verilator OUT_DIR; its Verilator build is kept in OUT_DIR/vec_obj).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-/tmp/wf-signoff}
@@ -81,6 +85,30 @@ TCL
 check_ns=$(python3 -c "print(1e3 / $check_mhz)")
 sta_run "$check_ns" check
 stamp "timing at $check_mhz MHz: $(grep 'wf_slack total' "$out/sta_check.log")"
+# Cell models and the simulation netlist OUT_DIR/TOP_sim.v: every internal vector split into single-bit
+# nets (Yosys splitnets), so that Verilator sees no apparent combinational cycle through a bus (a carry
+# chain named as one bus; Verilator 5 evaluates such a cycle once, without iterating). Splitting alone
+# did not make the run match the model: -fno-dfg below did (whether the split is still needed with it
+# was not tested). Net names stay those of the timing netlist (`u_mul.a_i[3]`), so the activity of a net
+# applies to the same net there.
+sim_netlist() {
+  fresh "$out/cells_fn.v" "$lib" scripts/syn/liberty_models.py || python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
+  if fresh "$out/${top}_sim.v" "$out/$top.v"; then
+    reused+=(simulation-netlist)
+  else
+    sed "s|@LIB@|$lib|g; s|@IN@|$out/$top.v|g; s|@OUT@|$out/${top}_sim.v|g; s|@TOP@|$top|g" \
+      scripts/syn/simnet.ys.in > "$out/simnet.ys"
+    nice yosys -q -l "$out/simnet.log" -s "$out/simnet.ys"
+  fi
+}
+if [ "$top" = wf_chip ]; then
+  sim_netlist
+  stamp "simulation netlist $out/${top}_sim.v"
+  if [ -n "${WF_SIGNOFF_VECTORS:-}" ]; then
+    WF_VEC_BUILD="$out/vec_obj" bash tb/vectors/run.sh "$WF_SIGNOFF_VECTORS" verilator "$out"
+    stamp "pin-level vectors of $WF_SIGNOFF_VECTORS on the netlist"
+  fi
+fi
 if [ "$top" != wf_top ]; then
   python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --quick
   exit 0
@@ -110,19 +138,7 @@ for s in "${needed[@]}"; do
   nice "$wcefuse" trace "$out/runs/$s" -o "$out/runs/$s/trace.csv" --method "$method" > /dev/null
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done
-fresh "$out/cells_fn.v" "$lib" scripts/syn/liberty_models.py || python3 scripts/syn/liberty_models.py "$lib" "$out/cells_fn.v"
-# The simulation netlist: every internal vector split into single-bit nets (Yosys splitnets), so that
-# Verilator sees no apparent combinational cycle through a bus (a carry chain named as one bus; Verilator
-# 5 evaluates such a cycle once, without iterating). Splitting alone did not make the run match the
-# model: -fno-dfg below did (whether the split is still needed with it was not tested). Net names stay
-# those of the timing netlist (`u_mul.a_i[3]`), so the activity of a net applies to the same net there.
-if fresh "$out/${top}_sim.v" "$out/$top.v"; then
-  reused+=(simulation-netlist)
-else
-  sed "s|@LIB@|$lib|g; s|@IN@|$out/$top.v|g; s|@OUT@|$out/${top}_sim.v|g; s|@TOP@|$top|g" \
-    scripts/syn/simnet.ys.in > "$out/simnet.ys"
-  nice yosys -q -l "$out/simnet.log" -s "$out/simnet.ys"
-fi
+sim_netlist
 # Verilator, not Icarus: Icarus runs the 47k-cell netlist at a few cycles per second (zero-delay
 # event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
 # The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.

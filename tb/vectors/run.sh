@@ -1,34 +1,57 @@
 #!/usr/bin/env bash
-# tb/vectors/run.sh DIR icarus|verilator: checks DIR's files against manifest.json, then runs the
-# self-checking bench wf_chip_vectors_tb on them (docs/chip-pins.md, "Vector files"). Exit 0 only on
+# tb/vectors/run.sh DIR icarus|verilator [NETLIST_DIR]: checks DIR's files against manifest.json, then runs
+# the self-checking bench wf_chip_vectors_tb on them (docs/chip-pins.md, "Vector files"). Exit 0 only on
 # "N vectors, 0 mismatches". WF_VEC_BUILD (optional): directory where Verilator builds are kept and
-# reused (one per vector count), so repeated runs of the same length compile once.
+# reused (one per vectors.hex word count), so repeated runs of the same length compile once.
+# NETLIST_DIR: run the mapped gate-level netlist of wf_chip instead of the RTL: the directory of
+# `scripts/syn/signoff.sh OUT wf_chip` after `scripts/syn/chip_netlist.sh OUT` (wf_chip_sim.v and the
+# cell models cells_fn.v). Verilator builds it as signoff.sh does the wf_top netlist (-fno-dfg, C++ at
+# -O0); the build takes minutes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$(cd "$1" && pwd)
 sim=$2
-n=$(python3 "$root/tb/vectors/check_manifest.py" "$dir")
-mapfile -t rtl < <(grep -v '^#' "$root/rtl/wf_rtl.f" | sed '/^\s*$/d' | sed "s|^|$root/|")
+netlist=${3:-}
+read -r n words < <(python3 "$root/tb/vectors/check_manifest.py" "$dir" vectors hex_words)
 tb="$root/tb/vectors/wf_chip_vectors_tb.sv"
+if [ -n "$netlist" ]; then
+  netlist=$(cd "$netlist" && pwd)
+  for f in wf_chip_sim.v cells_fn.v; do
+    [ -e "$netlist/$f" ] || { echo "run.sh: $netlist/$f missing (scripts/syn/chip_netlist.sh makes it)" >&2; exit 2; }
+  done
+  dut=("$root/rtl/wf_formats_pkg.sv" "$netlist/cells_fn.v" "$netlist/wf_chip_sim.v")
+  defs=(-DWF_NETLIST)
+  tag=netlist_
+else
+  mapfile -t dut < <(grep -v '^#' "$root/rtl/wf_rtl.f" | sed '/^\s*$/d' | sed "s|^|$root/|")
+  defs=()
+  tag=
+fi
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 case "$sim" in
   icarus)
     vvp_dir=$(mktemp -d)
-    iverilog -g2012 -o "$vvp_dir/tb.vvp" -s wf_chip_vectors_tb -Pwf_chip_vectors_tb.Depth="$n" "${rtl[@]}" "$tb" \
-      2> >(grep -v 'sorry: constant selects' >&2)
-    vvp -n "$vvp_dir/tb.vvp" +dir="$dir" +n="$n" | tee "$log" || true
+    iverilog -g2012 "${defs[@]}" -o "$vvp_dir/tb.vvp" -s wf_chip_vectors_tb \
+      -Pwf_chip_vectors_tb.Depth="$words" "${dut[@]}" "$tb" 2> >(grep -v 'sorry: constant selects' >&2)
+    vvp -n "$vvp_dir/tb.vvp" +dir="$dir" +words="$words" | tee "$log" || true
     rm -rf "$vvp_dir"
     ;;
   verilator)
-    build=${WF_VEC_BUILD:-$dir/obj_verilator}/depth_$n
+    build=${WF_VEC_BUILD:-$dir/obj_verilator}/${tag}depth_$words
     if [ ! -x "$build/Vwf_chip_vectors_tb" ]; then
       mkdir -p "$build"
-      verilator --binary --timing -Wno-fatal -Wno-lint -Wno-style -O2 --Mdir "$build" -j 2 \
-        --top-module wf_chip_vectors_tb -GDepth="$n" "${rtl[@]}" "$tb" > "$build/build.log" 2>&1 \
-        || { cat "$build/build.log"; exit 1; }
+      if [ -n "$netlist" ]; then
+        # The netlist flags of scripts/syn/signoff.sh (why -fno-dfg and -O0: there).
+        opts=(-O1 -fno-dfg -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0")
+      else
+        opts=(-O2)
+      fi
+      nice verilator --binary --timing -Wno-fatal -Wno-lint -Wno-style "${opts[@]}" "${defs[@]}" \
+        --Mdir "$build" -j 2 --top-module wf_chip_vectors_tb -GDepth="$words" "${dut[@]}" "$tb" \
+        > "$build/build.log" 2>&1 || { cat "$build/build.log"; exit 1; }
     fi
-    "$build/Vwf_chip_vectors_tb" +dir="$dir" +n="$n" | tee "$log" || true
+    "$build/Vwf_chip_vectors_tb" +dir="$dir" +words="$words" | tee "$log" || true
     ;;
   *)
     echo "run.sh: simulator must be icarus or verilator, not $sim" >&2

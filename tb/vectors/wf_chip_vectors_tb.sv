@@ -1,9 +1,11 @@
-// Self-checking vector bench of the pin-level chip (docs/chip-pins.md, "Vector files"): reads the
-// inputs/expect/mask hex files written by `wcefuse vectors`, drives wf_chip one vector per clk_i cycle,
-// compares every masked output at the strobe and prints "N vectors, M mismatches"; $fatal on a mismatch.
-// Plusargs: +dir=DIR (default .) +n=N (vectors to run, at most Depth). One vector period is 100 time
-// units: inputs change at 0, clk_i rises at 50 and falls at 75, outputs are strobed at 90 (the STIL
-// WaveformTable of the same files).
+// Self-checking vector bench of the pin-level chip (docs/chip-pins.md, "Vector files"): reads
+// vectors.hex written by `wcefuse vectors` (one word per run of equal clk_i cycles: run length - 1,
+// mask, expect, inputs), drives wf_chip one vector per clk_i cycle, compares every masked output at the
+// strobe and prints "N vectors, M mismatches" (N = cycles); $fatal on a mismatch.
+// Plusargs: +dir=DIR (default .) +words=W (hex words to run, at most Depth). One vector period is 100
+// time units: inputs change at 0, clk_i rises at 50 and falls at 75, outputs are strobed at 90 (the STIL
+// WaveformTable of the same files). With WF_NETLIST defined the DUT is a mapped netlist (no wf_top
+// state register to cover).
 module wf_chip_vectors_tb #(
   parameter int Depth = 1024
 );
@@ -11,9 +13,9 @@ module wf_chip_vectors_tb #(
   localparam int OutPins = 2;   // spi_miso_o, irq_o (bits 0..1)
   localparam int MaxReports = 20;
 
-  logic [3:0] in_mem   [Depth];
-  logic [3:0] exp_mem  [Depth];
-  logic [3:0] mask_mem [Depth];
+  // vectors.hex word fields (host/vectors/vector_files.hpp).
+  logic [11:0] vec_mem [Depth];
+  logic [OutPins-1:0] exp_q = '0, mask_q = '0;
 
   logic clk, rst_n, sck, csn, mosi;
   logic miso, irq;
@@ -31,7 +33,7 @@ module wf_chip_vectors_tb #(
   assign got = {irq, miso};
 
   string dir;
-  int n;
+  int words;
   int mismatches = 0;
   int cycle = 0;
   logic strobe = 1'b0;
@@ -40,18 +42,20 @@ module wf_chip_vectors_tb #(
   // runs the RTL; a netlist bench has no state_q). Printed as "fsm states reached: k (values ...)".
   localparam int StateVals = 32;  // more values than wf_top's state_e has
   logic [StateVals-1:0] states_seen = '0;
+`ifndef WF_NETLIST
   always @(posedge clk) begin
     if (!$isunknown(u_chip.u_top.state_q)) states_seen[u_chip.u_top.state_q] = 1'b1;
   end
+`endif
 
   // The compare runs in its own process, triggered at the strobe, so it holds no timing control.
   always @(posedge strobe) begin
     for (int k = 0; k < OutPins; k++) begin
-      if (mask_mem[cycle][k] && got[k] !== exp_mem[cycle][k]) begin
+      if (mask_q[k] && got[k] !== exp_q[k]) begin
         mismatches = mismatches + 1;
         if (mismatches <= MaxReports) begin
           $display("mismatch at cycle %0d pin %s: expected %b, got %b", cycle, k == 0 ? "spi_miso_o" : "irq_o",
-                   exp_mem[cycle][k], got[k]);
+                   exp_q[k], got[k]);
         end
       end
     end
@@ -59,26 +63,27 @@ module wf_chip_vectors_tb #(
 
   initial begin
     if (!$value$plusargs("dir=%s", dir)) dir = ".";
-    if (!$value$plusargs("n=%d", n)) n = 0;
-    if (n > Depth) begin
-      $display("wf_chip_vectors_tb: +n=%0d exceeds Depth=%0d", n, Depth);
+    if (!$value$plusargs("words=%d", words)) words = 0;
+    if (words > Depth) begin
+      $display("wf_chip_vectors_tb: +words=%0d exceeds Depth=%0d", words, Depth);
       $fatal(1);
     end
-    if (n > 0) begin
-      $readmemh({dir, "/inputs.hex"}, in_mem, 0, n - 1);
-      $readmemh({dir, "/expect.hex"}, exp_mem, 0, n - 1);
-      $readmemh({dir, "/mask.hex"}, mask_mem, 0, n - 1);
-    end
+    if (words > 0) $readmemh({dir, "/vectors.hex"}, vec_mem, 0, words - 1);
     clk = 1'b0;
     {mosi, csn, sck, rst_n} = 4'b0100;
-    for (int i = 0; i < n; i++) begin
-      {mosi, csn, sck, rst_n} = in_mem[i][InPins-1:0];
-      #50 clk = 1'b1;
-      #25 clk = 1'b0;
-      #15 cycle = i;
-      strobe = 1'b1;
-      #5 strobe = 1'b0;
-      #5;
+    cycle = -1;
+    for (int w = 0; w < words; w++) begin
+      for (int r = 0; r <= int'(vec_mem[w][11:8]); r++) begin
+        {mosi, csn, sck, rst_n} = vec_mem[w][InPins-1:0];
+        exp_q = vec_mem[w][5:4];
+        mask_q = vec_mem[w][7:6];
+        #50 clk = 1'b1;
+        #25 clk = 1'b0;
+        #15 cycle = cycle + 1;
+        strobe = 1'b1;
+        #5 strobe = 1'b0;
+        #5;
+      end
     end
     #1;
     begin
@@ -92,9 +97,13 @@ module wf_chip_vectors_tb #(
           list = {list, $sformatf(" %0d", k)};
         end
       end
+`ifdef WF_NETLIST
+      $display("fsm states reached: not covered (netlist)");
+`else
       $display("fsm states reached: %0d (state_q values%s)", reached, list);
+`endif
     end
-    $display("%0d vectors, %0d mismatches", n, mismatches);
+    $display("%0d vectors, %0d mismatches", cycle + 1, mismatches);
     if (mismatches != 0) $fatal(1);
     $finish;
   end

@@ -60,23 +60,29 @@ TEST(VectorGenerator, StreamedFilesEqualTheSetInMemory) {
     EXPECT_EQ(c.cycles, v.counts.cycles);
     w.finish(c);
   }
-  std::string in, expect, mask;
-  for (const auto& c : v.cycles) {
-    in += "0123456789abcdef"[c.in];
-    in += '\n';
-    expect += "0123456789abcdef"[c.expect];
-    expect += '\n';
-    mask += "0123456789abcdef"[c.mask];
-    mask += '\n';
+  // vectors.hex encoded here independently: greedy runs of equal cycles, at most 16 per word, three hex
+  // digits (run length - 1, mask << 2 | expect, inputs).
+  std::string hex;
+  std::size_t words = 0;
+  for (std::size_t i = 0; i < v.cycles.size();) {
+    const auto& c = v.cycles[i];
+    std::size_t n = 1;
+    while (n < 16 && i + n < v.cycles.size() && v.cycles[i + n] == c) ++n;
+    hex += "0123456789abcdef"[n - 1];
+    hex += "0123456789abcdef"[(c.mask << 2) | c.expect];
+    hex += "0123456789abcdef"[c.in];
+    hex += '\n';
+    ++words;
+    i += n;
   }
-  EXPECT_EQ(slurp(dir / "inputs.hex"), in);
-  EXPECT_EQ(slurp(dir / "expect.hex"), expect);
-  EXPECT_EQ(slurp(dir / "mask.hex"), mask);
+  EXPECT_LT(words, v.cycles.size() / 2);  // an SPI bit is 3 words for 8 cycles
+  EXPECT_EQ(slurp(dir / "vectors.hex"), hex);
   const std::string stil = slurp(dir / "vectors.stil");
   EXPECT_NE(stil.find("MacroDefs {"), std::string::npos);
   EXPECT_NE(stil.find("  M b"), std::string::npos);
   const std::string manifest = slurp(dir / "manifest.json");
-  EXPECT_NE(manifest.find(wf::golden::io::sha256_hex(in)), std::string::npos);
+  EXPECT_NE(manifest.find(wf::golden::io::sha256_hex(hex)), std::string::npos);
+  EXPECT_NE(manifest.find("\"hex_words\": " + std::to_string(words)), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
