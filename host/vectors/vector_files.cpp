@@ -11,6 +11,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -55,29 +56,14 @@ class HashedStream {
   std::string buf_;
 };
 
-/// Appends the vectors.hex words of n cycles equal to c: one line of three hex digits per run of at most
-/// kHexRunMax cycles (layout in vector_files.hpp), formatted from a table, not per digit.
-void put_hex_runs(HashedStream& f, const PinCycle& c, std::size_t n) {
+/// Appends one vectors.hex line (layout in vector_files.hpp): n cycles (1 ... kHexRunMax) of c.in, c's
+/// outputs compared after the last of them.
+void put_hex_word(std::string& b, const PinCycle& c, std::size_t n) {
   static constexpr char kDigits[] = "0123456789abcdef";
-  const unsigned low = static_cast<unsigned>(c.in & 0xfu) |
-                       (static_cast<unsigned>(c.expect & 0x3u) << kHexExpectShift) |
-                       (static_cast<unsigned>(c.mask & 0x3u) << kHexMaskShift);
-  const char lo[2] = {kDigits[(low >> 4) & 0xfu], kDigits[low & 0xfu]};
-  std::string& b = f.buf();
-  const std::size_t full = n / kHexRunMax;
-  if (full > 0) {
-    const char line[4] = {kDigits[kHexRunMax - 1], lo[0], lo[1], '\n'};
-    for (std::size_t k = 0; k < full; ++k) b.append(line, 4);
-  }
-  if (const std::size_t rest = n % kHexRunMax; rest > 0) {
-    const char line[4] = {kDigits[rest - 1], lo[0], lo[1], '\n'};
-    b.append(line, 4);
-  }
-  f.maybe_flush();
+  const unsigned out = static_cast<unsigned>(c.expect & 0x3u) | (static_cast<unsigned>(c.mask & 0x3u) << 2);
+  const char line[4] = {kDigits[(n - 1) & 0xfu], kDigits[out], kDigits[c.in & 0xfu], '\n'};
+  b.append(line, 4);
 }
-
-/// Words put_hex_runs writes for n cycles.
-std::size_t hex_words(std::size_t n) { return (n + kHexRunMax - 1) / kHexRunMax; }
 
 /// STIL characters of one cycle's inputs ("0"/"1", kInPinNames order) and outputs ("L"/"H"/"X").
 std::string stil_in(const PinCycle& p) {
@@ -240,18 +226,37 @@ struct VectorFileWriter::Impl {
       : dir(d), s(st), p(std::move(pr)), vec(d / "vectors.hex"), stil(d / "vectors.stil") {
     stil.buf() += stil_head(s, p);
   }
-  /// Adds n cycles to the pending vectors.hex run, writing the previous run out if c differs from it.
+  /// Adds n cycles of c to vectors.hex. Cycles compared nowhere wait as a run of equal inputs; a
+  /// compared cycle with the same inputs ends that run in one word (an SPI bit's strobe closes its low
+  /// phase), any other compared cycle is a word of its own.
   void hex(const PinCycle& c, std::size_t n) {
-    if (hex_n > 0 && !(hex_run == c)) flush_hex();
-    hex_run = c;
-    hex_n += n;
+    if (c.mask == 0) {
+      if (hex_n > 0 && hex_in != c.in) flush_hex();
+      hex_in = c.in;
+      hex_n += n;
+      return;
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      if (hex_n > 0 && hex_in != c.in) flush_hex();
+      // Whole words of the run first, its remainder goes into the compared word.
+      const std::size_t rest = hex_n % kHexRunMax;
+      hex_n -= rest;
+      flush_hex();
+      const std::size_t last = rest + 1;  // cycles of the compared word
+      put_hex_word(vec.buf(), c, last);
+      ++words;
+    }
+    vec.maybe_flush();
   }
-  /// Writes the pending vectors.hex run.
+  /// Writes the pending run (nothing compared) as words of at most kHexRunMax cycles.
   void flush_hex() {
-    if (hex_n == 0) return;
-    put_hex_runs(vec, hex_run, hex_n);
-    words += hex_words(hex_n);
-    hex_n = 0;
+    const PinCycle idle{hex_in, 0, 0};
+    for (; hex_n > 0; ++words) {
+      const std::size_t k = std::min(hex_n, kHexRunMax);
+      put_hex_word(vec.buf(), idle, k);
+      hex_n -= k;
+    }
+    vec.maybe_flush();
   }
   /// Writes the pending SPI bits: one byte macro call for a byte of a ByteKind, else one call per bit.
   void flush_bits() {
@@ -278,8 +283,8 @@ struct VectorFileWriter::Impl {
   VectorSettings s;
   VectorProvenance p;
   HashedStream vec, stil;
-  PinCycle hex_run;        // pending vectors.hex run
-  std::size_t hex_n = 0;   // its length (any; written as words of at most kHexRunMax cycles)
+  std::uint8_t hex_in = 0;  // inputs of the pending vectors.hex run (nothing compared)
+  std::size_t hex_n = 0;    // its length (any; written as words of at most kHexRunMax cycles)
   std::size_t words = 0;   // vectors.hex words written
   PinCycle run;            // pending STIL run
   std::size_t run_n = 0;   // its length

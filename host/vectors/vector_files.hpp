@@ -1,6 +1,6 @@
 #pragma once
 // Writes a vector set as files a bench and a tester read (docs/chip-pins.md, "Vector files"):
-// vectors.hex ($readmemh, one 12-bit word per run of up to 16 equal clk cycles), vectors.stil
+// vectors.hex ($readmemh, one 12-bit word per run of up to 16 clk cycles of equal inputs), vectors.stil
 // (IEEE 1450 STIL 1.0, one macro per kind of SPI bit) and manifest.json (versions, hashes, counts, period).
 #include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
@@ -12,9 +12,10 @@
 
 namespace wf::host {
 
-/// vectors.hex word layout (three hex digits per line): bits 3:0 the driven pins (InPin order), bits 5:4
-/// the expected outputs and bits 7:6 their compare mask (OutPin order), bits 11:8 the run length minus 1.
-/// An SPI bit is three runs (3 + 1 + 4 cycles at ClkPerSckHalf 4), so the runs, not the cycles, set the size.
+/// vectors.hex word layout (three hex digits per line): bits 3:0 the driven pins (InPin order) for a run
+/// of 1 + bits 11:8 cycles; bits 5:4 the expected outputs and bits 7:6 their compare mask (OutPin order),
+/// which apply after the run's last cycle only (earlier cycles are not compared). An SPI bit is two words
+/// (SCK low ending with the strobe, SCK high), so the words, not the cycles, set the file's size.
 inline constexpr int kHexExpectShift = 4;
 /// Bit position of the mask in a vectors.hex word.
 inline constexpr int kHexMaskShift = 6;

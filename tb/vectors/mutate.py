@@ -2,9 +2,9 @@
 """Makes a faulty copy of a vector directory for the negative tests (docs/chip-pins.md, "Vector files").
 
 mutate.py SRC DST expect|input|truncate
-  expect:   flips the expected value of one compared output (the middle compared one-cycle word of
-            vectors.hex); prints "cycle K pin P" of the flipped bit and updates manifest.json, so only the
-            bench can catch it
+  expect:   flips the expected value of one compared output (the middle compared word of vectors.hex,
+            compared after its run's last cycle K); prints "cycle K pin P" of the flipped bit and updates
+            manifest.json, so only the bench can catch it
   input:    flips spi_mosi_i in the SCK-high run whose rising edge samples the MSB of the first ReadOut
             command byte (0x04 becomes 0x84, an unknown command; in a set without samples the first
             ReadReg, 0x02 becomes 0x82); prints "cycle K pin spi_mosi_i" (K: the rising edge) and updates
@@ -74,7 +74,7 @@ def main() -> int:
     if kind in ("expect", "input"):
         words = [int(x, 16) for x in (dst / HEX).read_text().split()]
     if kind == "expect":
-        compared = [(j, c, k) for j, c, n in runs(words) if n == 1
+        compared = [(j, c + n - 1, k) for j, c, n in runs(words)
                     for k in range(len(OUT_PINS)) if (words[j] >> (MASK_SHIFT + k)) & 1]
         j, cycle, k = compared[len(compared) // 2]
         words[j] ^= 1 << (EXPECT_SHIFT + k)

@@ -1,7 +1,8 @@
 // Self-checking vector bench of the pin-level chip (docs/chip-pins.md, "Vector files"): reads
-// vectors.hex written by `wcefuse vectors` (one word per run of equal clk_i cycles: run length - 1,
-// mask, expect, inputs), drives wf_chip one vector per clk_i cycle, compares every masked output at the
-// strobe and prints "N vectors, M mismatches" (N = cycles); $fatal on a mismatch.
+// vectors.hex written by `wcefuse vectors` (one word per run of clk_i cycles of equal inputs: run
+// length - 1, mask, expect, inputs; the mask and expect apply at the run's last cycle only), drives
+// wf_chip one vector per clk_i cycle, compares every masked output at the strobe and prints
+// "N vectors, M mismatches" (N = cycles); $fatal on a mismatch.
 // Plusargs: +dir=DIR (default .) +words=W (hex words to run, at most Depth). One vector period is 100
 // time units: inputs change at 0, clk_i rises at 50 and falls at 75, outputs are strobed at 90 (the STIL
 // WaveformTable of the same files). With WF_NETLIST defined the DUT is a mapped netlist (no wf_top
@@ -76,7 +77,7 @@ module wf_chip_vectors_tb #(
       for (int r = 0; r <= int'(vec_mem[w][11:8]); r++) begin
         {mosi, csn, sck, rst_n} = vec_mem[w][InPins-1:0];
         exp_q = vec_mem[w][5:4];
-        mask_q = vec_mem[w][7:6];
+        mask_q = r == int'(vec_mem[w][11:8]) ? vec_mem[w][7:6] : '0;
         #50 clk = 1'b1;
         #25 clk = 1'b0;
         #15 cycle = cycle + 1;

@@ -60,22 +60,34 @@ TEST(VectorGenerator, StreamedFilesEqualTheSetInMemory) {
     EXPECT_EQ(c.cycles, v.counts.cycles);
     w.finish(c);
   }
-  // vectors.hex encoded here independently: greedy runs of equal cycles, at most 16 per word, three hex
-  // digits (run length - 1, mask << 2 | expect, inputs).
+  // vectors.hex encoded here independently, cycle by cycle: uncompared cycles of equal inputs gather
+  // into a run; a compared cycle with the same inputs ends it (compared after the run's last cycle);
+  // at most 16 cycles per word of three hex digits (length - 1, mask << 2 | expect, inputs).
   std::string hex;
   std::size_t words = 0;
-  for (std::size_t i = 0; i < v.cycles.size();) {
-    const auto& c = v.cycles[i];
-    std::size_t n = 1;
-    while (n < 16 && i + n < v.cycles.size() && v.cycles[i + n] == c) ++n;
+  const auto word = [&](std::size_t n, unsigned out, unsigned in) {
     hex += "0123456789abcdef"[n - 1];
-    hex += "0123456789abcdef"[(c.mask << 2) | c.expect];
-    hex += "0123456789abcdef"[c.in];
+    hex += "0123456789abcdef"[out];
+    hex += "0123456789abcdef"[in];
     hex += '\n';
     ++words;
-    i += n;
+  };
+  std::size_t pending = 0;
+  unsigned pending_in = 0;
+  for (const auto& c : v.cycles) {
+    if (pending > 0 && (c.in != pending_in || pending == 16)) {
+      word(pending, 0, pending_in);
+      pending = 0;
+    }
+    pending_in = c.in;
+    ++pending;
+    if (c.mask != 0) {
+      word(pending, static_cast<unsigned>((c.mask << 2) | c.expect), c.in);
+      pending = 0;
+    }
   }
-  EXPECT_LT(words, v.cycles.size() / 2);  // an SPI bit is 3 words for 8 cycles
+  if (pending > 0) word(pending, 0, pending_in);
+  EXPECT_LT(words, v.cycles.size() / 3);  // an SPI bit is 2 words for 8 cycles
   EXPECT_EQ(slurp(dir / "vectors.hex"), hex);
   const std::string stil = slurp(dir / "vectors.stil");
   EXPECT_NE(stil.find("MacroDefs {"), std::string::npos);
