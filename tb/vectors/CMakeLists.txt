@@ -22,4 +22,16 @@ if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3)  # verilator_FOUND: not with
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_vectors_icarus PROPERTIES LABELS cosim TIMEOUT 900
     PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+  # The same flow on the mapped netlist of wf_chip (docs/chip-pins.md, "On the gate-level netlist"):
+  # label signoff, not run by scripts/test.sh (mapping and the Verilator build of the netlist take tens
+  # of minutes on the shared machine). `ctest --test-dir build -L signoff`.
+  find_program(WF_YOSYS yosys)
+  if(WF_YOSYS)
+    add_test(NAME test_gate_vectors
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_gate_vectors.sh $<TARGET_FILE:wcefuse>
+        ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/gate
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(test_gate_vectors PROPERTIES LABELS signoff TIMEOUT 5400
+      PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+  endif()
 endif()

@@ -4,7 +4,8 @@
 # reset and register programming only, no sample), runs them on every SIM
 # (0 mismatches), then the negative cases: one expected bit flipped and one input bit flipped must fail
 # naming a cycle and a pin, and a truncated file must be refused by the manifest check; vectors.stil
-# must pass tb/vectors/check_stil.py with the manifest's vector count.
+# must pass tb/vectors/check_stil.py with the manifest's vector count. WF_VEC_NETLIST=DIR: every run is
+# on the mapped wf_chip netlist in DIR (tb/vectors/run.sh NETLIST_DIR; test_gate_vectors).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 wcefuse=$1 trace=$2 samples=$3 out=$4
@@ -21,11 +22,11 @@ python3 "$here/check_stil.py" "$out/good/vectors.stil" "$(python3 "$here/check_m
 export WF_VEC_BUILD="${WF_VEC_BUILD:-$out/vbuild}"
 for sim in "$@"; do
   echo "== $sim: golden vectors"
-  "$here/run.sh" "$out/good" "$sim"
+  "$here/run.sh" "$out/good" "$sim" ${WF_VEC_NETLIST:-}
   for kind in expect input; do
     echo "== $sim: one $kind bit flipped"
     python3 "$here/mutate.py" "$out/good" "$out/$kind" "$kind"
-    if "$here/run.sh" "$out/$kind" "$sim" > "$out/$kind.log" 2>&1; then
+    if "$here/run.sh" "$out/$kind" "$sim" ${WF_VEC_NETLIST:-} > "$out/$kind.log" 2>&1; then
       echo "FAIL: the bench accepted a flipped $kind bit"; exit 1
     fi
     grep -E "^mismatch at cycle [0-9]+ pin (spi_miso_o|irq_o)" "$out/$kind.log" | head -3
