@@ -1,5 +1,5 @@
 // `wcefuse vectors RUN_DIR|TRACE -o DIR` and `wcefuse vectors --corners -o DIR`: pin-level test vectors of
-// rtl/wf_chip.sv (docs/chip-pins.md, "Vector files"): hex files, vectors.stil and manifest.json, streamed
+// rtl/wf_chip.sv (docs/chip-pins.md, "Vector files"): vectors.hex, vectors.stil and manifest.json, streamed
 // by host/vectors. A trace's expected outputs are its recorded ones; the corner set's come from the model.
 #include "cli/command.hpp"
 #include "cli/rtl_available.hpp"

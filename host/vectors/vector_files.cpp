@@ -60,8 +60,9 @@ class HashedStream {
 /// outputs compared after the last of them.
 void put_hex_word(std::string& b, const PinCycle& c, std::size_t n) {
   static constexpr char kDigits[] = "0123456789abcdef";
-  const unsigned out = static_cast<unsigned>(c.expect & 0x3u) | (static_cast<unsigned>(c.mask & 0x3u) << 2);
-  const char line[4] = {kDigits[(n - 1) & 0xfu], kDigits[out], kDigits[c.in & 0xfu], '\n'};
+  const auto word = static_cast<unsigned>(c.in) | (static_cast<unsigned>(c.expect) << kHexExpectShift) |
+                    (static_cast<unsigned>(c.mask) << kHexMaskShift) | (static_cast<unsigned>(n - 1) << kHexRunShift);
+  const char line[4] = {kDigits[(word >> 8) & 0xfu], kDigits[(word >> 4) & 0xfu], kDigits[word & 0xfu], '\n'};
   b.append(line, 4);
 }
 
@@ -185,7 +186,7 @@ std::string stil_head(const VectorSettings& s, const VectorProvenance& p) {
   // One SPI byte: 8 bits as above. Most of a set is record and register bytes, so a byte macro call
   // instead of 8 bit calls is what keeps vectors.stil small.
   for (const ByteKind k : {ByteKind::kWrite, ByteKind::kRead, ByteKind::kReadIrq}) {
-    for (unsigned v = 0; v < 256; ++v) {
+    for (unsigned v = 0; v < (1u << model::kByteBits); ++v) {
       std::string body;
       for (const SpiBit& b : byte_bits(k, v)) {
         for (const PinRun& r : spi_bit_runs(b, s)) {

@@ -19,6 +19,8 @@ namespace wf::host {
 inline constexpr int kHexExpectShift = 4;
 /// Bit position of the mask in a vectors.hex word.
 inline constexpr int kHexMaskShift = 6;
+/// Bit position of the run length - 1 in a vectors.hex word.
+inline constexpr int kHexRunShift = 8;
 /// Longest run one vectors.hex word holds [clk cycles] (a 4-bit count field); longer runs take several words.
 inline constexpr std::size_t kHexRunMax = 16;
 
