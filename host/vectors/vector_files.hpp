@@ -1,15 +1,28 @@
 #pragma once
 // Writes a vector set as files a bench and a tester read (docs/chip-pins.md, "Vector files"):
-// inputs.hex / expect.hex / mask.hex ($readmemh, one hex digit per clk cycle), vectors.stil
+// vectors.hex ($readmemh, one 12-bit word per run of up to 16 clk cycles of equal inputs), vectors.stil
 // (IEEE 1450 STIL 1.0, one macro per kind of SPI bit) and manifest.json (versions, hashes, counts, period).
 #include "host/vectors/coverage.hpp"
 #include "host/vectors/pin_vectors.hpp"
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 namespace wf::host {
+
+/// vectors.hex word layout (three hex digits per line): bits 3:0 the driven pins (InPin order) for a run
+/// of 1 + bits 11:8 cycles; bits 5:4 the expected outputs and bits 7:6 their compare mask (OutPin order),
+/// which apply after the run's last cycle only (earlier cycles are not compared). An SPI bit is two words
+/// (SCK low ending with the strobe, SCK high), so the words, not the cycles, set the file's size.
+inline constexpr int kHexExpectShift = 4;
+/// Bit position of the mask in a vectors.hex word.
+inline constexpr int kHexMaskShift = 6;
+/// Bit position of the run length - 1 in a vectors.hex word.
+inline constexpr int kHexRunShift = 8;
+/// Longest run one vectors.hex word holds [clk cycles] (a 4-bit count field); longer runs take several words.
+inline constexpr std::size_t kHexRunMax = 16;
 
 /// Provenance written into the manifest.
 struct VectorProvenance {
@@ -28,7 +41,7 @@ std::string formats_hash();
 std::string rtl_hash(const std::filesystem::path& source_dir);
 
 /// Streams a vector set into the files of `dir` while it is generated (bounded memory, every file
-/// written atomically): the three hex files and vectors.stil, then finish() writes manifest.json.
+/// written atomically): vectors.hex and vectors.stil, then finish() writes manifest.json.
 class VectorFileWriter : public CycleSink {
  public:
   /// Creates `dir` if needed and opens the temporaries; throws golden::io::IoError.

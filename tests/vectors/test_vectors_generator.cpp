@@ -60,23 +60,41 @@ TEST(VectorGenerator, StreamedFilesEqualTheSetInMemory) {
     EXPECT_EQ(c.cycles, v.counts.cycles);
     w.finish(c);
   }
-  std::string in, expect, mask;
+  // vectors.hex encoded here independently, cycle by cycle: uncompared cycles of equal inputs gather
+  // into a run; a compared cycle with the same inputs ends it (compared after the run's last cycle);
+  // at most 16 cycles per word of three hex digits (length - 1, mask << 2 | expect, inputs).
+  std::string hex;
+  std::size_t words = 0;
+  const auto word = [&](std::size_t n, unsigned out, unsigned in) {
+    hex += "0123456789abcdef"[n - 1];
+    hex += "0123456789abcdef"[out];
+    hex += "0123456789abcdef"[in];
+    hex += '\n';
+    ++words;
+  };
+  std::size_t pending = 0;
+  unsigned pending_in = 0;
   for (const auto& c : v.cycles) {
-    in += "0123456789abcdef"[c.in];
-    in += '\n';
-    expect += "0123456789abcdef"[c.expect];
-    expect += '\n';
-    mask += "0123456789abcdef"[c.mask];
-    mask += '\n';
+    if (pending > 0 && (c.in != pending_in || pending == 16)) {
+      word(pending, 0, pending_in);
+      pending = 0;
+    }
+    pending_in = c.in;
+    ++pending;
+    if (c.mask != 0) {
+      word(pending, static_cast<unsigned>((c.mask << 2) | c.expect), c.in);
+      pending = 0;
+    }
   }
-  EXPECT_EQ(slurp(dir / "inputs.hex"), in);
-  EXPECT_EQ(slurp(dir / "expect.hex"), expect);
-  EXPECT_EQ(slurp(dir / "mask.hex"), mask);
+  if (pending > 0) word(pending, 0, pending_in);
+  EXPECT_LT(words, v.cycles.size() / 3);  // an SPI bit is 2 words for 8 cycles
+  EXPECT_EQ(slurp(dir / "vectors.hex"), hex);
   const std::string stil = slurp(dir / "vectors.stil");
   EXPECT_NE(stil.find("MacroDefs {"), std::string::npos);
   EXPECT_NE(stil.find("  M b"), std::string::npos);
   const std::string manifest = slurp(dir / "manifest.json");
-  EXPECT_NE(manifest.find(wf::golden::io::sha256_hex(in)), std::string::npos);
+  EXPECT_NE(manifest.find(wf::golden::io::sha256_hex(hex)), std::string::npos);
+  EXPECT_NE(manifest.find("\"hex_words\": " + std::to_string(words)), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
