@@ -6,20 +6,18 @@
 # runs of a few seconds.
 find_program(WF_VERILATOR verilator)
 find_program(WF_PYTHON3 python3)
-if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3)  # verilator_FOUND: not with WF_WITH_VERILATOR=OFF
-  add_test(NAME test_vectors_verilator
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
-      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/verilator verilator
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(test_vectors_verilator PROPERTIES LABELS cosim TIMEOUT 900
-    PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
-  # The same 3-sample set on Icarus 11 (about 15 CPU-s of vvp per run, three runs; docs/chip-pins.md, "Icarus").
-  add_test(NAME test_vectors_icarus
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
-      ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/icarus icarus
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(test_vectors_icarus PROPERTIES LABELS cosim TIMEOUT 900
-    PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+# The benches read rtl/wf_formats_pkg.sv: not built for an alternative formats set (cmake/WfFormats.cmake).
+if(verilator_FOUND AND WF_VERILATOR AND WF_PYTHON3 AND NOT WF_FORMATS_DEF)  # verilator_FOUND: not with WF_WITH_VERILATOR=OFF
+  # The same 3-sample set on Verilator and on Icarus 11 (about 15 CPU-s of vvp per run, three runs;
+  # docs/chip-pins.md, "Icarus").
+  foreach(sim verilator icarus)
+    add_test(NAME test_vectors_${sim}
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vectors.sh $<TARGET_FILE:wcefuse>
+        ${PROJECT_SOURCE_DIR}/golden/traces/corners.csv 3 ${CMAKE_CURRENT_BINARY_DIR}/${sim} ${sim}
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(test_vectors_${sim} PROPERTIES LABELS cosim TIMEOUT 900
+      PASS_REGULAR_EXPRESSION "test_vectors: all cases passed")
+  endforeach()
   # The same flow on the mapped netlist of wf_chip (docs/chip-pins.md, "On the gate-level netlist"):
   # label signoff, not run by scripts/test.sh (mapping and the Verilator build of the netlist take tens
   # of minutes on the shared machine). `ctest --test-dir build -L signoff`.
