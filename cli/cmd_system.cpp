@@ -49,7 +49,8 @@ struct SystemArgs {
   std::optional<std::uint64_t> seed;
   std::optional<double> latency_ms;
   std::string method = "magnetofuse";
-  std::string arith = "rtl";
+  // The verilated chip when the build has it, else the bit-accurate model (same tracks; the summary says which).
+  std::string arith = WF_HAVE_RTL ? "rtl" : "fixed";
   std::string config;
   std::string calibration;
   bool lossless = false;
@@ -129,7 +130,8 @@ void setup_system(CLI::App& app) {
   sub->add_flag("--lossless", args->lossless, "the RF link delivers every frame (the scenario's link loss set to zero)");
   sub->add_option("--method,-m", args->method, "magnetofuse or odometry-mag")
       ->check(CLI::IsMember({"magnetofuse", "odometry-mag"}));
-  sub->add_option("--arith", args->arith, "the chip: rtl (verilated wf_top) or fixed (bit-accurate model)")
+  sub->add_option("--arith", args->arith,
+                  "the chip: rtl (verilated wf_top; the default when built with it) or fixed (bit-accurate model)")
       ->check(CLI::IsMember({"rtl", "fixed"}));
   sub->add_option("--seed", args->seed, "random seed (default: [scenario] seed)");
   wf::cli::add_config_option(*sub, args->config);

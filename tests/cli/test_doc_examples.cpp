@@ -160,6 +160,20 @@ TEST(CliDocExamples, SkippedExamplesSayWhy) {
   EXPECT_LE(skipped, kMaxSkipped);
 }
 
+/// The example without its lines that run the verilated RTL (cosim, --arith rtl and the files it writes,
+/// the model-driven corner vectors): what a build without the RTL can run. Later examples use the files
+/// of earlier ones, so the rest of each example still runs.
+std::string without_rtl_lines(const std::string& script) {
+  std::istringstream in(script);
+  std::string out, line;
+  while (std::getline(in, line)) {
+    const bool rtl = line.find("rtl") != std::string::npos || line.find("cosim") != std::string::npos ||
+                     line.find("--corners") != std::string::npos;
+    if (!rtl) out += line + "\n";
+  }
+  return out;
+}
+
 TEST(CliDocExamples, EveryExampleRuns) {
   const std::string path = std::string("PATH='") + WF_WCEFUSE_DIR + "':\"$PATH\"";
   for (const Example& e : read_examples()) {
@@ -167,7 +181,7 @@ TEST(CliDocExamples, EveryExampleRuns) {
     const fs::path script = fs::temp_directory_path() / ("wf_doc_example_" + std::to_string(::getpid()) + ".sh");
     {
       std::ofstream f(script);
-      f << "set -euo pipefail\nexport " << path << "\n" << e.script;
+      f << "set -euo pipefail\nexport " << path << "\n" << (WF_TEST_HAS_RTL ? e.script : without_rtl_lines(e.script));
     }
     int status = 0;
     const std::string out = capture("bash " + script.string() + " 2>&1", &status);

@@ -440,6 +440,7 @@ TEST_F(Robustness, CapsuleTimerThatDoesNotAdvanceIsRefused) {
 }
 
 TEST_F(Robustness, CosimRefusesEmptyAndMalformedTraces) {
+  if (!WF_TEST_HAS_RTL) GTEST_SKIP() << "built without the verilated RTL";
   const fs::path run = fresh_run();
   const fs::path dir = case_dir();
   ASSERT_EQ(run_tool({"trace", run.string(), "-o", (dir / "good.csv").string()}, logs()).rc, 0);
