@@ -597,7 +597,6 @@ package wf_formats_pkg;
   localparam int StickySatFlow = 0;  // flow accumulation: D_mx or total distance clipped
   localparam int StickySatCalib = 1;  // calibration: a calibrated magnetometer value clipped
   localparam int StickySatAhrs = 2;  // AHRS: a half gravity/west, feedback, half angle or quaternion value clipped
-  localparam int StickySatHeading = 3;  // heading: a component clipped
   localparam int StickySatFusion = 4;  // fusion: position, step, innovation or alpha clipped
   localparam int StickyRegClamp = 5;  // a register write was outside its legal range and was clamped
   localparam int StickyZeroNorm = 6;  // a zero vector reached a normalization (result held or zero, as documented)

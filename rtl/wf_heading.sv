@@ -2,7 +2,8 @@
 // trigonometry. Operation sequence of model/datapath/heading.cpp (docs/model.md, "heading"), the
 // homogeneous form: the diagonal component is w^2 +- x^2 +- y^2 +- z^2 (exact, cast from F(2 QuatF)),
 // the off-diagonal ones 2 * (a*b +- c*d) (the same integer cast from F(2 QuatF - 1)), so |h| = |q|^2.
-// Iterative: 4 + 2 + 2 products on the shared multiplier, 8 cycles.
+// Iterative: 4 + 2 + 2 products on the shared multiplier, 8 cycles. No clip flag: the AHRS hands over a
+// normalized q, so |h| = |q|^2 stays far inside Heading (docs/model.md, "heading"); the casts still saturate.
 module wf_heading #(
   parameter int QuatW     = 32,
   parameter int QuatF     = 30,
@@ -18,7 +19,6 @@ module wf_heading #(
   input  logic        [4*QuatW-1:0]     q_i,       // w, x, y, z (Quat raw), element k at [QuatW*k +: QuatW]
   input  logic        [1:0]             axis_i,    // capsule long axis: 0 x, 1 y, 2 (and 3) z
   output logic        [3*HeadW-1:0]     h_o,       // Heading raw x, y, z, valid the cycle after done_o
-  output logic                          sat_o,     // a component clipped during the last pass
   output logic                          done_o,
   // shared multiplier
   output logic signed [MulW-1:0]        mul_a_o,
@@ -126,43 +126,29 @@ module wf_heading #(
   );
   logic                    is_diag;
   logic signed [HeadW-1:0] h_cast;
-  logic                    h_ovf;
-  assign is_diag = (comp == axis);
-  assign h_cast  = is_diag ? diag_cast : off_cast;
-  assign h_ovf   = is_diag ? diag_ovf : off_ovf;
+  logic                    unused_ovf;   // unreachable for a normalized q (header)
+  assign is_diag    = (comp == axis);
+  assign h_cast     = is_diag ? diag_cast : off_cast;
+  assign unused_ovf = diag_ovf ^ off_ovf;
 
   logic [3*HeadW-1:0]           h_q, h_d;
-  logic                         sat_q, sat_d;
 
   // Block-local results, each output assigned once: no intermediate value reaches another process
   // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
   always_comb begin : p_next
     logic signed [AccW-1:0] acc_d_c;
     logic [3*HeadW-1:0] h_d_c;
-    logic sat_d_c;
     acc_d_c = acc_q;
     h_d_c   = h_q;
-    sat_d_c = sat_q;
-    if (start_i && !busy) begin
-      sat_d_c = 1'b0;
-    end
     if (busy) begin
       acc_d_c = sum;
       if (last_term) begin
         h_d_c[HeadW*comp +: HeadW] = h_cast;
-        sat_d_c                    = sat_q | h_ovf;
       end
     end
     acc_d = acc_d_c;
     h_d   = h_d_c;
-    sat_d = sat_d_c;
   end
-
-  wf_dff #(.W(1)) u_state (
-    .clk_i, .rst_ni,
-    .d_i (sat_d),
-    .q_o (sat_q)
-  );
   // The accumulator and the three components are written in every run before they are read (the
   // fusion runs after this block): no reset value needed (docs/rtl.md, "Flops without reset").
   wf_dff_nr #(.W(AccW + 3 * HeadW)) u_data (
@@ -172,6 +158,5 @@ module wf_heading #(
   );
 
   assign h_o    = h_q;
-  assign sat_o  = sat_q;
   assign done_o = last;
 endmodule

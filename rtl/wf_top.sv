@@ -322,7 +322,7 @@ module wf_top (
     .mul_p_i      (mul_p)
   );
 
-  logic head_done, head_sat;
+  logic head_done;
   logic [3*wf_formats_pkg::HeadingW-1:0] heading;
   logic [1:0] axis;
   assign axis = (reg_heading_axis >= wf_formats_pkg::SelectW'(2)) ? 2'd2 : reg_heading_axis[1:0];
@@ -337,7 +337,6 @@ module wf_top (
     .q_i     (quat),
     .axis_i  (axis),
     .h_o     (heading),
-    .sat_o   (head_sat),
     .done_o  (head_done),
     .mul_a_o (head_a),
     .mul_b_o (head_b),
@@ -450,7 +449,6 @@ module wf_top (
     if (fusion_go) begin
       status_d_c[wf_formats_pkg::StickySatCalib]    = status_q[wf_formats_pkg::StickySatCalib] | calib_sat;
       status_d_c[wf_formats_pkg::StickySatAhrs]     = status_q[wf_formats_pkg::StickySatAhrs] | ahrs_sat;
-      status_d_c[wf_formats_pkg::StickySatHeading]  = status_q[wf_formats_pkg::StickySatHeading] | head_sat;
       status_d_c[wf_formats_pkg::StickySatFlow]     = status_q[wf_formats_pkg::StickySatFlow] | flow_sat;
       status_d_c[wf_formats_pkg::StickyGyroRestart] = status_q[wf_formats_pkg::StickyGyroRestart] | ahrs_restart;
       status_d_c[wf_formats_pkg::StickyZeroNorm]    = status_q[wf_formats_pkg::StickyZeroNorm] | ahrs_zero;

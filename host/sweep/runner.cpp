@@ -2,16 +2,19 @@
 #include "host/sweep/runner.hpp"
 
 #include "golden/common/io/atomic_file.hpp"
+#include "golden/common/io/sha256.hpp"
 #include "host/sweep/formats_point.hpp"
 #include "host/sweep/point.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <map>
-#include <thread>
 #include <stdexcept>
+#include <thread>
 #include <string_view>
 
 #include <spawn.h>
@@ -51,7 +54,9 @@ int run_program(const std::vector<std::string>& args) {
     throw std::runtime_error(fmt::format("cannot start {}", args.front()));
   }
   int status = 0;
+  // Only a signal interrupting the wait is retried; any other failure (ECHILD) would never end.
   while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for {}: {}", args.front(), std::strerror(errno)));
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
@@ -76,9 +81,12 @@ constexpr std::size_t kBuildHashDigits = 12;
 /// (DIR/builds/tree) is reconfigured for each set: the set is on the model library's interface only
 /// (cmake/WfFormats.cmake), so a new set recompiles the model and its users, not golden/ or firmware/.
 fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
-  const fs::path home = run.dir / "builds" / set.sha256.substr(0, kBuildHashDigits);
+  // The cache key is the set and the sources, the latter seen through the sweeping program's own bytes:
+  // after a source change and a rebuild of wcefuse, every set is built again instead of reusing a stale one.
+  const std::string key = golden::io::sha256_hex(set.sha256 + golden::io::sha256_file(run.exe));
+  const fs::path home = run.dir / "builds" / key.substr(0, kBuildHashDigits);
   const fs::path exe = home / "wcefuse";
-  if (fs::exists(exe)) return exe;  // built by an earlier run (DIR/builds is a cache: remove it after a source change)
+  if (fs::exists(exe)) return exe;  // built by an earlier run of the same program
   fs::create_directories(home);
   const fs::path def = home / "formats.def";
   golden::io::write_file_atomic(def, formats_def_text(read_text_file(run.source_dir / "model/formats/formats.def"), set.formats));

@@ -17,6 +17,33 @@ constexpr int kStatusAddr = model::kRegCount;
 constexpr int kCtrlAddr = model::kRegCount + 1;
 /// Samples of the corner set's register-extremes segments (each: all registers at one end of their range).
 constexpr int kExtremeSamples = 8;
+/// Recovery period of the corner set's rejection segment, samples: both sensors are rejected for longer.
+constexpr std::int64_t kCornerRecoveryPeriod = 2;
+/// Samples of the rejection segment: the start-up sample, then several recovery periods.
+constexpr int kRejectionSamples = 12;
+/// 1 g on one accelerometer axis at the MPU-9250's +-2 g range, LSB.
+constexpr std::int16_t kOneG = 16384;
+/// A magnetometer reading of the segment, LSB (about 3 times the geomagnetic field).
+constexpr std::int16_t kMagReading = 20000;
+
+/// The rejection segment: gain ramp of one sample, a zero rejection threshold and a short recovery period,
+/// under a gravity and a field both 45 degrees away from what the level start attitude expects. Every
+/// sample's feedback is rejected until the recovery trigger forces each sensor back (AccRecovery,
+/// MagRecovery: the live flags the golden traces never reach, since their sensors agree with the attitude).
+void append_rejection_segment(ModelStream& s) {
+  const std::size_t at = s.inputs.size();
+  const model::Datapath reset_state;
+  for (int k = 0; k < model::kRegCount; ++k) s.writes.push_back({at, k, reset_state.regs().get(static_cast<model::Reg>(k))});
+  s.writes.push_back({at, static_cast<int>(model::Reg::GainStep), model::RegisterFile::hi_raw(model::Reg::GainStep)});
+  s.writes.push_back({at, static_cast<int>(model::Reg::AccReject), 0});
+  s.writes.push_back({at, static_cast<int>(model::Reg::MagReject), 0});
+  s.writes.push_back({at, static_cast<int>(model::Reg::RecoveryPeriod), kCornerRecoveryPeriod});
+  s.writes.push_back({at, kCtrlAddr, 0});  // the AHRS starts again: one ramp sample, then rejection
+  model::ChipInput in;
+  in.accel = {kOneG, 0, kOneG};
+  in.mag = {kMagReading, kMagReading, -kMagReading};
+  for (int i = 0; i < kRejectionSamples; ++i) s.inputs.push_back(in);
+}
 
 }  // namespace
 
@@ -110,6 +137,7 @@ ModelStream corner_stream(const ModelStream& base) {
   for (const StreamWrite& w : base.writes) {
     if (w.before_sample >= half) s.writes.push_back(w);
   }
+  append_rejection_segment(s);
   // Every register at the top, then the bottom of its legal range, each under full-scale inputs of
   // both signs: the calibration, AHRS and fusion casts clip (status bits the base misses).
   model::ChipInput hi;

@@ -43,7 +43,8 @@ std::vector<VectorStep> model_script(const ModelStream& stream, ScriptReach* rea
 /// The corner set around `base` (e.g. the co-simulation's directed corners): first every settings
 /// register written at INT32_MAX and INT32_MIN (each read back: the clamped registers clamp) and then
 /// back to its reset value, a write and a read at an unmapped address, then `base` with a pin reset half
-/// way (the registers `base` wrote before it are written again after it).
+/// way (the registers `base` wrote before it are written again after it), a rejection segment (both AHRS
+/// sensors rejected until their recovery trigger fires), and the register-extremes segments.
 ModelStream corner_stream(const ModelStream& base);
 
 }  // namespace wf::host

@@ -52,7 +52,7 @@ ChipOutput Datapath::step(const ChipInput& in) {
   // quaternion's normalization, at the end of ahrs, is still in flight.
   const FlowOut fl = flow_.step(in.cam, flow_s_, status_);
   out.quat = ahrs_.quat();
-  out.heading = HeadingBlock::step(out.quat, heading_axis_, status_);
+  out.heading = HeadingBlock::step(out.quat, heading_axis_);
   out.d_mx = fl.d_mx;
   out.dist = fl.dist;
   const FusionOut fu = fusion_.step(fl.d_mx, out.heading, in, fusion_s_, status_);

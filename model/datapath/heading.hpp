@@ -12,9 +12,9 @@ namespace wf::model {
 class HeadingBlock {
  public:
   /// h = R(q) * e_axis in Heading raw; q in Quat raw (w, x, y, z); axis 0, 1, 2 = x, y, z.
-  /// Clips set sticky SatHeading in `status`.
-  static std::array<std::int64_t, 3> step(const std::array<std::int64_t, 4>& q, std::int64_t axis,
-                                          std::uint32_t& status);
+  /// No status bit: for the normalized q the chip holds, |h| = |q|^2 lies far inside Heading (a q off
+  /// the unit sphere, which only a test can pass, saturates silently).
+  static std::array<std::int64_t, 3> step(const std::array<std::int64_t, 4>& q, std::int64_t axis);
 };
 
 }  // namespace wf::model

@@ -12,6 +12,7 @@ import argparse
 import csv
 import math
 import os
+import pathlib
 import subprocess
 import sys
 import tomllib
@@ -51,13 +52,21 @@ ALGORITHMS = ("hardware", "madgwick", "kalman")
 ALGORITHM_NAMES = {"hardware": "hardware (x-io Fusion)", "madgwick": "Madgwick", "kalman": "Kalman (the thesis's)"}
 
 
-# Floating-point operations of one update (mul / add / div / sqrt / trig), counted from each filter's code in
-# golden/algorithms/method1/ by hand and rounded (docs/method1.md, "What each filter costs").
-OPS_PER_SAMPLE = {
-    "hardware": "≈ 150",
-    "madgwick": "≈ 250",
-    "kalman": "≈ 1 300",
-}
+# Rows of the cost table in docs/method1.md ("What each filter costs"), the one place the hand counts live.
+COST_TABLE_ROWS = {"hardware": "hardware AHRS", "madgwick": "Madgwick", "kalman": "Kalman"}
+
+
+def ops_per_sample(method1_doc):
+    """Operations per update of each filter, as docs/method1.md's cost table states them."""
+    rows = {}
+    for line in method1_doc.read_text(encoding="utf-8").splitlines():
+        cells = [c.strip() for c in line.strip().strip("|").split("|")]
+        if len(cells) >= 2:
+            rows[cells[0]] = cells[1]
+    missing = [name for name in COST_TABLE_ROWS.values() if name not in rows]
+    if missing:
+        sys.exit(f"{method1_doc}: the cost table has no row for {', '.join(missing)}")
+    return {a: rows[name] for a, name in COST_TABLE_ROWS.items()}
 
 
 def run(cmd):
@@ -203,7 +212,7 @@ def main():
         print(f"{name}: mean {tracks['hardware']['mean_mm']:.2f} mm, heading RMS "
               f"{tracks['hardware']['heading_rms_deg']:.3f} / {tracks['madgwick']['heading_rms_deg']:.3f} deg")
 
-    write_md(results, cal_text)
+    write_md(results, cal_text, ops_per_sample(pathlib.Path(REPO) / "docs" / "method1.md"))
 
 
 def runs_of(results, kinds):
@@ -213,7 +222,7 @@ def runs_of(results, kinds):
             yield name, kind, thesis_text, tr["hardware"], tr["madgwick"]
 
 
-def write_md(results, cal_text):
+def write_md(results, cal_text, ops):
     lines = []
     w = lines.append
     w("# Method 1 results (IMU heading × side-wall camera odometry)")
@@ -278,7 +287,7 @@ def write_md(results, cal_text):
     w("|---|" + "---|" * len(ALGORITHMS))
     for name, _, _, _, tr in results:
         w(f"| {name} | " + " | ".join(f"{tr[a]['heading_rms_deg']:.3f} / {tr[a]['heading_max_deg']:.3f}" for a in ALGORITHMS) + " |")
-    w("| **operations per sample** | " + " | ".join(OPS_PER_SAMPLE[a] for a in ALGORITHMS) + " |")
+    w("| **operations per sample** | " + " | ".join(ops[a] for a in ALGORITHMS) + " |")
     w("")
     w("## Calibration used (`wcefuse calibrate` on calib_rotation)")
     w("")

@@ -145,7 +145,7 @@ TEST(ModelAhrs, QuaternionNormStaysWithinBoundOnRandomInputs) {
   }
   std::printf("worst | |q|^2 - 1 | = %.3e (bound %.1e)\n", worst, kQuatNormBound);
   EXPECT_LE(worst, kQuatNormBound);
-  EXPECT_EQ(dp.step(ChipInput{}).status & (sticky::SatAhrs | sticky::SatHeading), 0u);
+  EXPECT_EQ(dp.step(ChipInput{}).status & sticky::SatAhrs, 0u);
 }
 
 }  // namespace

@@ -153,19 +153,17 @@ TEST(ModelHeading, EqualsRotationMatrixColumn) {
                             {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                             {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
     for (int axis = 0; axis < 3; ++axis) {
-      std::uint32_t st = 0;
-      const auto h = HeadingBlock::step(qr, axis, st);
+      const auto h = HeadingBlock::step(qr, axis);
       for (int i = 0; i < 3; ++i) ASSERT_NEAR(real(h[i], fmts::Heading::info), r[i][axis], 2e-9);
-      ASSERT_EQ(st, 0u);
     }
   }
 }
 
-TEST(ModelHeading, NearSingularQuaternionSaturatesAndFlags) {
-  std::uint32_t st = 0;
+// A q off the unit sphere never reaches the block on the chip (the AHRS normalizes it every sample, so
+// the block has no status bit); handed one directly, the block still saturates instead of wrapping.
+TEST(ModelHeading, OffUnitQuaternionSaturates) {
   const std::int64_t m = fmts::Quat::info.max_raw();  // |q| ~ 2.8: far from unit
-  const auto h = HeadingBlock::step({m, m, 0, 0}, 2, st);
-  EXPECT_EQ(st, sticky::SatHeading);
+  const auto h = HeadingBlock::step({m, m, 0, 0}, 2);
   EXPECT_EQ(h[1], fmts::Heading::info.min_raw());
   EXPECT_EQ(h[2], 0);
 }

@@ -122,6 +122,12 @@ TEST(VectorGenerator, CornerScriptClampsRefusesAndResets) {
   EXPECT_TRUE(refused_read);
   const auto cov = wf::host::status_coverage(script);
   EXPECT_NE(std::find(cov.sticky_seen.begin(), cov.sticky_seen.end(), "RegClamp"), cov.sticky_seen.end());
+  std::printf("%s\n", wf::host::coverage_line(cov).c_str());
+  // Around a still base, the corner segments reach every bit but two, which the co-simulation's directed
+  // stream (the base `wcefuse vectors --corners` uses) brings: a zero vector and a gyroscope over-range.
+  // AccRecovery and MagRecovery come from the rejection segment.
+  EXPECT_EQ(cov.sticky_missed, std::vector<std::string>{"ZeroNorm"});
+  EXPECT_EQ(cov.live_missed, std::vector<std::string>{"RateRecovery"});
 }
 
 }  // namespace
