@@ -29,12 +29,7 @@ struct SimulateOptions {
 };
 
 void run_simulate(const SimulateOptions& o) {
-  wf::golden::Scenario sc;
-  try {
-    sc = wf::golden::load_scenario(o.scenario);
-  } catch (const wf::golden::ScenarioError& e) {
-    throw wf::cli::UserError(e.what());
-  }
+  const wf::golden::Scenario sc = wf::golden::load_scenario(o.scenario);
   const std::uint64_t seed = o.seed.value_or(sc.info.seed);
   const double samples = sc.info.duration_s * sc.info.sample_rate_hz;
   const bool tty = isatty(fileno(stderr)) != 0;

@@ -30,12 +30,7 @@ struct SweepArgs {
 };
 
 void run_sweep(const SweepArgs& a) {
-  wf::host::SweepManifest manifest;
-  try {
-    manifest = wf::host::read_manifest(a.manifest);
-  } catch (const wf::golden::ScenarioError& e) {
-    throw wf::cli::UserError(e.what());
-  }
+  const wf::host::SweepManifest manifest = wf::host::read_manifest(a.manifest);
   const std::vector<wf::host::SweepPoint> points = wf::host::sweep_points(manifest);
   const fs::path dir = fs::absolute(a.output);
   fs::create_directories(dir / "points");

@@ -1,5 +1,6 @@
 // wcefuse: the host tool. Thin: parses arguments and calls the libraries.
 #include "cli/command.hpp"
+#include "golden/testbed/scenario_error.hpp"
 
 #include <fmt/core.h>
 
@@ -26,6 +27,9 @@ int main(int argc, char** argv) {
   } catch (const wf::cli::UserError& e) {
     fmt::print(stderr, "wcefuse: {}\n", e.what());
     return e.code;
+  } catch (const wf::golden::ScenarioError& e) {  // a bad input file: its message names file, line and key
+    fmt::print(stderr, "wcefuse: {}\n", e.what());
+    return 1;
   } catch (const std::exception& e) {
     fmt::print(stderr, "wcefuse: error: {}\n", e.what());
     return 1;

@@ -6,7 +6,7 @@
 #include "golden/algorithms/method1/madgwick.hpp"
 #include "golden/common/records/units.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/Cholesky>
 
 #include <cmath>
 
@@ -45,16 +45,19 @@ double squared(double x) { return x * x; }
 
 Quaternion accelerometer_quaternion(const Quaternion& start, const Vec3& accel_unit, double step, int iterations) {
   Quaternion q = start;
-  double cost = norm_squared(gravity_objective(q, accel_unit).residual);
+  GravityObjective at_q = gravity_objective(q, accel_unit);  // residual and gradient at q: one evaluation a step
+  double cost = norm_squared(at_q.residual);
   for (int k = 0; k < iterations; ++k) {
-    const Quaternion g = gravity_objective(q, accel_unit).gradient;
+    const Quaternion& g = at_q.gradient;
     const double gn = std::sqrt(g.w * g.w + g.x * g.x + g.y * g.y + g.z * g.z);
     if (!(gn > 0.0)) break;
     const double s = step / gn;
     const Quaternion next = normalised(Quaternion{q.w - s * g.w, q.x - s * g.x, q.y - s * g.y, q.z - s * g.z});
-    const double next_cost = norm_squared(gravity_objective(next, accel_unit).residual);
+    GravityObjective at_next = gravity_objective(next, accel_unit);
+    const double next_cost = norm_squared(at_next.residual);
     if (next_cost < cost) {
       q = next;
+      at_q = at_next;
       cost = next_cost;
     } else {
       step *= 0.5;  // overshot the minimum: a shorter step next
@@ -92,7 +95,8 @@ void KalmanAhrs::correct_tilt(const Vec3& accel, double step) {
   if (z.dot(x) < 0.0) z = -z;
   const double r = squared(0.5 * settings_.noise.tilt_noise_deg * units::kDegToRad);
   const Eigen::Matrix4d s = state_.p + r * Eigen::Matrix4d::Identity();
-  const Eigen::Matrix4d k = state_.p * s.inverse();
+  // K = P S^-1 with S symmetric positive definite: K^T = S^-1 P^T, one LDL^T solve instead of an inverse.
+  const Eigen::Matrix4d k = s.ldlt().solve(state_.p.transpose()).transpose();
   state_.q = normalised(as_quaternion(x + k * (z - x)));
   state_.p = (Eigen::Matrix4d::Identity() - k) * state_.p;
   state_.used_accelerometer = true;

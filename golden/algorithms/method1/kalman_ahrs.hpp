@@ -21,8 +21,8 @@ struct KalmanAhrsSettings {
 /// Internal state, readable for inspection and tests.
 struct KalmanAhrsState {
   Quaternion q;                                            ///< attitude: sensor axes -> earth axes
-  Eigen::Matrix4d p = Eigen::Matrix4d::Identity() * 1e-2;  ///< quaternion error covariance
-  double yaw_variance_rad2 = 1e-2;                         ///< yaw error variance of the magnetic correction, rad^2
+  Eigen::Matrix4d p = Eigen::Matrix4d::Zero();  ///< quaternion error covariance (the filter sets it from its settings)
+  double yaw_variance_rad2 = 0.0;               ///< yaw error variance of the magnetic correction, rad^2 (likewise)
   Quaternion measured;                                     ///< last accelerometer quaternion (descent result)
   double magnetic_residual_deg = 0.0;                      ///< last magnetic yaw residual, deg
   bool used_accelerometer = false;                         ///< the last step had an accelerometer measurement
