@@ -70,5 +70,14 @@ TEST(SweepFormatsPoint, BadOverridesNameTheLineAndKey) {
             std::string::npos);
 }
 
+// Overrides built by a caller other than the TOML reader (which refuses unknown names at their line).
+TEST(SweepFormatsPoint, AnOverrideOfNoFormatIsRefused) {
+  FormatOverride unknown;
+  unknown.name = "Quaternion";
+  unknown.w = 30;
+  const std::string msg = error_of([&] { formats_with_overrides({unknown}, "point.toml"); });
+  EXPECT_NE(msg.find("point.toml: no format named 'Quaternion'"), std::string::npos) << msg;
+}
+
 }  // namespace
 }  // namespace wf::host
