@@ -18,7 +18,9 @@ void TomlReader::fail_at(const toml::node* node, std::string_view key, const std
   if (node != nullptr) line = node->source().begin.line;
   if (line == 0 && table_ != nullptr) line = table_->source().begin.line;
   std::ostringstream msg;
-  msg << *file_ << ':' << line << ": key '" << dotted(key) << "': " << what;
+  msg << *file_ << ':';
+  if (line > 0) msg << line << ':';  // a key missing from the top level has no line to point at
+  msg << " key '" << dotted(key) << "': " << what;
   throw ScenarioError(msg.str());
 }
 
