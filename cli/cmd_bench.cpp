@@ -1,17 +1,22 @@
-// `wcefuse bench thesis [-o OUT] [--results docs/results.md] [--no-calibration] [--no-plots]`: runs the
-// thesis's Method 2 experiments on the simulated testbed (simulate, localize with every method,
-// compare with truth), prints one table against the thesis's values, writes docs/results.md and plots.
+// `wcefuse bench thesis [-o OUT] [--seeds N] [--fit FILE | --no-fit] [--results docs/results.md] [--no-plots]`:
+// runs the thesis's experiments on the simulated testbed (simulate, localize with every method, compare
+// with truth) over N seeds, prints one table against the thesis's values, writes OUT/results.json,
+// docs/results.md and plots. `wcefuse bench fit`: fits the testbed's error parameters to the fit set.
 #include "cli/command.hpp"
 #include "cli/localizers.hpp"
 #include "cli/rtl_available.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/common/io/atomic_file.hpp"
+#include "golden/experiments/bench/testbed_fit.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
 
 #include <fmt/core.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <functional>
+#include <sstream>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -25,68 +30,110 @@ struct BenchOptions {
   std::string results = "docs/results.md";
   std::string scenarios = "golden/scenarios";
   std::string arith = "float";
-  bool no_calibration = false;
+  std::string fit = wf::golden::fusion::kDefaultTestbedFit;
+  int seeds = 1;
+  bool no_fit = false;
   bool no_plots = false;
+};
+
+struct FitCliOptions {
+  std::string priors = "golden/experiments/bench/testbed_priors.toml";
+  std::string out = wf::golden::fusion::kDefaultTestbedFit;
+  std::string scenarios = "golden/scenarios";
+  int seeds = 3;
+  int passes = 2;
 };
 
 constexpr double kPercent = wf::golden::units::kPercent;
 
-// The header of docs/results.md. The calibration numbers are printed from the structs the bench
-// applies, so the prose cannot drift from the simulation.
-std::string preamble(const wf::golden::fusion::SimCalibration& cal, const wf::golden::CameraSettings& camera) {
-  namespace u = wf::golden::units;
-  const std::string calibration =
-      cal.apply
-          ? fmt::format("Simulator calibration (`SimCalibration`, applied on top of each scenario): belt\n"
-                        "magnetometer placement error {:.3g} mm RMS per axis, field noise {:.3g} µT RMS (sensor + lab "
-                        "environment),\ngain error {:.3g} %, axis misalignment {:.3g}°; ",
-                        cal.belt_position_error_m * u::kMmPerM, cal.belt_noise_rms_T * u::kUtPerT,
-                        cal.belt_gain_error * kPercent, cal.belt_misalignment_rad * u::kRadToDeg)
-          : std::string("Simulator calibration: none (`--no-calibration`), the scenario files' own belt values; ");
-  return "# Results: the thesis's Method 2 experiments on the simulated testbed\n\n"
-         "Written by `wcefuse bench thesis` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
-         "Every scenario of golden/scenarios is simulated with its seed, localized with every method in the belt\n"
-         "frame and compared with the lumen-frame truth, sample by sample. Thesis values: the thesis column\n"
-         "(each row names its figure or table).\n\n" +
-         calibration +
-         fmt::format("cameras as in the scenarios ({:.3g} % scale error, {:.3g} % slip).\n", camera.scale_error_rms * kPercent,
-                     camera.slip_mean * kPercent) +
-         "Chosen so that magnetic-only lands near 5.5 mm and odometry near 8.2 mm on the four tracks; the\n"
-         "MagnetOFuse column is then a prediction. `--no-calibration` uses the scenario files' values.\n\n"
+std::string read_text(const std::string& path, const char* what) {
+  std::ifstream f(path);
+  if (!f) throw wf::cli::UserError(fmt::format("{}: cannot read {}", what, path));
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::function<void(double, const std::string&)> progress_bar(const char* title) {
+  const bool tty = isatty(fileno(stderr)) != 0;
+  return [tty, title](double f, const std::string& what) {
+    const int filled = static_cast<int>(f * kBarWidth);
+    fmt::print(stderr, "{}{} [{:<{}}] {:3d}% {:<32}{}", tty ? "\r" : "", title,
+               std::string(static_cast<std::size_t>(filled), '#'), kBarWidth, static_cast<int>(f * kPercent), what,
+               tty && f < 1.0 ? "" : "\n");
+  };
+}
+
+// The header of docs/results.md. The testbed's parameters are quoted from the overlay the bench applied,
+// so the prose cannot drift from the simulation.
+std::string preamble(const BenchOptions& o, const std::string& overlay, double seconds) {
+  std::string fit;
+  if (o.no_fit) {
+    fit = "Testbed: the scenario files as they are (`--no-fit`).\n";
+  } else {
+    fit = fmt::format("Testbed error parameters: `{}` (written by `wcefuse bench fit`, applied on top of every\n"
+                      "scenario; mechanisms and priors: docs/testbed.md, \"Error mechanisms\"). Its header, verbatim:\n\n```\n",
+                      o.fit);
+    std::istringstream in(overlay);
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind('#', 0) == 0) fit += line + "\n";
+    }
+    fit += "```\n";
+  }
+  return "# Results: the thesis's experiments on the simulated testbed\n\n"
+         "Written by `wcefuse bench thesis" +
+         (o.seeds > 1 ? fmt::format(" --seeds {}", o.seeds) : std::string()) +
+         "` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
+         "Every scenario of golden/scenarios is simulated with its own seed and the next ones (one run per seed),\n"
+         "localized with every method and compared with the lumen-frame truth, sample by sample\n"
+         "(golden/experiments/eval). Method 2 methods run on the Method 2 capsule (magnet, one camera), Method 1\n"
+         "(`odometry-imu`) on the Method 1 capsule (`[capsule] kind = \"method1\"`: no magnet, four cameras, a\n"
+         "usable magnetometer). Each cell is the mean over the seeds and the half-width of its 95 % interval\n"
+         "(Student's t). The same rows are in `results.json` of the output folder.\n\n" +
+         fit +
+         "\n**Fit set and predictions.** The rows under \"Fit set\" are the only numbers the parameters were\n"
+         "chosen for; every other row is a prediction, compared with the thesis and never tuned to\n"
+         "(docs/testbed.md, \"What the fit leaves unexplained\", discusses the ones that disagree).\n"
+         "Metrics: `error_mean_mm`, `error_sd_mm` (lumen-frame position error over the run, mm), `reduction_pct`\n"
+         "(100·(1 − error / magnetic error), %), `distance_error_pct` (final error / net distance, %).\n"
+         "α: the default is the thesis text's dynamic 0.001–0.2 ([fusion] in golden/common/config, docs/fusion.md);\n"
+         "Fig 5.12's 0.01 / 0.1 runs as `alpha_dynamic_0.01-0.1` and `alpha_fixed_0.01`, `alpha_fixed_0.1`.\n\n" +
+         fmt::format("Bench time: {:.0f} s on this machine for {} seed(s).\n\n", seconds, o.seeds) +
          "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
-         "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png in the output folder (default out/bench/).\n\n"
-         "Reading the table: in the calibrated simulator the magnetic error is mostly a static bias from the\n"
-         "belt's placement and gain errors, which a complementary filter cannot remove; MagnetOFuse removes the\n"
-         "jitter (compare the sd at rest). odometry-mag starts at the first magnetic fix and keeps its bias. In\n"
-         "the gut-motion row the lumen does not move, so any shift of the estimate is error (0 is ideal). One\n"
-         "seed per scenario (its own); the seed-to-seed spread has not been measured.\n";
+         "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png, thesis_fig4_4_method1.png in the output folder\n"
+         "(default out/bench/).\n";
 }
 
 void run_bench(const BenchOptions& o) {
   if (o.arith == "rtl" && !wf::cli::kHaveRtl)
     throw wf::cli::UserError(std::string("bench --arith rtl: ") + wf::cli::kNoRtlMessage);
+  if (o.seeds < 1) throw wf::cli::UserError("bench thesis: --seeds must be at least 1");
   wf::golden::fusion::BenchOptions b;
   b.out_dir = o.out;
   b.scenarios_dir = o.scenarios;
-  b.calibration.apply = !o.no_calibration;
   b.arith = o.arith;
+  b.seeds = o.seeds;
+  if (!o.no_fit) {
+    b.overlay_text = read_text(o.fit, "bench thesis --fit");
+    b.overlay_source = o.fit;
+  }
   wf::cli::register_all_localizers();
-  const bool tty = isatty(fileno(stderr)) != 0;
-  b.progress = [tty](double f, const std::string& what) {
-    const int filled = static_cast<int>(f * kBarWidth);
-    fmt::print(stderr, "{}bench thesis [{:<{}}] {:3d}% {:<24}{}", tty ? "\r" : "",
-               std::string(static_cast<std::size_t>(filled), '#'), kBarWidth, static_cast<int>(f * kPercent), what,
-               tty && f < 1.0 ? "" : "\n");
-  };
+  b.progress = progress_bar("bench thesis");
   wf::golden::fusion::BenchResult r;
+  const auto t0 = std::chrono::steady_clock::now();
   try {
     r = wf::golden::fusion::run_thesis_bench(b);
   } catch (const std::exception& e) {
     throw wf::cli::UserError(e.what());
   }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   fmt::print("{}", wf::golden::fusion::results_text(r));
+  fmt::print("bench time {:.1f} s ({} seed(s))\n", seconds, o.seeds);
+  wf::golden::io::write_file_atomic(o.out + "/results.json", wf::golden::fusion::results_json(r));
+  fmt::print("wrote {}/results.json\n", o.out);
   if (!o.results.empty()) {
-    wf::golden::io::write_file_atomic(o.results, wf::golden::fusion::results_markdown(r, preamble(b.calibration, r.camera)));
+    wf::golden::io::write_file_atomic(o.results,
+                                      wf::golden::fusion::results_markdown(r, preamble(o, b.overlay_text, seconds)));
     fmt::print("wrote {}\n", o.results);
   }
   if (!o.no_plots) {
@@ -97,20 +144,53 @@ void run_bench(const BenchOptions& o) {
   }
 }
 
+void run_fit(const FitCliOptions& o) {
+  if (o.seeds < 1 || o.passes < 1) throw wf::cli::UserError("bench fit: --seeds and --passes must be at least 1");
+  wf::golden::fusion::FitOptions f;
+  f.bench.scenarios_dir = o.scenarios;
+  f.bench.seeds = o.seeds;
+  f.priors_text = read_text(o.priors, "bench fit --priors");
+  f.priors_source = o.priors;
+  f.passes = o.passes;
+  wf::cli::register_all_localizers();
+  f.progress = progress_bar("bench fit");
+  wf::golden::fusion::FitResult r;
+  try {
+    r = wf::golden::fusion::fit_testbed(f);
+  } catch (const std::exception& e) {
+    throw wf::cli::UserError(e.what());
+  }
+  fmt::print("{}", r.overlay_toml);
+  wf::golden::io::write_file_atomic(o.out, r.overlay_toml);
+  fmt::print("wrote {} (loss {:.3f}, {} evaluations)\n", o.out, r.loss, r.evaluations);
+}
+
 void setup_bench(CLI::App& app) {
   auto opts = std::make_shared<BenchOptions>();
   auto* sub = app.add_subcommand("bench", "Reproduce the thesis's experiments and compare");
   sub->require_subcommand(1);
-  auto* thesis = sub->add_subcommand("thesis", "Method 2 experiments (thesis chapter 6): table, docs/results.md, plots");
-  thesis->add_option("-o,--output", opts->out, "folder for the CSVs and plots")->capture_default_str();
+  auto* thesis = sub->add_subcommand("thesis", "the thesis's experiments (chapters 4 and 6): table, results.json, docs/results.md, plots");
+  thesis->add_option("-o,--output", opts->out, "folder for results.json, the CSVs and plots")->capture_default_str();
   thesis->add_option("--results", opts->results, "Markdown results file ('' = none)")->capture_default_str();
   thesis->add_option("--scenarios", opts->scenarios, "scenario folder")->capture_default_str();
-  thesis->add_option("--arith", opts->arith, "arithmetic of the chip methods (magnetofuse, odometry-mag)")
+  thesis->add_option("--arith", opts->arith, "arithmetic of the chip methods (magnetofuse, odometry-mag, odometry-imu)")
       ->check(CLI::IsMember({"float", "fixed", "rtl"}))
       ->capture_default_str();
-  thesis->add_flag("--no-calibration", opts->no_calibration, "use the scenario files' mismatch values");
+  thesis->add_option("--seeds", opts->seeds, "runs per scenario: its seed, +1, ... (mean and 95 % interval)")
+      ->capture_default_str();
+  thesis->add_option("--fit", opts->fit, "testbed error overlay written by `bench fit`")->capture_default_str();
+  thesis->add_flag("--no-fit", opts->no_fit, "the scenario files' own error values, no overlay");
   thesis->add_flag("--no-plots", opts->no_plots, "skip the PNG plots");
   thesis->callback([opts] { run_bench(*opts); });
+
+  auto fopts = std::make_shared<FitCliOptions>();
+  auto* fit = sub->add_subcommand("fit", "fit the testbed's error parameters to the thesis's fit set (grid search)");
+  fit->add_option("--priors", fopts->priors, "overlay with the mechanisms' physical priors")->capture_default_str();
+  fit->add_option("-o,--output", fopts->out, "fitted overlay to write")->capture_default_str();
+  fit->add_option("--scenarios", fopts->scenarios, "scenario folder")->capture_default_str();
+  fit->add_option("--seeds", fopts->seeds, "seeds per evaluation")->capture_default_str();
+  fit->add_option("--passes", fopts->passes, "coordinate sweeps over the parameters")->capture_default_str();
+  fit->callback([fopts] { run_fit(*fopts); });
 }
 
 }  // namespace

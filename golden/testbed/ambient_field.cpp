@@ -32,6 +32,10 @@ AmbientField::AmbientField(const AmbientFieldSettings& s, Rng& rng) : s_(s) {
     c.phase = rng.uniform(0.0, 2.0 * std::numbers::pi);
     components_.push_back(c);
   }
+  if (s.mains_rms_T > 0.0) {  // drawn last and only when present: runs without it keep their streams
+    mains_amplitude_ = std::sqrt(2.0) * s.mains_rms_T * Vec3(rng.normal(), rng.normal(), rng.normal()).normalized();
+    mains_phase_ = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  }
 }
 
 Vec3 AmbientField::at(const Vec3& p, double t) const {
@@ -41,6 +45,7 @@ Vec3 AmbientField::at(const Vec3& p, double t) const {
     const double spatial = 1.0 + s_.interference_gradient_per_m * c.gradient_dir.dot(dp);
     b += (std::sin(c.omega * t + c.phase) * spatial) * c.amplitude;
   }
+  if (s_.mains_rms_T > 0.0) b += std::sin(2.0 * std::numbers::pi * s_.mains_hz * t + mains_phase_) * mains_amplitude_;
   return b;
 }
 

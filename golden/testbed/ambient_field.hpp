@@ -21,6 +21,11 @@ struct AmbientFieldSettings {
   int interference_components = 6;     ///< number of sinusoids
   double interference_gradient_per_m = 2.0; ///< relative spatial change of the interference per m
   Vec3 reference_m{0.05, 0.05, 0.0};   ///< where the gradient is zero (belt centre), body frame
+  /// RMS of the power-line field (motor drives, supplies of the lab bench), T; a sinusoid at mains_hz along
+  /// one direction drawn per run. Sensors sampled at different instants see different phases of it, so the
+  /// pairwise differences of eq 5.5 do not cancel it (0: none).
+  double mains_rms_T = 0.0;
+  double mains_hz = 50.0;              ///< power-line frequency, Hz (Europe 50)
 };
 
 /// The ambient field model with its random parts drawn once per run.
@@ -44,6 +49,8 @@ class AmbientField {
   Vec3 earth_;
   Eigen::Matrix3d gradient_;
   std::vector<Component> components_;
+  Vec3 mains_amplitude_ = Vec3::Zero();  // peak field of the power-line sinusoid, T
+  double mains_phase_ = 0.0;
 };
 
 }  // namespace wf::golden

@@ -41,14 +41,27 @@ BeltMagnetometers::BeltMagnetometers(const BeltMagnetometerSettings& s, Rng& rng
   }
 }
 
-void BeltMagnetometers::measure(const CylinderMagnet* magnet, const Vec3& magnet_pos_belt, const Vec3& axis_belt,
-                                const Rigid& belt_pose, const AmbientField& ambient, double t, Rng& noise,
-                                std::vector<Vec3>& out) const {
-  out.resize(actual_positions_.size());
-  for (std::size_t i = 0; i < actual_positions_.size(); ++i) {
+void BeltMagnetometers::measure(const MagnetView& mv, const Rigid& belt_pose, const AmbientField& ambient, double t,
+                                Rng& noise, std::vector<Vec3>& out) const {
+  const std::size_t n = actual_positions_.size();
+  out.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3& p = actual_positions_[i];
-    Vec3 b = belt_pose.R.transpose() * ambient.at(belt_pose.apply(p), t);
-    if (magnet != nullptr) b += cylinder_field(*magnet, axis_belt, p - magnet_pos_belt);
+    // How old this sensor's conversion is when the scan completes; the age draw only happens with a
+    // finite data rate, so runs without these mechanisms keep their noise stream.
+    double age_s = static_cast<double>(n - 1 - i) * s_.read_interval_s;
+    if (s_.odr_hz > 0.0) age_s += noise.uniform(0.0, 1.0 / s_.odr_hz);
+    const double ti = t - age_s;
+    Vec3 b = belt_pose.R.transpose() * ambient.at(belt_pose.apply(p), ti);
+    if (mv.magnet != nullptr) {
+      if (age_s > 0.0) {
+        const Vec3 pos = mv.position_m - age_s * mv.velocity_mps;
+        const Vec3 axis = (mv.axis - age_s * mv.axis_rate_per_s).normalized();
+        b += cylinder_field(*mv.magnet, axis, p - pos);
+      } else {
+        b += cylinder_field(*mv.magnet, mv.axis, p - mv.position_m);
+      }
+    }
     Vec3 m = ideal_reading(i, b);
     for (int k = 0; k < 3; ++k) m[k] = quantize(m[k] + noise.normal(s_.noise_rms_T), s_.lsb_T, s_.full_scale_T);
     out[i] = m;

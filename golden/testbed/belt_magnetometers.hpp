@@ -25,6 +25,21 @@ struct BeltMagnetometerSettings {
   double misalignment_rad = 0.0175;    ///< RMS per axis of each sensor's axis rotation (1 deg)
   double gain_error = 0.01;            ///< RMS of each axis's relative gain error
   double offset_rms_T = 0.0;           ///< RMS of the zero-field offset left after offset cancellation
+  /// Output data rate of each free-running sensor, Hz: a read returns its latest conversion, which is
+  /// uniformly 0 … 1/odr_hz old, independently per sensor and read (0: converted at the read instant).
+  double odr_hz = 0.0;
+  /// Time between reading two consecutive sensors of one scan over the shared bus, s: sensor i is read
+  /// (n − 1 − i)·read_interval_s before the belt sample is complete (0: all at once).
+  double read_interval_s = 0.0;
+};
+
+/// The magnet as the belt sees it at one belt sample, with its rates for the sensors' own instants.
+struct MagnetView {
+  const CylinderMagnet* magnet = nullptr;  ///< null: no magnet
+  Vec3 position_m = Vec3::Zero();           ///< magnet centre, belt frame, m
+  Vec3 axis = Vec3::UnitX();                ///< magnetization axis, belt frame (unit)
+  Vec3 velocity_mps = Vec3::Zero();         ///< d position / dt, belt frame, m/s
+  Vec3 axis_rate_per_s = Vec3::Zero();      ///< d axis / dt, belt frame, 1/s
 };
 
 /// The belt magnetometer array with its per-sensor errors drawn once per run.
@@ -34,11 +49,18 @@ class BeltMagnetometers {
   BeltMagnetometers(const BeltMagnetometerSettings& settings, Rng& rng);
   /// Number of sensors.
   std::size_t size() const { return actual_positions_.size(); }
-  /// Fills `out` with one reading per sensor (T, sensor axes). `magnet_pos_belt` and `axis_belt`
-  /// give the magnet in the belt frame (ignored when `magnet` is null); `belt_pose` maps belt -> body.
+  /// Fills `out` with one reading per sensor (T, sensor axes) for the belt sample completed at t (s).
+  /// `belt_pose` maps belt -> body. Each sensor sees the magnet and the ambient field at its own instant
+  /// (odr_hz, read_interval_s), the magnet moved linearly back from t by its rates.
+  void measure(const MagnetView& magnet, const Rigid& belt_pose, const AmbientField& ambient, double t, Rng& noise,
+               std::vector<Vec3>& out) const;
+  /// Backwards-compatible form: a magnet at rest at `magnet_pos_belt` along `axis_belt` (null: none).
   void measure(const CylinderMagnet* magnet, const Vec3& magnet_pos_belt, const Vec3& axis_belt,
                const Rigid& belt_pose, const AmbientField& ambient, double t, Rng& noise,
-               std::vector<Vec3>& out) const;
+               std::vector<Vec3>& out) const {
+    measure(MagnetView{magnet, magnet_pos_belt, axis_belt, Vec3::Zero(), Vec3::Zero()}, belt_pose, ambient, t, noise,
+            out);
+  }
   /// Where sensor i really is (belt frame, with its position error), m.
   const Vec3& actual_position(std::size_t i) const { return actual_positions_[i]; }
   /// Noise-free, unquantized reading of sensor i for field b (belt frame), T.

@@ -34,7 +34,21 @@ void Cameras::sample(const CameraInput& in, Rng& noise, std::vector<CameraReport
   Vec3 rest(0.0, in.down_capsule.y(), in.down_capsule.z());
   const bool has_rest = rest.norm() > kMinRestProjection;
   if (has_rest) rest.normalize();
-  const double slip = std::clamp(s_.slip_mean + noise.normal(s_.slip_rms), 0.0, 1.0);
+  // Fouling: slip grows with the wall travelled so far (no extra random draws, so runs without these
+  // mechanisms keep their random streams and their files).
+  const double slip =
+      std::clamp(s_.slip_mean + s_.slip_growth_per_m * travelled_m_ + noise.normal(s_.slip_rms), 0.0, 1.0);
+  travelled_m_ += std::abs(in.axial_m);
+  // Sticking wall: at each start from rest or reversal the wall first moves with the capsule.
+  double axial = in.axial_m;
+  const int moving = axial > 0.0 ? 1 : (axial < 0.0 ? -1 : 0);
+  if (moving != 0 && moving != last_direction_) stick_left_m_ = in.squeezed ? s_.squeeze_stick_m : s_.stick_m;
+  last_direction_ = moving;  // at rest (ds exactly 0) the next move starts afresh
+  if (stick_left_m_ > 0.0 && moving != 0) {
+    const double absorbed = std::min(stick_left_m_, std::abs(axial));
+    stick_left_m_ -= absorbed;
+    axial -= static_cast<double>(moving) * absorbed;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Vec3 u = direction(i);
     // Distance from the capsule centre to the wall along u: |e*rest + d*u| = R.
@@ -53,7 +67,7 @@ void Cameras::sample(const CameraInput& in, Rng& noise, std::vector<CameraReport
       // Position noise is white: the increment carries its difference, so it does not drift.
       const double nx = noise.normal(s_.noise_counts_rms);
       const double ny = noise.normal(s_.noise_counts_rms);
-      acc_x_[i] += in.axial_m * scale_[i] * (1.0 - slip) / s_.count_m + nx - last_noise_x_[i];
+      acc_x_[i] += axial * scale_[i] * (1.0 - slip) / s_.count_m + nx - last_noise_x_[i];
       // Rolling by +roll moves the wall by -r*roll along the camera's y (x cross outward normal).
       acc_y_[i] += -r * in.roll_rad * scale_[i] * (1.0 - slip) / s_.count_m + ny - last_noise_y_[i];
       last_noise_x_[i] = nx;

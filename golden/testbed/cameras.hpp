@@ -28,6 +28,14 @@ struct CameraSettings {
   double out_of_contact_noise_counts_rms = 0.7;  ///< spurious counts from an out-of-focus view
   double squal_contact = 80.0;       ///< mean surface quality in contact (0..255)
   double squal_rms = 10.0;           ///< its variation
+  /// Extra slip fraction per metre of wall that has passed the camera: mucus smears onto the window and
+  /// lowers the contrast the flow correlation needs (0: a clean window for the whole run), 1/m.
+  double slip_growth_per_m = 0.0;
+  /// Wall carried along with the capsule at each start or reversal before it slides (tissue elasticity
+  /// under the contact force), m; the camera sees no motion over it (0: the wall never sticks).
+  double stick_m = 0.0;
+  /// The same while the gut is contracted around the capsule (larger contact force), m.
+  double squeeze_stick_m = 0.0;
 };
 
 /// Geometry and motion the cameras see during one report interval.
@@ -61,6 +69,9 @@ class Cameras {
   std::vector<double> last_noise_x_;
   std::vector<double> last_noise_y_;
   std::vector<bool> contact_;
+  double travelled_m_ = 0.0;   // wall travelled past the cameras so far (window fouling)
+  double stick_left_m_ = 0.0;  // motion still absorbed by the sticking wall in this move
+  int last_direction_ = 0;     // sign of the last axial motion (0: at rest)
 };
 
 }  // namespace wf::golden

@@ -72,16 +72,27 @@ void read_path(TomlReader r, PathSettings& p) {
   r.finish();
 }
 
+/// How the magnet sits in the capsule (scenario [capsule] and the testbed overlay).
+void read_magnet_mount(TomlReader& r, CapsuleSettings& c) {
+  c.magnet_offset_rms_m = r.number("magnet_offset_rms_m", c.magnet_offset_rms_m, 0.0, 0.01);
+  c.magnet_tilt_rms_rad =
+      r.number("magnet_tilt_rms_deg", c.magnet_tilt_rms_rad / units::kDegToRad, 0.0, 45.0) * units::kDegToRad;
+}
+
 void read_capsule(TomlReader r, CapsuleSettings& c, double sample_rate_hz) {
   c.diameter_m = r.number("diameter_m", c.diameter_m, 0.005, 0.05);
   c.length_m = r.number("length_m", c.length_m, 0.005, 0.1);
-  c.has_magnet = r.boolean("magnet", c.has_magnet);
+  c.kind = r.choice("kind", "method2", {"method1", "method2"}) == "method1" ? CapsuleKind::kMethod1 : CapsuleKind::kMethod2;
+  c.has_magnet = r.boolean("magnet", c.kind == CapsuleKind::kMethod2);
+  r.order(!(c.kind == CapsuleKind::kMethod1 && c.has_magnet), "kind", "magnet",
+          "a method1 capsule carries no magnet (its IMU magnetometer must stay usable)");
   c.magnet.diameter_m = r.number("magnet_diameter_m", c.magnet.diameter_m, 1e-4, 0.05);
   c.magnet.length_m = r.number("magnet_length_m", c.magnet.length_m, 1e-4, 0.1);
   c.magnet.remanence_T = r.number("remanence_T", c.magnet.remanence_T, 0.0, 2.0);
   c.start_arc_m = r.number("start_arc_m", c.start_arc_m, 0.0, kMaxCoord);
-  c.roll0_rad = r.number("roll_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
+  c.roll0_rad = r.number("roll_deg", c.roll0_rad / units::kDegToRad, -360.0, 360.0) * units::kDegToRad;
   c.timer_hz = r.number("timer_hz", c.timer_hz, 1.0, 1e7);
+  read_magnet_mount(r, c);
   r.order(!c.has_magnet || c.magnet.diameter_m <= c.diameter_m, "diameter_m", "magnet_diameter_m",
           "the magnet must fit in the capsule (<= diameter_m)");
   r.order(!c.has_magnet || c.magnet.length_m <= c.length_m, "length_m", "magnet_length_m",
@@ -208,6 +219,8 @@ void read_belt(TomlReader r, BeltMagnetometerSettings& b) {
   b.misalignment_rad = r.number("misalignment_deg", b.misalignment_rad / units::kDegToRad, 0.0, 45.0) * units::kDegToRad;
   b.gain_error = r.number("gain_error", b.gain_error, 0.0, 0.5);
   b.offset_rms_T = r.number("offset_rms_uT", b.offset_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  b.odr_hz = r.number("odr_hz", b.odr_hz, 0.0, 1e5);
+  b.read_interval_s = r.number("read_interval_s", b.read_interval_s, 0.0, 1.0);
   r.finish();
 }
 
@@ -242,7 +255,7 @@ void read_imu(TomlReader r, ImuSettings& s) {
 
 void read_camera(TomlReader r, CameraSettings& c) {
   c.count = static_cast<int>(r.integer("count", c.count, 1, 8));
-  c.first_angle_rad = r.number("first_angle_deg", 0.0, -360.0, 360.0) * units::kDegToRad;
+  c.first_angle_rad = r.number("first_angle_deg", c.first_angle_rad / units::kDegToRad, -360.0, 360.0) * units::kDegToRad;
   c.count_m = r.number("dx_coef_cm", c.count_m * units::kCmPerM, 1e-6, 1.0) / units::kCmPerM;
   c.scale_error_rms = r.number("scale_error_rms", c.scale_error_rms, 0.0, 0.5);
   c.scale_bias = r.number("scale_bias", c.scale_bias, -0.5, 0.5);
@@ -256,6 +269,9 @@ void read_camera(TomlReader r, CameraSettings& c) {
       r.number("out_of_contact_noise_counts_rms", c.out_of_contact_noise_counts_rms, 0.0, 100.0);
   c.squal_contact = r.number("squal_contact", c.squal_contact, 1.0, 255.0);
   c.squal_rms = r.number("squal_rms", c.squal_rms, 0.0, 255.0);
+  c.slip_growth_per_m = r.number("slip_growth_per_m", c.slip_growth_per_m, 0.0, 10.0);
+  c.stick_m = r.number("stick_m", c.stick_m, 0.0, 0.05);
+  c.squeeze_stick_m = r.number("squeeze_stick_m", c.squeeze_stick_m, 0.0, 0.05);
   r.finish();
 }
 
@@ -272,6 +288,8 @@ void read_ambient(TomlReader r, AmbientFieldSettings& a) {
   a.interference_components = static_cast<int>(r.integer("interference_components", a.interference_components, 0, 64));
   a.interference_gradient_per_m = r.number("interference_gradient_per_m", a.interference_gradient_per_m, 0.0, 100.0);
   a.reference_m = r.vec3("reference_m", a.reference_m, -kMaxCoord, kMaxCoord);
+  a.mains_rms_T = r.number("mains_rms_uT", a.mains_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
+  a.mains_hz = r.number("mains_hz", a.mains_hz, 1.0, 1e4);
   r.finish();
 }
 
@@ -328,6 +346,23 @@ Scenario parse_scenario(std::string_view text, const std::string& source) {
     cap.fail("start_arc_m", "beyond the end of the path");
   }
   return sc;
+}
+
+void apply_scenario_overlay(Scenario& sc, std::string_view text, const std::string& source) {
+  const toml::table root = parse_toml(text, source);
+  auto file = std::make_shared<const std::string>(source);
+  TomlReader top(&root, "", file);
+  {
+    TomlReader cap = top.table("capsule");
+    read_magnet_mount(cap, sc.capsule);
+    cap.finish();
+  }
+  TomlReader sensors = top.table("sensors");
+  read_belt(sensors.table("belt"), sc.belt);
+  read_camera(sensors.table("camera"), sc.camera);
+  read_ambient(sensors.table("ambient"), sc.ambient);
+  sensors.finish();
+  top.finish();
 }
 
 Scenario load_scenario(const std::filesystem::path& file) {

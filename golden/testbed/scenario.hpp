@@ -29,8 +29,15 @@ struct ScenarioInfo {
   std::uint64_t seed = 1;         ///< default seed (--seed overrides)
 };
 
+/// Which of the thesis's two capsules a scenario uses.
+enum class CapsuleKind {
+  kMethod1,  ///< chapters 3-4: IMU + four side-wall cameras, no magnet, so the IMU magnetometer is usable
+  kMethod2,  ///< chapters 5-6: the NdFeB magnet the belt locates, one camera facing the tray
+};
+
 /// [capsule]: the capsule body and its magnet.
 struct CapsuleSettings {
+  CapsuleKind kind = CapsuleKind::kMethod2;  ///< key `kind`: "method1" or "method2"
   double diameter_m = 0.016;      ///< thesis §5.3: the uC board is 16 mm across
   double length_m = 0.030;
   bool has_magnet = true;         ///< Method 2 capsules carry the magnet; Method 1 capsules do not
@@ -38,6 +45,12 @@ struct CapsuleSettings {
   double start_arc_m = 0.0;       ///< where on the path the capsule starts
   double roll0_rad = 0.0;         ///< initial roll about the long axis
   double timer_hz = 1000.0;       ///< capsule timer tick rate (capsule.csv columns A, B)
+  /// RMS per axis of the magnet centre's offset from the capsule centre (hand-glued in its pocket), m;
+  /// drawn once per run. The solver locates the magnet, the truth is the capsule centre (0: centred).
+  double magnet_offset_rms_m = 0.0;
+  /// RMS per transverse axis of the magnet axis' tilt from the capsule's long axis, rad; drawn once per
+  /// run. MagnetOFuse steps along the moment (eq 5.11), so a tilt turns every odometry step (0: aligned).
+  double magnet_tilt_rms_rad = 0.0;
 };
 
 /// A complete scenario.
@@ -59,6 +72,12 @@ struct Scenario {
 
 /// Parses scenario TOML text; `source` names it in errors. Throws ScenarioError.
 Scenario parse_scenario(std::string_view text, const std::string& source);
+
+/// Applies a testbed error overlay (TOML text, e.g. the bench's fitted golden/experiments/bench/testbed_fit.toml)
+/// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m and magnet_tilt_rms_deg, and every key of
+/// `[sensors.belt]`, `[sensors.camera]`, `[sensors.ambient]` (same schema as a scenario); keys it does not
+/// set keep the scenario's values. `source` names it in errors. Throws ScenarioError.
+void apply_scenario_overlay(Scenario& sc, std::string_view text, const std::string& source);
 
 /// Reads and parses a scenario file. Throws ScenarioError.
 Scenario load_scenario(const std::filesystem::path& file);

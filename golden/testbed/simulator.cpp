@@ -45,6 +45,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   Rng cam_noise(derive_seed(seed, "camera-noise"));
   Rng ambient_rng(derive_seed(seed, "ambient"));
   Rng link_rng(derive_seed(seed, "link"));
+  Rng mount_rng(derive_seed(seed, "magnet-mount"));
 
   const Kinematics kin(sc, motion_rng);
   const AmbientField ambient(sc.ambient, ambient_rng);
@@ -60,6 +61,15 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   const Vec3 logger(sc.link.logger_x_m, sc.link.logger_y_m, sc.link.logger_z_m);
   const double moment = magnet != nullptr ? magnet->moment_Am2() : 0.0;
   const Vec3 gravity(0.0, 0.0, -sc.imu.gravity_mps2);
+  // How the magnet sits in the capsule (capsule frame): offset of its centre, and its axis.
+  const double off = sc.capsule.magnet_offset_rms_m;
+  const double tilt = sc.capsule.magnet_tilt_rms_rad;
+  const Vec3 magnet_offset = off > 0.0 ? Vec3(mount_rng.normal(off), mount_rng.normal(off), mount_rng.normal(off))
+                                       : Vec3::Zero();
+  const Vec3 magnet_axis = tilt > 0.0 ? Vec3(1.0, mount_rng.normal(tilt), mount_rng.normal(tilt)).normalized()
+                                      : Vec3::UnitX();
+  const bool mounted_exactly = off == 0.0 && tilt == 0.0;
+  const double inv_2h = 1.0 / (2.0 * kDiffStep_s);
 
   RunData run;
   run.scenario_toml = sc.source_text;
@@ -123,7 +133,19 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
 
     BeltSample bs;
     bs.t_s = t;
-    belt.measure(magnet, pose.p_belt, pose.R_belt.col(0), pose.belt, ambient, t, belt_noise, bs.b_T);
+    MagnetView mv;
+    mv.magnet = magnet;
+    if (mounted_exactly) {
+      mv.position_m = pose.p_belt;
+      mv.axis = pose.R_belt.col(0);
+    } else {
+      mv.position_m = pose.p_belt + pose.R_belt * magnet_offset;
+      mv.axis = pose.R_belt * magnet_axis;
+    }
+    // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
+    mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
+    mv.axis_rate_per_s = (after.R_belt * magnet_axis - before.R_belt * magnet_axis) * inv_2h;
+    belt.measure(mv, pose.belt, ambient, t, belt_noise, bs.b_T);
     bs.cameras = belt_cameras(cs);
 
     run.truth.push_back(tr);

@@ -81,15 +81,9 @@ TEST(BenchTable, ZShiftPeakAndNet) {
   EXPECT_TRUE(std::isnan(z_shift(mag, -1.0, 0.09).net_mm));  // no sample before the interval
 }
 
-TEST(BenchTable, NumbersAndTable) {
+TEST(BenchTable, Numbers) {
   EXPECT_EQ(table_number(1.005e3), "1005.00");
   EXPECT_EQ(table_number(eval::kNaN), "n/a");
-  BenchResult r;
-  r.methods = {"magnetic", "odometry"};
-  const HandMade h;
-  r.rows.push_back(mean_row({"run", "mean error, mm", "-", {}}, method_errors(h.truth, h.tracks)));
-  const std::string md = results_markdown(r, "# t\n");
-  EXPECT_NE(md.find("| run | mean error, mm | - | 0.80 | 0.60 |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -1,17 +1,22 @@
 #include "golden/experiments/bench/thesis_bench.hpp"
 
 #include "golden/algorithms/fusion/register.hpp"
+#include "golden/algorithms/method1/calibration.hpp"
+#include "golden/algorithms/method1/register.hpp"
 #include "golden/algorithms/localize/registry.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -89,18 +94,18 @@ void write_tracks_csv(const std::string& path, const RunData& run, const MethodT
 Scenario load_file(const BenchOptions& o, const std::string& name) {
   const std::filesystem::path p = std::filesystem::path(o.scenarios_dir) / (name + ".toml");
   if (!std::filesystem::exists(p)) throw std::runtime_error("bench thesis: scenario file missing: " + p.string());
-  return load_scenario(p);
+  Scenario sc = load_scenario(p);
+  if (!o.overlay_text.empty()) apply_scenario_overlay(sc, o.overlay_text, o.overlay_source);
+  return sc;
 }
 
-RunData simulate_file(const BenchOptions& o, const std::string& name) {
-  Scenario sc = load_file(o, name);
-  if (o.calibration.apply) {
-    sc.belt.position_error_m = o.calibration.belt_position_error_m;
-    sc.belt.noise_rms_T = o.calibration.belt_noise_rms_T;
-    sc.belt.gain_error = o.calibration.belt_gain_error;
-    sc.belt.misalignment_rad = o.calibration.belt_misalignment_rad;
-  }
-  return simulate(sc);
+// The scenario `name` with seed index k (its own seed + k), checked to use the capsule its experiment needs.
+RunData simulate_file(const BenchOptions& o, const std::string& name, int k, CapsuleKind kind) {
+  const Scenario sc = load_file(o, name);
+  if (sc.capsule.kind != kind)
+    throw std::runtime_error("bench thesis: scenario " + name + " must use the " +
+                             (kind == CapsuleKind::kMethod1 ? "method1" : "method2") + " capsule ([capsule] kind)");
+  return simulate(sc, sc.info.seed + static_cast<std::uint64_t>(k));
 }
 
 std::string mean_sd_text(const eval::ErrorStats& e) { return table_number(e.mean_mm) + " ± " + table_number(e.std_mm); }
@@ -173,176 +178,393 @@ ZShift z_shift(const std::vector<TrackSample>& track, double before_s, double af
   return z;
 }
 
+std::string_view role_name(Role r) { return r == Role::kFit ? "fit" : "prediction"; }
+
+ResultRow thesis_reference(const std::string& experiment, const std::string& method, const std::string& metric) {
+  struct Ref {
+    const char* experiment;
+    const char* method;
+    const char* metric;
+    double thesis;
+    Role role;
+    const char* source;
+  };
+  // The thesis's numbers (Fig 4.4, 4.7, 6.4, 6.6, 6.8, Table 6.1). The fit set is the issue's: stationary
+  // magnetic mean and sd, Table 6.1 magnetic at 0.5 and 7 cm/s, Method 1 lines 15 and 60 cm, odometry on
+  // the tracks. Everything else is a prediction.
+  static const Ref kRefs[] = {
+      {"stationary_60s", "magnetic", "error_mean_mm", 1.82, Role::kFit, "Fig 6.4"},
+      {"stationary_60s", "magnetic", "error_sd_mm", 0.86, Role::kFit, "Fig 6.4"},
+      {"stationary_60s", "magnetofuse", "error_mean_mm", 0.84, Role::kPrediction, "Fig 6.4"},
+      {"stationary_60s", "magnetofuse", "error_sd_mm", 0.25, Role::kPrediction, "Fig 6.4"},
+      {"tracks_mean", "magnetic", "error_mean_mm", 5.5, Role::kPrediction, "Fig 6.6"},
+      {"tracks_mean", "odometry-mag", "error_mean_mm", 8.2, Role::kFit, "Fig 6.6"},
+      {"tracks_mean", "magnetofuse", "error_mean_mm", 3.5, Role::kPrediction, "Fig 6.6"},
+      {"speed_5mm_s", "magnetic", "error_mean_mm", 3.8, Role::kFit, "Table 6.1"},
+      {"speed_10mm_s", "magnetic", "error_mean_mm", 4.8, Role::kPrediction, "Table 6.1"},
+      {"speed_20mm_s", "magnetic", "error_mean_mm", 5.2, Role::kPrediction, "Table 6.1"},
+      {"speed_30mm_s", "magnetic", "error_mean_mm", 5.5, Role::kPrediction, "Table 6.1"},
+      {"speed_40mm_s", "magnetic", "error_mean_mm", 5.5, Role::kPrediction, "Table 6.1"},
+      {"speed_50mm_s", "magnetic", "error_mean_mm", 5.5, Role::kPrediction, "Table 6.1"},
+      {"speed_60mm_s", "magnetic", "error_mean_mm", 5.5, Role::kPrediction, "Table 6.1"},
+      {"speed_70mm_s", "magnetic", "error_mean_mm", 5.5, Role::kFit, "Table 6.1"},
+      {"speed_5mm_s", "magnetofuse", "error_mean_mm", 1.2, Role::kPrediction, "Table 6.1"},
+      {"speed_10mm_s", "magnetofuse", "error_mean_mm", 1.2, Role::kPrediction, "Table 6.1"},
+      {"speed_20mm_s", "magnetofuse", "error_mean_mm", 1.5, Role::kPrediction, "Table 6.1"},
+      {"speed_30mm_s", "magnetofuse", "error_mean_mm", 2.5, Role::kPrediction, "Table 6.1"},
+      {"speed_40mm_s", "magnetofuse", "error_mean_mm", 2.7, Role::kPrediction, "Table 6.1"},
+      {"speed_50mm_s", "magnetofuse", "error_mean_mm", 3.4, Role::kPrediction, "Table 6.1"},
+      {"speed_60mm_s", "magnetofuse", "error_mean_mm", 3.5, Role::kPrediction, "Table 6.1"},
+      {"speed_70mm_s", "magnetofuse", "error_mean_mm", 3.5, Role::kPrediction, "Table 6.1"},
+      {"belt_motion", "magnetofuse", "reduction_pct", 70.0, Role::kPrediction, "Fig 6.8"},
+      {"m1_line_150mm", "odometry-imu", "distance_error_pct", 3.0, Role::kFit, "Fig 4.4"},
+      {"m1_line_300mm", "odometry-imu", "distance_error_pct", 3.1, Role::kPrediction, "Fig 4.4"},
+      {"m1_line_600mm", "odometry-imu", "distance_error_pct", 3.71, Role::kFit, "Fig 4.4"},
+      {"m1_peristalsis_150mm", "odometry-imu", "distance_error_pct", 7.4, Role::kPrediction, "Fig 4.7"},
+  };
+  ResultRow r;
+  r.experiment = experiment;
+  r.method = method;
+  r.metric = metric;
+  for (const Ref& ref : kRefs) {
+    if (experiment == ref.experiment && method == ref.method && metric == ref.metric) {
+      r.thesis = ref.thesis;
+      r.role = ref.role;
+      r.source = ref.source;
+    }
+  }
+  return r;
+}
+
+namespace {
+
+// The rows of a bench in the order they are first added; one value per seed is appended to each.
+class Rows {
+ public:
+  void add(const std::string& experiment, const std::string& method, const std::string& metric, double v) {
+    const std::string key = experiment + '\n' + method + '\n' + metric;
+    auto it = index_.find(key);
+    if (it == index_.end()) {
+      it = index_.emplace(key, rows_.size()).first;
+      rows_.push_back(thesis_reference(experiment, method, metric));
+    }
+    rows_[it->second].values.push_back(v);
+  }
+  std::vector<ResultRow> finish() {
+    for (auto& r : rows_) r.summary = eval::summarize_seeds(r.values);
+    return std::move(rows_);
+  }
+
+ private:
+  std::vector<ResultRow> rows_;
+  std::map<std::string, std::size_t> index_;
+};
+
+constexpr const char* kErrorMean = "error_mean_mm";
+constexpr const char* kErrorSd = "error_sd_mm";
+constexpr const char* kReduction = "reduction_pct";
+constexpr const char* kDistanceError = "distance_error_pct";
+
+// Pooled mean over every sample of every run (runs weighted by their matched samples), mm.
+double pooled_mean(const std::vector<MethodErrors>& runs, const std::string& method) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& run : runs) {
+    const auto it = run.find(method);
+    if (it == run.end() || it->second.n == 0) continue;
+    sum += it->second.mean_mm * static_cast<double>(it->second.n);
+    n += it->second.n;
+  }
+  return n > 0 ? sum / static_cast<double>(n) : eval::kNaN;
+}
+
+// Mean of the per-run means, mm.
+double mean_of_means(const std::vector<MethodErrors>& runs, const std::string& method) {
+  double sum = 0.0;
+  for (const auto& run : runs) sum += run.at(method).mean_mm;
+  return sum / static_cast<double>(runs.size());
+}
+
+// Method 1's configuration for one run, with the IMU calibration `wcefuse calibrate` fits on the
+// calib_rotation run of the same seed (the same simulated IMU): the estimate starts at the first lumen truth point in the
+// AHRS's earth frame turned by the magnetic declination (docs/method1.md, "Output frame").
+Config method1_config(const Config& base, const CalibrationConfig& calibration, const RunData& run,
+                      double declination_rad) {
+  Config c = base;
+  c.calibration = calibration;
+  const Vec3 p0 = run.truth.front().p_lumen_m * kMm;
+  c.odometry.start_position_mm = {p0.x(), p0.y(), p0.z()};
+  c.odometry.frame_yaw_deg = declination_rad * units::kRadToDeg;
+  return c;
+}
+
+// Distance error of a Method 1 run: final lumen error over the net truth displacement, %.
+double distance_error_pct(const RunData& run, const std::vector<TrackSample>& track) {
+  const eval::TrackReport rep = eval::evaluate_track(run.truth, track, eval::TrackFrame::kLumen, nullptr);
+  const double net_mm = (run.truth.back().p_lumen_m - run.truth.front().p_lumen_m).norm() * kMm;
+  return kPercent * rep.final_error_mm / net_mm;
+}
+
+}  // namespace
+
 BenchResult run_thesis_bench(const BenchOptions& o) {
+  if (o.seeds < 1) throw std::runtime_error("bench thesis: --seeds must be at least 1");
   register_method2_localizers();  // idempotent: the bench's own columns are always there
+  register_method1_localizers();
   BenchResult r;
+  r.seeds = o.seeds;
   r.methods = kMethod2Columns;
   for (const auto& e : o.extra_methods) r.methods.push_back(e);
+  r.methods.push_back(kMethod1Column);
   Localizers localizers;  // looked up before the first simulation, so an unknown method fails at once
-  for (const auto& m : r.methods) localizers.emplace_back(m, localizer(m, o.arith));
-  std::filesystem::create_directories(o.out_dir);
+  const auto wanted = [](const std::vector<std::string>& only, const std::string& name) {
+    return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
+  };
+  const auto run_scenario = [&](const std::string& name) { return wanted(o.only_scenarios, name); };
+  for (const auto& m : r.methods) {
+    if (m != kMethod1Column && wanted(o.only_methods, m)) localizers.emplace_back(m, localizer(m, o.arith));
+  }
+  const LocalizerEntry& method1 = localizer(kMethod1Column, o.arith);
+  const bool csv = !o.out_dir.empty();
+  if (csv) std::filesystem::create_directories(o.out_dir);
+  const bool all = !o.fit_set_only;
   const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
-  const std::vector<int> speeds_mm_s = {5, 10, 20, 30, 40, 50, 60, 70};
+  const std::vector<int> speeds_mm_s =
+      all ? std::vector<int>{5, 10, 20, 30, 40, 50, 60, 70} : std::vector<int>{5, 70};
   const std::vector<std::string> belts = {"belt_motion_1", "belt_motion_2", "belt_motion_3"};
-  const double steps = 1 + tracks.size() + speeds_mm_s.size() + 1 + belts.size() + 1;
+  struct M1 {
+    const char* scenario;
+    const char* experiment;
+    bool fit;
+  };
+  const std::vector<M1> m1_all = {{"line_150mm", "m1_line_150mm", true},
+                                  {"line_300mm", "m1_line_300mm", false},
+                                  {"line_600mm", "m1_line_600mm", true},
+                                  {"peristalsis_150mm", "m1_peristalsis_150mm", false},
+                                  {"relative_motion_m1", "m1_relative_motion", false}};
+  std::vector<M1> m1;
+  for (const auto& x : m1_all) {
+    if (all || x.fit) m1.push_back(x);
+  }
+  const double per_seed = 2.0 + static_cast<double>(tracks.size() + speeds_mm_s.size() + m1.size()) +
+                          (all ? 1.0 + static_cast<double>(belts.size()) + 1.0 : 0.0);
+  const double steps = per_seed * o.seeds;
   double done = 0;
-  auto tick = [&](const std::string& what) {
-    if (o.progress) o.progress(done / steps, what);
+  auto tick = [&](const std::string& what, int k) {
+    if (o.progress) o.progress(done / steps, what + (o.seeds > 1 ? " seed +" + std::to_string(k) : ""));
     done += 1;
   };
   r.camera = load_file(o, tracks.front()).camera;
+  Rows rows;
+  std::map<int, std::map<std::string, std::vector<double>>> speed_means;  // speed -> method -> per seed
+  const auto mag_errors = [&](const std::string& experiment, const MethodErrors& e) {
+    for (const auto& [mn, st] : e) rows.add(experiment, mn, kErrorMean, st.mean_mm);
+  };
 
-  // Stationary 60 s (Fig 6.4).
-  {
-    tick("stationary_60s");
-    const RunData run = simulate_file(o, "stationary_60s");
-    const MethodTracks m = run_methods(run, localizers, o.config);
-    write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
-    r.rows.push_back(mean_sd_row({"stationary 60 s (Fig 6.4)", "error mean ± sd, mm",
-                                  "magnetic 1.82 ± 0.86; MagnetOFuse 0.84 ± 0.25", {}},
-                                 method_errors(run.truth, m)));
-  }
-  // Tracks (Fig 6.5, 6.6); the first one also carries the alpha study (Fig 6.1-6.3).
-  std::vector<MethodErrors> track_errors;
-  RunData first_track;
-  for (const auto& name : tracks) {
-    tick(name);
-    RunData run = simulate_file(o, name);
-    const MethodTracks m = run_methods(run, localizers, o.config);
-    write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
-    track_errors.push_back(method_errors(run.truth, m));
-    r.rows.push_back(mean_row({"track " + name.substr(7), "mean error, mm", "", {}}, track_errors.back()));
-    if (name == tracks.front()) first_track = std::move(run);
-  }
-  r.rows.push_back(pooled_mean_row(
-      {"tracks, all four (Fig 6.6)", "mean error, mm", "magnetic 5.5; odometry 8.2; MagnetOFuse 3.5", {}}, track_errors));
-  // Speed against error (Table 6.1).
-  {
-    std::ostringstream sp;
-    sp << "speed_mm_s,method,mean_mm\n";
-    MethodErrors lo;
-    MethodErrors hi;
+  for (int k = 0; k < o.seeds; ++k) {
+    const bool first = k == 0;
+    // Stationary 60 s (Fig 6.4).
+    if (run_scenario("stationary_60s")) {
+      tick("stationary_60s", k);
+      const RunData run = simulate_file(o, "stationary_60s", k, CapsuleKind::kMethod2);
+      const MethodTracks m = run_methods(run, localizers, o.config);
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
+      for (const auto& [mn, st] : method_errors(run.truth, m)) {
+        rows.add("stationary_60s", mn, kErrorMean, st.mean_mm);
+        rows.add("stationary_60s", mn, kErrorSd, st.std_mm);
+      }
+    }
+    // Tracks (Fig 6.5, 6.6); the first one also carries the alpha study (Fig 6.1-6.3, 5.12).
+    std::vector<MethodErrors> track_errors;
+    RunData first_track;
+    for (const auto& name : tracks) {
+      if (!run_scenario(name)) continue;
+      tick(name, k);
+      RunData run = simulate_file(o, name, k, CapsuleKind::kMethod2);
+      const MethodTracks m = run_methods(run, localizers, o.config);
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
+      track_errors.push_back(method_errors(run.truth, m));
+      if (all) mag_errors(name, track_errors.back());
+      if (name == tracks.front()) first_track = std::move(run);
+    }
+    for (const auto& [mn, e] : localizers) {
+      if (!track_errors.empty()) rows.add("tracks_mean", mn, kErrorMean, pooled_mean(track_errors, mn));
+    }
+    // Speed against error (Table 6.1).
     for (int v : speeds_mm_s) {
       const std::string name = "speed_" + std::to_string(v) + "mm_s";
-      tick(name);
-      const RunData run = simulate_file(o, name);
+      if (!run_scenario(name)) continue;
+      tick(name, k);
+      const RunData run = simulate_file(o, name, k, CapsuleKind::kMethod2);
       const MethodErrors e = method_errors(run.truth, run_methods(run, localizers, o.config));
-      for (const auto& [mn, s] : e) sp << v << ',' << mn << ',' << s.mean_mm << '\n';
-      if (v == speeds_mm_s.front()) lo = e;
-      if (v == speeds_mm_s.back()) hi = e;
+      mag_errors(name, e);
+      for (const auto& [mn, st] : e) speed_means[v][mn].push_back(st.mean_mm);
     }
-    r.rows.push_back(mean_row({"speed 0.5 cm/s (Table 6.1)", "mean error, mm", "magnetic 3.8; MagnetOFuse 1.2", {}}, lo));
-    r.rows.push_back(mean_row({"speed 7 cm/s (Table 6.1)", "mean error, mm", "magnetic 5.5; MagnetOFuse 3.5", {}}, hi));
-    io::write_file_atomic(o.out_dir + "/speed.csv", sp.str());
-  }
-  // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
-  // body-frame shift is error. Peak and final estimated z offset from the start, mm.
-  {
-    tick("gut_motion_shift");
-    const RunData run = simulate_file(o, "gut_motion_shift");
-    const MethodTracks m = run_methods(run, localizers, o.config);
-    write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
-    BenchRow row{"gut moves 4 cm up, 2 cm down (Fig 6.7)", "peak / net z shift of the estimate, mm",
-                 "MagnetOFuse keeps only the net 2 cm (≈ 20 mm net)", {}};
-    constexpr double kBefore_s = 3.5, kAfter_s = 15.5;  // gut shift from 4 s to 16 s, stationary capsule
-    for (const auto& [mn, tr] : m) {
-      const ZShift z = z_shift(tr, kBefore_s, kAfter_s);
-      row.value[mn] = table_number(z.peak_mm) + " / " + table_number(z.net_mm);
+    // Method 1 on the Method 1 capsule (Fig 4.4, 4.7, 4.8): distance error of the net displacement.
+    std::optional<CalibrationConfig> imu_calibration;
+    for (const auto& x : m1) {
+      if (!run_scenario(x.scenario) || !wanted(o.only_methods, kMethod1Column)) continue;
+      if (!imu_calibration) {
+        // The thesis calibrated its Method 1 capsule (eq 3.3) before the experiments; so does the bench.
+        tick("calib_rotation", k);
+        imu_calibration = method1::calibrate_run(simulate_file(o, "calib_rotation", k, CapsuleKind::kMethod1), 0.0);
+      }
+      tick(x.scenario, k);
+      const Scenario sc = load_file(o, x.scenario);
+      const RunData run = simulate_file(o, x.scenario, k, CapsuleKind::kMethod1);
+      const Config cfg = method1_config(o.config, *imu_calibration, run, sc.ambient.declination_rad);
+      const MethodTracks m = {{kMethod1Column, localize(method1, run, cfg)}};
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_" + x.experiment + ".csv", run, m);
+      const auto& tr = m.at(kMethod1Column);
+      rows.add(x.experiment, kMethod1Column, kErrorMean, method_errors(run.truth, m).at(kMethod1Column).mean_mm);
+      const bool still = run.truth.back().path_length_m <= 0.0;
+      if (!still) rows.add(x.experiment, kMethod1Column, kDistanceError, distance_error_pct(run, tr));
     }
-    r.rows.push_back(row);
-  }
-  // Belt moves on the abdomen (Fig 6.8): error reduction of each method against magnetic only.
-  {
-    std::vector<MethodErrors> errors;
-    for (const auto& name : belts) {
-      tick(name);
-      const RunData run = simulate_file(o, name);
+    if (!all) continue;
+    // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
+    // body-frame shift is error.
+    {
+      tick("gut_motion_shift", k);
+      const RunData run = simulate_file(o, "gut_motion_shift", k, CapsuleKind::kMethod2);
       const MethodTracks m = run_methods(run, localizers, o.config);
-      if (name == belts.front()) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
-      errors.push_back(method_errors(run.truth, m));
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
+      mag_errors("gut_motion_shift", method_errors(run.truth, m));
     }
-    r.rows.push_back(reduction_row({"belt moves on the abdomen (Fig 6.8)", "mean error, mm (reduction vs magnetic)",
-                                    "MagnetOFuse ≈ 70 % lower than magnetic", {}},
-                                   errors, kMagnetic));
+    // Belt moves on the abdomen (Fig 6.8): error reduction of each method against magnetic only.
+    {
+      std::vector<MethodErrors> errors;
+      for (const auto& name : belts) {
+        tick(name, k);
+        const RunData run = simulate_file(o, name, k, CapsuleKind::kMethod2);
+        const MethodTracks m = run_methods(run, localizers, o.config);
+        if (csv && first && name == belts.front()) write_tracks_csv(o.out_dir + "/track_" + name + ".csv", run, m);
+        errors.push_back(method_errors(run.truth, m));
+      }
+      const double ref = mean_of_means(errors, kMagnetic);
+      for (const auto& [mn, st] : errors.front()) {
+        const double e = mean_of_means(errors, mn);
+        rows.add("belt_motion", mn, kErrorMean, e);
+        if (mn != kMagnetic) rows.add("belt_motion", mn, kReduction, kPercent * (1.0 - e / ref));
+      }
+    }
+    // Alpha study on the first track (Fig 6.1-6.3 with the text's 0.001-0.2, Fig 5.12's 0.01 / 0.1).
+    // A fixed alpha is alpha_min = alpha_max in [fusion], so every case is the registry's magnetofuse
+    // under its own configuration.
+    {
+      tick("alpha study", k);
+      struct Case {
+        std::string label;
+        double lo, hi;
+      };
+      const std::vector<Case> cases = {{"0.001", 0.001, 0.001}, {"0.01", 0.01, 0.01},   {"0.1", 0.1, 0.1},
+                                       {"0.2", 0.2, 0.2},       {"0.5", 0.5, 0.5},     {"0.7", 0.7, 0.7},
+                                       {"0.01-0.1", 0.01, 0.1}, {"0.001-0.2", 0.001, 0.2}};
+      const LocalizerEntry& fused_localizer = localizer(kFused, o.arith);
+      for (const auto& c : cases) {
+        Config cfg = o.config;
+        cfg.fusion.alpha_min = c.lo;
+        cfg.fusion.alpha_max = c.hi;
+        const MethodTracks fused = {{kFused, localize(fused_localizer, first_track, cfg)}};
+        const double e = method_errors(first_track.truth, fused).at(kFused).mean_mm;
+        const std::string exp = (c.lo == c.hi ? "alpha_fixed_" : "alpha_dynamic_") + c.label;
+        rows.add(exp, kFused, kErrorMean, e);
+      }
+    }
   }
-  // Alpha study on the first track (Fig 6.1-6.3). A fixed alpha is alpha_min = alpha_max in [fusion],
-  // so every case is the registry's magnetofuse under its own configuration.
-  {
-    tick("alpha study");
-    struct Case {
-      std::string label;
-      double lo, hi;
-    };
-    const std::vector<Case> cases = {{"0.001", 0.001, 0.001}, {"0.01", 0.01, 0.01}, {"0.2", 0.2, 0.2},
-                                     {"0.5", 0.5, 0.5},       {"0.7", 0.7, 0.7},   {"0.01-0.1", 0.01, 0.1},
-                                     {"0.001-0.2", 0.001, 0.2}};
-    std::ostringstream al;
-    al << "label,alpha_min,alpha_max,mean_mm\n";
-    BenchRow fixed{"alpha fixed 0.001 / 0.01 / 0.2 / 0.5 / 0.7 (Fig 6.1)", "MagnetOFuse mean error on track 1, mm",
-                   "0.2 smooth and lowest; 0.001 drifts; 0.7 jittery", {}};
-    BenchRow dyn{"alpha dynamic 0.01-0.1 / 0.001-0.2 (Fig 6.2-6.3)", "MagnetOFuse mean error on track 1, mm",
-                 "alpha_min matters little in normal motion", {}};
-    std::string fixed_txt, dyn_txt;
-    const LocalizerEntry& fused_localizer = localizer(kFused, o.arith);
-    for (const auto& c : cases) {
-      Config cfg = o.config;
-      cfg.fusion.alpha_min = c.lo;
-      cfg.fusion.alpha_max = c.hi;
-      const MethodTracks fused = {{kFused, localize(fused_localizer, first_track, cfg)}};
-      const double e = method_errors(first_track.truth, fused).at(kFused).mean_mm;
-      al << c.label << ',' << c.lo << ',' << c.hi << ',' << e << '\n';
-      std::string& txt = c.lo == c.hi ? fixed_txt : dyn_txt;
-      txt += (txt.empty() ? "" : " / ") + table_number(e);
+  r.rows = rows.finish();
+  if (csv) {
+    std::ostringstream sp;
+    sp << "speed_mm_s,method,mean_mm,ci95_mm\n";
+    for (const auto& [v, per] : speed_means) {
+      for (const auto& [mn, vals] : per) {
+        const eval::SeedSummary s = eval::summarize_seeds(vals);
+        sp << v << ',' << mn << ',' << s.mean << ',' << s.ci95 << '\n';
+      }
     }
-    io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
-    fixed.value[kFused] = fixed_txt;
-    dyn.value[kFused] = dyn_txt;
-    r.rows.push_back(fixed);
-    r.rows.push_back(dyn);
+    io::write_file_atomic(o.out_dir + "/speed.csv", sp.str());
+    std::ostringstream m1csv;
+    m1csv << "experiment,thesis_pct,mean_pct,ci95_pct\n";
+    for (const auto& row : r.rows) {
+      if (row.metric == kDistanceError)
+        m1csv << row.experiment << ',' << row.thesis << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
+    }
+    io::write_file_atomic(o.out_dir + "/method1.csv", m1csv.str());
+    if (all) {
+      std::ostringstream al;
+      al << "label,alpha_min,alpha_max,mean_mm,ci95_mm\n";
+      for (const auto& row : r.rows) {
+        if (row.experiment.rfind("alpha_", 0) != 0) continue;
+        const bool fixed = row.experiment.rfind("alpha_fixed_", 0) == 0;
+        const std::string label = row.experiment.substr(fixed ? 12 : 14);
+        const auto dash = label.find('-');
+        const std::string lo = fixed ? label : label.substr(0, dash);
+        const std::string hi = fixed ? label : label.substr(dash + 1);
+        al << label << ',' << lo << ',' << hi << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
+      }
+      io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
+    }
   }
   if (o.progress) o.progress(1.0, "done");
   return r;
 }
 
+namespace {
+// "mean ± ci95" of a row, or the mean alone for one seed.
+std::string summary_text(const ResultRow& row) {
+  if (row.values.size() < 2 || !std::isfinite(row.summary.ci95)) return table_number(row.summary.mean);
+  return table_number(row.summary.mean) + " ± " + table_number(row.summary.ci95);
+}
+}  // namespace
+
 std::string results_text(const BenchResult& r) {
   std::ostringstream s;
   char b[512];
-  std::snprintf(b, sizeof b, "%-48s %-40s %-48s", "experiment", "metric", "thesis");
+  std::snprintf(b, sizeof b, "%-24s %-14s %-19s %-10s %-9s %-18s %s\n", "experiment", "method", "metric", "role",
+                "thesis", "ours (mean ± 95 %)", "source");
   s << b;
-  for (const auto& m : r.methods) {
-    std::snprintf(b, sizeof b, " %-22s", m.c_str());
-    s << b;
-  }
-  s << '\n';
   for (const auto& row : r.rows) {
-    std::snprintf(b, sizeof b, "%-48s %-40s %-48s", row.experiment.c_str(), row.metric.c_str(), row.thesis.c_str());
+    std::snprintf(b, sizeof b, "%-24s %-14s %-19s %-10s %-9s %-18s %s\n", row.experiment.c_str(), row.method.c_str(),
+                  row.metric.c_str(), std::string(role_name(row.role)).c_str(),
+                  std::isfinite(row.thesis) ? table_number(row.thesis).c_str() : "-", summary_text(row).c_str(),
+                  row.source.c_str());
     s << b;
-    for (const auto& m : r.methods) {
-      const auto it = row.value.find(m);
-      std::snprintf(b, sizeof b, " %-22s", it == row.value.end() ? "-" : it->second.c_str());
-      s << b;
-    }
-    s << '\n';
   }
   return s.str();
 }
 
 std::string results_markdown(const BenchResult& r, const std::string& preamble) {
   std::ostringstream s;
-  s << preamble << "\n| experiment | metric | thesis |";
-  for (const auto& m : r.methods) s << ' ' << m << " |";
-  s << "\n|---|---|---|";
-  for (std::size_t i = 0; i < r.methods.size(); ++i) s << "---|";
-  s << '\n';
-  for (const auto& row : r.rows) {
-    s << "| " << row.experiment << " | " << row.metric << " | " << row.thesis << " |";
-    for (const auto& m : r.methods) {
-      const auto it = row.value.find(m);
-      s << ' ' << (it == row.value.end() ? "–" : it->second) << " |";
+  s << preamble;
+  for (const Role role : {Role::kFit, Role::kPrediction}) {
+    s << "\n## " << (role == Role::kFit ? "Fit set (the testbed's parameters were chosen to match these)"
+                                        : "Predictions (never tuned to)")
+      << "\n\n| experiment | method | metric | thesis | ours: mean ± 95 % over " << r.seeds
+      << (r.seeds == 1 ? " seed" : " seeds") << " | source |\n|---|---|---|---|---|---|\n";
+    for (const auto& row : r.rows) {
+      if (row.role != role) continue;
+      s << "| " << row.experiment << " | " << row.method << " | " << row.metric << " | "
+        << (std::isfinite(row.thesis) ? table_number(row.thesis) : "–") << " | " << summary_text(row) << " | "
+        << (row.source.empty() ? "–" : row.source) << " |\n";
     }
-    s << '\n';
   }
   return s.str();
+}
+
+std::string results_json(const BenchResult& r) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  const auto number = [](double v) { return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(); };
+  for (const auto& row : r.rows) {
+    nlohmann::ordered_json j;
+    j["experiment"] = row.experiment;
+    j["method"] = row.method;
+    j["metric"] = row.metric;
+    j["mean"] = number(row.summary.mean);
+    j["ci95"] = number(row.summary.ci95);
+    j["thesis"] = number(row.thesis);
+    j["role"] = std::string(role_name(row.role));
+    out.push_back(std::move(j));
+  }
+  return out.dump(2) + "\n";
 }
 
 }  // namespace wf::golden::fusion

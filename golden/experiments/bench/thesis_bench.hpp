@@ -11,39 +11,52 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wf::golden::fusion {
 
-/// One line of the results table.
-struct BenchRow {
-  std::string experiment;                 ///< e.g. "tracks, mean error"
-  std::string metric;                     ///< what the numbers are, with unit
-  std::string thesis;                     ///< the thesis's value(s), as text
-  std::map<std::string, std::string> value;  ///< per method column, formatted
+/// Whether a number of the bench was used to fit the testbed's error model or is a prediction.
+enum class Role {
+  kFit,         ///< in the fit set: `wcefuse bench fit` chose the testbed's parameters to match it
+  kPrediction,  ///< everything else: reported as it comes out, never tuned to
 };
 
-/// The simulator's mismatch parameters chosen once so that magnetic-only lands near the
-/// thesis's 5.5 mm and odometry near 8.2 mm on the four tracks; applied on top of every scenario file.
-/// Calibrated on tracks_3d_1..4 with seed 1: magnetic 5.36 mm, odometry-mag 8.60 mm (scenario
-/// defaults: 1.59 / 3.36 mm). See docs/results.md.
-struct SimCalibration {
-  bool apply = true;                     ///< false: the scenario files' own values
-  double belt_position_error_m = 0.004;  ///< RMS per axis of each magnetometer's placement error, m (default 1 mm)
-  double belt_noise_rms_T = 20e-6;       ///< RMS field noise per axis, T: sensor + lab environment (default 0.32 uT)
-  double belt_gain_error = 0.02;         ///< RMS relative gain error per axis (default 1 %)
-  double belt_misalignment_rad = 0.0349; ///< RMS axis misalignment, rad (2 deg; default 1 deg)
+/// "fit" / "prediction" (results.json's `role`).
+std::string_view role_name(Role r);
+
+/// One number of the bench: an experiment, a method, a metric, its value on every seed and their summary.
+struct ResultRow {
+  std::string experiment;     ///< results.json name: stationary_60s, tracks_mean, speed_5mm_s, m1_line_150mm, …
+  std::string method;         ///< registry method: magnetic, magnetofuse, odometry-mag, odometry-imu
+  std::string metric;         ///< error_mean_mm, error_sd_mm, reduction_pct, distance_error_pct
+  std::string source;         ///< the thesis's figure or table, e.g. "Fig 6.4" (empty: none)
+  double thesis = eval::kNaN; ///< the thesis's value in the metric's unit (NaN: the thesis gives none)
+  Role role = Role::kPrediction;
+  std::vector<double> values; ///< one per seed, in seed order
+  eval::SeedSummary summary;  ///< mean and 95 % interval over the seeds (golden/experiments/eval)
 };
 
-/// The three Method 2 columns every bench run has, in column order (registry method names, arith float).
+/// The Method 2 columns (registry method names, arith float), in column order.
 inline const std::vector<std::string> kMethod2Columns = {"magnetic", "magnetofuse", "odometry-mag"};
+/// The Method 1 column: IMU heading × camera odometry, run on the Method 1 capsule scenarios.
+inline const char* const kMethod1Column = "odometry-imu";
+
+/// The testbed's fitted error parameters: a TOML overlay applied on top of every scenario
+/// (golden/testbed/scenario.hpp `apply_scenario_overlay`), written by `wcefuse bench fit`.
+inline const char* const kDefaultTestbedFit = "golden/experiments/bench/testbed_fit.toml";
 
 /// What to run and where to write.
 struct BenchOptions {
   std::string scenarios_dir = "golden/scenarios";  ///< scenario TOML files
-  std::string out_dir = "out/bench";               ///< CSVs for the plots
+  std::string out_dir = "out/bench";               ///< CSVs for the plots ("" = none)
   Config config;                                   ///< configuration of every method (thesis defaults)
-  SimCalibration calibration;                      ///< simulator mismatch overlay
+  std::string overlay_text;                        ///< testbed overlay TOML ("" = the scenario files as they are)
+  std::string overlay_source;                      ///< its file name, for errors
+  int seeds = 1;                                   ///< seeds per scenario: its own seed, +1, … (≥ 1)
+  bool fit_set_only = false;                       ///< run only the experiments of the fit set (for `bench fit`)
+  std::vector<std::string> only_scenarios;         ///< if not empty: skip every other scenario (for `bench fit`)
+  std::vector<std::string> only_methods;           ///< if not empty: skip every other method (for `bench fit`)
   /// Arithmetic of the chip methods ("float", "fixed" or "rtl", as registered); the host-only magnetic
   /// solver always runs in float.
   std::string arith = "float";
@@ -53,21 +66,39 @@ struct BenchOptions {
   std::function<void(double, const std::string&)> progress;  ///< fraction done, current step
 };
 
-/// The table.
+/// The bench's numbers.
 struct BenchResult {
-  std::vector<std::string> methods;  ///< column order
-  std::vector<BenchRow> rows;
-  CameraSettings camera;             ///< the cameras of the track scenarios (the calibration leaves them as they are)
+  std::vector<std::string> methods;  ///< column order of the text table
+  std::vector<ResultRow> rows;       ///< in the order the experiments ran
+  int seeds = 1;
+  CameraSettings camera;             ///< the cameras of the track scenarios (after the overlay)
 };
 
-/// Runs every experiment. Throws on a missing scenario file or an unregistered extra method.
+/// Runs every experiment on every seed. Throws on a missing scenario file, a bad overlay or an
+/// unregistered extra method.
 BenchResult run_thesis_bench(const BenchOptions& options);
 
-/// The table as Markdown (docs/results.md), with a header explaining the setup.
+/// The rows as results.json: a list of {"experiment", "method", "metric", "mean", "ci95", "thesis", "role"}
+/// (NaN written as null), deterministic.
+std::string results_json(const BenchResult& result);
+
+/// The rows as a Markdown table (docs/results.md) after `preamble`: fit rows first, then the predictions.
 std::string results_markdown(const BenchResult& result, const std::string& preamble);
 
-/// The table as fixed-width text for the terminal.
+/// The rows as fixed-width text for the terminal.
 std::string results_text(const BenchResult& result);
+
+/// The thesis's value, source and role of (experiment, method, metric); NaN / "" / prediction when the
+/// thesis gives none. The one table of the thesis's numbers the bench compares with.
+ResultRow thesis_reference(const std::string& experiment, const std::string& method, const std::string& metric);
+
+/// A table row of text from the earlier one-seed table (kept for its arithmetic helpers below).
+struct BenchRow {
+  std::string experiment;                    ///< e.g. "tracks, mean error"
+  std::string metric;                        ///< what the numbers are, with unit
+  std::string thesis;                        ///< the thesis's value(s), as text
+  std::map<std::string, std::string> value;  ///< per method column, formatted
+};
 
 // ---- Table arithmetic: each row of the table is one of these over eval's statistics. ----
 

@@ -324,4 +324,39 @@ RunReport evaluate_run(const fs::path& run_dir, const std::vector<fs::path>& tra
   return rep;
 }
 
+double student_t95(std::size_t dof) {
+  // t(0.975, dof) for dof = 1 … 30 (standard tables, 3 decimals).
+  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                                      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                                      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  constexpr std::size_t kTableSize = sizeof kTable / sizeof kTable[0];
+  if (dof == 0) return kNaN;
+  if (dof <= kTableSize) return kTable[dof - 1];
+  constexpr double z = 1.959964;  // normal 97.5 % quantile
+  const double v = static_cast<double>(dof);
+  const double z3 = z * z * z;
+  const double z5 = z3 * z * z;
+  return z + (z3 + z) / (4.0 * v) + (5.0 * z5 + 16.0 * z3 + 3.0 * z) / (96.0 * v * v);
+}
+
+SeedSummary summarize_seeds(const std::vector<double>& values) {
+  SeedSummary s;
+  double sum = 0.0;
+  for (const double v : values) {
+    if (!std::isfinite(v)) continue;
+    sum += v;
+    ++s.n;
+  }
+  if (s.n == 0) return s;
+  s.mean = sum / static_cast<double>(s.n);
+  if (s.n < 2) return s;
+  double ss = 0.0;
+  for (const double v : values) {
+    if (std::isfinite(v)) ss += (v - s.mean) * (v - s.mean);
+  }
+  const double sd = std::sqrt(ss / static_cast<double>(s.n - 1));
+  s.ci95 = student_t95(s.n - 1) * sd / std::sqrt(static_cast<double>(s.n));
+  return s;
+}
+
 }  // namespace wf::golden::eval

@@ -99,6 +99,22 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
 /// every report (evaluate, bench, precision).
 double heading_error_deg(const Vec3& a, const Vec3& b);
 
+/// One number measured on several independent runs (one per seed): their mean and the half-width of its
+/// two-sided 95 % confidence interval, t(0.975, n − 1)·sd/√n with the sample sd (Student's t). Same unit as
+/// the values; ci95 is NaN for fewer than two values, both NaN for none. Non-finite values are skipped.
+struct SeedSummary {
+  std::size_t n = 0;    ///< finite values used
+  double mean = kNaN;
+  double ci95 = kNaN;   ///< half-width: the interval is mean ± ci95
+};
+
+/// The mean and 95 % interval of `values` (one per seed).
+SeedSummary summarize_seeds(const std::vector<double>& values);
+
+/// Two-sided 95 % quantile of Student's t with `dof` degrees of freedom (≥ 1): exact table to 30, then
+/// the Cornish-Fisher expansion around the normal 1.959964.
+double student_t95(std::size_t dof);
+
 /// Difference of a track from a reference track of the same run (e.g. fixed point against float).
 struct TrackDifference {
   std::size_t samples = 0;  ///< rows in the track
