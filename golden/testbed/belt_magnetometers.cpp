@@ -49,7 +49,7 @@ void BeltMagnetometers::measure(const MagnetView& mv, const Rigid& belt_pose, co
     const Vec3& p = actual_positions_[i];
     // How old this sensor's conversion is when the scan completes; the age draw only happens with a
     // finite data rate, so runs without these mechanisms keep their noise stream.
-    double age_s = static_cast<double>(n - 1 - i) * s_.read_interval_s;
+    double age_s = s_.transfer_latency_s + static_cast<double>(n - 1 - i) * s_.read_interval_s;
     if (s_.odr_hz > 0.0) age_s += noise.uniform(0.0, 1.0 / s_.odr_hz);
     const double ti = t - age_s;
     Vec3 b = belt_pose.R.transpose() * ambient.at(belt_pose.apply(p), ti);

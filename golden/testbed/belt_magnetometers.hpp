@@ -31,6 +31,9 @@ struct BeltMagnetometerSettings {
   /// Time between reading two consecutive sensors of one scan over the shared bus, s: sensor i is read
   /// (n − 1 − i)·read_interval_s before the belt sample is complete (0: all at once).
   double read_interval_s = 0.0;
+  /// Time from the end of a scan to the host's time stamp on it (the belt's serial frame, its buffering),
+  /// s: every sensor's reading is this much older than the belt sample's time (0: stamped at the scan).
+  double transfer_latency_s = 0.0;
 };
 
 /// The magnet as the belt sees it at one belt sample, with its rates for the sensors' own instants.

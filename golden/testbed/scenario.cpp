@@ -221,6 +221,7 @@ void read_belt(TomlReader r, BeltMagnetometerSettings& b) {
   b.offset_rms_T = r.number("offset_rms_uT", b.offset_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   b.odr_hz = r.number("odr_hz", b.odr_hz, 0.0, 1e5);
   b.read_interval_s = r.number("read_interval_s", b.read_interval_s, 0.0, 1.0);
+  b.transfer_latency_s = r.number("transfer_latency_s", b.transfer_latency_s, 0.0, 10.0);
   r.finish();
 }
 

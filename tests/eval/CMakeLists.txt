@@ -11,8 +11,9 @@ add_test(NAME test_cli_evaluate
 set_tests_properties(test_cli_evaluate PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "odometry-imu/float +lumen +5 +\\| +0\\.600 ")
 
-# The thesis bench's table arithmetic (golden/experiments/bench) on the same hand-made run.
+# The thesis bench's table arithmetic, rows over seeds and results.json (golden/experiments/bench) on the
+# same hand-made run.
 wf_add_gtest(NAME test_bench_table
-  SOURCES test_bench_table.cpp
-  LIBS wf_golden_thesis_bench wf::golden_eval wf::golden_io
+  SOURCES test_bench_table.cpp test_bench_results.cpp
+  LIBS wf_golden_thesis_bench wf::golden_eval wf::golden_io nlohmann_json::nlohmann_json
   LABELS unit)

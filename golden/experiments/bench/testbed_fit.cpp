@@ -49,18 +49,26 @@ std::vector<FitParameter> default_fit_parameters() {
   const std::vector<std::string> lines = {"line_150mm", "line_600mm"};
   const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
   const std::vector<std::string> magnetic = {"stationary_60s", "speed_5mm_s", "speed_70mm_s"};
+  std::vector<std::string> cameras = lines;  // the cameras' slip acts on both capsules' odometry
+  cameras.insert(cameras.end(), tracks.begin(), tracks.end());
+  std::vector<std::string> field = magnetic;  // the power-line field reaches the IMU magnetometer too
+  field.insert(field.end(), lines.begin(), lines.end());
+  // Grids stay inside what each mechanism can physically be (docs/testbed.md, "Error mechanisms").
   return {
       // Method 1 lines (Fig 4.4): the slip on mucus and its growth as the window fouls.
-      {"sensors.camera", "slip_mean", steps(0.0, 0.05, 0.0025), lines, {kMethod1Column}},
-      {"sensors.camera", "slip_growth_per_m", steps(0.0, 0.1, 0.005), lines, {kMethod1Column}},
-      // Magnetic at rest and at 0.5 / 7 cm/s (Fig 6.4, Table 6.1): power-line field, the belt sensors'
-      // placement error left after the offset equalizer, and the bus time between two sensors.
-      {"sensors.ambient", "mains_rms_uT", steps(0.0, 30.0, 1.0), magnetic, {"magnetic"}},
-      {"sensors.belt", "position_error_m", steps(0.0, 0.004, 0.00025), magnetic, {"magnetic"}},
-      {"sensors.belt", "read_interval_s", steps(0.0, 0.006, 0.0005), magnetic, {"magnetic"}},
+      {"sensors.camera", "slip_mean", steps(0.0, 0.05, 0.005), cameras, {kMethod1Column, "odometry-mag"}},
+      {"sensors.camera", "slip_growth_per_m", steps(0.0, 0.1, 0.01), cameras, {kMethod1Column, "odometry-mag"}},
       // Odometry on the tracks (Fig 6.6): MagnetOFuse steps along the magnet's moment, so the magnet's
       // tilt in the capsule turns every step.
-      {"capsule", "magnet_tilt_rms_deg", steps(0.0, 12.0, 0.5), tracks, {"odometry-mag"}},
+      {"capsule", "magnet_tilt_rms_deg", steps(0.0, 8.0, 0.5), tracks, {"odometry-mag"}},
+      // Magnetic at rest and at 0.5 / 7 cm/s (Fig 6.4, Table 6.1): power-line field, the belt sensors'
+      // placement error left after the offset equalizer, their gain and axis errors, and the delay to the
+      // host's time stamp.
+      {"sensors.ambient", "mains_rms_uT", steps(0.0, 20.0, 2.5), field, {"magnetic", kMethod1Column}},
+      {"sensors.belt", "position_error_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
+      {"sensors.belt", "gain_error", steps(0.0, 0.05, 0.005), magnetic, {"magnetic"}},
+      {"sensors.belt", "misalignment_deg", steps(0.0, 3.0, 0.5), magnetic, {"magnetic"}},
+      {"sensors.belt", "transfer_latency_s", steps(0.0, 0.04, 0.005), magnetic, {"magnetic"}},
   };
 }
 

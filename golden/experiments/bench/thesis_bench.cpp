@@ -137,29 +137,19 @@ BenchRow mean_row(BenchRow row, const MethodErrors& errors) {
 }
 
 BenchRow pooled_mean_row(BenchRow row, const std::vector<MethodErrors>& runs) {
-  std::map<std::string, double> sum;
-  std::map<std::string, std::size_t> n;
+  std::map<std::string, bool> names;
   for (const auto& run : runs) {
-    for (const auto& [name, e] : run) {
-      n[name] += e.n;
-      if (e.n > 0) sum[name] += e.mean_mm * static_cast<double>(e.n);
-    }
+    for (const auto& [name, e] : run) names[name] = true;
   }
-  for (const auto& [name, count] : n) {
-    row.value[name] = table_number(count > 0 ? sum[name] / static_cast<double>(count) : eval::kNaN);
-  }
+  for (const auto& [name, present] : names) row.value[name] = table_number(pooled_mean(runs, name));
   return row;
 }
 
 BenchRow reduction_row(BenchRow row, const std::vector<MethodErrors>& runs, const std::string& reference) {
-  std::map<std::string, double> sum;
-  for (const auto& run : runs) {
-    for (const auto& [name, e] : run) sum[name] += e.mean_mm;
-  }
-  const double ref = sum.count(reference) != 0 ? sum[reference] : eval::kNaN;
-  for (const auto& [name, e] : sum) {
-    const double reduction = kPercent * (1.0 - e / ref);
-    row.value[name] = table_number(e / static_cast<double>(runs.size())) + " (" + table_number(reduction) + " %)";
+  const double ref = mean_of_means(runs, reference);
+  for (const auto& [name, e] : runs.front()) {
+    const double m = mean_of_means(runs, name);
+    row.value[name] = table_number(m) + " (" + table_number(reduction_pct(m, ref)) + " %)";
   }
   return row;
 }
@@ -265,6 +255,21 @@ constexpr const char* kErrorSd = "error_sd_mm";
 constexpr const char* kReduction = "reduction_pct";
 constexpr const char* kDistanceError = "distance_error_pct";
 
+// Method 1's configuration for one run, with the IMU calibration `wcefuse calibrate` fits on the
+// calib_rotation run of the same seed (the same simulated IMU): the estimate starts at the first lumen truth point in the
+// AHRS's earth frame turned by the magnetic declination (docs/method1.md, "Output frame").
+Config method1_config(const Config& base, const CalibrationConfig& calibration, const RunData& run,
+                      double declination_rad) {
+  Config c = base;
+  c.calibration = calibration;
+  const Vec3 p0 = run.truth.front().p_lumen_m * kMm;
+  c.odometry.start_position_mm = {p0.x(), p0.y(), p0.z()};
+  c.odometry.frame_yaw_deg = declination_rad * units::kRadToDeg;
+  return c;
+}
+
+}  // namespace
+
 // Pooled mean over every sample of every run (runs weighted by their matched samples), mm.
 double pooled_mean(const std::vector<MethodErrors>& runs, const std::string& method) {
   double sum = 0.0;
@@ -285,27 +290,14 @@ double mean_of_means(const std::vector<MethodErrors>& runs, const std::string& m
   return sum / static_cast<double>(runs.size());
 }
 
-// Method 1's configuration for one run, with the IMU calibration `wcefuse calibrate` fits on the
-// calib_rotation run of the same seed (the same simulated IMU): the estimate starts at the first lumen truth point in the
-// AHRS's earth frame turned by the magnetic declination (docs/method1.md, "Output frame").
-Config method1_config(const Config& base, const CalibrationConfig& calibration, const RunData& run,
-                      double declination_rad) {
-  Config c = base;
-  c.calibration = calibration;
-  const Vec3 p0 = run.truth.front().p_lumen_m * kMm;
-  c.odometry.start_position_mm = {p0.x(), p0.y(), p0.z()};
-  c.odometry.frame_yaw_deg = declination_rad * units::kRadToDeg;
-  return c;
-}
-
 // Distance error of a Method 1 run: final lumen error over the net truth displacement, %.
-double distance_error_pct(const RunData& run, const std::vector<TrackSample>& track) {
-  const eval::TrackReport rep = eval::evaluate_track(run.truth, track, eval::TrackFrame::kLumen, nullptr);
-  const double net_mm = (run.truth.back().p_lumen_m - run.truth.front().p_lumen_m).norm() * kMm;
+double distance_error_pct(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track) {
+  const eval::TrackReport rep = eval::evaluate_track(truth, track, eval::TrackFrame::kLumen, nullptr);
+  const double net_mm = (truth.back().p_lumen_m - truth.front().p_lumen_m).norm() * kMm;
   return kPercent * rep.final_error_mm / net_mm;
 }
 
-}  // namespace
+double reduction_pct(double error, double reference) { return kPercent * (1.0 - error / reference); }
 
 BenchResult run_thesis_bench(const BenchOptions& o) {
   if (o.seeds < 1) throw std::runtime_error("bench thesis: --seeds must be at least 1");
@@ -418,7 +410,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       const auto& tr = m.at(kMethod1Column);
       rows.add(x.experiment, kMethod1Column, kErrorMean, method_errors(run.truth, m).at(kMethod1Column).mean_mm);
       const bool still = run.truth.back().path_length_m <= 0.0;
-      if (!still) rows.add(x.experiment, kMethod1Column, kDistanceError, distance_error_pct(run, tr));
+      if (!still) rows.add(x.experiment, kMethod1Column, kDistanceError, distance_error_pct(run.truth, tr));
     }
     if (!all) continue;
     // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
@@ -444,7 +436,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       for (const auto& [mn, st] : errors.front()) {
         const double e = mean_of_means(errors, mn);
         rows.add("belt_motion", mn, kErrorMean, e);
-        if (mn != kMagnetic) rows.add("belt_motion", mn, kReduction, kPercent * (1.0 - e / ref));
+        if (mn != kMagnetic) rows.add("belt_motion", mn, kReduction, reduction_pct(e, ref));
       }
     }
     // Alpha study on the first track (Fig 6.1-6.3 with the text's 0.001-0.2, Fig 5.12's 0.01 / 0.1).

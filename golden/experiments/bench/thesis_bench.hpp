@@ -122,6 +122,19 @@ BenchRow pooled_mean_row(BenchRow row, const std::vector<MethodErrors>& runs);
 /// `reference`'s: 100 (1 - mean / mean_reference), %.
 BenchRow reduction_row(BenchRow row, const std::vector<MethodErrors>& runs, const std::string& reference);
 
+/// Each method's mean over every sample of every run (runs weighted by their matched samples), mm; NaN
+/// when no run has a matched sample of `method`.
+double pooled_mean(const std::vector<MethodErrors>& runs, const std::string& method);
+
+/// The mean of `method`'s per-run means, mm (every run must have the method).
+double mean_of_means(const std::vector<MethodErrors>& runs, const std::string& method);
+
+/// Error reduction against a reference: 100 (1 - error / reference), %.
+double reduction_pct(double error, double reference);
+
+/// Distance error of a Method 1 run: eval's final lumen error over the net truth displacement, %.
+double distance_error_pct(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track);
+
 /// Largest and net z offset of a track from its last position at or before `before_s`, over
 /// before_s < t <= after_s, mm (NaN net when no sample precedes before_s).
 struct ZShift {
