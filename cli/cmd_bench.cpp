@@ -40,7 +40,7 @@ struct FitCliOptions {
   std::string priors = "golden/experiments/bench/testbed_priors.toml";
   std::string out = wf::golden::fusion::kDefaultTestbedFit;
   std::string scenarios = "golden/scenarios";
-  int seeds = 3;
+  int seeds = 5;
   int passes = 2;
 };
 
@@ -96,8 +96,9 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
          "(docs/testbed.md, \"What the fit leaves unexplained\", discusses the ones that disagree).\n"
          "Metrics: `error_mean_mm`, `error_sd_mm` (lumen-frame position error over the run, mm), `reduction_pct`\n"
          "(100·(1 − error / magnetic error), %), `distance_error_pct` (final error / net distance, %).\n"
-         "α: the default is the thesis text's dynamic 0.001–0.2 ([fusion] in golden/common/config, docs/fusion.md);\n"
-         "Fig 5.12's 0.01 / 0.1 runs as `alpha_dynamic_0.01-0.1` and `alpha_fixed_0.01`, `alpha_fixed_0.1`.\n\n" +
+         "α: every MagnetOFuse row uses the default dynamic α of Fig 5.12's listing, 0.01–0.1 ([fusion] in\n"
+         "golden/common/config/thesis.toml; why: docs/fusion.md, \"Which α\"); the thesis text's 0.001–0.2 runs as\n"
+         "`alpha_dynamic_0.001-0.2`, and both ranges' ends as fixed α (`alpha_fixed_*`), on tracks_3d_1.\n\n" +
          fmt::format("Bench time: {:.0f} s on this machine for {} seed(s).\n\n", seconds, o.seeds) +
          "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
          "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png, thesis_fig4_4_method1.png in the output folder\n"

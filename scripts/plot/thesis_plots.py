@@ -5,10 +5,12 @@
   thesis_fig6_4_stationary.png  position error over time at rest (Fig 6.4)
   thesis_table6_1_speed.png     mean error against speed (Table 6.1)
   thesis_fig6_1_alpha.png       mean error against a fixed alpha, and the dynamic ranges (Fig 6.1-6.3)
+  thesis_fig4_4_method1.png     Method 1 distance error on lines and peristalsis against the thesis (Fig 4.4, 4.7)
 
 Usage: /usr/bin/python3 scripts/plot/thesis_plots.py BENCH_DIR [OUT_DIR]
 BENCH_DIR holds what the bench wrote: track_<experiment>.csv (t_s, truth_x_mm.., <method>_x_mm..),
-speed.csv (speed_mm_s, method, mean_mm) and alpha.csv (label, alpha_min, alpha_max, mean_mm).
+speed.csv (speed_mm_s, method, mean_mm, ci95_mm), alpha.csv (label, alpha_min, alpha_max, mean_mm, ci95_mm)
+and method1.csv (experiment, thesis_pct, mean_pct, ci95_pct); the intervals are over the bench's seeds.
 """
 import csv
 import os
@@ -22,7 +24,21 @@ METHOD_STYLE = {
     'magnetic': dict(color='tab:orange', lw=0.8),
     'magnetofuse': dict(color='tab:green', lw=1.4),
     'odometry-mag': dict(color='tab:blue', lw=1.0),
+    'odometry-imu': dict(color='tab:purple', lw=1.0),
 }
+
+# Thesis Table 6.1: speed (cm/s) -> (magnetic, MagnetOFuse) mean error, mm.
+THESIS_TABLE_6_1 = {0.5: (3.8, 1.2), 1: (4.8, 1.2), 2: (5.2, 1.5), 3: (5.5, 2.5), 4: (5.5, 2.7), 5: (5.5, 3.4),
+                    6: (5.5, 3.5), 7: (5.5, 3.5)}
+
+
+def ci(rows, key):
+    """The 95 % half-widths of a column (0 where the bench had one seed)."""
+    out = []
+    for r in rows:
+        v = r.get(key, '')
+        out.append(float(v) if v not in ('', 'nan', None) else 0.0)
+    return out
 
 
 def read_csv(path):
@@ -99,10 +115,12 @@ def plot_speed(bench, out):
         return
     fig, ax = plt.subplots(figsize=(6, 3.6))
     for m in sorted({r['method'] for r in rows}):
-        pts = sorted((float(r['speed_mm_s']), float(r['mean_mm'])) for r in rows if r['method'] == m)
-        ax.plot([p[0] / 10 for p in pts], [p[1] for p in pts], 'o-', label=m, **METHOD_STYLE.get(m, {}))
-    ax.plot([0.5, 7], [3.8, 5.5], 'x:', color='tab:orange', alpha=0.6, label='thesis magnetic (ends)')
-    ax.plot([0.5, 7], [1.2, 3.5], 'x:', color='tab:green', alpha=0.6, label='thesis MagnetOFuse (ends)')
+        sel = sorted((r for r in rows if r['method'] == m), key=lambda r: float(r['speed_mm_s']))
+        ax.errorbar([float(r['speed_mm_s']) / 10 for r in sel], column(sel, 'mean_mm'), yerr=ci(sel, 'ci95_mm'),
+                    fmt='o-', capsize=2, label=m, **METHOD_STYLE.get(m, {}))
+    v = sorted(THESIS_TABLE_6_1)
+    ax.plot(v, [THESIS_TABLE_6_1[x][0] for x in v], 'x:', color='tab:orange', alpha=0.6, label='thesis magnetic')
+    ax.plot(v, [THESIS_TABLE_6_1[x][1] for x in v], 'x:', color='tab:green', alpha=0.6, label='thesis MagnetOFuse')
     label_axes(ax, 'speed (cm/s)', 'mean error (mm)', 'Error against speed (cf. thesis Table 6.1)')
     ax.legend(fontsize=8)
     save(fig, out, 'thesis_table6_1_speed.png')
@@ -115,13 +133,31 @@ def plot_alpha(bench, out):
     fixed = [r for r in rows if r['alpha_min'] == r['alpha_max']]
     dyn = [r for r in rows if r['alpha_min'] != r['alpha_max']]
     fig, axes = plt.subplots(1, 2, figsize=(10, 3.6))
-    axes[0].semilogx([float(r['alpha_min']) for r in fixed], [float(r['mean_mm']) for r in fixed], 'o-')
+    axes[0].errorbar([float(r['alpha_min']) for r in fixed], column(fixed, 'mean_mm'), yerr=ci(fixed, 'ci95_mm'),
+                     fmt='o-', capsize=2)
+    axes[0].set_xscale('log')
     label_axes(axes[0], 'fixed alpha', 'mean error (mm)', 'Fixed alpha (cf. Fig 6.1)')
     axes[1].bar([r['label'] for r in dyn], [float(r['mean_mm']) for r in dyn])
     axes[1].set_ylabel('mean error (mm)')
     axes[1].set_title('Dynamic alpha ranges (cf. Fig 6.2-6.3)')
     axes[1].tick_params(axis='x', labelrotation=30, labelsize=8)
     save(fig, out, 'thesis_fig6_1_alpha.png')
+
+
+def plot_method1(bench, out):
+    rows = bench_rows(bench, 'method1.csv')
+    if not rows:
+        return
+    fig, ax = plt.subplots(figsize=(6, 3.6))
+    x = list(range(len(rows)))
+    ax.bar([i - 0.2 for i in x], column(rows, 'thesis_pct'), width=0.4, color='0.7', label='thesis')
+    ax.bar([i + 0.2 for i in x], column(rows, 'mean_pct'), width=0.4, yerr=ci(rows, 'ci95_pct'), capsize=3,
+           color='tab:purple', label='odometry-imu (ours)')
+    ax.set_xticks(x)
+    ax.set_xticklabels([r['experiment'] for r in rows], rotation=20, fontsize=8)
+    label_axes(ax, '', 'distance error (%)', 'Method 1 on the Method 1 capsule (cf. thesis Fig 4.4, 4.7)')
+    ax.legend(fontsize=8)
+    save(fig, out, 'thesis_fig4_4_method1.png')
 
 
 def main():
@@ -135,6 +171,7 @@ def main():
     plot_stationary(bench, out)
     plot_speed(bench, out)
     plot_alpha(bench, out)
+    plot_method1(bench, out)
     return 0
 
 
