@@ -86,13 +86,19 @@ TEST(ErrorMechanisms, MainsFieldDoesNotCancelAcrossSensorsSampledApart) {
   EXPECT_GT(std::sqrt(diff / 200.0), 2e-6);  // sampled up to 12.5 ms apart: a large part of 10 uT differs
 }
 
-TEST(ErrorMechanisms, SlipGrowsWithDistance) {
+// One camera that counts the wall exactly (no scale error, slip or noise).
+CameraSettings exact_camera() {
   CameraSettings s;
   s.count = 1;
   s.scale_error_rms = 0.0;
   s.slip_mean = 0.0;
   s.slip_rms = 0.0;
   s.noise_counts_rms = 0.0;
+  return s;
+}
+
+TEST(ErrorMechanisms, SlipGrowsWithDistance) {
+  CameraSettings s = exact_camera();
   s.slip_growth_per_m = 0.1;
   Rng rng(1);
   Cameras cams(s, rng);
@@ -112,12 +118,7 @@ TEST(ErrorMechanisms, SlipGrowsWithDistance) {
 }
 
 TEST(ErrorMechanisms, TheWallSticksAtEachStart) {
-  CameraSettings s;
-  s.count = 1;
-  s.scale_error_rms = 0.0;
-  s.slip_mean = 0.0;
-  s.slip_rms = 0.0;
-  s.noise_counts_rms = 0.0;
+  CameraSettings s = exact_camera();
   s.squeeze_stick_m = 0.0005;
   Rng rng(1);
   Cameras cams(s, rng);

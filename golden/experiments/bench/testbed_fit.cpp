@@ -4,6 +4,7 @@
 #include "golden/testbed/toml_reader.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <limits>
 #include <sstream>
@@ -37,10 +38,42 @@ toml::table& subtable(toml::table& root, const std::string& dotted) {
   return *t;
 }
 
+// Writes `t` as TOML, one [dotted.table] per table of plain keys, numbers with %.10g (toml++'s own
+// formatter writes 17 digits, 0.0005 as 0.00050000000000000001).
+void write_table(std::ostringstream& s, const toml::table& t, const std::string& name) {
+  bool header = false;
+  for (const auto& [k, v] : t) {
+    if (v.is_table()) continue;
+    if (!header && !name.empty()) s << (s.tellp() > 0 ? "\n" : "") << '[' << name << "]\n";
+    header = true;
+    s << k.str() << " = ";
+    if (const auto d = v.value_exact<double>()) {
+      char b[64];
+      std::snprintf(b, sizeof b, "%.10g", *d);
+      std::string txt = b;
+      if (txt.find_first_of(".eEn") == std::string::npos) txt += ".0";  // stays a TOML float
+      s << txt;
+    } else if (const auto i = v.value_exact<std::int64_t>()) {
+      s << *i;
+    } else if (const auto b = v.value_exact<bool>()) {
+      s << (*b ? "true" : "false");
+    } else if (const auto str = v.value_exact<std::string>()) {
+      s << toml::value<std::string>(*str);
+    } else {
+      throw std::runtime_error("bench fit: overlay key " + name + "." + std::string(k.str()) +
+                               ": only numbers, booleans and strings are supported");
+    }
+    s << '\n';
+  }
+  for (const auto& [k, v] : t) {
+    if (const toml::table* sub = v.as_table()) write_table(s, *sub, name.empty() ? std::string(k.str()) : name + "." + std::string(k.str()));
+  }
+}
+
 std::string to_text(const toml::table& t) {
   std::ostringstream s;
-  s << t;
-  return s.str() + "\n";
+  write_table(s, t, "");
+  return s.str();
 }
 
 }  // namespace
