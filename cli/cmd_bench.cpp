@@ -40,7 +40,7 @@ struct FitCliOptions {
   std::string priors = "golden/experiments/bench/testbed_priors.toml";
   std::string out = wf::golden::fusion::kDefaultTestbedFit;
   std::string scenarios = "golden/scenarios";
-  int seeds = 5;
+  int seeds = 10;  // the same seeds as `bench thesis --seeds 10`, so the fit rows there are what was fitted
   int passes = 2;
 };
 
@@ -71,8 +71,14 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
   if (o.no_fit) {
     fit = "Testbed: the scenario files as they are (`--no-fit`).\n";
   } else {
-    fit = fmt::format("Testbed error parameters: `{}` (written by `wcefuse bench fit`, applied on top of every\n"
-                      "scenario; mechanisms and priors: docs/testbed.md, \"Error mechanisms\"). Its header, verbatim:\n\n```\n",
+    fit = fmt::format("**Fit set and how it was fitted.** Testbed error parameters: `{}`, applied on top of every\n"
+                      "scenario. It was written by `wcefuse bench fit` (rerun: that one command, a few minutes): a\n"
+                      "coordinate-wise grid search, each parameter over a grid bounded by what it can physically be\n"
+                      "(docs/testbed.md, \"Error mechanisms\"), minimizing the sum over the fit set of\n"
+                      "((ours − thesis) / tolerance)², tolerance = the thesis's own sd where it gives one, else 15 % of its value.\n"
+                      "The fit set: stationary 60 s magnetic mean and sd (Fig 6.4), Table 6.1 magnetic at 0.5 and 7 cm/s,\n"
+                      "Method 1 lines at 15 and 60 cm (Fig 4.4), odometry (odometry-mag) on the four tracks (Fig 6.6).\n"
+                      "The file's header, verbatim (fitted values and the fit set at them):\n\n```\n",
                       o.fit);
     std::istringstream in(overlay);
     for (std::string line; std::getline(in, line);) {

@@ -14,7 +14,7 @@ namespace wf::golden::fusion {
 
 namespace {
 
-constexpr double kGoalFraction = 0.15;  // the goal: within 15 % of the thesis, or its sd if larger
+constexpr double kGoalFraction = 0.15;  // the fit's goal (docs/results.md): within 15 % of the thesis, or its sd if larger
 
 std::vector<double> steps(double lo, double hi, double step) {
   std::vector<double> out;

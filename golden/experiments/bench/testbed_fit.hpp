@@ -43,7 +43,7 @@ struct FitResult {
 };
 
 /// How far a fit row may be from the thesis: its sd where the thesis gives one (stationary magnetic
-/// mean: 0.86 mm), else 15 % of the value (the goal), in the metric's unit.
+/// mean: 0.86 mm), else 15 % of the value (the fit's goal), in the metric's unit.
 double fit_tolerance(const ResultRow& row);
 
 /// Sum over the fit rows of ((mean - thesis) / fit_tolerance)^2.

@@ -179,7 +179,7 @@ ResultRow thesis_reference(const std::string& experiment, const std::string& met
     Role role;
     const char* source;
   };
-  // The thesis's numbers (Fig 4.4, 4.7, 6.4, 6.6, 6.8, Table 6.1). The fit set is the issue's: stationary
+  // The thesis's numbers (Fig 4.4, 4.7, 6.4, 6.6, 6.8, Table 6.1). The fit set (docs/results.md): stationary
   // magnetic mean and sd, Table 6.1 magnetic at 0.5 and 7 cm/s, Method 1 lines 15 and 60 cm, odometry on
   // the tracks. Everything else is a prediction.
   static const Ref kRefs[] = {
