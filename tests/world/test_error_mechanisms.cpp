@@ -5,6 +5,7 @@
 #include "golden/testbed/belt_magnetometers.hpp"
 #include "golden/testbed/cameras.hpp"
 #include "golden/testbed/rng.hpp"
+#include "tests/world/exact_camera.hpp"
 #include "golden/testbed/scenario.hpp"
 
 #include <gtest/gtest.h>
@@ -86,19 +87,8 @@ TEST(ErrorMechanisms, MainsFieldDoesNotCancelAcrossSensorsSampledApart) {
   EXPECT_GT(std::sqrt(diff / 200.0), 2e-6);  // sampled up to 12.5 ms apart: a large part of 10 uT differs
 }
 
-// One camera that counts the wall exactly (no scale error, slip or noise).
-CameraSettings exact_camera() {
-  CameraSettings s;
-  s.count = 1;
-  s.scale_error_rms = 0.0;
-  s.slip_mean = 0.0;
-  s.slip_rms = 0.0;
-  s.noise_counts_rms = 0.0;
-  return s;
-}
-
 TEST(ErrorMechanisms, SlipGrowsWithDistance) {
-  CameraSettings s = exact_camera();
+  CameraSettings s = test::exact_camera(1);
   s.slip_growth_per_m = 0.1;
   Rng rng(1);
   Cameras cams(s, rng);
@@ -118,7 +108,7 @@ TEST(ErrorMechanisms, SlipGrowsWithDistance) {
 }
 
 TEST(ErrorMechanisms, TheWallSticksAtEachStart) {
-  CameraSettings s = exact_camera();
+  CameraSettings s = test::exact_camera(1);
   s.squeeze_stick_m = 0.0005;
   Rng rng(1);
   Cameras cams(s, rng);

@@ -6,6 +6,7 @@
 #include "golden/testbed/imu.hpp"
 #include "golden/testbed/rf_link.hpp"
 #include "golden/testbed/rng.hpp"
+#include "tests/world/exact_camera.hpp"
 
 #include <gtest/gtest.h>
 
@@ -127,19 +128,9 @@ TEST(Imu, Int16CodesSaturate) {
   EXPECT_EQ(to_int16_code(2.6, 1.0), 3);
 }
 
-CameraSettings exact_camera() {
-  CameraSettings s;
-  s.count = 4;
-  s.scale_error_rms = 0.0;
-  s.slip_mean = 0.0;
-  s.slip_rms = 0.0;
-  s.noise_counts_rms = 0.0;
-  return s;
-}
-
 TEST(Cameras, CountDisplacementOverDxCoef) {
   Rng rng(5);
-  Cameras cams(exact_camera(), rng);
+  Cameras cams(test::exact_camera(4), rng);
   std::vector<CameraReport> out;
   CameraInput in;
   in.axial_m = 0.0002;  // 1 cm/s over 20 ms
@@ -156,7 +147,7 @@ TEST(Cameras, CountDisplacementOverDxCoef) {
 
 TEST(Cameras, ClipAtInt8AndLoseTheRest) {
   Rng rng(6);
-  Cameras cams(exact_camera(), rng);
+  Cameras cams(test::exact_camera(4), rng);
   std::vector<CameraReport> out;
   CameraInput in;
   in.speed_mps = 0.25;
@@ -170,7 +161,7 @@ TEST(Cameras, ClipAtInt8AndLoseTheRest) {
 
 TEST(Cameras, SqueezeTouchesEveryCameraAndRollGivesDy) {
   Rng rng(8);
-  Cameras cams(exact_camera(), rng);
+  Cameras cams(test::exact_camera(4), rng);
   std::vector<CameraReport> out;
   CameraInput in;
   in.squeezed = true;
