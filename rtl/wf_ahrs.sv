@@ -683,11 +683,13 @@ module wf_ahrs #(
   // The operand registers, the accumulator, the gain and the rejection counters need no reset value:
   // temporaries are written in every run before they are read (the filtered vectors are cleared at
   // StStart), and the attitude, the gain and the counters are set by init_i, which wf_top raises in
-  // the first cycle after every reset (docs/rtl.md, "Flops without reset").
+  // the first cycle after every reset (docs/rtl.md, "Flops without reset"). The operand registers come
+  // first (lowest bits), so their 32-bit entries stay word-aligned in a simulator's copy of the vector
+  // (docs/rtl.md, "Co-simulation speed").
   wf_dff_nr #(.W(NumR * SW + AccW + GainW + 4 * TrigW)) u_data (
     .clk_i,
-    .d_i ({r_d, acc_d, gain_d, acc_trig_d, mag_trig_d, acc_tout_d, mag_tout_d}),
-    .q_o ({r_q, acc_q, gain_q, acc_trig_q, mag_trig_q, acc_tout_q, mag_tout_q})
+    .d_i ({acc_d, gain_d, acc_trig_d, mag_trig_d, acc_tout_d, mag_tout_d, r_d}),
+    .q_o ({acc_q, gain_q, acc_trig_q, mag_trig_q, acc_tout_q, mag_tout_q, r_q})
   );
 
   for (genvar i = 0; i < 4; i++) begin : g_q

@@ -195,10 +195,12 @@ module wf_flow_accum #(
   );
   // The mean and D_mx are written in every run before they are read; the distance is set by init_i,
   // which wf_top raises in the first cycle after every reset (docs/rtl.md, "Flops without reset").
+  // The 32-bit fields first (lowest bits), so they stay word-aligned in a simulator's copy of the vector
+  // (docs/rtl.md, "Co-simulation speed").
   wf_dff_nr #(.W(MeanW + DmxW + DistW)) u_data (
     .clk_i,
-    .d_i ({mean_d, d_mx_d, dist_d}),
-    .q_o ({mean_q, d_mx_q, dist_q})
+    .d_i ({dist_d, mean_d, d_mx_d}),
+    .q_o ({dist_q, mean_q, d_mx_q})
   );
 
   assign d_mx_o = d_mx_q;

@@ -217,11 +217,12 @@ module wf_normalize #(
   );
   // The sum of squares is cleared at the start, the shift, mantissa, Newton values and the unit vector
   // are written in every run before they are read: no reset value needed (docs/rtl.md, "Flops without
-  // reset").
+  // reset"). The 32-bit-multiple fields first (lowest bits), so each stays word-aligned in a simulator's
+  // copy of the vector (docs/rtl.md, "Co-simulation speed").
   wf_dff_nr #(.W(XW + SW + MantW + 2 * YW + N * UnitW)) u_data (
     .clk_i,
-    .d_i ({x_d, s_d, mant_d, y_d, t_d, u_d}),
-    .q_o ({x_q, s_q, mant_q, y_q, t_q, u_q})
+    .d_i ({s_d, mant_d, x_d, y_d, t_d, u_d}),
+    .q_o ({s_q, mant_q, x_q, y_q, t_q, u_q})
   );
 
   // Bits that are provably sign copies (|v_i| / 2^s <= 1) or zero (comp < N).

@@ -1,5 +1,7 @@
 // wf_reg: one setting register. A bus write (32-bit signed raw value) outside [Lo, Hi] is clamped to
 // the nearer bound and reported on clamp_o (sticky RegClamp: saturate, never wrap).
+// The clamped value is chosen inside the write's enable (the same logic as a clamp feeding an enabled
+// flop): a simulator then evaluates it only when a write is applied (docs/rtl.md, "Co-simulation speed").
 module wf_reg #(
   parameter int            W      = 32,
   parameter bit            Signed = 1'b1,
@@ -17,48 +19,31 @@ module wf_reg #(
   output logic signed [31:0] rdata_o    // q sign- or zero-extended to the bus
 );
   localparam int CW = (W > 32 ? W : 32) + 2;  // compare width: both ranges fit, signed
+  // The bounds and the stored value widened to CW bits, signed or not as the format is. Constants and
+  // continuous assignments rather than functions: a simulator evaluates a function's temporaries on
+  // every clock edge.
+  localparam logic signed [CW-1:0] LoExt = Signed ? CW'($signed(Lo)) : CW'($signed({1'b0, Lo}));
+  localparam logic signed [CW-1:0] HiExt = Signed ? CW'($signed(Hi)) : CW'($signed({1'b0, Hi}));
 
-  function automatic logic signed [CW-1:0] ext(input logic [W-1:0] v);
-    ext = Signed ? CW'($signed(v)) : CW'($signed({1'b0, v}));
-  endfunction
+  logic signed [CW-1:0] wide;
+  logic                 below, above;
+  assign wide  = CW'(wdata_i);
+  assign below = wide < LoExt;
+  assign above = wide > HiExt;
 
-  logic signed [CW-1:0] wide, lo, hi;
-  assign wide = CW'(wdata_i);
-  assign lo   = ext(Lo);
-  assign hi   = ext(Hi);
-
-  logic [W-1:0] clamped;
-  // Block-local results, each output assigned once: no intermediate value reaches another process
-  // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
-  always_comb begin : p_clamp
-    logic [W-1:0] clamped_c;
-    logic clamp_o_c;
-    clamped_c = W'(wide);
-    clamp_o_c = 1'b0;
-    if (wide < lo) begin
-      clamped_c = Lo;
-      clamp_o_c = we_i;
-    end else if (wide > hi) begin
-      clamped_c = Hi;
-      clamp_o_c = we_i;
-    end
-    clamped = clamped_c;
-    clamp_o = clamp_o_c;
-  end
-
-  logic [W-1:0] q_q, q_d;
-  assign q_d = we_i ? clamped : q_q;
-
+  logic [W-1:0] q_q;
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
       q_q <= Reset;
-    end else begin
-      q_q <= q_d;
+    end else if (we_i) begin
+      q_q <= below ? Lo : above ? Hi : W'(wide);
     end
   end
 
+  assign clamp_o = we_i && (below || above);
+
   logic signed [CW-1:0] q_ext;
-  assign q_ext   = ext(q_q);
+  assign q_ext   = Signed ? CW'($signed(q_q)) : CW'($signed({1'b0, q_q}));
   assign q_o     = q_q;
   assign rdata_o = q_ext[31:0];
 

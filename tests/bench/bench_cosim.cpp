@@ -1,7 +1,8 @@
 // Speed of the RTL co-simulation on one golden trace (golden/traces/l_shape.csv, magnetofuse): the
 // lock-step run against the fixed model, the verilated chip alone, and the fixed model alone as the
-// baseline, all measured in the same run. Prints samples/s of each and their ratios. Run from the
-// source tree (the trace path is relative): build/bin/bench_cosim.
+// baseline, all measured in the same run. Prints samples/s of each, their ratios, the clock cycles per
+// sample (every cycle the harness ran, handshakes included) and the 8-hour exam's projected lock-step
+// time. Run from the source tree (the trace path is relative): build/bin/bench_cosim.
 #include "model/datapath/datapath.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/rtl_chip.hpp"
@@ -20,6 +21,8 @@ namespace {
 
 /// The trace every benchmark runs (checked in, so before/after figures use the same records).
 constexpr const char* kTracePath = "golden/traces/l_shape.csv";
+/// Samples of golden/scenarios/exam_8h.toml (8 h at 50 Hz), for the projected exam time.
+constexpr double kExamSamples = 8.0 * 3600.0 * 50.0;
 
 const wf::model::Trace& bench_trace() {
   static const wf::model::Trace trace = [] {
@@ -49,12 +52,18 @@ void BM_CosimLockstep(benchmark::State& state) {
 void BM_RtlChipAlone(benchmark::State& state) {
   const wf::model::Trace& t = bench_trace();
   const std::vector<wf::tb::RegWrite> writes = wf::tb::trace_writes(t);
+  std::uint64_t cycles = 0;
   for (auto _ : state) {
     wf::tb::RtlChip chip;
     for (const wf::tb::RegWrite& w : writes) chip.write_reg(w.addr, w.raw);
+    const std::uint64_t before = chip.cycles();
     for (const wf::model::ChipRecord& r : t.records) benchmark::DoNotOptimize(chip.step(r.in));
+    cycles += chip.cycles() - before;
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(t.records.size()));
+  state.counters["cycles_per_s"] = benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+  state.counters["cycles_per_sample"] =
+      static_cast<double>(cycles) / static_cast<double>(state.iterations() * t.records.size());
 }
 
 /// Baseline: the fixed-point model alone on the same records.
@@ -81,7 +90,9 @@ int main(int argc, char** argv) {
   const std::array<const char*, 3> names{"BM_CosimLockstep", "BM_RtlChipAlone", "BM_ModelAlone"};
   return wf::bench::run_and_report_rates(argc, argv, names, [](const std::array<double, 3>& r) {
     std::printf("%s (%zu samples): lock-step %.0f samples/s, RTL chip alone %.0f samples/s, model alone %.0f "
-                "samples/s; lock-step/chip = %.2f, chip/model = %.4f\n",
-                kTracePath, bench_trace().records.size(), r[0], r[1], r[2], r[0] / r[1], r[1] / r[2]);
+                "samples/s; lock-step/chip = %.2f, chip/model = %.4f; the 8-hour exam (%.0f samples) would take "
+                "%.0f s of lock-step\n",
+                kTracePath, bench_trace().records.size(), r[0], r[1], r[2], r[0] / r[1], r[1] / r[2],
+                kExamSamples, kExamSamples / r[0]);
   });
 }
