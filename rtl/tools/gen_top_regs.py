@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Rewrites the generated parts of the register block from model/formats/registers.def.
 
-rtl/wf_regs.sv: one output port and one wf_reg instance per register (format, reset value and legal
-range from wf_formats_pkg), named u_reg_<snake_case name>; rtl/wf_top.sv: the settings' wires and the
+rtl/wf_regs.sv: one output port, one wf_reg instance (format, reset value and legal range from
+wf_formats_pkg, named u_reg_<snake_case name>) and one read-multiplexer arm per register; rtl/wf_top.sv: the settings' wires and the
 register block's port connections (reg_<snake_case name>). Each part lies between a "// BEGIN <part>"
 and an "// END <part>" line. Run after registers.def changes:  python3 rtl/tools/gen_top_regs.py
 The co-simulation test CosimTop.ResetValuesMatchTheModel catches a block that was not regenerated.
@@ -50,12 +50,15 @@ def main() -> int:
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddr{n}),
     .wdata_i (wdata_q), .q_o ({snake(n)}_o), .clamp_o (clamp[{k}]), .rdata_o (rdata[32*{k} +: 32])
   );""")
+    reads = [f"      wf_formats_pkg::RegAddr{n}:".ljust(45) + f"setting_word = rdata[32*{k} +: 32];"
+             for k, (n, fmt) in enumerate(regs)]
     wires = [f"  logic [wf_formats_pkg::{fmt}W-1:0] reg_{snake(n)};" for n, fmt in regs]
     conns = [f"    .{snake(n)}_o".ljust(27) + f"(reg_{snake(n)})" + ("," if k + 1 < len(regs) else "")
              for k, (n, fmt) in enumerate(regs)]
     regs_sv = ROOT / "rtl/wf_regs.sv"
     text = replace_part(regs_sv.read_text(), "setting ports", "  ", ports)
-    write(regs_sv, replace_part(text, "register instances", "  ", insts))
+    text = replace_part(text, "register instances", "  ", insts)
+    write(regs_sv, replace_part(text, "read multiplexer", "      ", reads))
     top = ROOT / "rtl/wf_top.sv"
     text = replace_part(top.read_text(), "setting wires", "  ", wires)
     write(top, replace_part(text, "setting connections", "    ", conns))
