@@ -7,11 +7,14 @@
 #   2. OpenSTA timing (sta_timing.tcl): critical path, fmax, slack at the needed clock (cycles per
 #      sample x sample rate) and at the check clock
 #   3. golden traces of the activity scenarios (`wcefuse simulate` + `wcefuse trace`; WCEFUSE names the
-#      binary, default build/bin/wcefuse), gate-level simulation of the netlist (Verilator, zero-delay
-#      cell models generated from the liberty) with the vector bench tb/gate/wf_top_vectors_tb.sv:
-#      every record of the equivalence trace compared with the model, a window of each scenario dumped
-#   4. OpenSTA per-instance power at the needed clock at 0 and 1 toggle per cycle (sta_power.tcl),
-#      switching activity per net (vcd_activity.py), power from both (power_from_activity.py)
+#      binary, default build/bin/wcefuse), one gate-level simulator of the netlist (Verilator, zero-delay
+#      cell models generated from the liberty, the vector bench tb/gate/wf_top_vectors_tb.sv, the trace
+#      a run-time argument)
+#   4. at the same time on the machine's cores: the equivalence run (every record of the equivalence
+#      trace compared with the model, then OpenSTA per-instance power at the needed clock at 0 and 1
+#      toggle per cycle, sta_power.tcl) and per activity scenario a run that dumps a window of its trace
+#      and counts the switching activity per net (vcd_activity.py); then power from both
+#      (power_from_activity.py)
 #   5. OUT_DIR/signoff.json and OUT_DIR/silicon.md (signoff_report.py); with WF_SIGNOFF_DOCS=1 also
 #      docs/silicon.md
 # TOP = one block (e.g. wf_heading, what scripts/checks/30-rtl.sh runs): steps 1 and 2 at the check
@@ -157,12 +160,35 @@ else
     > "$out/verilator.log" 2>&1 || { tail -30 "$out/verilator.log"; exit 1; }
   stamp "gate-level simulator built"
 fi
+# ---- 4. equivalence, activity and power -------------------------------------------------------------
+# Three independent runs of the one simulator binary share the machine's cores: the equivalence run
+# (every record of the equivalence trace, then OpenSTA at the clock it gives), and per activity scenario
+# a run that dumps a window of its trace and counts the toggles per net. Every run compares its records
+# with the model; the power step reads them only when all agree.
+activity_run() {  # scenario: window of the trace dumped, toggles per net counted, the VCD removed
+  local s=$1
+  nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$s.vec" +vcd="$out/runs/$s.vcd" +vcd_from="$win_from" \
+    +max=$(( win_from + win_n )) > "$out/runs/$s.sim.log" || return 1
+  grep -q '^mismatches 0$' "$out/runs/$s.sim.log" || return 1
+  nice python3 scripts/syn/vcd_activity.py "$out/runs/$s.vcd" "$out/runs/$s.activity" --period-ns 1000 \
+    --scope dut > "$out/runs/$s.activity.log" || return 1
+  rm -f "$out/runs/$s.vcd"
+}
+declare -A activity_pid=()
+if [ "$until_step" != equivalence ]; then
+  for s in "${scenarios[@]}"; do
+    activity_run "$s" &
+    activity_pid[$s]=$!
+  done
+fi
 nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$equiv.vec" > "$out/equivalence.log"
 cat "$out/equivalence.log"
 stamp "gate-level equivalence on $equiv"
 # Power from a simulation that disagrees with the model would be power of something else: stop.
 if ! grep -q '^mismatches 0$' "$out/equivalence.log"; then
-  echo "signoff: gate-level simulation disagrees with the model on $equiv"; exit 1
+  echo "signoff: gate-level simulation disagrees with the model on $equiv"
+  [ ${#activity_pid[@]} -eq 0 ] || kill "${activity_pid[@]}" 2>/dev/null || true
+  exit 1
 fi
 [ "$until_step" = equivalence ] && { stamp "stopped after the equivalence check"; exit 0; }
 cps=$(awk '/^cycles_per_sample/ {print $2}' "$out/equivalence.log")
@@ -170,9 +196,8 @@ clock_mhz=$(python3 -c "print($cps * $sample_hz / 1e6)")
 need_ns=$(python3 -c "print(1e3 / $clock_mhz)")
 sta_run "$need_ns" needed
 
-# ---- 4. activity and power ------------------------------------------------------------------------
 # OpenSTA once at the needed clock (per-instance power at 0 and at 1 toggle per cycle), then per
-# scenario: a window of the trace dumped, toggles per net, power = idle + toggles x (unit - idle).
+# scenario: power = idle + toggles x (unit - idle).
 cat > "$out/power.tcl" <<TCL
 set lib $lib
 set netlist $out/$top.v
@@ -181,14 +206,14 @@ source $PWD/scripts/syn/sta_power.tcl
 TCL
 nice sta -no_splash -exit "$out/power.tcl" > "$out/power.log" 2>&1
 if grep -q '^Error' "$out/power.log"; then grep '^Error' "$out/power.log" | head; exit 1; fi
+stamp "timing and per-instance power at the needed clock ($clock_mhz MHz)"
 for s in "${scenarios[@]}"; do
-  nice "$out/gl_obj/gl_tb" +vectors="$out/runs/$s.vec" +vcd="$out/runs/$s.vcd" +vcd_from="$win_from" \
-    +max=$(( win_from + win_n )) > "$out/runs/$s.sim.log"
-  if ! grep -q '^mismatches 0$' "$out/runs/$s.sim.log"; then
-    echo "signoff: gate-level simulation disagrees with the model on $s"; cat "$out/runs/$s.sim.log"; exit 1
+  if ! wait "${activity_pid[$s]}"; then
+    echo "signoff: the activity run of $s failed or disagrees with the model"
+    cat "$out/runs/$s.sim.log" "$out/runs/$s.activity.log" 2>/dev/null || true
+    exit 1
   fi
-  python3 scripts/syn/vcd_activity.py "$out/runs/$s.vcd" "$out/runs/$s.activity" --period-ns 1000 --scope dut
-  rm -f "$out/runs/$s.vcd"
+  cat "$out/runs/$s.activity.log"
   python3 scripts/syn/power_from_activity.py "$out/power.log" "$out/$top.v" "$out/runs/$s.activity" \
     "$out/area.json" "$out/power_$s.json"
   stamp "power on $s"
