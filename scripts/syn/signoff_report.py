@@ -110,14 +110,14 @@ def main():
         "ge_area_um2": area["ge_area_um2"],
     })
     json.dump(res, open(out / "signoff.json", "w"), indent=1)
-    (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log)))
+    (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log), out / "stages.log"))
     if args.docs:
         shutil.copy(out / "silicon.md", args.docs)
     print(f"signoff_report: {res['ge']:.0f} GE, fmax {res['fmax_mhz']:.1f} MHz, "
           f"{res['power_uw']} uW, {res['energy_nj_per_sample']} nJ/sample, {mism} mismatches")
 
 
-def markdown(r, cfg, crit):
+def markdown(r, cfg, crit, stages):
     """docs/silicon.md from the sign-off results."""
     th, goals = cfg["thesis"], cfg["goals"]
     scen = r["scenarios"]
@@ -282,6 +282,10 @@ def markdown(r, cfg, crit):
              "required). Not run by `scripts/test.sh`: the Verilator build of the netlist takes about "
              "7 CPU-minutes.")
     L.append("- In CI: `scripts/checks/35-signoff-quick.sh` maps and times one block (`wf_heading`).\n")
+    if stages.exists():
+        L.append("Stages of this run (seconds from the start, the machine's load average then; the "
+                 "equivalence run and the activity runs share the cores):\n")
+        L.append("```\n" + stages.read_text().strip() + "\n```\n")
     L.append("## Critical path (typical corner)\n")
     L.append("```\n" + crit.strip() + "\n```\n")
     return "\n".join(L)
