@@ -110,14 +110,14 @@ def main():
         "ge_area_um2": area["ge_area_um2"],
     })
     json.dump(res, open(out / "signoff.json", "w"), indent=1)
-    (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log), out / "stages.log"))
+    (out / "silicon.md").write_text(markdown(res, cfg, critical_path(check_log)))
     if args.docs:
         shutil.copy(out / "silicon.md", args.docs)
     print(f"signoff_report: {res['ge']:.0f} GE, fmax {res['fmax_mhz']:.1f} MHz, "
           f"{res['power_uw']} uW, {res['energy_nj_per_sample']} nJ/sample, {mism} mismatches")
 
 
-def markdown(r, cfg, crit, stages):
+def markdown(r, cfg, crit):
     """docs/silicon.md from the sign-off results."""
     th, goals = cfg["thesis"], cfg["goals"]
     scen = r["scenarios"]
@@ -189,6 +189,100 @@ def markdown(r, cfg, crit, stages):
         L.append("Power and energy were not measured in this run (the flow stopped before the activity "
                  "simulations).\n")
         L.append("## Critical path (typical corner)\n")
+        L.append("```\n" + crit.strip() + "\n```\n")
+        return "\n".join(L)
+    p0 = scen[names[0]]
+    mcu_nj = th["microcontroller_mw"] * 1e-3 / r["sample_hz"] * 1e9
+    radio_nj = th["radio_mw"] * 1e-3 / r["sample_hz"] * 1e9
+    L.append("## Next to the thesis's capsule (Table 4.2)\n")
+    L.append("| | power | energy per sample at "
+             f"{r['sample_hz']:.0f} Hz |\n|---|---|---|")
+    L.append(f"| microcontroller | {th['microcontroller_mw']} mW | {mcu_nj / 1e3:.1f} µJ |")
+    L.append(f"| radio | {th['radio_mw']} mW | {radio_nj / 1e3:.1f} µJ |")
+    for s in names:
+        p = scen[s]
+        L.append(f"| this chip, {s} | {p['total_uw']:.2f} µW | {p['energy_nj_per_sample']:.1f} nJ "
+                 f"({mcu_nj / p['energy_nj_per_sample']:.0f} × below the microcontroller) |")
+    L.append("")
+    L.append("The chip does the microcontroller's work (the localization datapath), so its figure is the one "
+             "to set against the microcontroller's. It does not replace the radio: what would cut the "
+             "radio's share is sending less per sample (the pose the chip computes instead of the raw "
+             "sensor record), which this report does not measure.\n")
+    L.append("## Per block\n")
+    hdr = "| block | cells | GE | flops | fmax MHz | " + " | ".join(f"µW {s}" for s in names) + \
+          " | " + " | ".join(f"nJ/sample {s}" for s in names) + " | what would cut it |"
+    L.append(hdr)
+    L.append("|" + "---|" * (6 + 2 * len(names)))
+    for b in order:
+        a = r["blocks"][b]
+        fm = f"{a['fmax_mhz']:.1f}" if a["fmax_mhz"] else "–"
+        pw = " | ".join(f"{scen[s]['blocks_uw'].get(b, 0.0):.3f}" for s in names)
+        en = " | ".join(f"{scen[s]['blocks_uw'].get(b, 0.0) / r['sample_hz'] * 1e3:.1f}" for s in names)
+        L.append(f"| {b} | {a['cells']} | {a['ge']:.0f} | {a['flops']} | {fm} | {pw} | {en} | {cut.get(b, '')} |")
+    L.append(f"| **total** | {r['cells']} | {r['ge']:.0f} | {r['flops']} | {r['fmax_mhz']:.1f} | " +
+             " | ".join(f"{scen[s]['total_uw']:.3f}" for s in names) + " | " +
+             " | ".join(f"{scen[s]['energy_nj_per_sample']:.1f}" for s in names) + " | |\n")
+    flop_ge = {c: r["cell_area_um2"][c] / r["ge_area_um2"] for c in ("DFFSR", "DFFPOSX1")}
+    n_sr = r["flops_by_type"].get("DFFSR", 0)
+    n_plain = r["flops_by_type"].get("DFFPOSX1", 0)
+    flops_kge = (n_sr * flop_ge["DFFSR"] + n_plain * flop_ge["DFFPOSX1"]) / 1e3
+    L.append(f"Flip-flops: {n_sr} DFFSR (asynchronous reset, {flop_ge['DFFSR']:.1f} GE each) for the flops whose "
+             f"reset value can be observed, {n_plain} DFFPOSX1 (no reset, {flop_ge['DFFPOSX1']:.1f} GE) for "
+             f"those written before they are read or set by the state reset (docs/rtl.md, \"Flops without "
+             f"reset\"); together {flops_kge:.1f} kGE of the {r['ge'] / 1e3:.1f} kGE (before their enable "
+             f"multiplexers).\n")
+    L.append("Blocks are the instances of `wf_top` (`u_calib`, `u_ahrs`, ...); `registers` is the register "
+             "block `u_regs` (rtl/wf_regs.sv: the settings registers, the registered bus write, the bus "
+             "decode and read multiplexer), `glue` is `wf_top`'s own logic (sequencer, operand multiplexer, "
+             "the latched input record, status). A block's fmax is that of the worst path ending in its "
+             "flops.\n")
+    L.append("## How the figures are made\n")
+    L.append("- **Area**: the liberty's cell areas summed over the flattened netlist; GE = area / NAND2X1.")
+    L.append("- **Timing**: ideal clock, inputs and outputs at zero external delay, no wire-load model (the "
+             "liberty has none): wires add only the pins' capacitance. fmax = 1 / (check period − slack).")
+    L.append(f"- **Activity**: the golden scenarios are simulated (`wcefuse simulate`, `wcefuse trace`), the "
+             f"netlist runs the trace in the vector bench `tb/gate/wf_top_vectors_tb.sv` (every record compared "
+             f"with the model there too), and records "
+             f"{cfg['activity']['window_from']} .. {cfg['activity']['window_from'] + cfg['activity']['window_records'] - 1} "
+             "are dumped; every net bit's toggles per clock cycle are counted (`scripts/syn/vcd_activity.py`).")
+    L.append("- **Power**: the 2019 OpenSTA of Debian cannot take per-net activities (`set_power_activity -pins` "
+             "calls a missing procedure, and its activity propagation overwrites every pin from the primary "
+             "inputs), so OpenSTA reports each instance's power at the needed clock twice, at 0 and at 1 "
+             "toggle per cycle on every output (`scripts/syn/sta_power.tcl`), and each instance's power is "
+             "idle + a × (unit − idle) with a its output net's measured toggles per cycle "
+             "(`scripts/syn/power_from_activity.py`; internal and switching power are linear in the toggle "
+             "rate; a full or half adder takes the mean of its two outputs; internal power of input pins is "
+             "scaled with the output's rate). Energy per sample = power / sample rate (the chip clocked "
+             "continuously at the needed clock).")
+    L.append("- **Not modelled**: the clock tree (ideal clock; the flops' clock-pin internal power is counted), "
+             "I/O pads, SRAM (there is none: all state is flops), wires beyond pin capacitance (no wire-load "
+             "model, no placement), glitches (zero-delay simulation counts only functional toggles), the "
+             "bench's two handshake cycles per record are in the activity window (the chip would idle "
+             "there), and process/voltage/temperature corners other than typical.")
+    L.append(f"- **Equivalence**: every output field of every record of {r['gate_level_trace']} compared with "
+             "the fixed-point model's expected values from the trace, at gate level.\n")
+    L.append("## Where the energy goes and what would cut it\n")
+    leak_share = p0["leakage_uw"] / p0["total_uw"]
+    L.append(f"At the needed clock the chip idles almost all the time: leakage is {leak_share * 100:.0f} % of the "
+             f"power on {names[0]}, so energy per sample is set by area × time, not by switching. "
+             f"The switching part alone is {p0['dynamic_nj_per_sample']:.2f} nJ per sample. What would cut it: "
+             "power gating (or a retention sleep) between samples, which removes the leakage for the "
+             "(1 − busy) fraction of each 20 ms sample period; less area (the per-block column above: "
+             "iterative multiplier, narrower settings registers and formats, no latched input record); "
+             "clock gating of idle blocks, which removes the flops' clock power in the blocks that are not "
+             "running. The trade-off study sweeps these.\n")
+    L.append("## Running the sign-off\n")
+    L.append("- Whole flow: `bash scripts/syn/signoff.sh OUT_DIR` (needs `build/bin/wcefuse`, or `WCEFUSE=path`) "
+             "writes OUT_DIR/wf_top.v (the netlist OpenSTA reads), OUT_DIR/wf_top_sim.v (the same netlist with "
+             "single-bit nets, simulated), OUT_DIR/signoff.json and OUT_DIR/silicon.md; `WF_SIGNOFF_DOCS=1` "
+             "also writes this page. A step whose outputs are newer than its inputs is not re-run "
+             "(`WF_SIGNOFF_FRESH=1` forces every step).")
+    L.append("- Netlist against the model only: `ctest --test-dir build -L signoff` (`test_gate_level`: maps, "
+             "builds the netlist with Verilator, replays golden/traces/line_150mm.csv, 0 mismatches "
+             "required). Not run by `scripts/test.sh`: the Verilator build of the netlist takes about "
+             "7 CPU-minutes.")
+    L.append("- In CI: `scripts/checks/35-signoff-quick.sh` maps and times one block (`wf_heading`).\n")
+    L.append("## Critical path (typical corner)\n")
         L.append("```\n" + crit.strip() + "\n```\n")
         return "\n".join(L)
     p0 = scen[names[0]]
