@@ -17,9 +17,16 @@ namespace wf::host {
 class Chip {
  public:
   virtual ~Chip() = default;
-  /// Writes a register from a value in real units (converted to the register's format, then clamped
-  /// by the chip to its legal range, which sets sticky RegClamp); true if the value was clamped.
-  virtual bool write_reg_real(model::Reg r, double value) = 0;
+  /// Writes a raw register value; the chip clamps it to the register's legal range (which sets sticky
+  /// RegClamp); true if it was clamped.
+  virtual bool write_reg(model::Reg r, std::int64_t raw) = 0;
+  /// Writes a register from a value in real units: converted by the host to the register's format
+  /// (the bus carries raw words), then written; true if the conversion clipped or the chip clamped.
+  bool write_reg_real(model::Reg r, double value) {
+    bool clipped = false;
+    const std::int64_t raw = model::RegisterFile::raw_of(r, value, clipped);
+    return write_reg(r, raw) || clipped;
+  }
   /// Resets the block states (attitude, distance, position from Start, no direction, no fix).
   virtual void reset_state() = 0;
   /// Raw values every register holds (registers.def order).
@@ -33,7 +40,7 @@ class ModelChip final : public Chip {
  public:
   /// Drives `dp`, which must outlive this object.
   explicit ModelChip(model::Datapath& dp) : dp_(dp) {}
-  bool write_reg_real(model::Reg r, double value) override { return dp_.write_reg_real(r, value); }
+  bool write_reg(model::Reg r, std::int64_t raw) override { return dp_.write_reg(r, raw); }
   void reset_state() override { dp_.reset_state(); }
   std::array<std::int64_t, model::kRegCount> regs() override {
     std::array<std::int64_t, model::kRegCount> raw{};

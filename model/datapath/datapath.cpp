@@ -23,13 +23,6 @@ bool Datapath::write_reg(Reg r, std::int64_t raw) {
   return clamped;
 }
 
-bool Datapath::write_reg_real(Reg r, double value) {
-  const bool clamped = regs_.write_real(r, value);
-  if (clamped) status_ |= sticky::RegClamp;
-  derive();
-  return clamped;
-}
-
 void Datapath::load_regs(const std::array<std::int64_t, kRegCount>& raw) {
   for (int k = 0; k < kRegCount; ++k) {
     if (regs_.write(static_cast<Reg>(k), raw[k])) status_ |= sticky::RegClamp;

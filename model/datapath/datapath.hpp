@@ -20,8 +20,6 @@ class Datapath {
   Datapath();
   /// Writes a register (raw); an out-of-range value is clamped, sets sticky RegClamp and returns true.
   bool write_reg(Reg r, std::int64_t raw);
-  /// Boundary helper: writes a register from a real value (rounded, clamped as write_reg).
-  bool write_reg_real(Reg r, double value);
   /// Loads a whole register file (e.g. from a trace header), clamping as write_reg.
   void load_regs(const std::array<std::int64_t, kRegCount>& raw);
   /// The register file.

@@ -42,9 +42,13 @@ bool RegisterFile::write(Reg r, std::int64_t raw) {
   return v != raw;
 }
 
+std::int64_t RegisterFile::raw_of(Reg r, double value, bool& clipped) {
+  return to_raw(value, *info(r).format, clipped);
+}
+
 bool RegisterFile::write_real(Reg r, double value) {
   bool clipped = false;
-  const std::int64_t raw = to_raw(value, *info(r).format, clipped);
+  const std::int64_t raw = raw_of(r, value, clipped);
   return write(r, raw) || clipped;
 }
 

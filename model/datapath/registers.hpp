@@ -21,6 +21,9 @@ class RegisterFile {
   std::int64_t get(Reg r) const { return raw_[static_cast<int>(r)]; }
   /// Real value of a register (reports only).
   double real(Reg r) const;
+  /// A real value in a register's format (rounded to nearest, saturated to the format; `clipped` set when
+  /// the format could not hold it). Not yet clamped to the register's legal range: write() does that.
+  static std::int64_t raw_of(Reg r, double value, bool& clipped);
   /// Smallest legal raw value of a register.
   static std::int64_t lo_raw(Reg r);
   /// Largest legal raw value of a register.

@@ -8,12 +8,10 @@
 
 namespace wf::tb {
 
-bool RtlHostChip::write_reg_real(model::Reg r, double value) {
+bool RtlHostChip::write_reg(model::Reg r, std::int64_t raw) {
   const int addr = static_cast<int>(r);
-  bool clipped = false;
-  const std::int64_t raw = model::to_raw(value, *model::kRegs[addr].format, clipped);
   chip_.write_reg(addr, raw);
-  return clipped || chip_.read_reg(addr) != raw;
+  return chip_.read_reg(addr) != raw;
 }
 
 void RtlHostChip::reset_state() { chip_.write_reg(kCtrlAddr, 0); }

@@ -7,13 +7,10 @@
 namespace wf::tb {
 
 /// RtlChip behind host::Chip: register writes go over the 32-bit register bus, the state reset is a
-/// CTRL write. The RTL clamps and flags a write outside the register's range as the model does; a value
-/// beyond the register's format is converted by the host first (model::to_raw), so the bus only
-/// carries the converted raw and the RTL cannot see that conversion's clip (the model's RegClamp for
-/// it has no bus equivalent; positions, headings and alpha are unaffected).
+/// CTRL write. The RTL clamps and flags a write outside the register's range as the model does.
 class RtlHostChip final : public host::Chip {
  public:
-  bool write_reg_real(model::Reg r, double value) override;
+  bool write_reg(model::Reg r, std::int64_t raw) override;
   void reset_state() override;
   std::array<std::int64_t, model::kRegCount> regs() override;
   model::ChipOutput step(const model::ChipInput& in) override { return chip_.step(in); }

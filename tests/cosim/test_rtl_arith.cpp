@@ -1,7 +1,7 @@
 // `--arith rtl` against `--arith fixed`: the chip driver runs each method once on the fixed-point model
 // and once on the verilated RTL (tb/cosim/rtl_host_chip.hpp); the tracks must be identical row for row
-// (time, position, heading, alpha bit for bit), and so must every output record except the sticky
-// RegClamp bit, which only the model raises for a host value beyond a register's format.
+// (time, position, heading, alpha bit for bit), and so must every output record, status included (the
+// host converts every real value to raw words for both chips, host/chip_driver/chip.hpp).
 #include <gtest/gtest.h>
 
 #include "golden/common/config/load.hpp"
@@ -43,14 +43,9 @@ TEST_P(RtlArith, TrackIdenticalToFixed) {
     }
   }
   ASSERT_EQ(rtl.trace.records.size(), fixed.trace.records.size());
-  const auto reg_clamp = static_cast<std::int64_t>(wf::model::sticky::RegClamp);
   for (std::size_t i = 0; i < fixed.trace.records.size(); ++i) {
-    wf::model::ChipOutput f = fixed.trace.records[i].out;
-    wf::model::ChipOutput r = rtl.trace.records[i].out;
-    f.status &= ~reg_clamp;
-    r.status &= ~reg_clamp;
-    wf::model::ChipRecord fr{{}, f};
-    wf::model::ChipRecord rr{{}, r};
+    const wf::model::ChipRecord fr{{}, fixed.trace.records[i].out};
+    const wf::model::ChipRecord rr{{}, rtl.trace.records[i].out};
     ASSERT_EQ(wf::model::flatten(rr), wf::model::flatten(fr)) << "record " << i;
   }
   std::printf("[%s] %zu track rows, %zu records identical\n", wf::host::method_name(m).c_str(), fixed.track.size(),

@@ -252,7 +252,7 @@ TEST_F(ModelFusion, ZeroMomentKeepsTheDirectionAndFlags) {
 
 TEST(ModelDatapath, OutOfRangeRegisterWriteSetsStickyRegClampUntilCleared) {
   Datapath dp;
-  dp.write_reg_real(Reg::AlphaMax, 2.0);
+  dp.write_reg(Reg::AlphaMax, RegisterFile::hi_raw(Reg::AlphaMax) + 1);
   ChipInput in;
   EXPECT_EQ(dp.step(in).status & sticky::RegClamp, sticky::RegClamp);
   EXPECT_EQ(dp.step(in).status & sticky::RegClamp, sticky::RegClamp);  // sticky
