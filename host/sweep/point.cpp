@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <tuple>
+#include <type_traits>
 
 namespace wf::host {
 
@@ -27,19 +28,25 @@ ordered_json point_axes(const SweepPoint& p) {
                       {"scenario", p.scenario}, {"seed", p.seed},   {"method", p.method}};
 }
 
+/// Calls f(key, field) for every measured field of a point's result, in the JSON's order: the one list
+/// that the writer (result_row) and the reader (read_point) share. R is PointResult, const or not.
+template <class R, class F>
+void visit_measured(R& r, F&& f) {
+  f("samples", r.samples);
+  f("applies", r.applies);
+  f("fixes", r.precision.fixes);
+  f("rows", r.precision.rows);
+  f("pos_mean_mm", r.precision.pos_mean_mm);
+  f("pos_max_mm", r.precision.pos_max_mm);
+  f("heading_mean_deg", r.precision.heading_mean_deg);
+  f("heading_max_deg", r.precision.heading_max_deg);
+  f("status", r.precision.status);
+}
+
 ordered_json result_row(const PointResult& r) {
-  const MethodPrecision& m = r.precision;
   ordered_json j = point_axes(r.point);
-  j["samples"] = r.samples;
-  j["applies"] = r.applies;
-  j["fixes"] = m.fixes;
-  j["rows"] = m.rows;
-  j["pos_mean_mm"] = m.pos_mean_mm;
-  j["pos_max_mm"] = m.pos_max_mm;
-  j["heading_mean_deg"] = m.heading_mean_deg;
-  j["heading_max_deg"] = m.heading_max_deg;
-  j["status"] = m.status;
-  j["goals_met"] = r.applies && meets_goals(m);
+  visit_measured(r, [&j](const char* key, const auto& v) { j[key] = v; });
+  j["goals_met"] = r.applies && meets_goals(r.precision);
   return j;
 }
 
@@ -92,17 +99,8 @@ std::optional<PointResult> read_point(const std::filesystem::path& file, const S
     }
     PointResult r;
     r.point = p;
-    r.samples = j.at("samples").get<std::size_t>();
-    r.applies = j.at("applies").get<bool>();
-    MethodPrecision& m = r.precision;
-    m.method = p.method;
-    m.fixes = j.at("fixes").get<std::string>();
-    m.rows = j.at("rows").get<std::size_t>();
-    m.pos_mean_mm = j.at("pos_mean_mm").get<double>();
-    m.pos_max_mm = j.at("pos_max_mm").get<double>();
-    m.heading_mean_deg = j.at("heading_mean_deg").get<double>();
-    m.heading_max_deg = j.at("heading_max_deg").get<double>();
-    m.status = j.at("status").get<std::uint32_t>();
+    r.precision.method = p.method;
+    visit_measured(r, [&j](const char* key, auto& v) { v = j.at(key).get<std::decay_t<decltype(v)>>(); });
     return r;
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;  // a field missing or of the wrong type: not a complete result
