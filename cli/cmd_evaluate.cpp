@@ -22,6 +22,7 @@ struct EvaluateArgs {
   std::string frame = "auto";
   std::string report;
   double tolerance_s = 0.0;
+  double heading_after_s = 0.0;
   bool no_verify = false;
 };
 
@@ -29,6 +30,7 @@ void run_evaluate(const EvaluateArgs& a) {
   namespace eval = wf::golden::eval;
   eval::EvalOptions options;
   options.time_tolerance_s = a.tolerance_s;
+  options.heading_after_s = a.heading_after_s;
   options.verify = !a.no_verify;
   if (a.frame == "lumen") options.frame = eval::TrackFrame::kLumen;
   if (a.frame == "belt") options.frame = eval::TrackFrame::kBelt;
@@ -64,6 +66,9 @@ void setup_evaluate(CLI::App& app) {
   sub->add_option("--report", args->report, "JSON report file (default RUN_DIR/report.json)");
   sub->add_option("--tolerance", args->tolerance_s,
                   "Largest track-truth time difference for a match, s (default half a truth sample period)");
+  sub->add_option("--heading-after", args->heading_after_s,
+                  "Heading statistics skip the first S seconds of each track (an AHRS start-up ramp; default 0)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-verify", args->no_verify, "Read truth.csv even if it differs from meta.json");
   sub->callback([args] { run_evaluate(*args); });
 }

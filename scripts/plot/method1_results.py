@@ -7,9 +7,13 @@ For each scenario: `wcefuse simulate`, then `wcefuse localize --method odometry-
 Madgwick and the thesis's Kalman AHRS, all with the calibration that `wcefuse calibrate` fits on the calib_rotation run (same
 seed, so the same simulated IMU). Start point and frame are aligned with the truth through --config
 (start_position_mm = first lumen truth sample, frame_yaw_deg = the scenario's magnetic declination).
+Every number in the tables comes from `wcefuse evaluate` (golden/experiments/eval: one matching rule, one set
+of statistics, one heading-error formula; docs/evaluation.md); this script only runs the commands, draws
+and writes the page.
 """
 import argparse
 import csv
+import json
 import math
 import os
 import pathlib
@@ -86,53 +90,45 @@ def read_csv(path):
     return {h: data[:, i] for i, h in enumerate(head)}
 
 
-def interp(t, tt, v):
-    return np.interp(t, tt, v)
-
-
-def unit(v):
-    n = np.linalg.norm(v, axis=1, keepdims=True)
-    return v / np.where(n > 0, n, 1)
-
-
-def metrics(truth, track):
-    """Errors of one track against the lumen-frame truth."""
-    t = track["t_s"]
-    tt = truth["t_s"]
-    p_true = np.stack([interp(t, tt, truth[f"lumen_{a}_mm"]) for a in "xyz"], axis=1)
-    p_est = np.stack([track[f"{a}_mm"] for a in "xyz"], axis=1)
-    h_true = unit(np.stack([interp(t, tt, truth[f"h{a}"]) for a in "xyz"], axis=1))
-    h_est = unit(np.stack([track[f"h{a}"] for a in "xyz"], axis=1))
-    err = np.linalg.norm(p_est - p_true, axis=1)
-    ang = np.degrees(np.arccos(np.clip(np.sum(h_true * h_est, axis=1), -1, 1)))
-    after = t - t[0] >= STARTUP_S
-    true_net = np.linalg.norm(p_true[-1] - p_true[0])
-    est_net = np.linalg.norm(p_est[-1] - p_est[0])
-    true_path = truth["path_length_mm"][-1] - truth["path_length_mm"][0]
-    est_path = float(np.sum(np.linalg.norm(np.diff(p_est, axis=0), axis=1)))
+def evaluated(exe, run_dir, track_file):
+    """golden/eval's figures of one Method 1 track (lumen frame, heading after the start-up ramp)."""
+    report = track_file + ".report.json"
+    run([exe, "evaluate", run_dir, track_file, "--frame", "lumen", "--heading-after", repr(STARTUP_S),
+         "--report", report])
+    with open(report) as f:
+        t = json.load(f)["tracks"][0]
     return {
-        "mean_mm": float(np.mean(err)),
-        "max_mm": float(np.max(err)),
-        "final_mm": float(err[-1]),
-        "heading_rms_deg": float(np.sqrt(np.mean(ang[after] ** 2))) if after.any() else float("nan"),
-        "heading_max_deg": float(np.max(ang[after])) if after.any() else float("nan"),
-        "true_net_mm": float(true_net),
-        "est_net_mm": float(est_net),
-        "true_path_mm": float(true_path),
-        "est_path_mm": est_path,
-        "max_excursion_mm": float(np.max(np.linalg.norm(p_est - p_est[0], axis=1))),
-        "p_true": p_true,
-        "p_est": p_est,
-        "t": t,
-        "err": err,
+        "mean_mm": t["error_lumen"]["mean_mm"],
+        "max_mm": t["error_lumen"]["max_mm"],
+        "final_mm": t["final_error_mm"],
+        "drift_pct": t["drift_percent"],
+        "net_mm": t["net_distance_mm"],
+        "distance_error_pct": t["distance_error_pct"],
+        "path_scale_pct": t["path_scale_pct"],
+        "max_excursion_mm": t["max_excursion_mm"],
+        "heading_rms_deg": t["heading_error"]["rms_deg"],
+        "heading_max_deg": t["heading_error"]["max_deg"],
     }
 
 
-def plot(name, truth_m, madg_m, path):
+def drawn(truth, track):
+    """Curves for the plots only (the truth interpolated at the track's times); no table uses them."""
+    t = track["t_s"]
+    p_true = np.stack([np.interp(t, truth["t_s"], truth[f"lumen_{a}_mm"]) for a in "xyz"], axis=1)
+    p_est = np.stack([track[f"{a}_mm"] for a in "xyz"], axis=1)
+    return {"p_true": p_true, "p_est": p_est, "t": t, "err": np.linalg.norm(p_est - p_true, axis=1)}
+
+
+def cell(v, fmt):
+    """A figure of the report, or – where golden/eval leaves it undefined (null)."""
+    return "–" if v is None else format(v, fmt)
+
+
+def plot(name, hw, madg, path):
     """Estimate vs truth in 3D plus the error over time (like Fig 4.11)."""
     fig = plt.figure(figsize=(10, 4.2))
     ax = fig.add_subplot(1, 2, 1, projection="3d")
-    pt, pe, pm = truth_m["p_true"], truth_m["p_est"], madg_m["p_est"]
+    pt, pe, pm = hw["p_true"], hw["p_est"], madg["p_est"]
     ax.plot(pt[:, 0], pt[:, 1], pt[:, 2], "k--", label="truth (lumen frame)")
     ax.plot(pe[:, 0], pe[:, 1], pe[:, 2], "b-", label="Method 1, hardware AHRS")
     ax.plot(pm[:, 0], pm[:, 1], pm[:, 2], "r:", label="Method 1, Madgwick")
@@ -148,8 +144,8 @@ def plot(name, truth_m, madg_m, path):
     ax.set_ylim(c[1] - span, c[1] + span)
     ax.set_zlim(c[2] - span, c[2] + span)
     ax2 = fig.add_subplot(1, 2, 2)
-    ax2.plot(truth_m["t"], truth_m["err"], "b-", label="hardware AHRS")
-    ax2.plot(madg_m["t"], madg_m["err"], "r:", label="Madgwick")
+    ax2.plot(hw["t"], hw["err"], "b-", label="hardware AHRS")
+    ax2.plot(madg["t"], madg["err"], "r:", label="Madgwick")
     ax2.set_xlabel("t s")
     ax2.set_ylabel("position error mm")
     ax2.grid(True, alpha=0.3)
@@ -164,7 +160,10 @@ def scenario_facts(scenario_path):
     with open(scenario_path, "rb") as f:
         sc = tomllib.load(f)
     amb = sc.get("sensors", {}).get("ambient", {})
-    return math.degrees(amb.get("declination_rad", 0.0)), bool(sc.get("capsule", {}).get("magnet", True))
+    capsule = sc.get("capsule", {})
+    # A Method 1 capsule carries no magnet; the Method 2 capsule (the default kind) carries one unless told.
+    has_magnet = capsule.get("magnet", capsule.get("kind", "method2") != "method1")
+    return math.degrees(amb.get("declination_rad", 0.0)), bool(has_magnet)
 
 
 def main():
@@ -183,6 +182,7 @@ def main():
     run([sim, "simulate", os.path.join(REPO, "golden", "scenarios", "calib_rotation.toml"), "-o", calib_run, "--force"])
     cal = os.path.join(a.out, "calibration.toml")
     cal_text = run([exe, "calibrate", calib_run, "-o", cal, "--belt-samples", "0"])
+    cal_text = cal_text.replace(cal, "calibration.toml")  # the page does not depend on --out
 
     results = []
     for name, kind, thesis_text, thesis_num in SCENARIOS:
@@ -205,12 +205,13 @@ def main():
                     f.write(f"start_heading = [{h3[0]!r}, {h3[1]!r}, {h3[2]!r}]\n")
             out = os.path.join(rd, f"track_odometry-imu-{algo}_float.csv")
             run([exe, "localize", rd, "--method", "odometry-imu", "--config", cfg, "--calibration", cal, "-o", out, "-q"])
-            tracks[algo] = metrics(truth, read_csv(out))
+            tracks[algo] = evaluated(exe, rd, out)
+            tracks[algo]["curves"] = drawn(truth, read_csv(out))
         if kind != "calib":  # the calibration run is in the AHRS table only
-            plot(name, tracks["hardware"], tracks["madgwick"], os.path.join(figdir, name + ".png"))
+            plot(name, tracks["hardware"]["curves"], tracks["madgwick"]["curves"], os.path.join(figdir, name + ".png"))
         results.append((name, kind, thesis_text + (" †" if has_magnet else ""), thesis_num, tracks))
-        print(f"{name}: mean {tracks['hardware']['mean_mm']:.2f} mm, heading RMS "
-              f"{tracks['hardware']['heading_rms_deg']:.3f} / {tracks['madgwick']['heading_rms_deg']:.3f} deg")
+        print(f"{name}: mean {cell(tracks['hardware']['mean_mm'], '.2f')} mm, heading RMS "
+              f"{cell(tracks['hardware']['heading_rms_deg'], '.3f')} / {cell(tracks['madgwick']['heading_rms_deg'], '.3f')} deg")
 
     write_md(results, cal_text, ops_per_sample(pathlib.Path(REPO) / "docs" / "method1.md"))
 
@@ -231,7 +232,8 @@ def write_md(results, cal_text, ops):
     w("Each scenario is simulated (`wcefuse simulate`, scenario seed), then localized with")
     w("`wcefuse localize --method odometry-imu` using the hardware AHRS and, for comparison, Madgwick, both with")
     w("the calibration fitted by `wcefuse calibrate` on the `calib_rotation` run. The estimate starts at the")
-    w("first lumen-frame truth point; errors are against the lumen-frame truth at the same time.")
+    w("first lumen-frame truth point; errors are against the lumen-frame truth at the same time, every figure")
+    w("from `wcefuse evaluate --frame lumen --heading-after 3` (golden/experiments/eval, docs/evaluation.md).")
     w("")
     w("Camera error budget of the simulator (golden/testbed/cameras.hpp): per-camera scale error 3 % RMS drawn")
     w("once, slip 1 % ± 1 %, count noise 0.2 RMS, int8 clipping. The effective camera scale error of each run")
@@ -243,36 +245,32 @@ def write_md(results, cal_text, ops):
     w("")
     w("## Distance error on straight lines, peristalsis and speeds")
     w("")
-    w("Distance error: of the net distance on lines and peristalsis; of the travelled path on the speed runs")
-    w("(they go forth and back). Net distances for the speed runs are shown as true / estimated.")
+    w("Distance error (`distance_error_pct`): final error over the net distance from start to end, on lines and")
+    w("peristalsis; the speed runs go forth and back (net distance near zero), so they show the path scale")
+    w("(`path_scale_pct`: estimated over true path length, − 1) only.")
     w("")
-    w("| scenario | thesis | distance error (ours) | true / estimated net distance mm | path scale | heading RMS hw / Madgwick ° |")
-    w("|---|---|---|---|---|---|")
+    w("| scenario | thesis | distance error (ours) | net distance mm | final error mm | path scale | heading RMS hw / Madgwick ° |")
+    w("|---|---|---|---|---|---|---|")
     for name, kind, thesis_text, h, m in runs_of(results, ("line", "speed")):
-        if kind == "speed":  # forth and back: compare travelled path lengths
-            derr = 100 * abs(h["est_path_mm"] - h["true_path_mm"]) / max(h["true_path_mm"], 1e-9)
-        else:
-            derr = 100 * abs(h["est_net_mm"] - h["true_net_mm"]) / max(h["true_net_mm"], 1e-9)
-        scale = 100 * (h["est_path_mm"] / max(h["true_path_mm"], 1e-9) - 1)
-        w(f"| {name} | {thesis_text} | {derr:.2f} % | {h['true_net_mm']:.1f} / {h['est_net_mm']:.1f} | "
-          f"{scale:+.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+        derr = "–" if kind == "speed" else cell(h["distance_error_pct"], ".2f") + " %"
+        w(f"| {name} | {thesis_text} | {derr} | {cell(h['net_mm'], '.1f')} | {cell(h['final_mm'], '.2f')} | "
+          f"{cell(h['path_scale_pct'], '+.2f')} % | {cell(h['heading_rms_deg'], '.3f')} / {cell(m['heading_rms_deg'], '.3f')} |")
     w("")
     w("## Relative (gut) motion")
     w("")
     w("| scenario | thesis | largest excursion of the estimate (ours) | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|")
     for name, _, thesis_text, h, m in runs_of(results, ("still",)):
-        w(f"| {name} | {thesis_text} | {h['max_excursion_mm']:.3f} mm (Madgwick {m['max_excursion_mm']:.3f} mm) | "
-          f"{h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+        w(f"| {name} | {thesis_text} | {cell(h['max_excursion_mm'], '.3f')} mm (Madgwick {cell(m['max_excursion_mm'], '.3f')} mm) | "
+          f"{cell(h['heading_rms_deg'], '.3f')} / {cell(m['heading_rms_deg'], '.3f')} |")
     w("")
     w("## Tracks")
     w("")
     w("| scenario | thesis | mean / max / final error mm (hw) | mean error mm (Madgwick) | final error % of path | heading RMS hw / Madgwick ° |")
     w("|---|---|---|---|---|---|")
     for name, _, thesis_text, h, m in runs_of(results, ("track",)):
-        fpct = 100 * h["final_mm"] / max(h["true_path_mm"], 1e-9)
-        w(f"| {name} | {thesis_text} | {h['mean_mm']:.2f} / {h['max_mm']:.2f} / {h['final_mm']:.2f} | "
-          f"{m['mean_mm']:.2f} | {fpct:.2f} % | {h['heading_rms_deg']:.3f} / {m['heading_rms_deg']:.3f} |")
+        w(f"| {name} | {thesis_text} | {cell(h['mean_mm'], '.2f')} / {cell(h['max_mm'], '.2f')} / {cell(h['final_mm'], '.2f')} | "
+          f"{cell(m['mean_mm'], '.2f')} | {cell(h['drift_pct'], '.2f')} % | {cell(h['heading_rms_deg'], '.3f')} / {cell(m['heading_rms_deg'], '.3f')} |")
     w("")
     w(f"Heading RMS is the angle between estimated and true long axis after the first {STARTUP_S:g} s (AHRS")
     w("start-up ramp). The thesis does not report a heading error.")
@@ -286,7 +284,8 @@ def write_md(results, cal_text, ops):
     w("| scenario | " + " | ".join(ALGORITHM_NAMES[a] for a in ALGORITHMS) + " |")
     w("|---|" + "---|" * len(ALGORITHMS))
     for name, _, _, _, tr in results:
-        w(f"| {name} | " + " | ".join(f"{tr[a]['heading_rms_deg']:.3f} / {tr[a]['heading_max_deg']:.3f}" for a in ALGORITHMS) + " |")
+        w(f"| {name} | " + " | ".join(f"{cell(tr[a]['heading_rms_deg'], '.3f')} / {cell(tr[a]['heading_max_deg'], '.3f')}"
+                                      for a in ALGORITHMS) + " |")
     w("| **operations per sample** | " + " | ".join(ops[a] for a in ALGORITHMS) + " |")
     w("")
     w("## Calibration used (`wcefuse calibrate` on calib_rotation)")

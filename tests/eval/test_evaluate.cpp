@@ -71,6 +71,43 @@ TEST(Evaluate, OdometryErrorsDriftAndHeading) {
   EXPECT_TRUE(std::isnan(r.gut.all.rejection));  // no magnetic reference
 }
 
+TEST(Evaluate, DistanceErrorPathScaleExcursionAndHeadingStartUp) {
+  // Forth 10 mm then back 5 mm along x (net 5 mm, path 15 mm); the track sees 10 % more of every step
+  // and its heading is 10 deg off for the first 0.5 s, then exact.
+  std::vector<TruthSample> t(kN);
+  std::vector<TrackSample> odo;
+  double x = 0.0;
+  double s_m = 0.0;
+  for (std::size_t i = 0; i < kN; ++i) {
+    const double step = i == 0 ? 0.0 : (i <= 50 ? 0.0002 : -0.0001);
+    x += step;
+    s_m += std::abs(step);
+    t[i].t_s = kPeriod * static_cast<double>(i);
+    t[i].arc_length_m = x;
+    t[i].path_length_m = s_m;
+    t[i].p_lumen_m = t[i].p_body_m = t[i].p_belt_m = Vec3(x, 0, 0);
+    t[i].heading_body = Vec3::UnitX();
+    const Vec3 h = t[i].t_s < 0.5 ? Vec3(std::cos(10.0 * M_PI / 180), std::sin(10.0 * M_PI / 180), 0) : Vec3::UnitX();
+    odo.push_back(TrackSample{t[i].t_s, Vec3(1.1 * x, 0, 0), h, kNaN});
+  }
+  EvalOptions o;
+  o.heading_after_s = 0.5;
+  const TrackReport r = evaluate_track(t, odo, TrackFrame::kLumen, nullptr, o);
+  EXPECT_NEAR(r.net_distance_mm, 5.0, 1e-9);
+  EXPECT_NEAR(r.distance_travelled_mm, 15.0, 1e-9);
+  EXPECT_NEAR(r.final_error_mm, 0.5, 1e-9);
+  EXPECT_NEAR(r.distance_error_pct, 10.0, 1e-9);  // 0.5 mm over the net 5 mm
+  EXPECT_NEAR(r.drift_percent, 100.0 / 30.0, 1e-9);  // 0.5 mm over the 15 mm travelled
+  EXPECT_NEAR(r.estimated_path_mm, 16.5, 1e-9);
+  EXPECT_NEAR(r.path_scale_pct, 10.0, 1e-9);
+  EXPECT_NEAR(r.max_excursion_mm, 11.0, 1e-9);
+  EXPECT_EQ(r.heading.n, kN - 25);  // rows at t >= 0.5 s only
+  EXPECT_NEAR(r.heading.max_deg, 0.0, 1e-9);
+  const TrackReport all = evaluate_track(t, odo, TrackFrame::kLumen, nullptr);
+  EXPECT_EQ(all.heading.n, kN);
+  EXPECT_NEAR(all.heading.max_deg, 10.0, 1e-9);
+}
+
 TEST(Evaluate, RelativeMotionRejectionAgainstMagnetic) {
   const auto t = truth();
   const auto mag = track(t, 1.0, Vec3::Zero());

@@ -290,11 +290,9 @@ double mean_of_means(const std::vector<MethodErrors>& runs, const std::string& m
   return sum / static_cast<double>(runs.size());
 }
 
-// Distance error of a Method 1 run: final lumen error over the net truth displacement, %.
+// Distance error of a Method 1 run (golden/eval's: final lumen error over the net truth displacement), %.
 double distance_error_pct(const std::vector<TruthSample>& truth, const std::vector<TrackSample>& track) {
-  const eval::TrackReport rep = eval::evaluate_track(truth, track, eval::TrackFrame::kLumen, nullptr);
-  const double net_mm = (truth.back().p_lumen_m - truth.front().p_lumen_m).norm() * kMm;
-  return kPercent * rep.final_error_mm / net_mm;
+  return eval::evaluate_track(truth, track, eval::TrackFrame::kLumen, nullptr).distance_error_pct;
 }
 
 double reduction_pct(double error, double reference) { return kPercent * (1.0 - error / reference); }

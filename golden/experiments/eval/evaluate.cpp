@@ -222,10 +222,18 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
   std::size_t first = npos;
   std::size_t last = npos;
   double last_error = kNaN;
+  const TrackSample* first_row = nullptr;  // the track's first and previous matched rows
+  const TrackSample* prev_row = nullptr;
+  double path_m = 0.0;
+  double excursion_m = 0.0;
   for (const TrackSample& s : track) {
     const std::size_t k = match(truth, s.t_s, tol);
     if (k == npos) continue;
     ++r.matched;
+    if (first_row == nullptr) first_row = &s;
+    if (prev_row != nullptr) path_m += (s.p_m - prev_row->p_m).norm();
+    prev_row = &s;
+    excursion_m = std::max(excursion_m, (s.p_m - first_row->p_m).norm());
     const TruthSample& t = truth[k];
     const double e = (s.p_m - t.p_lumen_m).norm() * kMilli;
     lumen.add(e);
@@ -233,7 +241,7 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
     if (frame == TrackFrame::kBelt) belt.add((s.p_m - t.p_belt_m).norm() * kMilli);
     const Vec3& ref = frame == TrackFrame::kBelt ? t.moment_belt_Am2 : t.heading_body;
     const double a = heading_error_deg(s.heading, ref);
-    if (std::isfinite(a)) heading_sum.add(a);
+    if (std::isfinite(a) && s.t_s - first_row->t_s >= options.heading_after_s) heading_sum.add(a);
     if (first == npos || k < first) first = k;
     if (last == npos || k >= last) {
       last = k;
@@ -248,6 +256,13 @@ TrackReport evaluate_track(const std::vector<TruthSample>& truth, const std::vec
     r.distance_travelled_mm = (truth[last].path_length_m - truth[first].path_length_m) * kMilli;
     r.final_error_mm = last_error;
     if (r.distance_travelled_mm > kMinDistance_mm) r.drift_percent = kPercent * last_error / r.distance_travelled_mm;
+    r.net_distance_mm = (truth[last].p_lumen_m - truth[first].p_lumen_m).norm() * kMilli;
+    if (r.net_distance_mm > kMinDistance_mm) r.distance_error_pct = kPercent * last_error / r.net_distance_mm;
+    r.estimated_path_mm = path_m * kMilli;
+    if (r.distance_travelled_mm > kMinDistance_mm) {
+      r.path_scale_pct = kPercent * (r.estimated_path_mm / r.distance_travelled_mm - 1.0);
+    }
+    r.max_excursion_mm = excursion_m * kMilli;
   }
   const auto err = lumen_errors(truth, track, tol);
   std::map<std::size_t, double> mag;

@@ -75,6 +75,11 @@ struct TrackReport {
   double distance_travelled_mm = kNaN;  ///< truth path length between the first and last matched sample
   double final_error_mm = kNaN;         ///< lumen error at the last matched sample
   double drift_percent = kNaN;          ///< 100 * final_error / distance_travelled
+  double net_distance_mm = kNaN;        ///< truth lumen displacement from the first to the last matched sample
+  double distance_error_pct = kNaN;     ///< 100 * final_error / net_distance: Fig 4.4's distance error of a line
+  double estimated_path_mm = kNaN;      ///< the track's path length over the matched rows, mm
+  double path_scale_pct = kNaN;         ///< 100 * (estimated_path / distance_travelled - 1): odometry scale error
+  double max_excursion_mm = kNaN;       ///< largest |p - p(first matched row)|: false motion of a still capsule
   AngleStats heading;                   ///< angle between track heading and truth heading / moment axis
   Disturbance gut;                      ///< gut_moving windows
   Disturbance belt_motion;              ///< belt_moving windows
@@ -87,6 +92,9 @@ struct EvalOptions {
   double time_tolerance_s = 0.0;
   std::optional<TrackFrame> frame;  ///< force a frame for every track (default: from the method name)
   bool verify = true;               ///< evaluate_run: check truth.csv against meta.json (when present) first
+  /// Heading statistics skip the rows earlier than this after the first matched row, s (an AHRS start-up
+  /// ramp, [ahrs] initialisation_period_s); 0 = every row.
+  double heading_after_s = 0.0;
 };
 
 /// Evaluates one track. `magnetic` (may be null) is the magnetic-only track for the rejection ratio.
