@@ -10,35 +10,35 @@
 // Normalizations use one wf_normalize (N = 4; a 3-vector has a zero fourth component, which gives the
 // model's normalize<3> result exactly). The micro-program is generated (see docs/rtl.md).
 module wf_ahrs #(
-  parameter int CalW        = 25,   // ImuCal
-  parameter int CalF        = 8,
-  parameter int MagW        = 32,   // MagCal
-  parameter int MagF        = 14,
+  parameter int CalW        = wf_formats_pkg::ImuCalW,
+  parameter int CalF        = wf_formats_pkg::ImuCalF,
+  parameter int MagW        = wf_formats_pkg::MagCalW,
+  parameter int MagF        = wf_formats_pkg::MagCalF,
   parameter int UnitW       = wf_formats_pkg::UnitW,
   parameter int UnitF       = wf_formats_pkg::UnitF,
   parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
-  parameter int GmW         = 32,   // CrossGM
-  parameter int GmF         = 14,
+  parameter int GmW         = wf_formats_pkg::CrossGMW,
+  parameter int GmF         = wf_formats_pkg::CrossGMF,
   parameter int GmQuant     = wf_formats_pkg::CrossGMQuant,
   parameter int GmOvf       = wf_formats_pkg::CrossGMOvf,
-  parameter int ThW         = 32,   // HalfAngle
-  parameter int ThF         = 31,
+  parameter int ThW         = wf_formats_pkg::HalfAngleW,
+  parameter int ThF         = wf_formats_pkg::HalfAngleF,
   parameter int ThQuant     = wf_formats_pkg::HalfAngleQuant,
   parameter int ThOvf       = wf_formats_pkg::HalfAngleOvf,
-  parameter int QuatW       = 32,
-  parameter int QuatF       = 30,
+  parameter int QuatW       = wf_formats_pkg::QuatW,
+  parameter int QuatF       = wf_formats_pkg::QuatF,
   parameter int QuatQuant   = wf_formats_pkg::QuatQuant,
   parameter int QuatOvf     = wf_formats_pkg::QuatOvf,
-  parameter int GainW       = 32,   // GainDt
-  parameter int GainF       = 30,
+  parameter int GainW       = wf_formats_pkg::GainDtW,
+  parameter int GainF       = wf_formats_pkg::GainDtF,
   parameter int GainQuant   = wf_formats_pkg::GainDtQuant,
   parameter int GainOvf     = wf_formats_pkg::GainDtOvf,
-  parameter int ThrW        = 32,   // Threshold
-  parameter int ThrF        = 30,
-  parameter int GScaleW     = 32,   // GyroScale
-  parameter int GScaleF     = 40,
-  parameter int PeriodW     = 16,   // Count16
+  parameter int ThrW        = wf_formats_pkg::ThresholdW,
+  parameter int ThrF        = wf_formats_pkg::ThresholdF,
+  parameter int GScaleW     = wf_formats_pkg::GyroScaleW,
+  parameter int GScaleF     = wf_formats_pkg::GyroScaleF,
+  parameter int PeriodW     = wf_formats_pkg::Count16W,
   parameter int MulW        = 34
 ) (
   input  logic                        clk_i,

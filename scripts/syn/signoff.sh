@@ -23,6 +23,10 @@
 # OUT_DIR/wf_chip_sim.v and the cell models OUT_DIR/cells_fn.v; with WF_SIGNOFF_VECTORS=VEC_DIR (a
 # directory of `wcefuse vectors`) also the pin-level vector bench on the netlist (tb/vectors/run.sh
 # VEC_DIR verilator OUT_DIR; its Verilator build is kept in OUT_DIR/vec_obj).
+# WF_FORMATS_PKG=FILE: the formats package of another formats set (a build with -DWF_FORMATS_DEF or
+# -DWF_FORMATS_OVERRIDES writes it to BUILD/generated/rtl/wf_formats_pkg.sv; docs/sweep.md) in place of
+# rtl/wf_formats_pkg.sv, for the mapping and the netlist simulation; with WCEFUSE=BUILD/bin/wcefuse the
+# traces follow the same set (a binary of another set makes the equivalence check fail, not pass).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 out=${1:-/tmp/wf-signoff}
@@ -39,7 +43,11 @@ start=$(date +%s)
 stamp() { echo "signoff: $* ($(( $(date +%s) - start )) s, load $(cut -d' ' -f1-3 /proc/loadavg))"; }
 
 # ---- 1. mapping -----------------------------------------------------------------------------------
-mapfile -t files < <(grep -v '^#' rtl/wf_rtl.f | sed '/^\s*$/d')
+pkg=${WF_FORMATS_PKG:-rtl/wf_formats_pkg.sv}
+[ -f "$pkg" ] || { echo "signoff: WF_FORMATS_PKG=$pkg: no such file"; exit 2; }
+pkg=$(realpath "$pkg")
+mapfile -t files < <(grep -v '^#' rtl/wf_rtl.f | sed '/^\s*$/d' | sed "s|^rtl/wf_formats_pkg.sv\$|$pkg|")
+grep -qx "$pkg" <(printf '%s\n' "${files[@]}") || { echo "signoff: rtl/wf_rtl.f does not list rtl/wf_formats_pkg.sv"; exit 2; }
 # A step whose outputs are newer than its inputs is not re-run (WF_SIGNOFF_FRESH=1 re-runs every step):
 # mapping and the gate-level simulator build are deterministic and take most of the flow's time.
 reused=()   # steps not re-run (their outputs were newer than their inputs), named in the report
@@ -113,7 +121,7 @@ if [ "$top" = wf_chip ]; then
   fi
 fi
 if [ "$top" != wf_top ]; then
-  python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --quick
+  python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --quick --formats-pkg "$pkg"
   exit 0
 fi
 
@@ -149,14 +157,14 @@ sim_netlist
 # -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the netlist (split or not) disagreed with
 # the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier); Icarus with
 # the same cell models agreed, so the netlist was right and the simulator wrong.
-if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv; then
+if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg"; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
 else
   nice verilator --binary --timing --trace --trace-depth 2 -O1 -fno-dfg -Wno-fatal -Wno-lint -Wno-style \
     -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
     --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
-    rtl/wf_formats_pkg.sv "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
+    "$pkg" "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
     > "$out/verilator.log" 2>&1 || { tail -30 "$out/verilator.log"; exit 1; }
   stamp "gate-level simulator built"
 fi
@@ -220,7 +228,7 @@ for s in "${scenarios[@]}"; do
 done
 
 # ---- 5. report ------------------------------------------------------------------------------------
-python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --clock-mhz "$clock_mhz" \
+python3 scripts/syn/signoff_report.py --out "$out" --settings "$settings" --top "$top" --formats-pkg "$pkg" --clock-mhz "$clock_mhz" \
   --cycles-per-sample "$cps" --scenarios "${scenarios[@]}" --equivalence "$equiv" \
   --elapsed "$(( $(date +%s) - start ))" --reused "${reused[@]}" ${WF_SIGNOFF_DOCS:+--docs docs/silicon.md}
 stamp "done: $out/signoff.json"

@@ -3,6 +3,7 @@
 by scripts/syn/signoff.sh) into OUT_DIR/signoff.json and the report OUT_DIR/silicon.md (docs/silicon.md).
 """
 import argparse
+import hashlib
 import json
 import re
 import shutil
@@ -41,6 +42,8 @@ def main():
     ap.add_argument("--elapsed", type=int, default=0, help="wall time of the flow (s)")
     ap.add_argument("--reused", nargs="*", default=[], help="steps not re-run in this invocation")
     ap.add_argument("--docs", help="also copy the report here")
+    ap.add_argument("--formats-pkg", default="rtl/wf_formats_pkg.sv",
+                    help="the formats package the flow read (its SHA-256 names the formats set in signoff.json)")
     args = ap.parse_args()
     out = Path(args.out)
     cfg = tomllib.load(open(args.settings, "rb"))
@@ -60,6 +63,7 @@ def main():
         "fmax_mhz": round(fmax["total"], 3),
         "check_clock_mhz": check_mhz,
         "slack_ns_at_check_clock": round(s_check["total"], 3),
+        "formats_pkg_sha256": hashlib.sha256(Path(args.formats_pkg).read_bytes()).hexdigest(),
     }
     if args.quick:
         json.dump(res, open(out / "signoff.json", "w"), indent=1)
@@ -277,6 +281,11 @@ def markdown(r, cfg, crit):
              "single-bit nets, simulated), OUT_DIR/signoff.json and OUT_DIR/silicon.md; `WF_SIGNOFF_DOCS=1` "
              "also writes this page. A step whose outputs are newer than its inputs is not re-run "
              "(`WF_SIGNOFF_FRESH=1` forces every step).")
+    L.append("- Another formats set (a point of the trade-off study, docs/sweep.md): "
+             "`WF_FORMATS_PKG=BUILD/generated/rtl/wf_formats_pkg.sv WCEFUSE=BUILD/bin/wcefuse bash "
+             "scripts/syn/signoff.sh OUT_DIR`, BUILD being a build of that set; the blocks' parameter defaults "
+             "come from the package too, so a single block (`signoff.sh OUT_DIR wf_flow_accum`) follows it. "
+             "`signoff.json` records the package's SHA-256 (`formats_pkg_sha256`).")
     L.append("- Netlist against the model only: `ctest --test-dir build -L signoff` (`test_gate_level`: maps, "
              "builds the netlist with Verilator, replays golden/traces/line_150mm.csv, 0 mismatches "
              "required). Not run by `scripts/test.sh`: the Verilator build of the netlist takes about "
