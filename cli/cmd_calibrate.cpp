@@ -1,5 +1,5 @@
-// `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and
-// the belt's offset equalizer from a calibration run (scenario calib_rotation).
+// `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias, the
+// belt's soft iron (eq 5.10) and offset equalizer from a calibration run (scenario calib_rotation).
 #include "cli/command.hpp"
 #include "cli/run_input.hpp"
 #include "golden/common/config/load.hpp"
@@ -9,7 +9,9 @@
 
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <memory>
+#include <vector>
 
 namespace {
 
@@ -19,6 +21,7 @@ struct CalibrateArgs {
   std::string config;
   double field_uT = 0.0;
   std::size_t belt_samples = 50;
+  bool no_belt_soft_iron = false;
   bool no_verify = false;
 };
 
@@ -30,7 +33,13 @@ void run_calibrate(const CalibrateArgs& a) {
   if (a.belt_samples == 0) run.belt.clear();
   wf::golden::method1::EllipsoidFit fit;
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
-  if (a.belt_samples > 0) cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(run.belt, a.belt_samples);
+  std::vector<wf::golden::method1::EllipsoidFit> belt_fits;
+  const bool belt_soft_iron = a.belt_samples > 0 && !a.no_belt_soft_iron &&
+                              wf::golden::method1::fit_belt_soft_iron(run.belt, a.field_uT, cal, &belt_fits);
+  // The equalizer zeroes what the corrected sensors read at rest, so it is taken after the soft iron.
+  if (a.belt_samples > 0)
+    cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(
+        wf::golden::method1::belt_soft_iron_corrected(run.belt, cal), a.belt_samples);
 
   wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal));
 
@@ -47,6 +56,24 @@ void run_calibrate(const CalibrateArgs& a) {
     }
     fmt::print("gyro bias [{:.4f}, {:.4f}, {:.4f}] deg/s\n", cal.imu_gyro_bias_dps[0], cal.imu_gyro_bias_dps[1],
                cal.imu_gyro_bias_dps[2]);
+  }
+  if (belt_soft_iron) {
+    double worst_residual = 0.0;
+    double gain_lo = belt_fits.front().S(0, 0);
+    double gain_hi = gain_lo;
+    for (const auto& f : belt_fits) {
+      worst_residual = std::max(worst_residual, f.rms_residual);
+      for (int k = 0; k < 3; ++k) {
+        gain_lo = std::min(gain_lo, f.S(k, k));
+        gain_hi = std::max(gain_hi, f.S(k, k));
+      }
+    }
+    fmt::print("belt soft iron (eq 5.10): {} sensors, |corrected| = {:.3f} uT, RMS residual <= {:.3f} uT, "
+               "S diagonal {:.4f} .. {:.4f}\n",
+               belt_fits.size(), belt_fits.front().radius, worst_residual, gain_lo, gain_hi);
+  } else if (a.belt_samples > 0 && !a.no_belt_soft_iron && !run.belt.empty()) {
+    fmt::print("belt soft iron: the belt samples do not span an ellipsoid per sensor (was the belt turned?); "
+               "none written\n");
   }
   if (!cal.belt_offsets_uT.empty())
     fmt::print("belt offset equalizer: {} sensors from {} samples\n", cal.belt_offsets_uT.size(),
@@ -68,6 +95,8 @@ void setup_calibrate(CLI::App& app) {
   sub->add_option("--belt-samples", args->belt_samples,
                   "Belt samples (no magnet near) for the offset equalizer; 0 = none")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-belt-soft-iron", args->no_belt_soft_iron,
+                "Do not fit the belt magnetometers' S and b (eq 5.10; default: fitted when the belt was turned)");
   wf::cli::add_no_verify_flag(*sub, args->no_verify);
   sub->callback([args] { run_calibrate(*args); });
 }

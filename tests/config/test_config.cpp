@@ -190,6 +190,8 @@ TEST(Config, CalibrationRoundTrip) {
   cal.belt_offsets_uT = {{1, 2, 3}, {4, 5, 6}};
   cal.imu_accel_s = {{{1.01, 0, 0}, {0, 0.99, 0.002}, {0, 0.002, 1}}};
   cal.imu_accel_b_mps2 = {0.1, -0.2, 0.05};
+  cal.belt_mag_s = {{{{1.02, 0.001, 0}, {0.001, 0.98, 0}, {0, 0, 1}}}, {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1.0 / 7.0}}}};
+  cal.belt_mag_b_uT = {{0.5, -1, 2}, {3, 4, -5.25}};
   Config c;
   apply_config_text(c, calibration_to_toml(cal), "cal.toml");
   EXPECT_EQ(c.calibration.imu_mag_s, cal.imu_mag_s);
@@ -198,6 +200,13 @@ TEST(Config, CalibrationRoundTrip) {
   EXPECT_EQ(c.calibration.belt_offsets_uT, cal.belt_offsets_uT);
   EXPECT_EQ(c.calibration.imu_accel_s, cal.imu_accel_s);
   EXPECT_EQ(c.calibration.imu_accel_b_mps2, cal.imu_accel_b_mps2);
+  EXPECT_EQ(c.calibration.belt_mag_s, cal.belt_mag_s);
+  EXPECT_EQ(c.calibration.belt_mag_b_uT, cal.belt_mag_b_uT);
+  Config bad;  // one S without its b
+  const std::string e = error_of([&] {
+    apply_config_text(bad, "[calibration]\nbelt_mag_s = [[[1, 0, 0], [0, 1, 0], [0, 0, 1]]]\n", "bad.toml");
+  });
+  EXPECT_NE(e.find("belt_mag_s"), std::string::npos) << e;
 }
 
 }  // namespace

@@ -6,6 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
 namespace wf::golden {
 namespace {
 
@@ -85,6 +93,80 @@ TEST(Calibration, BeltOffsetEqualizerZeroesTheFirstSamples) {
   EXPECT_NEAR(off[3][0], -13.0, 1e-9);
   EXPECT_NEAR(off[3][1], 20.0, 1e-9);
   EXPECT_NEAR(off[3][2], -45.0, 1e-9);
+}
+
+/// Nine belt sensors with their own gains (symmetric soft iron) and offsets, turned through every
+/// orientation in a 50 uT field with 0.3 uT of noise: the belt side of calib_rotation.
+struct TurnedBelt {
+  std::vector<Eigen::Matrix3d> gain;
+  std::vector<Vec3> offset_T;
+  std::vector<BeltSample> samples;
+  TurnedBelt() {
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 0.3e-6);
+    for (int k = 0; k < 9; ++k) {
+      Eigen::Matrix3d g;
+      const double d = 0.01 * (k - 4);  // gains 0.96 .. 1.04
+      g << 1.0 + d, 0.004 * k, -0.003, 0.004 * k, 1.0 - 0.5 * d, 0.002, -0.003, 0.002, 1.0 + 0.3 * d;
+      gain.push_back(g);
+      offset_T.push_back(Vec3(2.0 * k - 8, 5.0 - k, 3.0) * 1e-6);
+    }
+    const Vec3 earth_T(20e-6, 0.0, -45.8e-6);  // |B| = 50 uT
+    for (int i = 0; i < 3000; ++i) {
+      const double t = 0.02 * i;
+      const Vec3 axis = Vec3(std::sin(0.31 * t), std::cos(0.17 * t), std::sin(0.05 * t + 1)).normalized();
+      const Eigen::Matrix3d r = (Eigen::AngleAxisd(0.9 * t, Vec3::UnitZ()) * Eigen::AngleAxisd(1.3 * t, axis)).toRotationMatrix();
+      BeltSample b;
+      b.t_s = t;
+      for (int k = 0; k < 9; ++k)
+        b.b_T.push_back(gain[k] * (r.transpose() * earth_T) + offset_T[k] + Vec3(noise(rng), noise(rng), noise(rng)));
+      samples.push_back(b);
+    }
+  }
+};
+
+TEST(Calibration, BeltSoftIronEqualizesTheSensorsGains) {
+  const TurnedBelt belt;
+  CalibrationConfig cal;
+  std::vector<method1::EllipsoidFit> fits;
+  ASSERT_TRUE(method1::fit_belt_soft_iron(belt.samples, 50.0, cal, &fits));
+  ASSERT_EQ(cal.belt_mag_s.size(), 9u);
+  ASSERT_EQ(cal.belt_mag_b_uT.size(), 9u);
+  for (int k = 0; k < 9; ++k) {
+    // S undoes the sensor's gain (S G = I) and b its offset (S o + b = 0), to the noise.
+    EXPECT_LT((fits[k].S * belt.gain[k] - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff(), 2e-3) << "sensor " << k;
+    EXPECT_LT((fits[k].S * belt.offset_T[k] * 1e6 + fits[k].b).norm(), 0.1) << "sensor " << k;
+  }
+  // Applied: every corrected reading has the field's magnitude, to the noise; before, up to 4 % off.
+  const auto corrected = method1::belt_soft_iron_corrected(belt.samples, cal);
+  double worst_before = 0.0;
+  double worst_after = 0.0;
+  for (std::size_t i = 0; i < corrected.size(); ++i) {
+    for (int k = 0; k < 9; ++k) {
+      worst_before = std::max(worst_before, std::abs((belt.samples[i].b_T[k] - belt.offset_T[k]).norm() * 1e6 - 50.0));
+      worst_after = std::max(worst_after, std::abs(corrected[i].b_T[k].norm() * 1e6 - 50.0));
+    }
+  }
+  EXPECT_GT(worst_before, 1.5);
+  EXPECT_LT(worst_after, 1.5);
+  // Without a field magnitude the sensors are brought to their common mean radius.
+  CalibrationConfig mean_cal;
+  ASSERT_TRUE(method1::fit_belt_soft_iron(belt.samples, 0.0, mean_cal, &fits));
+  EXPECT_NEAR(fits[0].radius, 50.0, 0.5);
+  for (const auto& f : fits) EXPECT_DOUBLE_EQ(f.radius, fits[0].radius);
+}
+
+TEST(Calibration, BeltSoftIronNeedsATurnedBelt) {
+  std::vector<BeltSample> still(200);
+  for (auto& b : still)
+    for (int k = 0; k < 9; ++k) b.b_T.push_back(Vec3(20, 0, -45) * 1e-6);
+  CalibrationConfig cal;
+  EXPECT_FALSE(method1::fit_belt_soft_iron(still, 0.0, cal));
+  EXPECT_TRUE(cal.belt_mag_s.empty());
+  EXPECT_EQ(method1::belt_soft_iron_corrected(still, cal)[5].b_T[3], still[5].b_T[3]);  // none: unchanged
+  cal.belt_mag_s.assign(8, Matrix3{});
+  cal.belt_mag_b_uT.assign(8, Triple{});
+  EXPECT_THROW(method1::belt_soft_iron_corrected(still, cal), std::invalid_argument);  // 8 entries, 9 sensors
 }
 
 TEST(Calibration, GyroBiasFromStillStart) {

@@ -7,6 +7,7 @@ wf_library(wf_golden_fusion ALIAS wf::golden_fusion
 # The localizer registration needs golden/common/config and golden/algorithms/localize (defined elsewhere in golden/).
 if(EXISTS ${PROJECT_SOURCE_DIR}/golden/algorithms/localize/CMakeLists.txt AND EXISTS ${PROJECT_SOURCE_DIR}/golden/common/config/CMakeLists.txt)
   target_sources(wf_golden_fusion PRIVATE register.cpp)
-  target_link_libraries(wf_golden_fusion PUBLIC wf_golden_localize wf_golden_config)
+  # method1: the belt's calibration (fit and correction, eq 5.10) lives with the other sensor calibrations.
+  target_link_libraries(wf_golden_fusion PUBLIC wf_golden_localize wf_golden_config wf_golden_method1)
 endif()
 

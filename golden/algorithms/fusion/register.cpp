@@ -2,6 +2,7 @@
 #include "golden/algorithms/fusion/register.hpp"
 
 #include "golden/algorithms/localize/registry.hpp"
+#include "golden/algorithms/method1/calibration.hpp"
 #include "golden/algorithms/magnetic/settings.hpp"
 #include "golden/common/records/units.hpp"
 
@@ -54,7 +55,7 @@ fusion::Method2Settings method2_settings_from(const Config& c) {
 }
 
 std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
-  std::vector<BeltSample> out = belt;
+  std::vector<BeltSample> out = method1::belt_soft_iron_corrected(belt, cal);
   if (cal.belt_offsets_uT.empty()) return out;
   for (auto& b : out) {
     if (b.b_T.size() != cal.belt_offsets_uT.size())

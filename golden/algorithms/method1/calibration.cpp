@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace wf::golden::method1 {
 namespace {
@@ -86,6 +88,68 @@ EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnit
   fit.rms_residual = std::sqrt(sq / static_cast<double>(n));
   fit.ok = std::isfinite(fit.rms_residual);
   return fit;
+}
+
+bool fit_belt_soft_iron(const std::vector<BeltSample>& belt, double field_uT, CalibrationConfig& cal,
+                        std::vector<EllipsoidFit>* fits) {
+  cal.belt_mag_s.clear();
+  cal.belt_mag_b_uT.clear();
+  if (fits) fits->clear();
+  if (belt.empty()) return false;
+  const std::size_t sensors = belt.front().b_T.size();
+  std::vector<EllipsoidFit> fit(sensors);
+  double radius_sum = 0.0;
+  for (std::size_t k = 0; k < sensors; ++k) {
+    std::vector<Vec3> cloud;
+    cloud.reserve(belt.size());
+    for (const auto& s : belt)
+      if (k < s.b_T.size()) cloud.push_back(s.b_T[k] * units::kUtPerT);
+    fit[k] = fit_ellipsoid(cloud);
+    if (!fit[k].ok) return false;
+    radius_sum += fit[k].radius;
+  }
+  const double radius = field_uT > 0.0 ? field_uT : radius_sum / static_cast<double>(sensors);
+  for (auto& f : fit) {
+    // S and b scale together (b = -S * centre): the corrected cloud keeps its centre at zero.
+    const double g = radius / f.radius;
+    f.S *= g;
+    f.b *= g;
+    f.radius = radius;
+    f.rms_residual *= g;
+    Matrix3 s{};
+    Triple b{};
+    store_fit(f, s, b);
+    cal.belt_mag_s.push_back(s);
+    cal.belt_mag_b_uT.push_back(b);
+  }
+  if (fits) *fits = std::move(fit);
+  return true;
+}
+
+std::vector<BeltSample> belt_soft_iron_corrected(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
+  std::vector<BeltSample> out = belt;
+  if (cal.belt_mag_s.empty()) return out;
+  if (cal.belt_mag_b_uT.size() != cal.belt_mag_s.size())
+    throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(cal.belt_mag_s.size()) +
+                                " entries but belt_mag_b_uT has " + std::to_string(cal.belt_mag_b_uT.size()));
+  std::vector<Eigen::Matrix3d> s(cal.belt_mag_s.size());
+  std::vector<Vec3> b_T(cal.belt_mag_s.size());
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) s[k](r, c) = cal.belt_mag_s[k][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+    const Triple& b = cal.belt_mag_b_uT[k];
+    b_T[k] = units::kTPerUt * Vec3(b[0], b[1], b[2]);
+  }
+  for (auto& sample : out) {
+    if (sample.b_T.size() != s.size())
+      throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(s.size()) +
+                                  " entries but the belt has " + std::to_string(sample.b_T.size()) + " magnetometers");
+    for (std::size_t k = 0; k < s.size(); ++k) {
+      if (sample.b_T[k].isZero(0.0)) continue;  // a dead sensor stays recognizably dead
+      sample.b_T[k] = s[k] * sample.b_T[k] + b_T[k];
+    }
+  }
+  return out;
 }
 
 std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, std::size_t count) {

@@ -27,6 +27,21 @@ struct EllipsoidFit {
 /// keeps det(S) = 1 (the corrected field has the geometric-mean radius of the raw ellipsoid).
 EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnitude = 0.0);
 
+/// Belt soft iron (eq 5.10) from a run that turns the belt through many orientations in a uniform field
+/// (calib_rotation): an ellipsoid fit per sensor on all its samples, every S scaled so the corrected
+/// magnitude is `field_uT` when > 0, otherwise the mean over the sensors of their own geometric-mean radii
+/// (the sensors are equalized to their common mean gain). Sets cal.belt_mag_s and cal.belt_mag_b_uT and
+/// returns true; leaves them empty and returns false when any sensor's samples do not span an ellipsoid
+/// (a belt that was not turned). A rotation in a uniform field cannot see a sensor's axis misalignment,
+/// only its gains and offset: S is symmetric. `fits` (optional) receives the per-sensor fits.
+bool fit_belt_soft_iron(const std::vector<BeltSample>& belt, double field_uT, CalibrationConfig& cal,
+                        std::vector<EllipsoidFit>* fits = nullptr);
+
+/// The belt samples with the soft-iron correction of `cal` applied (S·raw + b per sensor; none when
+/// cal.belt_mag_s is empty; an all-zero reading, a dead sensor, stays zero). Throws std::invalid_argument
+/// when the calibration's sensor count differs from the belt's.
+std::vector<BeltSample> belt_soft_iron_corrected(const std::vector<BeltSample>& belt, const CalibrationConfig& cal);
+
 /// Offset equalizer of the belt: for each sensor, minus the mean of the first `count` samples (taken
 /// with no magnet near), so every sensor reads zero there; in uT. Fewer samples: uses what there is.
 std::vector<Triple> belt_offset_equalizer(const std::vector<BeltSample>& belt, std::size_t count = 50);

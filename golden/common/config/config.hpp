@@ -103,6 +103,9 @@ struct CalibrationConfig {
   Matrix3 imu_accel_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< accelerometer scale/misalignment, unitless
   Triple imu_accel_b_mps2 = {0, 0, 0};   ///< accelerometer bias: corrected = S * raw + b, m/s^2
   std::vector<Triple> belt_offsets_uT;   ///< offset equalizer: added to each belt sensor, uT (empty: none)
+  /// Belt soft iron (eq 5.10): per sensor, corrected = S·raw + b before the offset equalizer; empty: none.
+  std::vector<Matrix3> belt_mag_s;       ///< S per belt sensor, unitless (3×3, rows)
+  std::vector<Triple> belt_mag_b_uT;     ///< b per belt sensor, uT
 };
 
 /// Limits of the validation tables that the magnetic solver's own settings check (check_settings in

@@ -113,6 +113,13 @@ class SectionReader {
     if (!arr || arr->size() != 3) fail(n.source(), key, "expected a 3x3 array of numbers");
     for (std::size_t i = 0; i < 3; ++i) read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
   }
+  void read(const toml::node& n, const std::string& key, std::vector<Matrix3>& out) const {
+    const auto* arr = n.as_array();
+    if (!arr) fail(n.source(), key, "expected an array of 3x3 arrays");
+    out.assign(arr->size(), Matrix3{});
+    for (std::size_t i = 0; i < arr->size(); ++i)
+      read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
+  }
   void read(const toml::node& n, const std::string& key, std::vector<Triple>& out) const {
     const auto* arr = n.as_array();
     if (!arr) fail(n.source(), key, "expected an array of [x, y, z]");
@@ -305,6 +312,10 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("imu_accel_s", c.calibration.imu_accel_s, within(-kMaxUnit, kMaxUnit));
     s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2, within(-kMaxAccelMps2, kMaxAccelMps2));
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
+    s.get("belt_mag_s", c.calibration.belt_mag_s, within(-kMaxUnit, kMaxUnit));
+    s.get("belt_mag_b_uT", c.calibration.belt_mag_b_uT, within(-kMaxFieldUt, kMaxFieldUt));
+    s.order(c.calibration.belt_mag_s.size() == c.calibration.belt_mag_b_uT.size(), "belt_mag_s", "belt_mag_b_uT",
+            "belt_mag_s and belt_mag_b_uT need one entry per belt sensor each");
     s.finish();
   }
   {
@@ -379,6 +390,20 @@ std::string calibration_to_toml(const CalibrationConfig& cal) {
   for (std::size_t i = 0; i < cal.belt_offsets_uT.size(); ++i) {
     if (i) o << ", ";
     triple(cal.belt_offsets_uT[i]);
+  }
+  o << "]\nbelt_mag_s = [";
+  for (std::size_t i = 0; i < cal.belt_mag_s.size(); ++i) {
+    o << (i ? ",\n  [" : "\n  [");
+    for (int r = 0; r < 3; ++r) {
+      if (r) o << ", ";
+      triple(cal.belt_mag_s[i][static_cast<std::size_t>(r)]);
+    }
+    o << "]";
+  }
+  o << (cal.belt_mag_s.empty() ? "]" : "\n]") << "\nbelt_mag_b_uT = [";
+  for (std::size_t i = 0; i < cal.belt_mag_b_uT.size(); ++i) {
+    if (i) o << ", ";
+    triple(cal.belt_mag_b_uT[i]);
   }
   o << "]\n";
   return o.str();
