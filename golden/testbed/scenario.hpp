@@ -51,6 +51,12 @@ struct CapsuleSettings {
   /// RMS per transverse axis of the magnet axis' tilt from the capsule's long axis, rad; drawn once per
   /// run. MagnetOFuse steps along the moment (eq 5.11), so a tilt turns every odometry step (0: aligned).
   double magnet_tilt_rms_rad = 0.0;
+  /// RMS per axis of the capsule's wander about where the robot arm is programmed to hold it (the ground
+  /// truth): servo/stepper hold error, grabber compliance, bench vibration, m. Only the belt sees it (the
+  /// magnet moves); truth and cameras do not (docs/testbed.md, "Error mechanisms"). 0: held exactly.
+  double holder_jitter_rms_m = 0.0;
+  /// Correlation time of that wander (first-order Gauss-Markov process per axis), s.
+  double holder_jitter_corr_s = 0.2;
 };
 
 /// A complete scenario.
@@ -74,7 +80,8 @@ struct Scenario {
 Scenario parse_scenario(std::string_view text, const std::string& source);
 
 /// Applies a testbed error overlay (TOML text, e.g. the bench's fitted golden/experiments/bench/testbed_fit.toml)
-/// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m and magnet_tilt_rms_deg, and every key of
+/// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m, magnet_tilt_rms_deg, holder_jitter_rms_m and
+/// holder_jitter_corr_s, and every key of
 /// `[sensors.belt]`, `[sensors.camera]`, `[sensors.ambient]` (same schema as a scenario); keys it does not
 /// set keep the scenario's values. `source` names it in errors. Throws ScenarioError.
 void apply_scenario_overlay(Scenario& sc, std::string_view text, const std::string& source);

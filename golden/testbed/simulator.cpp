@@ -46,6 +46,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   Rng ambient_rng(derive_seed(seed, "ambient"));
   Rng link_rng(derive_seed(seed, "link"));
   Rng mount_rng(derive_seed(seed, "magnet-mount"));
+  Rng holder_rng(derive_seed(seed, "holder-jitter"));
 
   const Kinematics kin(sc, motion_rng);
   const AmbientField ambient(sc.ambient, ambient_rng);
@@ -70,6 +71,14 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
                                       : Vec3::UnitX();
   const bool mounted_exactly = off == 0.0 && tilt == 0.0;
   const double inv_2h = 1.0 / (2.0 * kDiffStep_s);
+  // The arm's hold error: a first-order Gauss-Markov wander per axis, stationary from the start. Drawn
+  // only when on, so runs without it keep their streams.
+  const double wander_rms = sc.capsule.holder_jitter_rms_m;
+  const double wander_keep = std::exp(-dt / sc.capsule.holder_jitter_corr_s);
+  const double wander_kick = wander_rms * std::sqrt(1.0 - wander_keep * wander_keep);
+  Vec3 wander = Vec3::Zero();
+  if (wander_rms > 0.0)
+    wander = Vec3(holder_rng.normal(wander_rms), holder_rng.normal(wander_rms), holder_rng.normal(wander_rms));
 
   RunData run;
   run.scenario_toml = sc.source_text;
@@ -141,6 +150,12 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
     } else {
       mv.position_m = pose.p_belt + pose.R_belt * magnet_offset;
       mv.axis = pose.R_belt * magnet_axis;
+    }
+    if (wander_rms > 0.0) {
+      if (k > 0)
+        wander = wander_keep * wander +
+                 Vec3(holder_rng.normal(wander_kick), holder_rng.normal(wander_kick), holder_rng.normal(wander_kick));
+      mv.position_m += wander;
     }
     // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
     mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
