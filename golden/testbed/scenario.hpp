@@ -57,6 +57,10 @@ struct CapsuleSettings {
   double holder_jitter_rms_m = 0.0;
   /// Correlation time of that wander (first-order Gauss-Markov process per axis), s.
   double holder_jitter_corr_s = 0.2;
+  /// Lost motion (backlash) of the arm's drives, m: while and after moving, the capsule lags its programmed
+  /// position by half of it along the last direction of motion. Only the belt sees it (the magnet is where
+  /// the arm really is); before the first motion it is 0. 0: no backlash.
+  double holder_backlash_m = 0.0;
 };
 
 /// A complete scenario.
@@ -80,8 +84,8 @@ struct Scenario {
 Scenario parse_scenario(std::string_view text, const std::string& source);
 
 /// Applies a testbed error overlay (TOML text, e.g. the bench's fitted golden/experiments/bench/testbed_fit.toml)
-/// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m, magnet_tilt_rms_deg, holder_jitter_rms_m and
-/// holder_jitter_corr_s, and every key of
+/// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m, magnet_tilt_rms_deg, holder_jitter_rms_m,
+/// holder_jitter_corr_s and holder_backlash_m, and every key of
 /// `[sensors.belt]`, `[sensors.camera]`, `[sensors.ambient]` (same schema as a scenario); keys it does not
 /// set keep the scenario's values. `source` names it in errors. Throws ScenarioError.
 void apply_scenario_overlay(Scenario& sc, std::string_view text, const std::string& source);

@@ -16,6 +16,9 @@ namespace {
 constexpr double kDiffStep_s = 0.005;   // finite-difference step for acceleration and rate, s
 constexpr int kProgressSteps = 200;     // progress callbacks per run
 constexpr double kTimerWrap = 65536.0;  // the capsule timer is 16 bits
+// Below this speed the arm counts as at rest: the backlash keeps the direction of the last motion (the
+// motion profiles' ramps pass it within a few ms), m/s.
+constexpr double kBacklashMovingSpeed_mps = 1e-4;
 constexpr std::size_t kHeapBlockOverhead = 32;  // bytes the allocator adds to each vector's block (estimate)
 constexpr int kVectorsPerSample = 3;            // belt fields, belt cameras, capsule cameras
 
@@ -77,6 +80,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   const double wander_keep = std::exp(-dt / sc.capsule.holder_jitter_corr_s);
   const double wander_kick = wander_rms * std::sqrt(1.0 - wander_keep * wander_keep);
   Vec3 wander = Vec3::Zero();
+  Vec3 backlash = Vec3::Zero();  // the capsule's lag behind the arm's programmed position, belt frame
   if (wander_rms > 0.0)
     wander = Vec3(holder_rng.normal(wander_rms), holder_rng.normal(wander_rms), holder_rng.normal(wander_rms));
 
@@ -151,15 +155,24 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
       mv.position_m = pose.p_belt + pose.R_belt * magnet_offset;
       mv.axis = pose.R_belt * magnet_axis;
     }
+    // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
+    mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
+    mv.axis_rate_per_s = (after.R_belt * magnet_axis - before.R_belt * magnet_axis) * inv_2h;
     if (wander_rms > 0.0) {
       if (k > 0)
         wander = wander_keep * wander +
                  Vec3(holder_rng.normal(wander_kick), holder_rng.normal(wander_kick), holder_rng.normal(wander_kick));
       mv.position_m += wander;
     }
-    // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
-    mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
-    mv.axis_rate_per_s = (after.R_belt * magnet_axis - before.R_belt * magnet_axis) * inv_2h;
+    if (sc.capsule.holder_backlash_m > 0.0) {
+      // The arm drives the capsule along its path (arc length s); gut and belt motions are by hand and
+      // move no drive, so only the path's motion sets the direction of the lag (belt frame).
+      const double path_speed = std::abs(after.s - before.s) * inv_2h;
+      const double speed = mv.velocity_mps.norm();
+      if (path_speed > kBacklashMovingSpeed_mps && speed > 0.0)
+        backlash = -0.5 * sc.capsule.holder_backlash_m / speed * mv.velocity_mps;
+      mv.position_m += backlash;
+    }
     belt.measure(mv, pose.belt, ambient, t, belt_noise, bs.b_T);
     bs.cameras = belt_cameras(cs);
 

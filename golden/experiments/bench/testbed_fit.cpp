@@ -100,6 +100,8 @@ std::vector<FitParameter> default_fit_parameters() {
       {"sensors.ambient", "mains_rms_uT", steps(0.0, 20.0, 2.5), field, {"magnetic", kMethod1Column}},
       // The arm's hold error (Fig 6.4's jitter at rest): the capsule wanders about its programmed position.
       {"capsule", "holder_jitter_rms_m", steps(0.0, 0.002, 0.00025), magnetic, {"magnetic"}},
+      // The arm's backlash: the capsule lags its programmed position while it moves (Table 6.1), not at rest.
+      {"capsule", "holder_backlash_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
       {"sensors.belt", "position_error_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
       {"sensors.belt", "gain_error", steps(0.0, 0.05, 0.005), magnetic, {"magnetic"}},
       {"sensors.belt", "misalignment_deg", steps(0.0, 3.0, 0.5), magnetic, {"magnetic"}},
