@@ -75,9 +75,9 @@ void read_path(TomlReader r, PathSettings& p) {
 /// How the magnet sits in the capsule and how steadily the arm holds it (scenario [capsule] and the
 /// testbed overlay).
 void read_magnet_mount(TomlReader& r, CapsuleSettings& c) {
-  c.holder_jitter_rms_m = r.number("holder_jitter_rms_m", c.holder_jitter_rms_m, 0.0, 0.01);
-  c.holder_jitter_corr_s = r.number("holder_jitter_corr_s", c.holder_jitter_corr_s, 1e-3, 1e3);
-  c.holder_backlash_m = r.number("holder_backlash_m", c.holder_backlash_m, 0.0, 0.01);
+  c.holder.jitter_rms_m = r.number("holder_jitter_rms_m", c.holder.jitter_rms_m, 0.0, 0.01);
+  c.holder.jitter_corr_s = r.number("holder_jitter_corr_s", c.holder.jitter_corr_s, 1e-3, 1e3);
+  c.holder.backlash_m = r.number("holder_backlash_m", c.holder.backlash_m, 0.0, 0.01);
   c.magnet_offset_rms_m = r.number("magnet_offset_rms_m", c.magnet_offset_rms_m, 0.0, 0.01);
   c.magnet_tilt_rms_rad =
       r.number("magnet_tilt_rms_deg", c.magnet_tilt_rms_rad / units::kDegToRad, 0.0, 45.0) * units::kDegToRad;

@@ -2,6 +2,7 @@
 // A scenario: everything one simulated experiment needs (path, capsule, motion, gut and belt motion,
 // sensor settings, RF link), loaded strictly from TOML (docs/testbed.md describes the schema).
 #include "golden/testbed/ambient_field.hpp"
+#include "golden/testbed/arm_hold.hpp"
 #include "golden/testbed/belt_magnetometers.hpp"
 #include "golden/testbed/cameras.hpp"
 #include "golden/testbed/imu.hpp"
@@ -51,16 +52,9 @@ struct CapsuleSettings {
   /// RMS per transverse axis of the magnet axis' tilt from the capsule's long axis, rad; drawn once per
   /// run. MagnetOFuse steps along the moment (eq 5.11), so a tilt turns every odometry step (0: aligned).
   double magnet_tilt_rms_rad = 0.0;
-  /// RMS per axis of the capsule's wander about where the robot arm is programmed to hold it (the ground
-  /// truth): servo/stepper hold error, grabber compliance, bench vibration, m. Only the belt sees it (the
-  /// magnet moves); truth and cameras do not (docs/testbed.md, "Error mechanisms"). 0: held exactly.
-  double holder_jitter_rms_m = 0.0;
-  /// Correlation time of that wander (first-order Gauss-Markov process per axis), s.
-  double holder_jitter_corr_s = 0.2;
-  /// Lost motion (backlash) of the arm's drives, m: while and after moving, the capsule lags its programmed
-  /// position by half of it along the last direction of motion. Only the belt sees it (the magnet is where
-  /// the arm really is); before the first motion it is 0. 0: no backlash.
-  double holder_backlash_m = 0.0;
+  /// How steadily the robot arm holds it (`holder_jitter_rms_m`, `holder_jitter_corr_s`, `holder_backlash_m`);
+  /// only the belt sees these: the truth is the programmed position, the cameras are not moved.
+  ArmHoldSettings holder;
 };
 
 /// A complete scenario.

@@ -16,9 +16,6 @@ namespace {
 constexpr double kDiffStep_s = 0.005;   // finite-difference step for acceleration and rate, s
 constexpr int kProgressSteps = 200;     // progress callbacks per run
 constexpr double kTimerWrap = 65536.0;  // the capsule timer is 16 bits
-// Below this speed the arm counts as at rest: the backlash keeps the direction of the last motion (the
-// motion profiles' ramps pass it within a few ms), m/s.
-constexpr double kBacklashMovingSpeed_mps = 1e-4;
 constexpr std::size_t kHeapBlockOverhead = 32;  // bytes the allocator adds to each vector's block (estimate)
 constexpr int kVectorsPerSample = 3;            // belt fields, belt cameras, capsule cameras
 
@@ -74,15 +71,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
                                       : Vec3::UnitX();
   const bool mounted_exactly = off == 0.0 && tilt == 0.0;
   const double inv_2h = 1.0 / (2.0 * kDiffStep_s);
-  // The arm's hold error: a first-order Gauss-Markov wander per axis, stationary from the start. Drawn
-  // only when on, so runs without it keep their streams.
-  const double wander_rms = sc.capsule.holder_jitter_rms_m;
-  const double wander_keep = std::exp(-dt / sc.capsule.holder_jitter_corr_s);
-  const double wander_kick = wander_rms * std::sqrt(1.0 - wander_keep * wander_keep);
-  Vec3 wander = Vec3::Zero();
-  Vec3 backlash = Vec3::Zero();  // the capsule's lag behind the arm's programmed position, belt frame
-  if (wander_rms > 0.0)
-    wander = Vec3(holder_rng.normal(wander_rms), holder_rng.normal(wander_rms), holder_rng.normal(wander_rms));
+  ArmHold arm(sc.capsule.holder, dt, holder_rng);
 
   RunData run;
   run.scenario_toml = sc.source_text;
@@ -158,20 +147,11 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
     // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
     mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
     mv.axis_rate_per_s = (after.R_belt * magnet_axis - before.R_belt * magnet_axis) * inv_2h;
-    if (wander_rms > 0.0) {
-      if (k > 0)
-        wander = wander_keep * wander +
-                 Vec3(holder_rng.normal(wander_kick), holder_rng.normal(wander_kick), holder_rng.normal(wander_kick));
-      mv.position_m += wander;
-    }
-    if (sc.capsule.holder_backlash_m > 0.0) {
-      // The arm drives the capsule along its path (arc length s); gut and belt motions are by hand and
-      // move no drive, so only the path's motion sets the direction of the lag (belt frame).
-      const double path_speed = std::abs(after.s - before.s) * inv_2h;
-      const double speed = mv.velocity_mps.norm();
-      if (path_speed > kBacklashMovingSpeed_mps && speed > 0.0)
-        backlash = -0.5 * sc.capsule.holder_backlash_m / speed * mv.velocity_mps;
-      mv.position_m += backlash;
+    // The magnet is where the arm really holds the capsule (the truth is where it is programmed to).
+    if (arm.active()) {
+      arm.step(mv.velocity_mps, std::abs(after.s - before.s) * inv_2h, holder_rng);
+      mv.position_m += arm.wander();
+      mv.position_m += arm.lag();
     }
     belt.measure(mv, pose.belt, ambient, t, belt_noise, bs.b_T);
     bs.cameras = belt_cameras(cs);
