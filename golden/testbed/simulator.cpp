@@ -46,6 +46,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   Rng ambient_rng(derive_seed(seed, "ambient"));
   Rng link_rng(derive_seed(seed, "link"));
   Rng mount_rng(derive_seed(seed, "magnet-mount"));
+  Rng holder_rng(derive_seed(seed, "holder-jitter"));
 
   const Kinematics kin(sc, motion_rng);
   const AmbientField ambient(sc.ambient, ambient_rng);
@@ -70,6 +71,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
                                       : Vec3::UnitX();
   const bool mounted_exactly = off == 0.0 && tilt == 0.0;
   const double inv_2h = 1.0 / (2.0 * kDiffStep_s);
+  ArmHold arm(sc.capsule.holder, dt, holder_rng);
 
   RunData run;
   run.scenario_toml = sc.source_text;
@@ -145,6 +147,12 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
     // Rates for the sensors' own sampling instants (docs/testbed.md, "Belt timing").
     mv.velocity_mps = (after.p_belt + after.R_belt * magnet_offset - before.p_belt - before.R_belt * magnet_offset) * inv_2h;
     mv.axis_rate_per_s = (after.R_belt * magnet_axis - before.R_belt * magnet_axis) * inv_2h;
+    // The magnet is where the arm really holds the capsule (the truth is where it is programmed to).
+    if (arm.active()) {
+      arm.step(mv.velocity_mps, std::abs(after.s - before.s) * inv_2h, holder_rng);
+      mv.position_m += arm.wander();
+      mv.position_m += arm.lag();
+    }
     belt.measure(mv, pose.belt, ambient, t, belt_noise, bs.b_T);
     bs.cameras = belt_cameras(cs);
 
