@@ -24,12 +24,14 @@ struct SimulateOptions {
   std::string scenario;
   std::string output;
   std::optional<std::uint64_t> seed;
+  std::optional<std::uint64_t> device_seed;
   bool quiet = false;
   bool force = false;
 };
 
 void run_simulate(const SimulateOptions& o) {
-  const wf::golden::Scenario sc = wf::golden::load_scenario(o.scenario);
+  wf::golden::Scenario sc = wf::golden::load_scenario(o.scenario);
+  if (o.device_seed) sc.info.device_seed = o.device_seed;
   const std::uint64_t seed = o.seed.value_or(sc.info.seed);
   const double samples = sc.info.duration_s * sc.info.sample_rate_hz;
   const bool tty = isatty(fileno(stderr)) != 0;
@@ -38,7 +40,8 @@ void run_simulate(const SimulateOptions& o) {
   const wf::golden::RunData run = wf::golden::simulate(sc, seed, progress);
   wf::golden::io::write_run_directory(o.output, run, {.force = o.force});
   if (!o.quiet) {
-    fmt::print("simulated '{}' (seed {}): {} samples -> {}\n", sc.info.name, seed, run.truth.size(), o.output);
+    fmt::print("simulated '{}' (seed {}, device seed {}): {} samples -> {}\n", sc.info.name, seed, run.device_seed,
+               run.truth.size(), o.output);
   }
 }
 
@@ -50,6 +53,9 @@ void setup_simulate(CLI::App& app) {
       ->required();
   sub->add_flag("--force", opts->force, "replace a non-empty run directory (its old tracks and reports go)");
   sub->add_option("--seed", opts->seed, "random seed (default: [scenario] seed)");
+  sub->add_option("--device-seed", opts->device_seed,
+                  "seed of the devices' fixed errors: IMU, cameras, magnet mounting, belt (default: [scenario] "
+                  "device_seed, else the run's seed)");
   wf::cli::add_quiet_flag(*sub, opts->quiet);
   sub->callback([opts] { run_simulate(*opts); });
 }

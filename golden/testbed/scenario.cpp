@@ -34,6 +34,8 @@ void read_info(TomlReader r, ScenarioInfo& info) {
   info.duration_s = r.required_number("duration_s", 0.02, kMaxDuration);
   info.sample_rate_hz = r.number("sample_rate_hz", info.sample_rate_hz, 1.0, 1000.0);
   info.seed = static_cast<std::uint64_t>(r.integer("seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
+  if (r.has("device_seed"))
+    info.device_seed = static_cast<std::uint64_t>(r.integer("device_seed", 1, 0, std::numeric_limits<std::int64_t>::max()));
   r.order(info.duration_s * info.sample_rate_hz >= kMinSamples, "sample_rate_hz", "duration_s",
           "must hold at least 2 samples at sample_rate_hz");
   r.finish();

@@ -15,6 +15,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -28,6 +29,10 @@ struct ScenarioInfo {
   double duration_s = 60.0;       ///< run length
   double sample_rate_hz = 50.0;   ///< belt and capsule sample rate (thesis: every 20 ms)
   std::uint64_t seed = 1;         ///< default seed (--seed overrides)
+  /// Seed of the simulated devices' fixed errors: the IMU's, the cameras', the magnet's mounting and the belt
+  /// magnetometers'; noise, motion, the room and the link draw from `seed`. Unset: `seed` (each run its own
+  /// devices). Runs that name the same device seed measure the same capsule and belt (--device-seed overrides).
+  std::optional<std::uint64_t> device_seed;
 };
 
 /// Which of the thesis's two capsules a scenario uses.

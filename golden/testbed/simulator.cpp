@@ -36,16 +36,19 @@ Vec3 body_rate(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after, doub
 RunData simulate(const Scenario& sc) { return simulate(sc, sc.info.seed); }
 
 RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progress) {
+  // A device's fixed errors come from the device seed, everything that changes from run to run from the
+  // run's seed; each from its own stream, so one mechanism's draws never shift another's.
+  const std::uint64_t device_seed = sc.info.device_seed.value_or(seed);
   Rng motion_rng(derive_seed(seed, "motion"));
-  Rng belt_err_rng(derive_seed(seed, "belt-errors"));
+  Rng belt_err_rng(derive_seed(device_seed, "belt-errors"));
   Rng belt_noise(derive_seed(seed, "belt-noise"));
-  Rng imu_err_rng(derive_seed(seed, "imu-errors"));
+  Rng imu_err_rng(derive_seed(device_seed, "imu-errors"));
   Rng imu_noise(derive_seed(seed, "imu-noise"));
-  Rng cam_err_rng(derive_seed(seed, "camera-errors"));
+  Rng cam_err_rng(derive_seed(device_seed, "camera-errors"));
   Rng cam_noise(derive_seed(seed, "camera-noise"));
   Rng ambient_rng(derive_seed(seed, "ambient"));
   Rng link_rng(derive_seed(seed, "link"));
-  Rng mount_rng(derive_seed(seed, "magnet-mount"));
+  Rng mount_rng(derive_seed(device_seed, "magnet-mount"));
   Rng holder_rng(derive_seed(seed, "holder-jitter"));
 
   const Kinematics kin(sc, motion_rng);
@@ -77,6 +80,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   run.scenario_toml = sc.source_text;
   run.scenario_name = sc.info.name;
   run.seed = seed;
+  run.device_seed = device_seed;
   run.sample_period_s = dt;
   run.capsule_timer_hz = sc.capsule.timer_hz;
   run.imu_scale = imu.scale();

@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
+#include <optional>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -70,6 +72,41 @@ TEST(Simulator, SameSeedIdenticalDifferentSeedDiffers) {
   EXPECT_EQ(a.seed, 11U);
   EXPECT_EQ(a.scenario_name, "l_shape");
   EXPECT_EQ(a.scenario_toml, sc.source_text);
+}
+
+/// Mean gyro reading over the first `n` capsule samples (the capsule is still there), LSB.
+Vec3 still_gyro_mean(const RunData& run, std::size_t n) {
+  Vec3 sum = Vec3::Zero();
+  for (std::size_t k = 0; k < n; ++k) sum += Vec3(run.capsule[k].gyro[0], run.capsule[k].gyro[1], run.capsule[k].gyro[2]);
+  return sum / static_cast<double>(n);
+}
+
+TEST(Simulator, DeviceSeedKeepsTheDevicesAndNothingElse) {
+  Scenario sc = load("line_150mm");
+  ASSERT_FALSE(sc.info.device_seed.has_value());
+  const RunData own = simulate(sc, 2);  // no device seed: the run's seed draws the devices too
+  EXPECT_EQ(own.device_seed, 2U);
+  sc.info.device_seed = 2;
+  EXPECT_TRUE(identical(simulate(sc, 2), own));  // naming the run's own seed changes nothing
+  sc.info.device_seed = 1;
+  const RunData other_noise = simulate(sc, 2);
+  EXPECT_EQ(other_noise.device_seed, 1U);
+  sc.info.device_seed.reset();
+  const RunData device1 = simulate(sc, 1);
+  // Same device, other noise: the gyro's fixed bias is the same (its mean over 1 s differs by the noise's
+  // share only), while another device's bias differs by the bias spread.
+  const Vec3 bias1 = still_gyro_mean(device1, 50);
+  EXPECT_LT((still_gyro_mean(other_noise, 50) - bias1).norm(), 2.0);
+  EXPECT_GT((still_gyro_mean(own, 50) - bias1).norm(), 10.0);
+  EXPECT_FALSE(identical(other_noise, device1));  // the noise is the run's
+}
+
+TEST(Simulator, DeviceSeedFromTheScenarioFile) {
+  std::string text = load("line_150mm").source_text;
+  text.replace(text.find("[scenario]\n"), 11, "[scenario]\ndevice_seed = 7\n");
+  EXPECT_EQ(parse_scenario(text, "t.toml").info.device_seed, std::optional<std::uint64_t>(7));
+  text.replace(text.find("device_seed = 7"), 15, "device_seed = -1");
+  EXPECT_THROW(parse_scenario(text, "t.toml"), ScenarioError);
 }
 
 std::string file_bytes(const std::filesystem::path& p) {

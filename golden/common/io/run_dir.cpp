@@ -191,6 +191,10 @@ RunMeta read_run_meta(const fs::path& dir, const ReadOptions& options) {
   const auto seed = j.find("seed");
   if (seed == j.end() || !seed->is_number_unsigned()) throw FormatError(file, 0, "seed", "missing or not an unsigned integer");
   m.seed = seed->get<std::uint64_t>();
+  const auto device = j.find("device_seed");  // absent in runs written before device seeds
+  if (device != j.end() && !device->is_number_unsigned())
+    throw FormatError(file, 0, "device_seed", "not an unsigned integer");
+  m.device_seed = device != j.end() ? device->get<std::uint64_t>() : m.seed;
   m.sample_period_s = positive(file, j, "sample_period_s");
   m.capsule_timer_hz = positive(file, j, "capsule_timer_hz");
   const auto s = j.find("imu_scale");
@@ -249,6 +253,7 @@ void write_run_files(const fs::path& dir, const RunData& run) {
   meta["version"] = io_version();
   meta["scenario"] = run.scenario_name;
   meta["seed"] = run.seed;
+  meta["device_seed"] = run.device_seed;
   meta["sample_period_s"] = run.sample_period_s;
   meta["capsule_timer_hz"] = run.capsule_timer_hz;
   meta["magnetometers"] = run.belt.empty() ? 0 : run.belt.front().b_T.size();
@@ -283,6 +288,7 @@ RunData read_run_directory(const fs::path& dir, const ReadOptions& options) {
   ReadOptions opt = options;
   const RunMeta meta = read_run_meta(dir, options);
   run.seed = meta.seed;
+  run.device_seed = meta.device_seed;
   run.scenario_name = meta.scenario;
   opt.sample_period_s = meta.sample_period_s;
   opt.capsule_timer_hz = meta.capsule_timer_hz;

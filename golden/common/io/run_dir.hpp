@@ -39,6 +39,7 @@ struct RunMeta {
   std::string version;             ///< wcefuse version that wrote the run
   std::string scenario;            ///< scenario name
   std::uint64_t seed = 0;          ///< simulation seed
+  std::uint64_t device_seed = 0;   ///< seed of the devices' fixed errors (= seed in runs that do not record it)
   double sample_period_s = 0.02;   ///< s
   double capsule_timer_hz = 1000;  ///< Hz
   ImuScale imu_scale{};            ///< SI per LSB

@@ -88,6 +88,7 @@ struct RunData {
   std::string scenario_toml;    ///< the scenario file's text, copied verbatim into the run
   std::string scenario_name;
   std::uint64_t seed = 0;
+  std::uint64_t device_seed = 0;  ///< seed of the devices' fixed errors (the run's seed unless the scenario names one)
   double sample_period_s = 0.02;
   double capsule_timer_hz = 1000.0;  ///< capsule timer tick rate (timer column A,B)
 };
