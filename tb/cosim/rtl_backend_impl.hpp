@@ -3,8 +3,8 @@
 // Fst = VerilatedFstC for the traced build or NoTrace for the fast one. Included only by the two
 // backend translation units, each after its own verilated header. Drives the ports from
 // model/formats/fields.def, so the harness, the record and the RTL's port list (one port <field>_i /
-// <field>_o per record field) cannot drift. A cycle is two evaluations (rising and falling edge) and
-// nothing else: tracing and simulation time exist only in the traced build.
+// <field>_o per record field) cannot drift. A cycle is the rising-edge evaluation and, in the traced
+// build, the falling-edge one (tick()); tracing and simulation time exist only in the traced build.
 #include "model/formats/formats.hpp"
 #include "tb/cosim/rtl_backend.hpp"
 #include "tb/cosim/rtl_chip.hpp"
@@ -28,6 +28,10 @@ class VerilatedBackend final : public RtlBackend {
   static constexpr std::uint64_t kMaxCyclesPerSample = 1u << 20;
 
  public:
+  /// Verilator 5's scheduler keeps the clock's last seen level in this root member (tick() sets it
+  /// instead of evaluating the falling edge); with another Verilator every cycle evaluates both edges.
+  static constexpr bool kCanSkipFallingEval = requires(V& v) { v.rootp->__Vtrigrprev__TOP__clk_i = 0; };
+
   VerilatedBackend() : ctx_(std::make_unique<VerilatedContext>()) {
     if constexpr (kTraced) ctx_->traceEverOn(true);
     top_ = std::make_unique<V>(ctx_.get(), "wf_top");
@@ -137,7 +141,16 @@ class VerilatedBackend final : public RtlBackend {
     top_->eval();
     if constexpr (kTraced) dump();
     top_->clk_i = 0;
-    top_->eval();
+    if constexpr (!kTraced && kCanSkipFallingEval) {
+      // Nothing in wf_top is sensitive to the falling edge or to the clock's level, so the falling-edge
+      // evaluation would only recompute the input logic for unchanged inputs and note the new clock
+      // level for edge detection. Note the level only; every input change is evaluated by the next
+      // eval() (each port access of this class follows one). A seventh of the fast build's instructions
+      // (docs/rtl.md, "Co-simulation speed").
+      top_->rootp->__Vtrigrprev__TOP__clk_i = 0;
+    } else {
+      top_->eval();
+    }
     if constexpr (kTraced) dump();
     ++cycles_;
   }
