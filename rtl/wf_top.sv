@@ -71,9 +71,12 @@ module wf_top (
   localparam int MulW      = 34;
 
   // ---- control --------------------------------------------------------------------------------
+  // Each block after the first starts in its predecessor's last step (done_o) and runs from the next
+  // cycle, when the predecessor's results are registered: no cycle between blocks. wf_calib starts one
+  // cycle after the handshake (StCalibGo), so that a setting written in the handshake cycle (applied one
+  // edge later, rtl/wf_regs.sv) reaches its first step, as before.
   typedef enum logic [3:0] {
-    StInit, StIdle, StCalibGo, StCalib, StAhrsGo, StAhrs, StHeadGo, StHead, StFlowGo, StFlow,
-    StFusionGo, StFusion, StOut
+    StInit, StIdle, StCalibGo, StCalib, StAhrs, StHead, StFlow, StFusion, StOut
   } state_e;
   state_e state_q, state_d;
 
@@ -229,13 +232,15 @@ module wf_top (
   end
 
   // ---- blocks --------------------------------------------------------------------------------------
-  // One start pulse per block, from the sequencer state.
+  // One start pulse per block: wf_calib's from the sequencer state, every other block's from its
+  // predecessor's done_o (the block's start cycle is the predecessor's last step).
   logic calib_go, ahrs_go, head_go, flow_go, fusion_go;
+  logic calib_done, ahrs_done, head_done, flow_done;
   assign calib_go  = (state_q == StCalibGo);
-  assign ahrs_go   = (state_q == StAhrsGo);
-  assign head_go   = (state_q == StHeadGo);
-  assign flow_go   = (state_q == StFlowGo);
-  assign fusion_go = (state_q == StFusionGo);
+  assign ahrs_go   = (state_q == StCalib) && calib_done;
+  assign head_go   = (state_q == StAhrs) && ahrs_done;
+  assign flow_go   = (state_q == StHead) && head_done;
+  assign fusion_go = (state_q == StFlow) && flow_done;
 
   // Block state reset: in StInit, the first cycle after chip reset, and when a CtrlAddr write is applied
   // (the cycle after it was taken in StIdle: the blocks with state are idle then, the first block to
@@ -248,7 +253,7 @@ module wf_top (
   wf_dff #(.W(1), .RstVal(1'b1)) u_init_flow   (.clk_i, .rst_ni, .d_i (ctrl_take), .q_o (init_flow));
   wf_dff #(.W(1), .RstVal(1'b1)) u_init_fusion (.clk_i, .rst_ni, .d_i (ctrl_take), .q_o (init_fusion));
 
-  logic calib_done, calib_sat;
+  logic calib_sat;
   logic [3*wf_formats_pkg::ImuCalW-1:0] cal_acc, cal_gyro;
   logic [3*wf_formats_pkg::MagCalW-1:0] cal_mag;
   wf_calib #(
@@ -282,7 +287,7 @@ module wf_top (
     .mul_p_i    (mul_p)
   );
 
-  logic ahrs_done, ahrs_sat, ahrs_zero, ahrs_restart;
+  logic ahrs_sat, ahrs_zero, ahrs_restart;
   logic [4*wf_formats_pkg::QuatW-1:0] quat;
   logic [5:0] ahrs_flags;
   wf_ahrs #(
@@ -328,7 +333,6 @@ module wf_top (
     .mul_p_i      (mul_p)
   );
 
-  logic head_done;
   logic [3*wf_formats_pkg::HeadingW-1:0] heading;
   logic [1:0] axis;
   assign axis = (reg_heading_axis >= wf_formats_pkg::SelectW'(2)) ? 2'd2 : reg_heading_axis[1:0];
@@ -349,7 +353,7 @@ module wf_top (
     .mul_p_i (mul_p)
   );
 
-  logic flow_done, flow_sat;
+  logic flow_sat;
   logic signed [wf_formats_pkg::DmxW-1:0]  d_mx;
   logic signed [wf_formats_pkg::DistW-1:0] dist_val;
   wf_flow_accum #(
@@ -424,6 +428,14 @@ module wf_top (
   );
 
   // ---- sequencing and sticky status ------------------------------------------------------------------
+  // Two processes: p_state is the next state and status from flops only; p_hs applies the stream
+  // handshakes (in_valid_i, out_ready_i) last. Verilator re-evaluates every process that reads a
+  // top-level input on each eval(), so the blocks' done decodes and the register block's clamp flags
+  // stay out of that (docs/rtl.md, "Co-simulation speed"). No register write is applied in StOut (a
+  // write is taken in StIdle and applied in the next cycle, StIdle or StCalibGo), so p_hs's status
+  // absorption there needs no clamp or clear term.
+  state_e                             state_busy_d;
+  logic [wf_formats_pkg::SelectW-1:0] status_busy_d;
   // Block-local results, each output assigned once: no intermediate value reaches another process
   // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
   always_comb begin : p_state
@@ -433,41 +445,52 @@ module wf_top (
     status_d_c = status_q;
     case (state_q)
       StInit:     state_d_c = StIdle;
-      StIdle:     if (accept) state_d_c = StCalibGo;
+      StIdle:     state_d_c = StIdle;   // p_hs: the input handshake
       StCalibGo:  state_d_c = StCalib;
-      StCalib:    if (calib_done) state_d_c = StAhrsGo;
-      StAhrsGo:   state_d_c = StAhrs;
-      StAhrs:     if (ahrs_done) state_d_c = StHeadGo;
-      StHeadGo:   state_d_c = StHead;
-      StHead:     if (head_done) state_d_c = StFlowGo;
-      StFlowGo:   state_d_c = StFlow;
-      StFlow:     if (flow_done) state_d_c = StFusionGo;
-      StFusionGo: state_d_c = StFusion;
+      StCalib:    if (calib_done) state_d_c = StAhrs;
+      StAhrs:     if (ahrs_done) state_d_c = StHead;
+      StHead:     if (head_done) state_d_c = StFlow;
+      StFlow:     if (flow_done) state_d_c = StFusion;
       StFusion: begin
         if (fus_done) begin
           state_d_c = StOut;
         end
       end
-      StOut:      if (out_ready_i) state_d_c = StIdle;
+      StOut:      state_d_c = StOut;    // p_hs: the output handshake
       default:    state_d_c = StIdle;
     endcase
-    // Flags of calib .. flow_accum, final once the fusion starts.
-    if (fusion_go) begin
+    // Flags of calib .. flow_accum, final once the fusion runs (flow_accum's last step, where the fusion
+    // starts, may still set its flag): absorbed at the fusion's last step, shown from StOut.
+    if (state_q == StFusion && fus_done) begin
       status_d_c[wf_formats_pkg::StickySatCalib]    = status_q[wf_formats_pkg::StickySatCalib] | calib_sat;
       status_d_c[wf_formats_pkg::StickySatAhrs]     = status_q[wf_formats_pkg::StickySatAhrs] | ahrs_sat;
       status_d_c[wf_formats_pkg::StickySatFlow]     = status_q[wf_formats_pkg::StickySatFlow] | flow_sat;
       status_d_c[wf_formats_pkg::StickyGyroRestart] = status_q[wf_formats_pkg::StickyGyroRestart] | ahrs_restart;
       status_d_c[wf_formats_pkg::StickyZeroNorm]    = status_q[wf_formats_pkg::StickyZeroNorm] | ahrs_zero;
     end
-    // The fusion's flags are registered at its last step: shown in StOut (status_out), absorbed here.
-    if (state_q == StOut && state_d_c == StIdle) begin
-      status_d_c = status_out;
-    end
     if (reg_clamp) begin
       status_d_c[wf_formats_pkg::StickyRegClamp] = 1'b1;
     end
     if (status_clear) begin
       status_d_c = '0;
+    end
+    state_busy_d  = state_d_c;
+    status_busy_d = status_d_c;
+  end
+
+  // The handshakes. The fusion's flags are registered at its last step: shown in StOut (status_out),
+  // absorbed when the output is taken.
+  always_comb begin : p_hs
+    state_e state_d_c;
+    logic [wf_formats_pkg::SelectW-1:0] status_d_c;
+    state_d_c  = state_busy_d;
+    status_d_c = status_busy_d;
+    if (accept) begin
+      state_d_c = StCalibGo;
+    end
+    if (state_q == StOut && out_ready_i) begin
+      state_d_c  = StIdle;
+      status_d_c = status_out;
     end
     state_d  = state_d_c;
     status_d = status_d_c;
