@@ -141,7 +141,7 @@ module wf_ahrs #(
   typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
   typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
   typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
-  typedef enum logic [2:0] {StIdle, StStart, StRun, StNormWait, StNormWr} state_e;
+  typedef enum logic [1:0] {StIdle, StRun, StNormWait, StNormWr} state_e;
 
   // ---- micro-program ROM ---------------------------------------------------------------------
   logic [PcW-1:0] pc_q, pc_d;
@@ -497,12 +497,10 @@ module wf_ahrs #(
     norm_start_c   = 1'b0;
     done_c         = 1'b0;
     case (state_q)
-      StIdle: begin
-        if (start_i) begin
-          state_d_c = StStart;
-        end
-      end
-      StStart: begin
+      // The start cycle (start_i, wf_top's previous block in its last step) does the start work: it
+      // reads only the settings and gyro_i, which wf_calib computes combinationally from the latched
+      // record, so the micro-program runs from the next cycle.
+      StIdle: if (start_i) begin
         sat_d_c     = 1'b0;
         zero_d_c    = 1'b0;
         restart_d_c = over;
@@ -681,8 +679,8 @@ module wf_ahrs #(
   end
 
   // The operand registers, the accumulator, the gain and the rejection counters need no reset value:
-  // temporaries are written in every run before they are read (the filtered vectors are cleared at
-  // StStart), and the attitude, the gain and the counters are set by init_i, which wf_top raises in
+  // temporaries are written in every run before they are read (the filtered vectors are cleared in
+  // the start cycle), and the attitude, the gain and the counters are set by init_i, which wf_top raises in
   // the first cycle after every reset (docs/rtl.md, "Flops without reset"). The operand registers come
   // first (lowest bits), so their 32-bit entries stay word-aligned in a simulator's copy of the vector
   // (docs/rtl.md, "Co-simulation speed").
