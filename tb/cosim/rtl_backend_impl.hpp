@@ -145,8 +145,7 @@ class VerilatedBackend final : public RtlBackend {
       // Nothing in wf_top is sensitive to the falling edge or to the clock's level, so the falling-edge
       // evaluation would only recompute the input logic for unchanged inputs and note the new clock
       // level for edge detection. Note the level only; every input change is evaluated by the next
-      // eval() (each port access of this class follows one). A seventh of the fast build's instructions
-      // (docs/rtl.md, "Co-simulation speed").
+      // eval() (each port access of this class follows one; docs/rtl.md, "Co-simulation speed").
       top_->rootp->__Vtrigrprev__TOP__clk_i = 0;
     } else {
       top_->eval();
