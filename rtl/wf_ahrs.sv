@@ -141,7 +141,10 @@ module wf_ahrs #(
   typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
   typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
   typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
-  typedef enum logic [1:0] {StIdle, StRun, StNormWait, StNormWr} state_e;
+  // The encodings of the design that had a separate start state (3'd1): with the 2-bit encoding,
+  // the mapped StRun decode that selects every operand register's write became the chip's critical
+  // path (15.1 against 21.6 MHz, docs/silicon.md).
+  typedef enum logic [2:0] {StIdle = 3'd0, StRun = 3'd2, StNormWait = 3'd3, StNormWr = 3'd4} state_e;
 
   // ---- micro-program ROM ---------------------------------------------------------------------
   logic [PcW-1:0] pc_q, pc_d;
