@@ -143,7 +143,7 @@ module wf_ahrs #(
   typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
   // The encodings of the design that had a separate start state (3'd1): with the 2-bit encoding,
   // the mapped StRun decode that selects every operand register's write became the chip's critical
-  // path (15.1 against 21.6 MHz, docs/silicon.md).
+  // path in the sign-off (15.1 against 21.6 MHz; docs/rtl.md, "Co-simulation speed").
   typedef enum logic [2:0] {StIdle = 3'd0, StRun = 3'd2, StNormWait = 3'd3, StNormWr = 3'd4} state_e;
 
   // ---- micro-program ROM ---------------------------------------------------------------------
