@@ -87,24 +87,29 @@ TEST(ErrorMechanisms, MainsFieldDoesNotCancelAcrossSensorsSampledApart) {
   EXPECT_GT(std::sqrt(diff / 200.0), 2e-6);  // sampled up to 12.5 ms apart: a large part of 10 uT differs
 }
 
+/// A squeezed wall moving past camera 0 by `step_m` per sample at `speed_mps`: the distance its counts
+/// add up to over `samples` samples, m.
+double counted_m(Cameras& cams, const CameraSettings& s, double step_m, double speed_mps, int samples, Rng& rng) {
+  CameraInput in;
+  in.squeezed = true;
+  in.axial_m = step_m;
+  in.speed_mps = speed_mps;
+  std::vector<CameraReport> out;
+  double counts = 0.0;
+  for (int k = 0; k < samples; ++k) {
+    cams.sample(in, rng, out);
+    counts += out[0].dx;
+  }
+  return counts * s.count_m;
+}
+
 TEST(ErrorMechanisms, SlipGrowsWithDistance) {
   CameraSettings s = test::exact_camera(1);
   s.slip_growth_per_m = 0.1;
   Rng rng(1);
   Cameras cams(s, rng);
-  CameraInput in;
-  in.squeezed = true;
-  in.axial_m = 0.001;
-  in.speed_mps = 0.05;
-  std::vector<CameraReport> out;
-  double counts = 0.0;
-  for (int k = 0; k < 600; ++k) {  // 60 cm in 1 mm steps
-    cams.sample(in, rng, out);
-    counts += out[0].dx;
-  }
-  // Mean slip over 60 cm is 0.1 * 0.3 m = 3 %.
-  const double seen_m = counts * s.count_m;
-  EXPECT_NEAR(seen_m / 0.6, 0.97, 0.002);
+  // 60 cm in 1 mm steps: the mean slip over it is 0.1 * 0.3 m = 3 %.
+  EXPECT_NEAR(counted_m(cams, s, 0.001, 0.05, 600, rng) / 0.6, 0.97, 0.002);
 }
 
 TEST(ErrorMechanisms, TheWallSticksAtEachStart) {
@@ -112,30 +117,12 @@ TEST(ErrorMechanisms, TheWallSticksAtEachStart) {
   s.squeeze_stick_m = 0.0005;
   Rng rng(1);
   Cameras cams(s, rng);
-  CameraInput in;
-  in.squeezed = true;
-  in.speed_mps = 0.01;
-  std::vector<CameraReport> out;
-  double counts = 0.0;
-  for (int dir : {1, -1}) {  // 10 mm forward, 10 mm back: 0.5 mm lost at each start
-    in.axial_m = dir * 0.0002;
-    for (int k = 0; k < 50; ++k) {
-      cams.sample(in, rng, out);
-      counts += out[0].dx;
-    }
-  }
-  EXPECT_NEAR(counts * s.count_m, 0.0, 0.0001);  // both directions lose the same
-  in.axial_m = 0.0;
-  in.speed_mps = 0.0;
-  cams.sample(in, rng, out);  // rest
-  in.axial_m = 0.0002;
-  in.speed_mps = 0.01;
-  counts = 0.0;
-  for (int k = 0; k < 50; ++k) {
-    cams.sample(in, rng, out);
-    counts += out[0].dx;
-  }
-  EXPECT_NEAR(counts * s.count_m, 0.0095, 0.0001);
+  // 10 mm forward, 10 mm back: 0.5 mm lost at each start, the same both ways.
+  const double forth_m = counted_m(cams, s, 0.0002, 0.01, 50, rng);
+  const double back_m = counted_m(cams, s, -0.0002, 0.01, 50, rng);
+  EXPECT_NEAR(forth_m + back_m, 0.0, 0.0001);
+  (void)counted_m(cams, s, 0.0, 0.0, 1, rng);  // one sample at rest
+  EXPECT_NEAR(counted_m(cams, s, 0.0002, 0.01, 50, rng), 0.0095, 0.0001);
 }
 
 const char* kScenario = R"(

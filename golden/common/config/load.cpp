@@ -113,17 +113,14 @@ class SectionReader {
     if (!arr || arr->size() != 3) fail(n.source(), key, "expected a 3x3 array of numbers");
     for (std::size_t i = 0; i < 3; ++i) read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
   }
-  void read(const toml::node& n, const std::string& key, std::vector<Matrix3>& out) const {
+  static const char* element_name(const Triple*) { return "[x, y, z]"; }
+  static const char* element_name(const Matrix3*) { return "3x3 arrays"; }
+  /// A list of triples or of 3x3 matrices, each element read and named by its index.
+  template <class T>
+  void read(const toml::node& n, const std::string& key, std::vector<T>& out) const {
     const auto* arr = n.as_array();
-    if (!arr) fail(n.source(), key, "expected an array of 3x3 arrays");
-    out.assign(arr->size(), Matrix3{});
-    for (std::size_t i = 0; i < arr->size(); ++i)
-      read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
-  }
-  void read(const toml::node& n, const std::string& key, std::vector<Triple>& out) const {
-    const auto* arr = n.as_array();
-    if (!arr) fail(n.source(), key, "expected an array of [x, y, z]");
-    out.assign(arr->size(), Triple{});
+    if (!arr) fail(n.source(), key, std::string("expected an array of ") + element_name(static_cast<const T*>(nullptr)));
+    out.assign(arr->size(), T{});
     for (std::size_t i = 0; i < arr->size(); ++i)
       read((*arr)[i], key + "[" + std::to_string(i) + "]", out[i]);
   }
