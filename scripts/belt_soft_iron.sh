@@ -5,9 +5,9 @@
 # track's devices), once with the belt's S and b and once without (--no-belt-soft-iron). Twice: at the
 # scenarios' own belt errors, and with the belt's gain error alone raised to 3 % (placement and axis
 # errors off), where the gains are what limits the fix.
-#   scripts/studies/belt_soft_iron.sh [OUT_DIR]     (about 1 minute; needs build/bin/wcefuse)
+#   scripts/belt_soft_iron.sh [OUT_DIR]     (about 1 minute; needs build/bin/wcefuse)
 set -euo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/.."
 w=${WCEFUSE:-build/bin/wcefuse}
 out=${1:-/tmp/wf-belt-soft-iron}
 mkdir -p "$out"
