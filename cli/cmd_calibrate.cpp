@@ -37,9 +37,10 @@ void run_calibrate(const CalibrateArgs& a) {
   const bool belt_soft_iron = a.belt_samples > 0 && !a.no_belt_soft_iron &&
                               wf::golden::method1::fit_belt_soft_iron(run.belt, a.field_uT, cal, &belt_fits);
   // The equalizer zeroes what the corrected sensors read at rest, so it is taken after the soft iron.
+  cal.belt_offsets_uT.clear();
   if (a.belt_samples > 0)
     cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(
-        wf::golden::method1::belt_soft_iron_corrected(run.belt, cal), a.belt_samples);
+        wf::golden::method1::calibrated_belt(run.belt, cal), a.belt_samples);
 
   wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal));
 

@@ -1,6 +1,7 @@
 // Run data <-> chip I/O records, registers from golden's derived settings, and the fixed-point localizers.
 #include "host/chip_driver/chip_driver.hpp"
 
+#include "golden/algorithms/method1/calibration.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/localize/registry.hpp"
 #include "golden/algorithms/magnetic/tracker.hpp"
@@ -286,7 +287,7 @@ FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, Chi
                    const ChipMaker& make_chip) {
   if (method == ChipMethod::kOdometryImu) return run_fixed_method1(run, config, make_chip);
   const fusion::Method2Settings s = golden::method2_settings_from(config);
-  const std::vector<golden::BeltSample> belt = golden::equalized_belt(run.belt, config.calibration);
+  const std::vector<golden::BeltSample> belt = golden::method1::calibrated_belt(run.belt, config.calibration);
   const auto fixes = golden::magnetic::localize_magnetic(belt, s.magnetic, nullptr);
   std::vector<fusion::MagFix> mf;
   std::vector<std::size_t> at;

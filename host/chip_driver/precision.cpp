@@ -3,6 +3,7 @@
 
 #include "host/chip_driver/chip_driver.hpp"
 
+#include "golden/algorithms/method1/calibration.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/magnetic/tracker.hpp"
 #include "golden/algorithms/method1/method1.hpp"
@@ -158,7 +159,7 @@ ScenarioPrecision measure_precision(const RunData& run_in, const Config& config,
   }
   if (has_magnet && (wanted(ChipMethod::kOdometryMag) || wanted(ChipMethod::kMagnetOFuse))) {
     const fusion::Method2Settings s = method2_settings_from(config);
-    const std::vector<BeltSample> belt = equalized_belt(run.belt, config.calibration);
+    const std::vector<BeltSample> belt = method1::calibrated_belt(run.belt, config.calibration);
     std::vector<fusion::MagFix> mf;
     std::vector<std::size_t> at;
     const bool solver = belt.size() <= max_solver_samples;

@@ -6,6 +6,7 @@
 // cycles run inside the chip object, e.g. tb::RtlChip), so the kernel sees samples, not cycles.
 #include "host/system/system_model.hpp"
 
+#include "golden/algorithms/method1/calibration.hpp"
 #include "golden/algorithms/fusion/methods.hpp"
 #include "golden/algorithms/fusion/register.hpp"
 #include "golden/algorithms/magnetic/tracker.hpp"
@@ -192,7 +193,7 @@ class Host : public Stage {
   void body() override {
     for (;;) {
       const std::size_t k = in.read();
-      ctx_.belt.push_back(golden::equalized_belt({belt_.samples[k]}, ctx_.config.calibration).front());
+      ctx_.belt.push_back(golden::method1::calibrated_belt({belt_.samples[k]}, ctx_.config.calibration).front());
       const auto t0 = std::chrono::steady_clock::now();
       const std::optional<golden::magnetic::MagneticFix> fix = tracker_.push(ctx_.belt.back(), k);
       ctx_.result.solver_wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

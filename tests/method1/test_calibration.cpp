@@ -138,7 +138,7 @@ TEST(Calibration, BeltSoftIronEqualizesTheSensorsGains) {
     EXPECT_LT((fits[k].S * belt.offset_T[k] * 1e6 + fits[k].b).norm(), 0.1) << "sensor " << k;
   }
   // Applied: every corrected reading has the field's magnitude, to the noise; before, up to 4 % off.
-  const auto corrected = method1::belt_soft_iron_corrected(belt.samples, cal);
+  const auto corrected = method1::calibrated_belt(belt.samples, cal);
   double worst_before = 0.0;
   double worst_after = 0.0;
   for (std::size_t i = 0; i < corrected.size(); ++i) {
@@ -163,10 +163,10 @@ TEST(Calibration, BeltSoftIronNeedsATurnedBelt) {
   CalibrationConfig cal;
   EXPECT_FALSE(method1::fit_belt_soft_iron(still, 0.0, cal));
   EXPECT_TRUE(cal.belt_mag_s.empty());
-  EXPECT_EQ(method1::belt_soft_iron_corrected(still, cal)[5].b_T[3], still[5].b_T[3]);  // none: unchanged
+  EXPECT_EQ(method1::calibrated_belt(still, cal)[5].b_T[3], still[5].b_T[3]);  // none: unchanged
   cal.belt_mag_s.assign(8, Matrix3{});
   cal.belt_mag_b_uT.assign(8, Triple{});
-  EXPECT_THROW(method1::belt_soft_iron_corrected(still, cal), std::invalid_argument);  // 8 entries, 9 sensors
+  EXPECT_THROW(method1::calibrated_belt(still, cal), std::invalid_argument);  // 8 entries, 9 sensors
 }
 
 TEST(Calibration, GyroBiasFromStillStart) {

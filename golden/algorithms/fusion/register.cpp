@@ -19,7 +19,7 @@ std::vector<TrackSample> run(const RunData& data, const Config& config, const Lo
                              fusion::Method2 method) {
   const fusion::Method2Settings s = method2_settings_from(config);
   std::vector<std::string> warnings;
-  const std::vector<BeltSample> belt = equalized_belt(data.belt, config.calibration);
+  const std::vector<BeltSample> belt = method1::calibrated_belt(data.belt, config.calibration);
   auto track = fusion::localize_method2(belt, s, method, &warnings);
   if (!options.quiet) {
     for (std::size_t i = 0; i < warnings.size() && i < kMaxPrintedWarnings; ++i)
@@ -52,22 +52,6 @@ fusion::Method2Settings method2_settings_from(const Config& c) {
   s.fusion.dx_coef_cm = c.fusion.dx_coef;
   s.fusion.min_squal = c.odometry.min_squal;
   return s;
-}
-
-std::vector<BeltSample> equalized_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
-  std::vector<BeltSample> out = method1::belt_soft_iron_corrected(belt, cal);
-  if (cal.belt_offsets_uT.empty()) return out;
-  for (auto& b : out) {
-    if (b.b_T.size() != cal.belt_offsets_uT.size())
-      throw std::invalid_argument("[calibration] belt_offsets_uT has " + std::to_string(cal.belt_offsets_uT.size()) +
-                                  " entries but the belt has " + std::to_string(b.b_T.size()) + " magnetometers");
-    for (std::size_t i = 0; i < b.b_T.size(); ++i) {
-      const auto& o = cal.belt_offsets_uT[i];
-      if (b.b_T[i].isZero(0.0)) continue;  // a dead sensor stays recognizably dead
-      b.b_T[i] += units::kTPerUt * Vec3(o[0], o[1], o[2]);
-    }
-  }
-  return out;
 }
 
 void register_method2_localizers() {

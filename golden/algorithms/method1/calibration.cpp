@@ -126,27 +126,40 @@ bool fit_belt_soft_iron(const std::vector<BeltSample>& belt, double field_uT, Ca
   return true;
 }
 
-std::vector<BeltSample> belt_soft_iron_corrected(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
+std::vector<BeltSample> calibrated_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& cal) {
   std::vector<BeltSample> out = belt;
-  if (cal.belt_mag_s.empty()) return out;
-  if (cal.belt_mag_b_uT.size() != cal.belt_mag_s.size())
-    throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(cal.belt_mag_s.size()) +
+  const std::size_t soft = cal.belt_mag_s.size();
+  const std::size_t offsets = cal.belt_offsets_uT.size();
+  if (soft == 0 && offsets == 0) return out;
+  if (cal.belt_mag_b_uT.size() != soft)
+    throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(soft) +
                                 " entries but belt_mag_b_uT has " + std::to_string(cal.belt_mag_b_uT.size()));
-  std::vector<Eigen::Matrix3d> s(cal.belt_mag_s.size());
-  std::vector<Vec3> b_T(cal.belt_mag_s.size());
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) s[k](r, c) = cal.belt_mag_s[k][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
-    const Triple& b = cal.belt_mag_b_uT[k];
-    b_T[k] = units::kTPerUt * Vec3(b[0], b[1], b[2]);
+  const std::size_t sensors = soft > 0 ? soft : offsets;
+  if (soft > 0 && offsets > 0 && offsets != soft)
+    throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(soft) +
+                                " entries but belt_offsets_uT has " + std::to_string(offsets));
+  // Per sensor: corrected = S * raw + b + offset, in T (identity and zeros where a part is absent).
+  std::vector<Eigen::Matrix3d> s(sensors, Eigen::Matrix3d::Identity());
+  std::vector<Vec3> add_T(sensors, Vec3::Zero());
+  for (std::size_t k = 0; k < sensors; ++k) {
+    if (soft > 0) {
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) s[k](r, c) = cal.belt_mag_s[k][static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+      const Triple& b = cal.belt_mag_b_uT[k];
+      add_T[k] += units::kTPerUt * Vec3(b[0], b[1], b[2]);
+    }
+    if (offsets > 0) {
+      const Triple& o = cal.belt_offsets_uT[k];
+      add_T[k] += units::kTPerUt * Vec3(o[0], o[1], o[2]);
+    }
   }
   for (auto& sample : out) {
-    if (sample.b_T.size() != s.size())
-      throw std::invalid_argument("[calibration] belt_mag_s has " + std::to_string(s.size()) +
-                                  " entries but the belt has " + std::to_string(sample.b_T.size()) + " magnetometers");
-    for (std::size_t k = 0; k < s.size(); ++k) {
+    if (sample.b_T.size() != sensors)
+      throw std::invalid_argument("[calibration] has " + std::to_string(sensors) + " belt sensors but the belt has " +
+                                  std::to_string(sample.b_T.size()) + " magnetometers");
+    for (std::size_t k = 0; k < sensors; ++k) {
       if (sample.b_T[k].isZero(0.0)) continue;  // a dead sensor stays recognizably dead
-      sample.b_T[k] = s[k] * sample.b_T[k] + b_T[k];
+      sample.b_T[k] = s[k] * sample.b_T[k] + add_T[k];
     }
   }
   return out;

@@ -37,10 +37,11 @@ EllipsoidFit fit_ellipsoid(const std::vector<Vec3>& samples, double field_magnit
 bool fit_belt_soft_iron(const std::vector<BeltSample>& belt, double field_uT, CalibrationConfig& cal,
                         std::vector<EllipsoidFit>* fits = nullptr);
 
-/// The belt samples with the soft-iron correction of `cal` applied (S·raw + b per sensor; none when
-/// cal.belt_mag_s is empty; an all-zero reading, a dead sensor, stays zero). Throws std::invalid_argument
-/// when the calibration's sensor count differs from the belt's.
-std::vector<BeltSample> belt_soft_iron_corrected(const std::vector<BeltSample>& belt, const CalibrationConfig& cal);
+/// The belt samples with the belt's [calibration] applied, what every Method 2 step reads: per sensor the
+/// soft iron S·raw + b (belt_mag_s, belt_mag_b_uT; eq 5.10), then the offset equalizer (belt_offsets_uT),
+/// each only when present; an all-zero reading (a dead sensor) stays zero. Throws std::invalid_argument
+/// when the lists' sensor counts differ from each other or from the belt's.
+std::vector<BeltSample> calibrated_belt(const std::vector<BeltSample>& belt, const CalibrationConfig& cal);
 
 /// Offset equalizer of the belt: for each sensor, minus the mean of the first `count` samples (taken
 /// with no magnet near), so every sensor reads zero there; in uT. Fewer samples: uses what there is.
