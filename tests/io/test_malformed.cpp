@@ -9,12 +9,15 @@
 #include "tests/io/temp_dir.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <fstream>
 #include <functional>
+#include <map>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -76,22 +79,26 @@ std::string with_field(const std::string& head, const std::string& row, const st
   return out + "\n";
 }
 
-/// A valid row with one field made bad: the reader must name that column on line 2.
-struct BadField {
-  std::string name;
-  std::string column;
-  std::string value;
-};
-
-void expect_bad_fields(const Reader& read, const std::string& head, const std::string& row,
-                       const std::vector<BadField>& fields) {
-  for (const auto& f : fields) expect_error(read, {f.name, head + with_field(head, row, f.column, f.value), 2, f.column});
-}
-
 const Reader kBelt = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_belt_csv(p, o); };
 const Reader kCapsule = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_capsule_csv(p, o); };
 const Reader kTruth = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_truth_csv(p, o); };
 const Reader kTrack = [](const std::filesystem::path& p, const ReadOptions& o) { (void)read_track_csv(p, o); };
+
+/// A CSV file kind: its reader, header line and one valid data line.
+struct CsvKind {
+  const Reader& read;
+  const std::string& head;
+  const std::string& row;
+};
+const CsvKind kBeltCsv{kBelt, kBeltHead, kBeltRow};
+const CsvKind kCapsuleCsv{kCapsule, kCapsuleHead, kCapsuleRow};
+
+/// The bytes written as hex digit pairs in `hex`.
+std::string from_hex(const std::string& hex) {
+  std::string out;
+  for (std::size_t i = 0; i + 1 < hex.size(); i += 2) out += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+  return out;
+}
 
 TEST(Malformed, BeltCases) {
   const std::vector<Case> cases = {
@@ -105,19 +112,6 @@ TEST(Malformed, BeltCases) {
       {"semicolons", "mag_0_x;mag_0_y;mag_0_z;optic_0_dx;optic_0_dy\n", 1, "mag_0_x"},
   };
   for (const auto& c : cases) expect_error(kBelt, c);
-  expect_bad_fields(kBelt, kBeltHead, kBeltRow,
-                    {{"non-numeric", "mag_0_y", "abc"},
-                     {"trailing garbage", "mag_0_y", "2x"},
-                     {"NaN", "mag_0_x", "nan"},
-                     {"inf", "mag_0_y", "-inf"},
-                     {"huge exponent", "mag_0_z", "1e999"},
-                     {"empty field", "mag_0_y", ""},
-                     {"int8 overflow", "optic_0_dx", "128"},
-                     {"int8 underflow", "optic_0_dy", "-129"},
-                     {"fractional count", "optic_0_dx", "4.5"},
-                     {"binary garbage", "mag_0_z", std::string("\x00\xff\x01", 3)},
-                     {"plus sign", "mag_0_x", "+1"},
-                     {"space", "mag_0_y", " 2"}});
 }
 
 TEST(Malformed, CapsuleCases) {
@@ -130,13 +124,24 @@ TEST(Malformed, CapsuleCases) {
       {"truncated", kCapsuleHead + kCapsuleRow.substr(0, 20), 2, ""},
   };
   for (const auto& c : cases) expect_error(kCapsule, c);
-  expect_bad_fields(kCapsule, kCapsuleHead, kCapsuleRow,
-                    {{"timer byte > 255", "timer_hi", "256"},
-                     {"negative timer byte", "timer_lo", "-2"},
-                     {"camera > int8", "optic_0_dx", "200"},
-                     {"accel beyond int16", "accel_x", "20"},
-                     {"gyro beyond int16", "gyro_y", "-4.5"},
-                     {"mag beyond int16", "mag_z", "-4916"}});
+}
+
+TEST(Malformed, BadFieldValues) {
+  // The cases are data (tests/io/data/bad_fields.json): a field's text is "value", or "value_hex" for bytes
+  // that are not UTF-8.
+  const std::map<std::string, const CsvKind*> kinds = {{"belt", &kBeltCsv}, {"capsule", &kCapsuleCsv}};
+  std::ifstream in("tests/io/data/bad_fields.json");
+  ASSERT_TRUE(in) << "run from the repository root";
+  const nlohmann::json cases = nlohmann::json::parse(in);
+  ASSERT_FALSE(cases.empty());
+  for (const auto& c : cases) {
+    const CsvKind& kind = *kinds.at(c.at("file").get<std::string>());
+    const std::string column = c.at("column").get<std::string>();
+    const std::string value = c.contains("value_hex") ? from_hex(c.at("value_hex").get<std::string>())
+                                                      : c.at("value").get<std::string>();
+    const std::string text = kind.head + with_field(kind.head, kind.row, column, value);
+    expect_error(kind.read, {c.at("case").get<std::string>(), text, 2, column});
+  }
 }
 
 TEST(Malformed, TruthAndTrackCases) {

@@ -33,35 +33,42 @@ struct CleanBelt {
   }
 };
 
-TEST(ErrorMechanisms, TransferLatencyShowsTheMagnetWhereItWas) {
-  CleanBelt c;
-  c.s.transfer_latency_s = 0.04;
+// One reading of `magnet` through a belt built from `c` in its room (generator seed 1; the clean belt draws
+// nothing that changes a reading).
+struct CleanReading {
+  BeltMagnetometers belt;
+  std::vector<Vec3> b_T;
+};
+CleanReading read_clean(const CleanBelt& c, const MagnetView& magnet) {
   Rng rng(1);
   const AmbientField ambient(c.as, rng);
-  const BeltMagnetometers late(c.s, rng);
-  c.s.transfer_latency_s = 0.0;
-  const BeltMagnetometers now(c.s, rng);
+  CleanReading r{BeltMagnetometers(c.s, rng), {}};
+  r.belt.measure(magnet, Rigid{}, ambient, 1.0, rng, r.b_T);
+  return r;
+}
+
+TEST(ErrorMechanisms, TransferLatencyShowsTheMagnetWhereItWas) {
+  CleanBelt c;
   const CylinderMagnet magnet;
   // Moving at 7 cm/s along x: 40 ms late it was 2.8 mm back.
-  MagnetView moving{&magnet, Vec3(0.05, 0.05, 0.07), Vec3::UnitX(), Vec3(0.07, 0.0, 0.0), Vec3::Zero()};
-  MagnetView earlier{&magnet, Vec3(0.05 - 0.0028, 0.05, 0.07), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
-  std::vector<Vec3> a, b;
-  late.measure(moving, Rigid{}, ambient, 1.0, rng, a);
-  now.measure(earlier, Rigid{}, ambient, 1.0, rng, b);
+  const MagnetView moving{&magnet, Vec3(0.05, 0.05, 0.07), Vec3::UnitX(), Vec3(0.07, 0.0, 0.0), Vec3::Zero()};
+  const MagnetView earlier{&magnet, Vec3(0.05 - 0.0028, 0.05, 0.07), Vec3::UnitX(), Vec3::Zero(), Vec3::Zero()};
+  c.s.transfer_latency_s = 0.04;
+  const std::vector<Vec3> a = read_clean(c, moving).b_T;
+  c.s.transfer_latency_s = 0.0;
+  const std::vector<Vec3> b = read_clean(c, earlier).b_T;
   for (std::size_t i = 0; i < a.size(); ++i) EXPECT_LT((a[i] - b[i]).norm(), 1e-9) << i;
 }
 
 TEST(ErrorMechanisms, ReadIntervalOrdersTheSensors) {
   CleanBelt c;
   c.s.read_interval_s = 0.002;
-  Rng rng(1);
-  const AmbientField ambient(c.as, rng);
-  const BeltMagnetometers belt(c.s, rng);
   const CylinderMagnet magnet;
   const Vec3 v(0.07, 0.0, 0.0);
-  MagnetView moving{&magnet, Vec3(0.05, 0.05, 0.07), Vec3::UnitX(), v, Vec3::Zero()};
-  std::vector<Vec3> out;
-  belt.measure(moving, Rigid{}, ambient, 1.0, rng, out);
+  const MagnetView moving{&magnet, Vec3(0.05, 0.05, 0.07), Vec3::UnitX(), v, Vec3::Zero()};
+  const CleanReading r = read_clean(c, moving);
+  const BeltMagnetometers& belt = r.belt;
+  const std::vector<Vec3>& out = r.b_T;
   // Sensor 0 is read first, (n - 1) intervals before the scan completes; the last one at its end.
   const double n = static_cast<double>(belt.size());
   const Vec3 p0 = moving.position_m - (n - 1.0) * 0.002 * v;

@@ -20,6 +20,7 @@
 #include <sys/stat.h>  // umask, chmod
 
 #include <algorithm>
+#include <functional>
 #include <array>
 #include <cerrno>
 #include <cmath>
@@ -248,25 +249,31 @@ void write_run_files(const fs::path& dir, const RunData& run) {
 
   const auto delivered = std::count_if(run.capsule.begin(), run.capsule.end(),
                                        [](const CapsuleSample& c) { return c.delivered; });
-  json meta;
-  meta["format"] = kFormat;
-  meta["version"] = io_version();
-  meta["scenario"] = run.scenario_name;
-  meta["seed"] = run.seed;
-  meta["device_seed"] = run.device_seed;
-  meta["sample_period_s"] = run.sample_period_s;
-  meta["capsule_timer_hz"] = run.capsule_timer_hz;
-  meta["magnetometers"] = run.belt.empty() ? 0 : run.belt.front().b_T.size();
-  meta["belt_cameras"] = run.belt.empty() ? 0 : run.belt.front().cameras.size();
-  meta["capsule_cameras"] = run.capsule.empty() ? 0 : run.capsule.front().cameras.size();
-  meta["imu_scale"] = {{"accel_mps2_per_lsb", run.imu_scale.accel_mps2_per_lsb},
-                       {"gyro_radps_per_lsb", run.imu_scale.gyro_radps_per_lsb},
-                       {"mag_T_per_lsb", run.imu_scale.mag_T_per_lsb}};
-  meta["samples"] = {{"truth", run.truth.size()},
-                     {"belt", run.belt.size()},
-                     {"capsule", run.capsule.size()},
-                     {"capsule_delivered", delivered}};
-  meta["files"] = files;
+  const auto count_of = [](const auto& samples, auto field) {
+    return samples.empty() ? std::size_t{0} : std::invoke(field, samples.front()).size();
+  };
+  const json meta = {
+      {"format", kFormat},
+      {"version", io_version()},
+      {"scenario", run.scenario_name},
+      {"seed", run.seed},
+      {"device_seed", run.device_seed},
+      {"sample_period_s", run.sample_period_s},
+      {"capsule_timer_hz", run.capsule_timer_hz},
+      {"magnetometers", count_of(run.belt, &BeltSample::b_T)},
+      {"belt_cameras", count_of(run.belt, &BeltSample::cameras)},
+      {"capsule_cameras", count_of(run.capsule, &CapsuleSample::cameras)},
+      {"imu_scale",
+       {{"accel_mps2_per_lsb", run.imu_scale.accel_mps2_per_lsb},
+        {"gyro_radps_per_lsb", run.imu_scale.gyro_radps_per_lsb},
+        {"mag_T_per_lsb", run.imu_scale.mag_T_per_lsb}}},
+      {"samples",
+       {{"truth", run.truth.size()},
+        {"belt", run.belt.size()},
+        {"capsule", run.capsule.size()},
+        {"capsule_delivered", delivered}}},
+      {"files", files},
+  };
   write_text(dir / kMeta, meta.dump(kJsonIndent) + "\n");
 }
 
