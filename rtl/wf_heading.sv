@@ -41,7 +41,12 @@ module wf_heading #(
     .done_o (last)
   );
 
-  // Per step: operand indices (0 w, 1 x, 2 y, 3 z), sign, first / last term of a component.
+  // Per step: operand indices (0 w, 1 x, 2 y, 3 z), sign, first / last term of a component. Column a
+  // of R(q) (eq 3.4) is computed component by component, c = 0, 1, 2: the diagonal one (c = a) as four
+  // squares w w, x x, y y, z z, those of the two other axes subtracted; an off-diagonal one as
+  // 2 * (q_i q_j +- w q_k) over the two other indices i < j of {c, a} and the third axis k, added when
+  // c follows a cyclically (c = a + 1 mod 3), subtracted otherwise. The diagonal takes 4 steps, the
+  // others 2 each: 8 steps.
   logic [1:0] op_a, op_b, comp, axis;
   logic       neg, first, last_term;
   assign axis = (axis_i == 2'd3) ? 2'd2 : axis_i;
@@ -49,54 +54,48 @@ module wf_heading #(
   // Block-local results, each output assigned once: no intermediate value reaches another process
   // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
   always_comb begin : p_decode
-    logic [1:0] op_a_c;
-    logic [1:0] op_b_c;
-    logic neg_c;
-    logic first_c;
-    logic last_term_c;
-    logic [1:0] comp_c;
-    op_a_c      = 2'd0;
-    op_b_c      = 2'd0;
-    neg_c       = 1'b0;
-    first_c     = 1'b0;
-    last_term_c = 1'b0;
-    comp_c      = 2'd0;
-    case ({axis, step})
-      // axis x: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd0, 3'd0}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd0; end
-      {2'd0, 3'd1}: begin op_a_c = 2'd1; op_b_c = 2'd1; comp_c = 2'd0; end
-      {2'd0, 3'd2}: begin op_a_c = 2'd2; op_b_c = 2'd2; neg_c = 1'b1; comp_c = 2'd0; end
-      {2'd0, 3'd3}: begin op_a_c = 2'd3; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd0; end
-      {2'd0, 3'd4}: begin op_a_c = 2'd1; op_b_c = 2'd2; first_c = 1'b1; comp_c = 2'd1; end
-      {2'd0, 3'd5}: begin op_a_c = 2'd0; op_b_c = 2'd3; last_term_c = 1'b1; comp_c = 2'd1; end
-      {2'd0, 3'd6}: begin op_a_c = 2'd1; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd2; end
-      {2'd0, 3'd7}: begin op_a_c = 2'd0; op_b_c = 2'd2; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd2; end
-      // axis y: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd1, 3'd0}: begin op_a_c = 2'd1; op_b_c = 2'd2; first_c = 1'b1; comp_c = 2'd0; end
-      {2'd1, 3'd1}: begin op_a_c = 2'd0; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd0; end
-      {2'd1, 3'd2}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd1; end
-      {2'd1, 3'd3}: begin op_a_c = 2'd1; op_b_c = 2'd1; neg_c = 1'b1; comp_c = 2'd1; end
-      {2'd1, 3'd4}: begin op_a_c = 2'd2; op_b_c = 2'd2; comp_c = 2'd1; end
-      {2'd1, 3'd5}: begin op_a_c = 2'd3; op_b_c = 2'd3; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd1; end
-      {2'd1, 3'd6}: begin op_a_c = 2'd2; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd2; end
-      {2'd1, 3'd7}: begin op_a_c = 2'd0; op_b_c = 2'd1; last_term_c = 1'b1; comp_c = 2'd2; end
-      // axis z: diagonal w^2 +- x^2 +- y^2 +- z^2 (F(2 QuatF)), off-diagonal 2 * (...) (F(2 QuatF - 1))
-      {2'd2, 3'd0}: begin op_a_c = 2'd1; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd0; end
-      {2'd2, 3'd1}: begin op_a_c = 2'd0; op_b_c = 2'd2; last_term_c = 1'b1; comp_c = 2'd0; end
-      {2'd2, 3'd2}: begin op_a_c = 2'd2; op_b_c = 2'd3; first_c = 1'b1; comp_c = 2'd1; end
-      {2'd2, 3'd3}: begin op_a_c = 2'd0; op_b_c = 2'd1; neg_c = 1'b1; last_term_c = 1'b1; comp_c = 2'd1; end
-      {2'd2, 3'd4}: begin op_a_c = 2'd0; op_b_c = 2'd0; first_c = 1'b1; comp_c = 2'd2; end
-      {2'd2, 3'd5}: begin op_a_c = 2'd1; op_b_c = 2'd1; neg_c = 1'b1; comp_c = 2'd2; end
-      {2'd2, 3'd6}: begin op_a_c = 2'd2; op_b_c = 2'd2; neg_c = 1'b1; comp_c = 2'd2; end
-      {2'd2, 3'd7}: begin op_a_c = 2'd3; op_b_c = 2'd3; last_term_c = 1'b1; comp_c = 2'd2; end
-      default: begin op_a_c = 2'd0; op_b_c = 2'd0; end
-    endcase
-    op_a      = op_a_c;
-    op_b      = op_b_c;
-    neg       = neg_c;
-    first     = first_c;
-    last_term = last_term_c;
-    comp      = comp_c;
+    logic [1:0] comp_c;     // the component this step adds to
+    logic [1:0] k_c;        // the step's index within its component
+    logic [1:0] lo_c, hi_c; // the component's two indices {c, a} as x, y, z (0..2), lo < hi
+    logic [1:0] third_c;    // the third axis
+    logic [1:0] next_c;     // the axis that follows a cyclically
+    logic       diag_c;
+    // Component boundaries: the diagonal one is 4 steps long, so the others start after it or before.
+    if (step < ((axis == 2'd0) ? 3'd4 : 3'd2)) begin
+      comp_c = 2'd0;
+      k_c    = step[1:0];
+    end else if (step < ((axis == 2'd2) ? 3'd4 : 3'd6)) begin
+      comp_c = 2'd1;
+      k_c    = (axis == 2'd1) ? 2'(step - 3'd2) : {1'b0, step[0]};
+    end else begin
+      comp_c = 2'd2;
+      k_c    = (axis == 2'd2) ? 2'(step - 3'd4) : {1'b0, step[0]};
+    end
+    diag_c  = (comp_c == axis);
+    lo_c    = (comp_c < axis) ? comp_c : axis;
+    hi_c    = (comp_c < axis) ? axis : comp_c;
+    third_c = 2'(2'd3 - comp_c - axis);
+    next_c  = (axis == 2'd2) ? 2'd0 : 2'(axis + 2'd1);
+    if (diag_c) begin
+      op_a      = k_c;
+      op_b      = k_c;
+      neg       = (k_c != 2'd0) && (2'(k_c - 2'd1) != axis);
+      first     = (k_c == 2'd0);
+      last_term = (k_c == 2'd3);
+    end else if (k_c == 2'd0) begin
+      op_a      = 2'(lo_c + 2'd1);
+      op_b      = 2'(hi_c + 2'd1);
+      neg       = 1'b0;
+      first     = 1'b1;
+      last_term = 1'b0;
+    end else begin
+      op_a      = 2'd0;
+      op_b      = 2'(third_c + 2'd1);
+      neg       = (comp_c != next_c);
+      first     = 1'b0;
+      last_term = 1'b1;
+    end
+    comp = comp_c;
   end
 
   assign mul_a_o = MulW'($signed(q_i[QuatW*op_a +: QuatW]));
