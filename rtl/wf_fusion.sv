@@ -65,7 +65,8 @@ module wf_fusion #(
   localparam int AccW     = 2 * MulW + 4;
   localparam int MagW     = DmxW + 1;
 
-  typedef enum logic [1:0] {StIdle, StNorm, StLatch, StSeq} state_e;
+  localparam int StateW = 2;
+  typedef enum logic [StateW-1:0] {StIdle, StNorm, StLatch, StSeq} state_e;
   state_e state_q, state_d;
 
   // Normalization of the host moment on the shared multiplier.
@@ -287,25 +288,13 @@ module wf_fusion #(
     seq_start  = seq_start_c;
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      state_q       <= StIdle;
-      have_dir_q    <= 1'b0;
-      have_fix_q    <= 1'b0;
-      sat_q         <= 1'b0;
-      zero_q        <= 1'b0;
-      used_q        <= 1'b0;
-      first_q       <= 1'b0;
-    end else begin
-      state_q       <= state_d;
-      have_dir_q    <= have_dir_d;
-      have_fix_q    <= have_fix_d;
-      sat_q         <= sat_d;
-      zero_q        <= zero_d;
-      used_q        <= used_d;
-      first_q       <= first_d;
-    end
-  end
+  // The control state and its six one-bit flags, reset to idle with nothing latched, taken or fused.
+  localparam int NumFlags = 6;
+  wf_dff #(.W(StateW + NumFlags)) u_ctrl (
+    .clk_i, .rst_ni,
+    .d_i ({state_d, have_dir_d, have_fix_d, sat_d, zero_d, used_d, first_d}),
+    .q_o ({state_q, have_dir_q, have_fix_q, sat_q, zero_q, used_q, first_q})
+  );
 
   // The prediction and alpha are written in every run before they are read; the position and the
   // direction are set by init_i, which wf_top raises in the first cycle after every reset, and the

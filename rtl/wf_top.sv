@@ -75,7 +75,8 @@ module wf_top (
   // cycle, when the predecessor's results are registered: no cycle between blocks. wf_calib starts one
   // cycle after the handshake (StCalibGo), so that a setting written in the handshake cycle (applied one
   // edge later, rtl/wf_regs.sv) reaches its first step, as before.
-  typedef enum logic [3:0] {
+  localparam int StateW = 4;
+  typedef enum logic [StateW-1:0] {
     StInit, StIdle, StCalibGo, StCalib, StAhrs, StHead, StFlow, StFusion, StOut
   } state_e;
   state_e state_q, state_d;
@@ -496,15 +497,11 @@ module wf_top (
     status_d = status_d_c;
   end
 
-  always_ff @(posedge clk_i or negedge rst_ni) begin
-    if (!rst_ni) begin
-      state_q  <= StInit;
-      status_q <= '0;
-    end else begin
-      state_q  <= state_d;
-      status_q <= status_d;
-    end
-  end
+  wf_dff #(.W(StateW + wf_formats_pkg::SelectW), .RstVal({StInit, wf_formats_pkg::SelectW'(0)})) u_state (
+    .clk_i, .rst_ni,
+    .d_i ({state_d, status_d}),
+    .q_o ({state_q, status_q})
+  );
 
   // ---- output record ----------------------------------------------------------------------------------
   logic [wf_formats_pkg::SelectW-1:0] status_out, flags_out;
