@@ -1,4 +1,4 @@
-// `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias, the
+// `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and scale, the
 // belt's soft iron (eq 5.10) and offset equalizer from a calibration run (scenario calib_rotation).
 #include "cli/command.hpp"
 #include "cli/run_input.hpp"
@@ -6,6 +6,7 @@
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
 #include "golden/algorithms/method1/calibration.hpp"
+#include "golden/algorithms/method1/gyro_calibration.hpp"
 
 #include <fmt/core.h>
 
@@ -22,6 +23,7 @@ struct CalibrateArgs {
   double field_uT = 0.0;
   std::size_t belt_samples = 50;
   bool no_belt_soft_iron = false;
+  bool no_gyro_scale = false;
   bool no_verify = false;
 };
 
@@ -33,6 +35,10 @@ void run_calibrate(const CalibrateArgs& a) {
   if (a.belt_samples == 0) run.belt.clear();
   wf::golden::method1::EllipsoidFit fit;
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
+  // The gyro scale is fitted against the attitude the calibrated accelerometer and magnetometer give.
+  wf::golden::method1::GyroScaleFit gyro_fit;
+  if (!a.no_gyro_scale && !run.capsule.empty())
+    gyro_fit = wf::golden::method1::calibrate_gyro_scale(run, config, cal);
   std::vector<wf::golden::method1::EllipsoidFit> belt_fits;
   const bool belt_soft_iron = a.belt_samples > 0 && !a.no_belt_soft_iron &&
                               wf::golden::method1::fit_belt_soft_iron(run.belt, a.field_uT, cal, &belt_fits);
@@ -57,6 +63,16 @@ void run_calibrate(const CalibrateArgs& a) {
     }
     fmt::print("gyro bias [{:.4f}, {:.4f}, {:.4f}] deg/s\n", cal.imu_gyro_bias_dps[0], cal.imu_gyro_bias_dps[1],
                cal.imu_gyro_bias_dps[2]);
+    if (gyro_fit.ok) {
+      fmt::print("gyro scale [{:.5f}, {:.5f}, {:.5f}] from {:.0f} deg turned, {} reference attitudes, RMS residual "
+                 "tilt {:.3f} deg, yaw {:.3f} deg\n",
+                 cal.imu_gyro_scale[0], cal.imu_gyro_scale[1], cal.imu_gyro_scale[2], gyro_fit.rotation_deg,
+                 gyro_fit.compared, gyro_fit.rms_tilt_residual_deg, gyro_fit.rms_yaw_residual_deg);
+    } else if (!a.no_gyro_scale) {
+      fmt::print("gyro scale: not observable ({:.0f} deg turned, {} reference attitudes; a rotation sweep with a "
+                 "usable magnetometer is needed); 1 written\n",
+                 gyro_fit.rotation_deg, gyro_fit.compared);
+    }
   }
   if (belt_soft_iron) {
     double worst_residual = 0.0;
@@ -84,7 +100,7 @@ void run_calibrate(const CalibrateArgs& a) {
 
 void setup_calibrate(CLI::App& app) {
   auto args = std::make_shared<CalibrateArgs>();
-  auto* sub = app.add_subcommand("calibrate", "Fit magnetometer S and b (eq 3.3), gyro bias and belt offsets");
+  auto* sub = app.add_subcommand("calibrate", "Fit magnetometer S and b (eq 3.3), gyro bias and scale, belt soft iron and offsets");
   sub->add_option("run_dir", args->run_dir, "Run directory of a calibration run (calib_rotation)")
       ->required()
       ->check(CLI::ExistingDirectory);
@@ -96,6 +112,8 @@ void setup_calibrate(CLI::App& app) {
   sub->add_option("--belt-samples", args->belt_samples,
                   "Belt samples (no magnet near) for the offset equalizer; 0 = none")
       ->check(CLI::NonNegativeNumber);
+  sub->add_flag("--no-gyro-scale", args->no_gyro_scale,
+                "Do not fit the gyroscope's per-axis scale (default: fitted on the rotation, 1 when not observable)");
   sub->add_flag("--no-belt-soft-iron", args->no_belt_soft_iron,
                 "Do not fit the belt magnetometers' S and b (eq 5.10; default: fitted when the belt was turned)");
   wf::cli::add_no_verify_flag(*sub, args->no_verify);

@@ -48,7 +48,7 @@ module wf_ahrs #(
   input  logic        [3*CalW-1:0]   gyro_i,      // x, y, z; element k at [W*k +: W]
   input  logic        [3*CalW-1:0]   acc_i,
   input  logic        [3*MagW-1:0]   mag_i,
-  input  logic signed [GScaleW-1:0]   gyro_scale_i,
+  input  logic        [3*GScaleW-1:0] gyro_scale_i,  // per IMU axis x, y, z (GyroScale raw)
   input  logic signed [CalW-1:0]      gyro_range_i,
   input  logic signed [GainW-1:0]     gain_i,
   input  logic signed [GainW-1:0]     gain_init_i,
@@ -129,12 +129,14 @@ module wf_ahrs #(
   localparam logic [5:0] OMAG0   = 6'd35;
   localparam logic [5:0] OMAG1   = 6'd36;
   localparam logic [5:0] OMAG2   = 6'd37;
-  localparam logic [5:0] OGSCALE = 6'd38;
-  localparam logic [5:0] OGAIN   = 6'd39;
-  localparam logic [5:0] OFSUM0  = 6'd40;
-  localparam logic [5:0] OFSUM1  = 6'd41;
-  localparam logic [5:0] OFSUM2  = 6'd42;
-  localparam logic [5:0] OK2P31  = 6'd43;
+  localparam logic [5:0] OGSCALE0 = 6'd38;
+  localparam logic [5:0] OGSCALE1 = 6'd39;
+  localparam logic [5:0] OGSCALE2 = 6'd40;
+  localparam logic [5:0] OGAIN   = 6'd41;
+  localparam logic [5:0] OFSUM0  = 6'd42;
+  localparam logic [5:0] OFSUM1  = 6'd43;
+  localparam logic [5:0] OFSUM2  = 6'd44;
+  localparam logic [5:0] OK2P31  = 6'd45;
 
   typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpSaveSign, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
   typedef enum logic [1:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero} cond_e;
@@ -229,11 +231,11 @@ module wf_ahrs #(
       PcW'(52): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
       PcW'(53): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
       PcW'(54): begin op = OpAcceptMag; end
-      PcW'(55): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(55): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE0; first = 1'b1; shl = 1'b1; end
       PcW'(56): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
-      PcW'(57): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(57): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE1; first = 1'b1; shl = 1'b1; end
       PcW'(58): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
-      PcW'(59): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(59): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE2; first = 1'b1; shl = 1'b1; end
       PcW'(60): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
       PcW'(61): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
       PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
@@ -278,7 +280,7 @@ module wf_ahrs #(
                                                    input logic [3*RW-1:0] fsum,
                                                    input logic [3*CalW-1:0] gyro,
                                                    input logic [3*MagW-1:0] mag,
-                                                   input logic signed [GScaleW-1:0] gscale,
+                                                   input logic [3*GScaleW-1:0] gscale,
                                                    input logic signed [GainW-1:0] gain);
     logic signed [RW-1:0] v;
     v = '0;
@@ -292,7 +294,9 @@ module wf_ahrs #(
         OMAG0:   v = RW'($signed(mag[0 +: MagW]));
         OMAG1:   v = RW'($signed(mag[MagW +: MagW]));
         OMAG2:   v = RW'($signed(mag[2*MagW +: MagW]));
-        OGSCALE: v = RW'(gscale);
+        OGSCALE0: v = RW'($signed(gscale[0 +: GScaleW]));
+        OGSCALE1: v = RW'($signed(gscale[GScaleW +: GScaleW]));
+        OGSCALE2: v = RW'($signed(gscale[2*GScaleW +: GScaleW]));
         OGAIN:   v = RW'(gain);
         OFSUM0:  v = $signed(fsum[RW*0 +: RW]);
         OFSUM1:  v = $signed(fsum[RW*1 +: RW]);

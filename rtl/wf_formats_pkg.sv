@@ -395,7 +395,7 @@ package wf_formats_pkg;
   localparam logic [31:0] InnovMin = 32'h80000000;
 
   // ---- register map (address = index; writes outside [Lo, Hi] clamp and set StickyRegClamp) ----
-  localparam int RegCount = 39;
+  localparam int RegCount = 41;
   localparam int RegAddrW = 8;
   // AccOffX (ImuOffset): accelerometer offset x, LSB
   localparam logic [RegAddrW-1:0] RegAddrAccOffX = 8'd0;
@@ -487,108 +487,118 @@ package wf_formats_pkg;
   localparam logic [31:0] RegResetMagOffZ = 32'h0;
   localparam logic [31:0] RegLoMagOffZ = 32'h80000000;
   localparam logic [31:0] RegHiMagOffZ = 32'h7fffffff;
-  // GyroScaleR (GyroScale): 0.5 * gyro rad/s per LSB * dt
-  localparam logic [RegAddrW-1:0] RegAddrGyroScaleR = 8'd18;
-  localparam logic [31:0] RegResetGyroScaleR = 32'h165a3d;
-  localparam logic [31:0] RegLoGyroScaleR = 32'h0;
-  localparam logic [31:0] RegHiGyroScaleR = 32'h7fffffff;
+  // GyroScaleX (GyroScale): 0.5 * gyro rad/s per LSB * dt * calibrated scale, x
+  localparam logic [RegAddrW-1:0] RegAddrGyroScaleX = 8'd18;
+  localparam logic [31:0] RegResetGyroScaleX = 32'h165a3d;
+  localparam logic [31:0] RegLoGyroScaleX = 32'h0;
+  localparam logic [31:0] RegHiGyroScaleX = 32'h7fffffff;
+  // GyroScaleY (GyroScale): 0.5 * gyro rad/s per LSB * dt * calibrated scale, y
+  localparam logic [RegAddrW-1:0] RegAddrGyroScaleY = 8'd19;
+  localparam logic [31:0] RegResetGyroScaleY = 32'h165a3d;
+  localparam logic [31:0] RegLoGyroScaleY = 32'h0;
+  localparam logic [31:0] RegHiGyroScaleY = 32'h7fffffff;
+  // GyroScaleZ (GyroScale): 0.5 * gyro rad/s per LSB * dt * calibrated scale, z
+  localparam logic [RegAddrW-1:0] RegAddrGyroScaleZ = 8'd20;
+  localparam logic [31:0] RegResetGyroScaleZ = 32'h165a3d;
+  localparam logic [31:0] RegLoGyroScaleZ = 32'h0;
+  localparam logic [31:0] RegHiGyroScaleZ = 32'h7fffffff;
   // GyroRange (ImuCal): restart when |calibrated gyro| exceeds this, LSB
-  localparam logic [RegAddrW-1:0] RegAddrGyroRange = 8'd19;
+  localparam logic [RegAddrW-1:0] RegAddrGyroRange = 8'd21;
   localparam logic [24:0] RegResetGyroRange = 25'h7d5f00;
   localparam logic [24:0] RegLoGyroRange = 25'h0;
   localparam logic [24:0] RegHiGyroRange = 25'hffffff;
   // Gain (GainDt): feedback gain * dt after start-up
-  localparam logic [RegAddrW-1:0] RegAddrGain = 8'd20;
+  localparam logic [RegAddrW-1:0] RegAddrGain = 8'd22;
   localparam logic [31:0] RegResetGain = 32'ha3d70a;
   localparam logic [31:0] RegLoGain = 32'h0;
   localparam logic [31:0] RegHiGain = 32'h40000000;
   // GainInit (GainDt): feedback gain * dt at start-up
-  localparam logic [RegAddrW-1:0] RegAddrGainInit = 8'd21;
+  localparam logic [RegAddrW-1:0] RegAddrGainInit = 8'd23;
   localparam logic [31:0] RegResetGainInit = 32'hccccccd;
   localparam logic [31:0] RegLoGainInit = 32'h0;
   localparam logic [31:0] RegHiGainInit = 32'h40000000;
   // GainStep (GainDt): start-up ramp: gain*dt decrement per sample
-  localparam logic [RegAddrW-1:0] RegAddrGainStep = 8'd22;
+  localparam logic [RegAddrW-1:0] RegAddrGainStep = 8'd24;
   localparam logic [31:0] RegResetGainStep = 32'h14c0c9;
   localparam logic [31:0] RegLoGainStep = 32'h0;
   localparam logic [31:0] RegHiGainStep = 32'h40000000;
   // AccReject (Threshold): (0.5 sin(acceleration_rejection))^2; >= 1.5 never rejects
-  localparam logic [RegAddrW-1:0] RegAddrAccReject = 8'd23;
+  localparam logic [RegAddrW-1:0] RegAddrAccReject = 8'd25;
   localparam logic [31:0] RegResetAccReject = 32'h7b8266;
   localparam logic [31:0] RegLoAccReject = 32'h0;
   localparam logic [31:0] RegHiAccReject = 32'h60000000;
   // MagReject (Threshold): (0.5 sin(magnetic_rejection))^2; >= 1.5 never rejects
-  localparam logic [RegAddrW-1:0] RegAddrMagReject = 8'd24;
+  localparam logic [RegAddrW-1:0] RegAddrMagReject = 8'd26;
   localparam logic [31:0] RegResetMagReject = 32'h7b8266;
   localparam logic [31:0] RegLoMagReject = 32'h0;
   localparam logic [31:0] RegHiMagReject = 32'h60000000;
   // RecoveryPeriod (Count16): recovery trigger period, samples (0: rejection off)
-  localparam logic [RegAddrW-1:0] RegAddrRecoveryPeriod = 8'd25;
+  localparam logic [RegAddrW-1:0] RegAddrRecoveryPeriod = 8'd27;
   localparam logic [15:0] RegResetRecoveryPeriod = 16'hfa;
   localparam logic [15:0] RegLoRecoveryPeriod = 16'h0;
   localparam logic [15:0] RegHiRecoveryPeriod = 16'hffff;
   // SqualMin (Select): camera in wall contact when squal >= this
-  localparam logic [RegAddrW-1:0] RegAddrSqualMin = 8'd26;
+  localparam logic [RegAddrW-1:0] RegAddrSqualMin = 8'd28;
   localparam logic [7:0] RegResetSqualMin = 8'h1;
   localparam logic [7:0] RegLoSqualMin = 8'h0;
   localparam logic [7:0] RegHiSqualMin = 8'hff;
   // CamMask (Select): bit c set: camera c is used
-  localparam logic [RegAddrW-1:0] RegAddrCamMask = 8'd27;
+  localparam logic [RegAddrW-1:0] RegAddrCamMask = 8'd29;
   localparam logic [7:0] RegResetCamMask = 8'hf;
   localparam logic [7:0] RegLoCamMask = 8'h0;
   localparam logic [7:0] RegHiCamMask = 8'hf;
   // HeadingAxis (Select): capsule long axis in IMU axes: 0 x, 1 y, 2 z
-  localparam logic [RegAddrW-1:0] RegAddrHeadingAxis = 8'd28;
+  localparam logic [RegAddrW-1:0] RegAddrHeadingAxis = 8'd30;
   localparam logic [7:0] RegResetHeadingAxis = 8'h0;
   localparam logic [7:0] RegLoHeadingAxis = 8'h0;
   localparam logic [7:0] RegHiHeadingAxis = 8'h2;
   // DirSource (Select): odometry direction: 0 AHRS heading, 1 host moment
-  localparam logic [RegAddrW-1:0] RegAddrDirSource = 8'd29;
+  localparam logic [RegAddrW-1:0] RegAddrDirSource = 8'd31;
   localparam logic [7:0] RegResetDirSource = 8'h0;
   localparam logic [7:0] RegLoDirSource = 8'h0;
   localparam logic [7:0] RegHiDirSource = 8'h1;
   // FuseEnable (Select): fusion mode: 0 odometry from Start; 1 fuse every valid fix; 2 start at the first fix, then odometry
-  localparam logic [RegAddrW-1:0] RegAddrFuseEnable = 8'd30;
+  localparam logic [RegAddrW-1:0] RegAddrFuseEnable = 8'd32;
   localparam logic [7:0] RegResetFuseEnable = 8'h0;
   localparam logic [7:0] RegLoFuseEnable = 8'h0;
   localparam logic [7:0] RegHiFuseEnable = 8'h2;
   // DxCoefR (DxCoef): camera scale, m per count
-  localparam logic [RegAddrW-1:0] RegAddrDxCoefR = 8'd31;
+  localparam logic [RegAddrW-1:0] RegAddrDxCoefR = 8'd33;
   localparam logic [31:0] RegResetDxCoefR = 32'h24b33db;
   localparam logic [31:0] RegLoDxCoefR = 32'h80000000;
   localparam logic [31:0] RegHiDxCoefR = 32'h7fffffff;
   // AlphaMin (Alpha): smallest alpha
-  localparam logic [RegAddrW-1:0] RegAddrAlphaMin = 8'd32;
+  localparam logic [RegAddrW-1:0] RegAddrAlphaMin = 8'd34;
   localparam logic [31:0] RegResetAlphaMin = 32'ha3d70a;
   localparam logic [31:0] RegLoAlphaMin = 32'h0;
   localparam logic [31:0] RegHiAlphaMin = 32'h40000000;
   // AlphaMax (Alpha): largest alpha
-  localparam logic [RegAddrW-1:0] RegAddrAlphaMax = 8'd33;
+  localparam logic [RegAddrW-1:0] RegAddrAlphaMax = 8'd35;
   localparam logic [31:0] RegResetAlphaMax = 32'h6666666;
   localparam logic [31:0] RegLoAlphaMax = 32'h0;
   localparam logic [31:0] RegHiAlphaMax = 32'h40000000;
   // AlphaSlopeR (AlphaSlope): (alpha_max - alpha_min) / (disp_alpha_max * dx_coef), 1/m
-  localparam logic [RegAddrW-1:0] RegAddrAlphaSlopeR = 8'd34;
+  localparam logic [RegAddrW-1:0] RegAddrAlphaSlopeR = 8'd36;
   localparam logic [31:0] RegResetAlphaSlopeR = 32'h24bc14e;
   localparam logic [31:0] RegLoAlphaSlopeR = 32'h0;
   localparam logic [31:0] RegHiAlphaSlopeR = 32'h7fffffff;
   // StartX (FixPos): odometry start position x, m
-  localparam logic [RegAddrW-1:0] RegAddrStartX = 8'd35;
+  localparam logic [RegAddrW-1:0] RegAddrStartX = 8'd37;
   localparam logic [31:0] RegResetStartX = 32'h0;
   localparam logic [31:0] RegLoStartX = 32'h80000000;
   localparam logic [31:0] RegHiStartX = 32'h7fffffff;
   // StartY (FixPos): odometry start position y, m
-  localparam logic [RegAddrW-1:0] RegAddrStartY = 8'd36;
+  localparam logic [RegAddrW-1:0] RegAddrStartY = 8'd38;
   localparam logic [31:0] RegResetStartY = 32'h0;
   localparam logic [31:0] RegLoStartY = 32'h80000000;
   localparam logic [31:0] RegHiStartY = 32'h7fffffff;
   // StartZ (FixPos): odometry start position z, m
-  localparam logic [RegAddrW-1:0] RegAddrStartZ = 8'd37;
+  localparam logic [RegAddrW-1:0] RegAddrStartZ = 8'd39;
   localparam logic [31:0] RegResetStartZ = 32'h0;
   localparam logic [31:0] RegLoStartZ = 32'h80000000;
   localparam logic [31:0] RegHiStartZ = 32'h7fffffff;
   // MagClip (Count16): magnetometer sample clipped (no direction: zero vector) when any |raw| >= this, LSB
-  localparam logic [RegAddrW-1:0] RegAddrMagClip = 8'd38;
+  localparam logic [RegAddrW-1:0] RegAddrMagClip = 8'd40;
   localparam logic [15:0] RegResetMagClip = 16'hffff;
   localparam logic [15:0] RegLoMagClip = 16'h0;
   localparam logic [15:0] RegHiMagClip = 16'hffff;

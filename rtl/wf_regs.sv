@@ -41,7 +41,9 @@ module wf_regs (
   output logic [wf_formats_pkg::MagOffsetW-1:0] mag_off_x_o,
   output logic [wf_formats_pkg::MagOffsetW-1:0] mag_off_y_o,
   output logic [wf_formats_pkg::MagOffsetW-1:0] mag_off_z_o,
-  output logic [wf_formats_pkg::GyroScaleW-1:0] gyro_scale_r_o,
+  output logic [wf_formats_pkg::GyroScaleW-1:0] gyro_scale_x_o,
+  output logic [wf_formats_pkg::GyroScaleW-1:0] gyro_scale_y_o,
+  output logic [wf_formats_pkg::GyroScaleW-1:0] gyro_scale_z_o,
   output logic [wf_formats_pkg::ImuCalW-1:0] gyro_range_o,
   output logic [wf_formats_pkg::GainDtW-1:0] gain_o,
   output logic [wf_formats_pkg::GainDtW-1:0] gain_init_o,
@@ -226,151 +228,165 @@ module wf_regs (
     .wdata_i (wdata_q), .q_o (mag_off_z_o), .clamp_o (clamp[17]), .rdata_o (rdata[32*17 +: 32])
   );
   wf_reg #(
-    .W(wf_formats_pkg::GyroScaleW), .Signed(wf_formats_pkg::GyroScaleSigned), .Reset(wf_formats_pkg::RegResetGyroScaleR),
-    .Lo(wf_formats_pkg::RegLoGyroScaleR), .Hi(wf_formats_pkg::RegHiGyroScaleR)
-  ) u_reg_gyro_scale_r (
-    .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGyroScaleR),
-    .wdata_i (wdata_q), .q_o (gyro_scale_r_o), .clamp_o (clamp[18]), .rdata_o (rdata[32*18 +: 32])
+    .W(wf_formats_pkg::GyroScaleW), .Signed(wf_formats_pkg::GyroScaleSigned), .Reset(wf_formats_pkg::RegResetGyroScaleX),
+    .Lo(wf_formats_pkg::RegLoGyroScaleX), .Hi(wf_formats_pkg::RegHiGyroScaleX)
+  ) u_reg_gyro_scale_x (
+    .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGyroScaleX),
+    .wdata_i (wdata_q), .q_o (gyro_scale_x_o), .clamp_o (clamp[18]), .rdata_o (rdata[32*18 +: 32])
+  );
+  wf_reg #(
+    .W(wf_formats_pkg::GyroScaleW), .Signed(wf_formats_pkg::GyroScaleSigned), .Reset(wf_formats_pkg::RegResetGyroScaleY),
+    .Lo(wf_formats_pkg::RegLoGyroScaleY), .Hi(wf_formats_pkg::RegHiGyroScaleY)
+  ) u_reg_gyro_scale_y (
+    .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGyroScaleY),
+    .wdata_i (wdata_q), .q_o (gyro_scale_y_o), .clamp_o (clamp[19]), .rdata_o (rdata[32*19 +: 32])
+  );
+  wf_reg #(
+    .W(wf_formats_pkg::GyroScaleW), .Signed(wf_formats_pkg::GyroScaleSigned), .Reset(wf_formats_pkg::RegResetGyroScaleZ),
+    .Lo(wf_formats_pkg::RegLoGyroScaleZ), .Hi(wf_formats_pkg::RegHiGyroScaleZ)
+  ) u_reg_gyro_scale_z (
+    .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGyroScaleZ),
+    .wdata_i (wdata_q), .q_o (gyro_scale_z_o), .clamp_o (clamp[20]), .rdata_o (rdata[32*20 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::ImuCalW), .Signed(wf_formats_pkg::ImuCalSigned), .Reset(wf_formats_pkg::RegResetGyroRange),
     .Lo(wf_formats_pkg::RegLoGyroRange), .Hi(wf_formats_pkg::RegHiGyroRange)
   ) u_reg_gyro_range (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGyroRange),
-    .wdata_i (wdata_q), .q_o (gyro_range_o), .clamp_o (clamp[19]), .rdata_o (rdata[32*19 +: 32])
+    .wdata_i (wdata_q), .q_o (gyro_range_o), .clamp_o (clamp[21]), .rdata_o (rdata[32*21 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::GainDtW), .Signed(wf_formats_pkg::GainDtSigned), .Reset(wf_formats_pkg::RegResetGain),
     .Lo(wf_formats_pkg::RegLoGain), .Hi(wf_formats_pkg::RegHiGain)
   ) u_reg_gain (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGain),
-    .wdata_i (wdata_q), .q_o (gain_o), .clamp_o (clamp[20]), .rdata_o (rdata[32*20 +: 32])
+    .wdata_i (wdata_q), .q_o (gain_o), .clamp_o (clamp[22]), .rdata_o (rdata[32*22 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::GainDtW), .Signed(wf_formats_pkg::GainDtSigned), .Reset(wf_formats_pkg::RegResetGainInit),
     .Lo(wf_formats_pkg::RegLoGainInit), .Hi(wf_formats_pkg::RegHiGainInit)
   ) u_reg_gain_init (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGainInit),
-    .wdata_i (wdata_q), .q_o (gain_init_o), .clamp_o (clamp[21]), .rdata_o (rdata[32*21 +: 32])
+    .wdata_i (wdata_q), .q_o (gain_init_o), .clamp_o (clamp[23]), .rdata_o (rdata[32*23 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::GainDtW), .Signed(wf_formats_pkg::GainDtSigned), .Reset(wf_formats_pkg::RegResetGainStep),
     .Lo(wf_formats_pkg::RegLoGainStep), .Hi(wf_formats_pkg::RegHiGainStep)
   ) u_reg_gain_step (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrGainStep),
-    .wdata_i (wdata_q), .q_o (gain_step_o), .clamp_o (clamp[22]), .rdata_o (rdata[32*22 +: 32])
+    .wdata_i (wdata_q), .q_o (gain_step_o), .clamp_o (clamp[24]), .rdata_o (rdata[32*24 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::ThresholdW), .Signed(wf_formats_pkg::ThresholdSigned), .Reset(wf_formats_pkg::RegResetAccReject),
     .Lo(wf_formats_pkg::RegLoAccReject), .Hi(wf_formats_pkg::RegHiAccReject)
   ) u_reg_acc_reject (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrAccReject),
-    .wdata_i (wdata_q), .q_o (acc_reject_o), .clamp_o (clamp[23]), .rdata_o (rdata[32*23 +: 32])
+    .wdata_i (wdata_q), .q_o (acc_reject_o), .clamp_o (clamp[25]), .rdata_o (rdata[32*25 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::ThresholdW), .Signed(wf_formats_pkg::ThresholdSigned), .Reset(wf_formats_pkg::RegResetMagReject),
     .Lo(wf_formats_pkg::RegLoMagReject), .Hi(wf_formats_pkg::RegHiMagReject)
   ) u_reg_mag_reject (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrMagReject),
-    .wdata_i (wdata_q), .q_o (mag_reject_o), .clamp_o (clamp[24]), .rdata_o (rdata[32*24 +: 32])
+    .wdata_i (wdata_q), .q_o (mag_reject_o), .clamp_o (clamp[26]), .rdata_o (rdata[32*26 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::Count16W), .Signed(wf_formats_pkg::Count16Signed), .Reset(wf_formats_pkg::RegResetRecoveryPeriod),
     .Lo(wf_formats_pkg::RegLoRecoveryPeriod), .Hi(wf_formats_pkg::RegHiRecoveryPeriod)
   ) u_reg_recovery_period (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrRecoveryPeriod),
-    .wdata_i (wdata_q), .q_o (recovery_period_o), .clamp_o (clamp[25]), .rdata_o (rdata[32*25 +: 32])
+    .wdata_i (wdata_q), .q_o (recovery_period_o), .clamp_o (clamp[27]), .rdata_o (rdata[32*27 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::SelectW), .Signed(wf_formats_pkg::SelectSigned), .Reset(wf_formats_pkg::RegResetSqualMin),
     .Lo(wf_formats_pkg::RegLoSqualMin), .Hi(wf_formats_pkg::RegHiSqualMin)
   ) u_reg_squal_min (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrSqualMin),
-    .wdata_i (wdata_q), .q_o (squal_min_o), .clamp_o (clamp[26]), .rdata_o (rdata[32*26 +: 32])
+    .wdata_i (wdata_q), .q_o (squal_min_o), .clamp_o (clamp[28]), .rdata_o (rdata[32*28 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::SelectW), .Signed(wf_formats_pkg::SelectSigned), .Reset(wf_formats_pkg::RegResetCamMask),
     .Lo(wf_formats_pkg::RegLoCamMask), .Hi(wf_formats_pkg::RegHiCamMask)
   ) u_reg_cam_mask (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrCamMask),
-    .wdata_i (wdata_q), .q_o (cam_mask_o), .clamp_o (clamp[27]), .rdata_o (rdata[32*27 +: 32])
+    .wdata_i (wdata_q), .q_o (cam_mask_o), .clamp_o (clamp[29]), .rdata_o (rdata[32*29 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::SelectW), .Signed(wf_formats_pkg::SelectSigned), .Reset(wf_formats_pkg::RegResetHeadingAxis),
     .Lo(wf_formats_pkg::RegLoHeadingAxis), .Hi(wf_formats_pkg::RegHiHeadingAxis)
   ) u_reg_heading_axis (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrHeadingAxis),
-    .wdata_i (wdata_q), .q_o (heading_axis_o), .clamp_o (clamp[28]), .rdata_o (rdata[32*28 +: 32])
+    .wdata_i (wdata_q), .q_o (heading_axis_o), .clamp_o (clamp[30]), .rdata_o (rdata[32*30 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::SelectW), .Signed(wf_formats_pkg::SelectSigned), .Reset(wf_formats_pkg::RegResetDirSource),
     .Lo(wf_formats_pkg::RegLoDirSource), .Hi(wf_formats_pkg::RegHiDirSource)
   ) u_reg_dir_source (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrDirSource),
-    .wdata_i (wdata_q), .q_o (dir_source_o), .clamp_o (clamp[29]), .rdata_o (rdata[32*29 +: 32])
+    .wdata_i (wdata_q), .q_o (dir_source_o), .clamp_o (clamp[31]), .rdata_o (rdata[32*31 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::SelectW), .Signed(wf_formats_pkg::SelectSigned), .Reset(wf_formats_pkg::RegResetFuseEnable),
     .Lo(wf_formats_pkg::RegLoFuseEnable), .Hi(wf_formats_pkg::RegHiFuseEnable)
   ) u_reg_fuse_enable (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrFuseEnable),
-    .wdata_i (wdata_q), .q_o (fuse_enable_o), .clamp_o (clamp[30]), .rdata_o (rdata[32*30 +: 32])
+    .wdata_i (wdata_q), .q_o (fuse_enable_o), .clamp_o (clamp[32]), .rdata_o (rdata[32*32 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::DxCoefW), .Signed(wf_formats_pkg::DxCoefSigned), .Reset(wf_formats_pkg::RegResetDxCoefR),
     .Lo(wf_formats_pkg::RegLoDxCoefR), .Hi(wf_formats_pkg::RegHiDxCoefR)
   ) u_reg_dx_coef_r (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrDxCoefR),
-    .wdata_i (wdata_q), .q_o (dx_coef_r_o), .clamp_o (clamp[31]), .rdata_o (rdata[32*31 +: 32])
+    .wdata_i (wdata_q), .q_o (dx_coef_r_o), .clamp_o (clamp[33]), .rdata_o (rdata[32*33 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::AlphaW), .Signed(wf_formats_pkg::AlphaSigned), .Reset(wf_formats_pkg::RegResetAlphaMin),
     .Lo(wf_formats_pkg::RegLoAlphaMin), .Hi(wf_formats_pkg::RegHiAlphaMin)
   ) u_reg_alpha_min (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrAlphaMin),
-    .wdata_i (wdata_q), .q_o (alpha_min_o), .clamp_o (clamp[32]), .rdata_o (rdata[32*32 +: 32])
+    .wdata_i (wdata_q), .q_o (alpha_min_o), .clamp_o (clamp[34]), .rdata_o (rdata[32*34 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::AlphaW), .Signed(wf_formats_pkg::AlphaSigned), .Reset(wf_formats_pkg::RegResetAlphaMax),
     .Lo(wf_formats_pkg::RegLoAlphaMax), .Hi(wf_formats_pkg::RegHiAlphaMax)
   ) u_reg_alpha_max (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrAlphaMax),
-    .wdata_i (wdata_q), .q_o (alpha_max_o), .clamp_o (clamp[33]), .rdata_o (rdata[32*33 +: 32])
+    .wdata_i (wdata_q), .q_o (alpha_max_o), .clamp_o (clamp[35]), .rdata_o (rdata[32*35 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::AlphaSlopeW), .Signed(wf_formats_pkg::AlphaSlopeSigned), .Reset(wf_formats_pkg::RegResetAlphaSlopeR),
     .Lo(wf_formats_pkg::RegLoAlphaSlopeR), .Hi(wf_formats_pkg::RegHiAlphaSlopeR)
   ) u_reg_alpha_slope_r (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrAlphaSlopeR),
-    .wdata_i (wdata_q), .q_o (alpha_slope_r_o), .clamp_o (clamp[34]), .rdata_o (rdata[32*34 +: 32])
+    .wdata_i (wdata_q), .q_o (alpha_slope_r_o), .clamp_o (clamp[36]), .rdata_o (rdata[32*36 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::FixPosW), .Signed(wf_formats_pkg::FixPosSigned), .Reset(wf_formats_pkg::RegResetStartX),
     .Lo(wf_formats_pkg::RegLoStartX), .Hi(wf_formats_pkg::RegHiStartX)
   ) u_reg_start_x (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrStartX),
-    .wdata_i (wdata_q), .q_o (start_x_o), .clamp_o (clamp[35]), .rdata_o (rdata[32*35 +: 32])
+    .wdata_i (wdata_q), .q_o (start_x_o), .clamp_o (clamp[37]), .rdata_o (rdata[32*37 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::FixPosW), .Signed(wf_formats_pkg::FixPosSigned), .Reset(wf_formats_pkg::RegResetStartY),
     .Lo(wf_formats_pkg::RegLoStartY), .Hi(wf_formats_pkg::RegHiStartY)
   ) u_reg_start_y (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrStartY),
-    .wdata_i (wdata_q), .q_o (start_y_o), .clamp_o (clamp[36]), .rdata_o (rdata[32*36 +: 32])
+    .wdata_i (wdata_q), .q_o (start_y_o), .clamp_o (clamp[38]), .rdata_o (rdata[32*38 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::FixPosW), .Signed(wf_formats_pkg::FixPosSigned), .Reset(wf_formats_pkg::RegResetStartZ),
     .Lo(wf_formats_pkg::RegLoStartZ), .Hi(wf_formats_pkg::RegHiStartZ)
   ) u_reg_start_z (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrStartZ),
-    .wdata_i (wdata_q), .q_o (start_z_o), .clamp_o (clamp[37]), .rdata_o (rdata[32*37 +: 32])
+    .wdata_i (wdata_q), .q_o (start_z_o), .clamp_o (clamp[39]), .rdata_o (rdata[32*39 +: 32])
   );
   wf_reg #(
     .W(wf_formats_pkg::Count16W), .Signed(wf_formats_pkg::Count16Signed), .Reset(wf_formats_pkg::RegResetMagClip),
     .Lo(wf_formats_pkg::RegLoMagClip), .Hi(wf_formats_pkg::RegHiMagClip)
   ) u_reg_mag_clip (
     .clk_i, .rst_ni, .we_i (wr_q && waddr_q == wf_formats_pkg::RegAddrMagClip),
-    .wdata_i (wdata_q), .q_o (mag_clip_o), .clamp_o (clamp[38]), .rdata_o (rdata[32*38 +: 32])
+    .wdata_i (wdata_q), .q_o (mag_clip_o), .clamp_o (clamp[40]), .rdata_o (rdata[32*40 +: 32])
   );
   // END register instances
   assign clamp_o = wr_q && (waddr_q < StatusAddr) && (|clamp);
@@ -402,27 +418,29 @@ module wf_regs (
       wf_formats_pkg::RegAddrMagOffX:        setting_word = rdata[32*15 +: 32];
       wf_formats_pkg::RegAddrMagOffY:        setting_word = rdata[32*16 +: 32];
       wf_formats_pkg::RegAddrMagOffZ:        setting_word = rdata[32*17 +: 32];
-      wf_formats_pkg::RegAddrGyroScaleR:     setting_word = rdata[32*18 +: 32];
-      wf_formats_pkg::RegAddrGyroRange:      setting_word = rdata[32*19 +: 32];
-      wf_formats_pkg::RegAddrGain:           setting_word = rdata[32*20 +: 32];
-      wf_formats_pkg::RegAddrGainInit:       setting_word = rdata[32*21 +: 32];
-      wf_formats_pkg::RegAddrGainStep:       setting_word = rdata[32*22 +: 32];
-      wf_formats_pkg::RegAddrAccReject:      setting_word = rdata[32*23 +: 32];
-      wf_formats_pkg::RegAddrMagReject:      setting_word = rdata[32*24 +: 32];
-      wf_formats_pkg::RegAddrRecoveryPeriod: setting_word = rdata[32*25 +: 32];
-      wf_formats_pkg::RegAddrSqualMin:       setting_word = rdata[32*26 +: 32];
-      wf_formats_pkg::RegAddrCamMask:        setting_word = rdata[32*27 +: 32];
-      wf_formats_pkg::RegAddrHeadingAxis:    setting_word = rdata[32*28 +: 32];
-      wf_formats_pkg::RegAddrDirSource:      setting_word = rdata[32*29 +: 32];
-      wf_formats_pkg::RegAddrFuseEnable:     setting_word = rdata[32*30 +: 32];
-      wf_formats_pkg::RegAddrDxCoefR:        setting_word = rdata[32*31 +: 32];
-      wf_formats_pkg::RegAddrAlphaMin:       setting_word = rdata[32*32 +: 32];
-      wf_formats_pkg::RegAddrAlphaMax:       setting_word = rdata[32*33 +: 32];
-      wf_formats_pkg::RegAddrAlphaSlopeR:    setting_word = rdata[32*34 +: 32];
-      wf_formats_pkg::RegAddrStartX:         setting_word = rdata[32*35 +: 32];
-      wf_formats_pkg::RegAddrStartY:         setting_word = rdata[32*36 +: 32];
-      wf_formats_pkg::RegAddrStartZ:         setting_word = rdata[32*37 +: 32];
-      wf_formats_pkg::RegAddrMagClip:        setting_word = rdata[32*38 +: 32];
+      wf_formats_pkg::RegAddrGyroScaleX:     setting_word = rdata[32*18 +: 32];
+      wf_formats_pkg::RegAddrGyroScaleY:     setting_word = rdata[32*19 +: 32];
+      wf_formats_pkg::RegAddrGyroScaleZ:     setting_word = rdata[32*20 +: 32];
+      wf_formats_pkg::RegAddrGyroRange:      setting_word = rdata[32*21 +: 32];
+      wf_formats_pkg::RegAddrGain:           setting_word = rdata[32*22 +: 32];
+      wf_formats_pkg::RegAddrGainInit:       setting_word = rdata[32*23 +: 32];
+      wf_formats_pkg::RegAddrGainStep:       setting_word = rdata[32*24 +: 32];
+      wf_formats_pkg::RegAddrAccReject:      setting_word = rdata[32*25 +: 32];
+      wf_formats_pkg::RegAddrMagReject:      setting_word = rdata[32*26 +: 32];
+      wf_formats_pkg::RegAddrRecoveryPeriod: setting_word = rdata[32*27 +: 32];
+      wf_formats_pkg::RegAddrSqualMin:       setting_word = rdata[32*28 +: 32];
+      wf_formats_pkg::RegAddrCamMask:        setting_word = rdata[32*29 +: 32];
+      wf_formats_pkg::RegAddrHeadingAxis:    setting_word = rdata[32*30 +: 32];
+      wf_formats_pkg::RegAddrDirSource:      setting_word = rdata[32*31 +: 32];
+      wf_formats_pkg::RegAddrFuseEnable:     setting_word = rdata[32*32 +: 32];
+      wf_formats_pkg::RegAddrDxCoefR:        setting_word = rdata[32*33 +: 32];
+      wf_formats_pkg::RegAddrAlphaMin:       setting_word = rdata[32*34 +: 32];
+      wf_formats_pkg::RegAddrAlphaMax:       setting_word = rdata[32*35 +: 32];
+      wf_formats_pkg::RegAddrAlphaSlopeR:    setting_word = rdata[32*36 +: 32];
+      wf_formats_pkg::RegAddrStartX:         setting_word = rdata[32*37 +: 32];
+      wf_formats_pkg::RegAddrStartY:         setting_word = rdata[32*38 +: 32];
+      wf_formats_pkg::RegAddrStartZ:         setting_word = rdata[32*39 +: 32];
+      wf_formats_pkg::RegAddrMagClip:        setting_word = rdata[32*40 +: 32];
       // END read multiplexer
       default: setting_word = '0;
     endcase

@@ -104,7 +104,9 @@ module wf_top (
   logic [wf_formats_pkg::MagOffsetW-1:0] reg_mag_off_x;
   logic [wf_formats_pkg::MagOffsetW-1:0] reg_mag_off_y;
   logic [wf_formats_pkg::MagOffsetW-1:0] reg_mag_off_z;
-  logic [wf_formats_pkg::GyroScaleW-1:0] reg_gyro_scale_r;
+  logic [wf_formats_pkg::GyroScaleW-1:0] reg_gyro_scale_x;
+  logic [wf_formats_pkg::GyroScaleW-1:0] reg_gyro_scale_y;
+  logic [wf_formats_pkg::GyroScaleW-1:0] reg_gyro_scale_z;
   logic [wf_formats_pkg::ImuCalW-1:0] reg_gyro_range;
   logic [wf_formats_pkg::GainDtW-1:0] reg_gain;
   logic [wf_formats_pkg::GainDtW-1:0] reg_gain_init;
@@ -159,7 +161,9 @@ module wf_top (
     .mag_off_x_o           (reg_mag_off_x),
     .mag_off_y_o           (reg_mag_off_y),
     .mag_off_z_o           (reg_mag_off_z),
-    .gyro_scale_r_o        (reg_gyro_scale_r),
+    .gyro_scale_x_o        (reg_gyro_scale_x),
+    .gyro_scale_y_o        (reg_gyro_scale_y),
+    .gyro_scale_z_o        (reg_gyro_scale_z),
     .gyro_range_o          (reg_gyro_range),
     .gain_o                (reg_gain),
     .gain_init_o           (reg_gain_init),
@@ -315,7 +319,7 @@ module wf_top (
     .gyro_i       (cal_gyro),
     .acc_i        (cal_acc),
     .mag_i        (cal_mag),
-    .gyro_scale_i (reg_gyro_scale_r),
+    .gyro_scale_i ({reg_gyro_scale_z, reg_gyro_scale_y, reg_gyro_scale_x}),
     .gyro_range_i (reg_gyro_range),
     .gain_i       (reg_gain),
     .gain_init_i  (reg_gain_init),

@@ -55,6 +55,8 @@ class Imu {
               std::array<std::int16_t, 3>& mag);
   /// The scale of the raw codes at the configured full scales.
   const ImuScale& scale() const { return scale_; }
+  /// The device's gyroscope sensitivity per IMU axis (reading = scale * rate + ...), unitless.
+  const Vec3& gyro_scale() const { return gyro_scale_; }
   /// The total hard iron (board + magnet) in IMU axes, T.
   const Vec3& hard_iron() const { return hard_iron_; }
 

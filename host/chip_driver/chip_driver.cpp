@@ -138,7 +138,8 @@ bool configure_chip(Chip& chip, const golden::Config& c, const golden::ImuScale&
 
   // The AHRS constants exactly as the float filter derives them, turned into per-sample register values.
   const method1::HardwareAhrsConstants k = method1::HardwareAhrs(method1::hardware_ahrs_settings(c)).constants();
-  clamped |= put(chip, Reg::GyroScaleR, 0.5 * gyro_lsb * dt);
+  for (int i = 0; i < 3; ++i)
+    clamped |= put(chip, reg_at(Reg::GyroScaleX, i), 0.5 * gyro_lsb * dt * cal.gyro_scale[i]);
   clamped |= put(chip, Reg::GyroRange, finite_or(k.gyroscope_limit_radps / gyro_lsb, kNever));
   clamped |= put(chip, Reg::Gain, k.gain * dt);
   clamped |= put(chip, Reg::GainInit, k.initial_gain * dt);
@@ -167,13 +168,14 @@ bool configure_chip(Chip& chip, const golden::Config& c, const golden::ImuScale&
 }
 
 method1::ImuCalibration programmed_calibration(const model::Datapath& chip, const golden::ImuScale& imu,
-                                               method1::ImuCalibration cal) {
+                                               double sample_period_s, method1::ImuCalibration cal) {
   const double accel_lsb = accel_gain(cal.accel_s) * imu.accel_mps2_per_lsb;
   const double mag_uT_per_lsb = imu.mag_T_per_lsb * golden::units::kUtPerT;
   for (int i = 0; i < 3; ++i) {
     cal.accel_b_mps2[i] = -reg_real(chip, reg_at(Reg::AccOffX, i)) * accel_lsb;
     cal.gyro_bias_radps[i] = reg_real(chip, reg_at(Reg::GyroOffX, i)) * imu.gyro_radps_per_lsb;
     cal.mag_b_uT[i] = reg_real(chip, reg_at(Reg::MagOffX, i)) * mag_uT_per_lsb;
+    cal.gyro_scale[i] = reg_real(chip, reg_at(Reg::GyroScaleX, i)) / (0.5 * imu.gyro_radps_per_lsb * sample_period_s);
     for (int j = 0; j < 3; ++j) cal.mag_s(i, j) = reg_real(chip, reg_at(Reg::MagS00, 3 * i + j));
   }
   cal.mag_clip_code = static_cast<int>(chip.regs().get(Reg::MagClip));

@@ -39,10 +39,11 @@ bool configure_chip(Chip& chip, const golden::Config& config, const golden::ImuS
 bool configure_chip(model::Datapath& chip, const golden::Config& config, const golden::ImuScale& imu,
                     const golden::method1::ImuCalibration& cal, ChipMethod method);
 
-/// `cal` as the chip's registers hold it (offsets and matrices rounded to their register formats), so
-/// that the float pipeline can run on exactly the numbers the chip was given.
+/// `cal` as the chip's registers hold it (offsets, matrices and gyro scales rounded to their register
+/// formats; the gyro scale registers carry the sample period `sample_period_s`, s), so that the float
+/// pipeline can run on exactly the numbers the chip was given.
 golden::method1::ImuCalibration programmed_calibration(const model::Datapath& chip, const golden::ImuScale& imu,
-                                                       golden::method1::ImuCalibration cal);
+                                                       double sample_period_s, golden::method1::ImuCalibration cal);
 
 /// Chip inputs of one capsule sample (no host fix).
 model::ChipInput chip_input(const golden::CapsuleSample& s);

@@ -151,7 +151,7 @@ ScenarioPrecision measure_precision(const RunData& run_in, const Config& config,
     const method1::ImuCalibration host = method1::host_calibration(run, config);
     model::Datapath chip;
     configure_chip(chip, config, run.imu_scale, host, ChipMethod::kOdometryImu);
-    const method1::ImuCalibration cal = programmed_calibration(chip, run.imu_scale, host);
+    const method1::ImuCalibration cal = programmed_calibration(chip, run.imu_scale, config.capsule.sample_period_s, host);
     const auto flt = method1::to_track(method1::run_method1(run, config, method1::AhrsKind::kHardware, cal));
     const FixedRun fx = run_fixed_method1(run, config, cal);
     out.methods.push_back(compare("odometry-imu", flt, fx));

@@ -63,8 +63,14 @@ bool accept(const V3& fb, std::int64_t threshold, bool disabled, bool initialisi
 }  // namespace
 
 AhrsSettings AhrsSettings::from(const RegisterFile& r) {
-  return {r.get(Reg::GyroScaleR), r.get(Reg::GyroRange), r.get(Reg::Gain),      r.get(Reg::GainInit),
-          r.get(Reg::GainStep),   r.get(Reg::AccReject), r.get(Reg::MagReject), r.get(Reg::RecoveryPeriod)};
+  return {{r.get(Reg::GyroScaleX), r.get(Reg::GyroScaleY), r.get(Reg::GyroScaleZ)},
+          r.get(Reg::GyroRange),
+          r.get(Reg::Gain),
+          r.get(Reg::GainInit),
+          r.get(Reg::GainStep),
+          r.get(Reg::AccReject),
+          r.get(Reg::MagReject),
+          r.get(Reg::RecoveryPeriod)};
 }
 
 void AhrsBlock::restart(const AhrsSettings& s) {
@@ -160,7 +166,7 @@ void AhrsBlock::step(const V3& gyro, const V3& acc, const V3& mag, const AhrsSet
   V3 th{};
   for (int i = 0; i < 3; ++i) {
     const std::int64_t fb = fb_acc[i] + fb_mag[i];  // two Unit values: 33 bits, exact in int64
-    const i128 sum = i128{gyro[i]} * s.gyro_scale * (i128{1} << (kPF - kGyroF)) + i128{fb} * gain_;
+    const i128 sum = i128{gyro[i]} * s.gyro_scale[static_cast<std::size_t>(i)] * (i128{1} << (kPF - kGyroF)) + i128{fb} * gain_;
     th[i] = site::AhrsHalfAngle::apply(sum, st, sticky::SatAhrs);
   }
   // 7. q <- q + q (x) (0, theta), exact in F61, cast to Quat; then normalize.

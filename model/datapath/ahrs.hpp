@@ -2,7 +2,7 @@
 // AHRS (the hardware algorithm, docs/method1.md): quaternion complementary filter with cross-product feedback of
 // the gravity and magnetic-west residuals (revised Madgwick filter of x-io Fusion, NWU earth frame),
 // start-up gain ramp-down, acceleration / magnetic rejection with recovery, restart on gyro over-range.
-// Gains are pre-multiplied by the sample period (registers Gain*, GyroScaleR), so the update loop holds
+// Gains are pre-multiplied by the sample period (registers Gain*, GyroScaleX/Y/Z), so the update loop holds
 // no division and no constant that a register could carry.
 #include "model/datapath/registers.hpp"
 
@@ -13,7 +13,7 @@ namespace wf::model {
 
 /// Raw register values used by the AHRS.
 struct AhrsSettings {
-  std::int64_t gyro_scale = 0;  ///< GyroScale: 0.5 * rad/s per LSB * dt
+  std::array<std::int64_t, 3> gyro_scale{};  ///< GyroScale per IMU axis: 0.5 * rad/s per LSB * dt * calibrated scale
   std::int64_t gyro_range = 0;  ///< ImuCal: restart above this |calibrated gyro|, LSB
   std::int64_t gain = 0;        ///< GainDt: gain * dt after start-up
   std::int64_t gain_init = 0;   ///< GainDt: gain * dt at start-up

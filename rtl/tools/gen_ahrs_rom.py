@@ -48,7 +48,7 @@ cross('HG', 'MAG', 'GM', 'CtGm')
 feedback('SrcGm', 'HM', 'OpAcceptMag', 'L_MAG_MAG2', zero_exit='L_TH')
 label('L_TH')
 for i in range(3):
-    mac(f'GYRO{i}', 'GSCALE', first=1, shl=1)
+    mac(f'GYRO{i}', f'GSCALE{i}', first=1, shl=1)
     mac(f'FSUM{i}', 'GAIN', wr=f'TH{i}', ct='CtTh')
 # q + q (x) (0, theta)
 terms = [

@@ -59,7 +59,7 @@ TEST(ModelAhrs, GyroIntegrationMatchesFloat) {
   r.rf.write(Reg::Gain, 0);  // pure gyro integration
   r.s = AhrsSettings::from(r.rf);
   r.a.reset(r.s);
-  const double scale = std::ldexp(double(r.s.gyro_scale), -fmts::GyroScale::F);  // half angle per LSB
+  const double scale = std::ldexp(double(r.s.gyro_scale[2]), -fmts::GyroScale::F);  // z: half angle per LSB
   const std::int64_t lsb = 1310;  // 10 deg/s
   for (int k = 0; k < 50; ++k) r.step(cal(0, 0, double(lsb), 8), {0, 0, 0}, {0, 0, 0});
   double fw = 1, fz = 0;  // float reference of the same recurrence (rotation about z)

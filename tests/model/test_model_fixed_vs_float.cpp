@@ -95,15 +95,18 @@ TEST(ModelFixedVsFloat, ProgrammedCalibrationIsWhatTheRegistersHold) {
   cal.gyro_bias_radps = {0.0123456789, -0.02, 0.001};
   cal.mag_b_uT = {12.345678, -3.0, 0.5};
   cal.accel_b_mps2 = {0.0123, 0.0, -0.04};
+  cal.gyro_scale = {1.0123456789, 0.99, 1.0};
   model::Datapath chip;
   configure_chip(chip, c, imu, cal, ChipMethod::kOdometryImu);
-  const auto programmed = programmed_calibration(chip, imu, cal);
+  const auto programmed = programmed_calibration(chip, imu, c.capsule.sample_period_s, cal);
   // Within half a register LSB of what was asked, and programming it again changes nothing.
   const double gyro_reg_lsb = std::ldexp(imu.gyro_radps_per_lsb, -model::fmts::ImuOffset::F);
   const double mag_reg_lsb = std::ldexp(imu.mag_T_per_lsb * 1e6, -model::fmts::MagOffset::F);
   EXPECT_NEAR(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x(), 0.5 * gyro_reg_lsb);
   EXPECT_NEAR(programmed.mag_b_uT.x(), cal.mag_b_uT.x(), 0.5 * mag_reg_lsb);
   EXPECT_NE(programmed.gyro_bias_radps.x(), cal.gyro_bias_radps.x());  // it was rounded: the test sees the registers
+  EXPECT_NEAR(programmed.gyro_scale.x(), cal.gyro_scale.x(), 1e-6);     // GyroScale: 21 significant bits
+  EXPECT_NE(programmed.gyro_scale.x(), cal.gyro_scale.x());
   EXPECT_EQ(programmed.mag_clip_code, golden::method1::mag_clip_code(c, imu));
   model::Datapath again;
   configure_chip(again, c, imu, programmed, ChipMethod::kOdometryImu);

@@ -7,6 +7,7 @@
 #include "host/vectors/model_script.hpp"
 #include "host/vectors/pin_vectors.hpp"
 #include "host/vectors/vector_files.hpp"
+#include "model/datapath/registers.hpp"
 
 #include <gtest/gtest.h>
 
@@ -35,16 +36,17 @@ TEST(VectorGenerator, CyclesOfAThreeSampleSet) {
   const wf::host::VectorSet v = wf::host::build_vectors(corners(), s);
   EXPECT_EQ(v.counts.samples, 3u);
   EXPECT_EQ(v.cycles.size(), v.counts.cycles);
-  // Reset (4) and CS gap (2 SCK phases); 39 writes of 6 bytes and 39 read-backs of 6 bytes; per sample
+  // Reset (4) and CS gap (2 SCK phases); a write of 6 bytes and a read-back of 6 bytes per register; per sample
   // WriteIn (1 + 55 bytes), the wait, ReadOut (1 + 62 bytes); every transaction ends with one SCK phase
   // of SCK low and the CS gap. An SCK phase is model::kClkPerSckHalf cycles.
   const auto half = static_cast<std::size_t>(wf::model::kClkPerSckHalf);
   const std::size_t per_byte = 8 * 2 * half;
   const std::size_t tail = half + 2 * half;
-  const std::size_t program = 4 + 2 * half + 2 * 39 * (6 * per_byte + tail);
+  const auto regs = static_cast<std::size_t>(wf::model::kRegCount);
+  const std::size_t program = 4 + 2 * half + 2 * regs * (6 * per_byte + tail);
   EXPECT_EQ(v.counts.program_cycles, program);
   EXPECT_EQ(v.counts.cycles, program + 3 * ((56 + 63) * per_byte + 2 * tail + 400));
-  EXPECT_EQ(v.counts.transactions, 2u * 39u + 2u * 3u);
+  EXPECT_EQ(v.counts.transactions, 2u * regs + 2u * 3u);
 }
 
 TEST(VectorGenerator, StreamedFilesEqualTheSetInMemory) {

@@ -143,4 +143,21 @@ GyroScaleFit fit_gyro_scale(const std::vector<ImuReading>& readings, const GyroS
   return fit;
 }
 
+GyroScaleFit calibrate_gyro_scale(const RunData& run, const Config& config, CalibrationConfig& cal,
+                                  const GyroScaleFitSettings& settings) {
+  Config with_cal = config;
+  with_cal.calibration = cal;
+  with_cal.calibration.imu_gyro_scale = {1.0, 1.0, 1.0};
+  const ImuCalibration unscaled = configured_calibration(with_cal, run.imu_scale);
+  const GyroScaleFit fit = fit_gyro_scale(calibrated_readings(run, with_cal, unscaled), settings);
+  if (fit.ok) {
+    for (int i = 0; i < 3; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      cal.imu_gyro_scale[k] = fit.scale[i];
+      cal.imu_gyro_bias_dps[k] += fit.residual_bias_radps[i] * units::kRadToDeg;
+    }
+  }
+  return fit;
+}
+
 }  // namespace wf::golden::method1

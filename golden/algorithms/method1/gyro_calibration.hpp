@@ -36,4 +36,10 @@ struct GyroScaleFit {
 /// field (no magnet in the capsule) and turn about every axis (the calibration rotation scenario).
 GyroScaleFit fit_gyro_scale(const std::vector<ImuReading>& readings, const GyroScaleFitSettings& settings = {});
 
+/// `wcefuse calibrate`'s gyro step: fits the scale on the run's readings calibrated by `cal` (its gyro scale
+/// taken as 1) and, when the fit is ok, stores the scale in `cal.imu_gyro_scale` and adds the residual bias
+/// fitted alongside to `cal.imu_gyro_bias_dps` (corrected = s (raw - bias)). Returns the fit either way.
+GyroScaleFit calibrate_gyro_scale(const RunData& run, const Config& config, CalibrationConfig& cal,
+                                  const GyroScaleFitSettings& settings = {});
+
 }  // namespace wf::golden::method1

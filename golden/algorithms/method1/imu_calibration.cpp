@@ -56,6 +56,7 @@ ImuCalibration configured_calibration(const Config& config, const ImuScale& scal
   cal.accel_s = to_mat(c.imu_accel_s);
   cal.accel_b_mps2 = to_vec(c.imu_accel_b_mps2);
   cal.gyro_bias_radps = to_vec(c.imu_gyro_bias_dps) * kDegToRad;
+  cal.gyro_scale = to_vec(c.imu_gyro_scale);
   cal.mag_s = to_mat(c.imu_mag_s);
   cal.mag_b_uT = to_vec(c.imu_mag_b_uT);
   cal.mag_clip_code = mag_clip_code(config, scale);
@@ -68,7 +69,7 @@ ImuCalibration host_calibration(const RunData& run, const Config& config) {
   // offset is up to +-5 deg/s; the AHRS feedback alone would leave bias/gain rad of attitude error).
   const Vec3 residual = still_start_gyro_bias(calibrated_readings(run, config, cal), config.ahrs.gyro_bias_still_s,
                                               config.ahrs.gyro_bias_still_max_std_dps * kDegToRad);
-  cal.gyro_bias_radps += residual;
+  cal.gyro_bias_radps += residual.cwiseQuotient(cal.gyro_scale);  // measured after the scale
   return cal;
 }
 
@@ -110,7 +111,8 @@ std::vector<ImuReading> calibrated_readings(const RunData& run, const Config& co
     r.t_s = t[i];
     r.dt_s = i == 0 ? config.capsule.sample_period_s : t[i] - t[i - 1];
     if (!(r.dt_s > 0.0)) r.dt_s = config.capsule.sample_period_s;  // repeated timer value
-    r.gyro_radps = Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * scale.gyro_radps_per_lsb - cal.gyro_bias_radps;
+    r.gyro_radps = cal.gyro_scale.cwiseProduct(Vec3(s.gyro[0], s.gyro[1], s.gyro[2]) * scale.gyro_radps_per_lsb -
+                                               cal.gyro_bias_radps);
     r.accel_mps2 = cal.accel_s * (Vec3(s.accel[0], s.accel[1], s.accel[2]) * scale.accel_mps2_per_lsb) +
                    cal.accel_b_mps2;
     // A clipped axis makes the direction meaningless: report no reading, and the AHRS runs on gyro and

@@ -13,11 +13,13 @@
 
 namespace wf::golden::method1 {
 
-/// Calibration of one run's IMU, SI units (corrected = S * raw + b per sensor).
+/// Calibration of one run's IMU, SI units (corrected = S * raw + b per sensor; the gyroscope
+/// s * (raw - bias), per axis).
 struct ImuCalibration {
   Eigen::Matrix3d accel_s = Eigen::Matrix3d::Identity();  ///< accelerometer matrix, unitless
   Vec3 accel_b_mps2 = Vec3::Zero();                       ///< accelerometer bias, added, m/s^2
   Vec3 gyro_bias_radps = Vec3::Zero();                    ///< gyroscope bias, subtracted, rad/s
+  Vec3 gyro_scale = Vec3::Ones();                         ///< per-axis multiplier after the bias, unitless
   Eigen::Matrix3d mag_s = Eigen::Matrix3d::Identity();    ///< soft-iron matrix S of eq 3.3, unitless
   Vec3 mag_b_uT = Vec3::Zero();                           ///< hard-iron bias b of eq 3.3, added, uT
   /// A magnetometer sample with |raw code| >= this on any axis is clipped and carries no direction
@@ -29,7 +31,7 @@ struct ImuCalibration {
 struct ImuReading {
   double t_s = 0.0;                ///< sample time from the timer, s
   double dt_s = 0.0;               ///< time since the previous delivered sample, s
-  Vec3 gyro_radps = Vec3::Zero();  ///< rad/s, bias removed
+  Vec3 gyro_radps = Vec3::Zero();  ///< rad/s, bias removed, scale applied
   Vec3 accel_mps2 = Vec3::Zero();  ///< m/s^2
   Vec3 mag_uT = Vec3::Zero();      ///< uT, S * raw + b (eq 3.3); zero when clipped
 };

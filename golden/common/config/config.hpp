@@ -100,6 +100,7 @@ struct CalibrationConfig {
   Matrix3 imu_mag_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< soft-iron matrix S (eq 3.3), unitless
   Triple imu_mag_b_uT = {0, 0, 0};   ///< hard-iron bias B (eq 3.3), uT
   Triple imu_gyro_bias_dps = {0, 0, 0};  ///< subtracted from the gyroscope, deg/s
+  Triple imu_gyro_scale = {1, 1, 1};     ///< per-axis multiplier on the bias-corrected gyroscope, unitless
   Matrix3 imu_accel_s = {{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  ///< accelerometer scale/misalignment, unitless
   Triple imu_accel_b_mps2 = {0, 0, 0};   ///< accelerometer bias: corrected = S * raw + b, m/s^2
   std::vector<Triple> belt_offsets_uT;   ///< offset equalizer: added to each belt sensor, uT (empty: none)

@@ -181,6 +181,8 @@ constexpr double kMaxFieldUt = 1e5;             // magnetometer ranges and biase
 constexpr double kMaxGain = 1e3;                // AHRS gains
 constexpr double kMaxAngleDeg = 360.0;          // rejection angles, yaw
 constexpr double kMaxRateDps = 2000.0;          // MPU-9250's largest gyroscope range
+constexpr double kMinGyroScale = 0.5;           // a gyro sensitivity off by a factor 2 is a broken sensor,
+constexpr double kMaxGyroScale = 2.0;           // not a calibration (the MPU-9250 is within +-3 %)
 constexpr double kMaxDurationS = 1e6;           // AHRS time constants
 constexpr double kMaxPositionMm = 1e6;          // odometry start position
 constexpr double kMaxUnit = 1e3;                // correction matrices, headings (any scale)
@@ -306,6 +308,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("imu_mag_s", c.calibration.imu_mag_s, within(-kMaxUnit, kMaxUnit));
     s.get("imu_mag_b_uT", c.calibration.imu_mag_b_uT, within(-kMaxFieldUt, kMaxFieldUt));
     s.get("imu_gyro_bias_dps", c.calibration.imu_gyro_bias_dps, within(-kMaxRateDps, kMaxRateDps));
+    s.get("imu_gyro_scale", c.calibration.imu_gyro_scale, within(kMinGyroScale, kMaxGyroScale));
     s.get("imu_accel_s", c.calibration.imu_accel_s, within(-kMaxUnit, kMaxUnit));
     s.get("imu_accel_b_mps2", c.calibration.imu_accel_b_mps2, within(-kMaxAccelMps2, kMaxAccelMps2));
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
@@ -376,6 +379,8 @@ std::string calibration_to_toml(const CalibrationConfig& cal) {
   triple(cal.imu_mag_b_uT);
   o << "\nimu_gyro_bias_dps = ";
   triple(cal.imu_gyro_bias_dps);
+  o << "\nimu_gyro_scale = ";
+  triple(cal.imu_gyro_scale);
   o << "\nimu_accel_s = [";
   for (int r = 0; r < 3; ++r) {
     if (r) o << ", ";
