@@ -1,4 +1,4 @@
-// The robot arm's hold errors (wander and backlash).
+// The robot arm's hold errors (wander, backlash and drag lag).
 #include "golden/testbed/arm_hold.hpp"
 
 #include <cmath>
@@ -26,6 +26,13 @@ void ArmHold::step(const Vec3& velocity_mps, double path_speed_mps, Rng& rng) {
   const double speed = velocity_mps.norm();
   if (s_.backlash_m > 0.0 && path_speed_mps > kMovingSpeed_mps && speed > 0.0)
     lag_ = (-0.5 * s_.backlash_m / speed) * velocity_mps;
+  // The drag grows with the sliding speed and is capped by the grabber's clearance; with no drive turning
+  // (at rest, or moved by hand) nothing slides and the capsule springs back.
+  drag_ = Vec3::Zero();
+  if (s_.drag_max_m > 0.0 && path_speed_mps > kMovingSpeed_mps && speed > 0.0) {
+    const double d = s_.drag_max_m * (1.0 - std::exp(-path_speed_mps / s_.drag_speed_mps));
+    drag_ = (-d / speed) * velocity_mps;
+  }
 }
 
 }  // namespace wf::golden

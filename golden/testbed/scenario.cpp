@@ -80,6 +80,8 @@ void read_magnet_mount(TomlReader& r, CapsuleSettings& c) {
   c.holder.jitter_rms_m = r.number("holder_jitter_rms_m", c.holder.jitter_rms_m, 0.0, 0.01);
   c.holder.jitter_corr_s = r.number("holder_jitter_corr_s", c.holder.jitter_corr_s, 1e-3, 1e3);
   c.holder.backlash_m = r.number("holder_backlash_m", c.holder.backlash_m, 0.0, 0.01);
+  c.holder.drag_max_m = r.number("holder_drag_max_m", c.holder.drag_max_m, 0.0, 0.01);
+  c.holder.drag_speed_mps = r.number("holder_drag_speed_mps", c.holder.drag_speed_mps, 1e-4, 1.0);
   c.magnet_offset_rms_m = r.number("magnet_offset_rms_m", c.magnet_offset_rms_m, 0.0, 0.01);
   c.magnet_tilt_rms_rad =
       r.number("magnet_tilt_rms_deg", c.magnet_tilt_rms_rad / units::kDegToRad, 0.0, 45.0) * units::kDegToRad;

@@ -57,7 +57,8 @@ struct CapsuleSettings {
   /// RMS per transverse axis of the magnet axis' tilt from the capsule's long axis, rad; drawn once per
   /// run. MagnetOFuse steps along the moment (eq 5.11), so a tilt turns every odometry step (0: aligned).
   double magnet_tilt_rms_rad = 0.0;
-  /// How steadily the robot arm holds it (`holder_jitter_rms_m`, `holder_jitter_corr_s`, `holder_backlash_m`);
+  /// How steadily the robot arm holds it (`holder_jitter_rms_m`, `holder_jitter_corr_s`, `holder_backlash_m`,
+  /// `holder_drag_max_m`, `holder_drag_speed_mps`);
   /// only the belt sees these: the truth is the programmed position, the cameras are not moved.
   ArmHoldSettings holder;
 };
@@ -84,7 +85,7 @@ Scenario parse_scenario(std::string_view text, const std::string& source);
 
 /// Applies a testbed error overlay (TOML text, e.g. the bench's fitted golden/experiments/bench/testbed_fit.toml)
 /// on top of a loaded scenario: `[capsule]` magnet_offset_rms_m, magnet_tilt_rms_deg, holder_jitter_rms_m,
-/// holder_jitter_corr_s and holder_backlash_m, and every key of
+/// holder_jitter_corr_s, holder_backlash_m, holder_drag_max_m and holder_drag_speed_mps, and every key of
 /// `[sensors.belt]`, `[sensors.camera]`, `[sensors.ambient]` (same schema as a scenario); keys it does not
 /// set keep the scenario's values. `source` names it in errors. Throws ScenarioError.
 void apply_scenario_overlay(Scenario& sc, std::string_view text, const std::string& source);

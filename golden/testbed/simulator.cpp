@@ -156,6 +156,7 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
       arm.step(mv.velocity_mps, std::abs(after.s - before.s) * inv_2h, holder_rng);
       mv.position_m += arm.wander();
       mv.position_m += arm.lag();
+      mv.position_m += arm.drag();
     }
     belt.measure(mv, pose.belt, ambient, t, belt_noise, bs.b_T);
     bs.cameras = belt_cameras(cs);
