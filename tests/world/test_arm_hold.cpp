@@ -1,6 +1,7 @@
 // The robot arm's hold errors (golden/testbed/arm_hold, docs/testbed.md "Error mechanisms"): the wander's
 // RMS and memory are what is configured, the backlash lags along the last motion and keeps it at rest,
-// both are off by default, and only the belt sees them.
+// the drag lag grows with speed up to its cap and springs back at rest, all are off by default, and only the
+// belt sees them.
 #include "golden/testbed/arm_hold.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
@@ -75,12 +76,54 @@ TEST(ArmHold, BacklashLagsAlongTheLastMotionAndStaysAtRest) {
   EXPECT_EQ(arm.wander(), Vec3::Zero());
 }
 
+TEST(ArmHold, DragLagSaturatesWithSpeedAndSpringsBackAtRest) {
+  ArmHoldSettings s;
+  s.drag_max_m = 3e-3;
+  s.drag_speed_mps = 0.01;
+  Rng rng(1);
+  ArmHold arm(s, kDt_s, rng);
+  ASSERT_TRUE(arm.active());
+  EXPECT_EQ(arm.lag(), Vec3::Zero());  // the drag is not the backlash
+  // Along the motion, behind it, by drag_max * (1 - exp(-v / v_drag)): Table 6.1's speeds 0.5 ... 7 cm/s.
+  double prev = 0.0;
+  for (const double v : {0.005, 0.01, 0.02, 0.03, 0.07}) {
+    arm.step(Vec3(0.0, v, 0.0), v, rng);
+    const double expect = 3e-3 * (1.0 - std::exp(-v / 0.01));
+    EXPECT_LT((arm.drag() - Vec3(0.0, -expect, 0.0)).norm(), 1e-15) << v;
+    EXPECT_GT(expect, prev);
+    prev = expect;
+  }
+  EXPECT_LT(arm.drag().norm(), 3e-3);  // capped by the grabber's clearance
+  EXPECT_GT(arm.drag().norm(), 0.99 * 3e-3);  // saturated at 7 cm/s = 7 saturation speeds
+  // Over a back-and-forth move at 1 cm/s the lag averages to zero along the track, its size to 1 - 1/e.
+  Vec3 sum = Vec3::Zero();
+  double size = 0.0;
+  for (int k = 0; k < 100; ++k) {
+    const double dir = k < 50 ? 1.0 : -1.0;
+    arm.step(Vec3(dir * 0.01, 0.0, 0.0), 0.01, rng);
+    sum += arm.drag();
+    size += arm.drag().norm();
+  }
+  EXPECT_LT(sum.norm() / 100.0, 1e-15);
+  EXPECT_NEAR(size / 100.0, 3e-3 * (1.0 - std::exp(-1.0)), 1e-15);
+  arm.step(Vec3::Zero(), 0.0, rng);  // stopped: nothing slides, the capsule springs back
+  EXPECT_EQ(arm.drag(), Vec3::Zero());
+  arm.step(Vec3(0.0, 0.05, 0.0), 0.0, rng);  // moved by hand: no drive turned, nothing slides on the tray
+  EXPECT_EQ(arm.drag(), Vec3::Zero());
+  EXPECT_EQ(arm.wander(), Vec3::Zero());
+}
+
 TEST(ArmHold, OffByDefault) {
   Rng rng(1);
   EXPECT_FALSE(ArmHold(ArmHoldSettings{}, kDt_s, rng).active());
   const Scenario sc = parse_scenario(kRest, "rest.toml");
   EXPECT_EQ(sc.capsule.holder.jitter_rms_m, 0.0);
   EXPECT_EQ(sc.capsule.holder.backlash_m, 0.0);
+  EXPECT_EQ(sc.capsule.holder.drag_max_m, 0.0);
+  Scenario dragged = sc;
+  apply_scenario_overlay(dragged, "[capsule]\nholder_drag_max_m = 0.002\nholder_drag_speed_mps = 0.02\n", "overlay.toml");
+  EXPECT_DOUBLE_EQ(dragged.capsule.holder.drag_max_m, 0.002);
+  EXPECT_DOUBLE_EQ(dragged.capsule.holder.drag_speed_mps, 0.02);
 }
 
 

@@ -102,6 +102,11 @@ std::vector<FitParameter> default_fit_parameters() {
       {"capsule", "holder_jitter_rms_m", steps(0.0, 0.002, 0.00025), magnetic, {"magnetic"}},
       // The arm's backlash: the capsule lags its programmed position while it moves (Table 6.1), not at rest.
       {"capsule", "holder_backlash_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
+      // The arm's drag lag: the surface's drag tilts the capsule in the grabber while it slides, up to the
+      // grabber's clearance, so the lag saturates with speed (Table 6.1 is flat from 3 cm/s); zero at rest.
+      // The saturation speed's grid spans the thesis's speeds geometrically (it starts at the middle one).
+      {"capsule", "holder_drag_max_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
+      {"capsule", "holder_drag_speed_mps", {0.0025, 0.005, 0.01, 0.02, 0.04}, magnetic, {"magnetic"}},
       {"sensors.belt", "position_error_m", steps(0.0, 0.004, 0.0005), magnetic, {"magnetic"}},
       {"sensors.belt", "gain_error", steps(0.0, 0.05, 0.005), magnetic, {"magnetic"}},
       {"sensors.belt", "misalignment_deg", steps(0.0, 3.0, 0.5), magnetic, {"magnetic"}},
