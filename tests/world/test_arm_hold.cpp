@@ -77,11 +77,8 @@ TEST(ArmHold, BacklashLagsAlongTheLastMotionAndStaysAtRest) {
 }
 
 TEST(ArmHold, DragLagSaturatesWithSpeedAndSpringsBackAtRest) {
-  ArmHoldSettings s;
-  s.drag_max_m = 3e-3;
-  s.drag_speed_mps = 0.01;
   Rng rng(1);
-  ArmHold arm(s, kDt_s, rng);
+  ArmHold arm(ArmHoldSettings{.drag_max_m = 3e-3, .drag_speed_mps = 0.01}, kDt_s, rng);
   ASSERT_TRUE(arm.active());
   EXPECT_EQ(arm.lag(), Vec3::Zero());  // the drag is not the backlash
   // Along the motion, behind it, by drag_max * (1 - exp(-v / v_drag)): Table 6.1's speeds 0.5 ... 7 cm/s.
