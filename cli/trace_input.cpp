@@ -41,7 +41,12 @@ CLI::Option* add_trace_input_options(CLI::App& sub, TraceInputArgs& args, const 
   return input;
 }
 
-TraceInput load_trace_input(const TraceInputArgs& a) {
+bool makes_trace(const TraceInputArgs& a) {
+  const std::filesystem::path p(a.input);
+  return std::filesystem::is_directory(p) && (!a.method.empty() || !std::filesystem::exists(p / kRunTraceFile));
+}
+
+TraceInput load_trace_input(const TraceInputArgs& a, const host::ChipMaker& make_chip) {
   const std::string& input = a.input;
   const std::string& method = a.method;
   const std::string& config = a.config;
@@ -51,14 +56,14 @@ TraceInput load_trace_input(const TraceInputArgs& a) {
     if (!method.empty()) throw UserError("--method applies to a run directory, not to a trace file");
     return {read_trace_file(p), input, ""};
   }
-  if (method.empty() && std::filesystem::exists(p / kRunTraceFile)) {
+  if (!makes_trace(a)) {
     return {read_trace_file(p / kRunTraceFile), (p / kRunTraceFile).string(), ""};
   }
   const std::string m = method.empty() ? "odometry-imu" : method;
   print_integrity_note(input, !no_verify);
   const golden::Config cfg = load_cli_config(config, "");
   try {
-    model::Trace t = host::make_run_trace(input, cfg, host::parse_chip_method(m), !no_verify);
+    model::Trace t = host::make_run_trace(input, cfg, host::parse_chip_method(m), !no_verify, make_chip);
     if (t.records.empty()) throw UserError(input + ": the run has no samples");
     return {std::move(t), input, m};
   } catch (const std::invalid_argument& e) {

@@ -1,6 +1,7 @@
 #pragma once
 // The chip trace a subcommand is given: a trace file (.csv / .hex), a run directory's trace.csv, or the
 // trace the chip driver makes of a run directory (host::make_run_trace). Shared by `cosim` and `vectors`.
+#include "host/chip_driver/chip.hpp"
 #include "model/record/trace_io.hpp"
 
 #include <CLI/CLI.hpp>
@@ -30,7 +31,12 @@ CLI::Option* add_trace_input_options(CLI::App& sub, TraceInputArgs& args, const 
 
 /// Loads `a.input`: a trace file; RUN_DIR/trace.csv when present and no method is given; otherwise the
 /// trace of the run made for the method (default odometry-imu) with the config overrides, each run file
-/// checked against meta.json unless no_verify. Errors are UserError naming the file.
-TraceInput load_trace_input(const TraceInputArgs& a);
+/// checked against meta.json unless no_verify, on the chip `make_chip` makes (empty: the fixed-point
+/// model). Errors are UserError naming the file.
+TraceInput load_trace_input(const TraceInputArgs& a, const host::ChipMaker& make_chip = {});
+
+/// True when load_trace_input(a) makes the trace with the chip driver (a run directory without
+/// trace.csv, or --method given), false when it reads a trace file.
+bool makes_trace(const TraceInputArgs& a);
 
 }  // namespace wf::cli

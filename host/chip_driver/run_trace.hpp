@@ -14,9 +14,11 @@ namespace wf::host {
 /// Reads `run_dir` (sample periods from `config`; each file checked against meta.json unless
 /// `verify_checksums` is false), runs `method` on the chip model and returns its trace with the scenario
 /// name and seed added to the header. Throws std::invalid_argument for settings the chip does not
-/// implement, and the run directory reader's errors for damaged files.
+/// implement, and the run directory reader's errors for damaged files. `make_chip` makes the chip the
+/// driver runs (empty: the fixed-point model; a chip that passes each record on as it is made lets a
+/// caller co-simulate while the trace is being made).
 model::Trace make_run_trace(const std::string& run_dir, const golden::Config& config, ChipMethod method,
-                            bool verify_checksums = true);
+                            bool verify_checksums = true, const ChipMaker& make_chip = {});
 
 /// Reads a chip trace file (CSV, or hex when the name ends in .hex) of at most the trace size limit
 /// (docs/files.md). Throws golden::io::FormatError naming the file and line for a bad record or a trace

@@ -7,26 +7,35 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <limits>
 
 namespace wf::tb {
 
 namespace {
 
-/// Runs the stimulus through `chip` up to and including sample `last`; applies the writes in order.
-/// Calls `on_sample(k, out)` after each sample; stops early when it returns false.
-template <class OnSample>
-void drive(RtlChip& chip, const std::vector<model::ChipInput>& inputs, const std::vector<RegWrite>& writes,
-           std::size_t last, const std::function<void(std::size_t)>& before, OnSample on_sample) {
+/// Runs the stimulus through `chip` up to and including sample `last`; `next(k)` gives sample k's input
+/// (nullptr past the last one); applies the writes in order. Calls `on_sample(k, in, out)` after each
+/// sample; stops early when it returns false.
+template <class Next, class OnSample>
+void drive(RtlChip& chip, Next&& next, const std::vector<RegWrite>& writes, std::size_t last,
+           const std::function<void(std::size_t)>& before, OnSample on_sample) {
   std::size_t w = 0;
-  for (std::size_t k = 0; k <= last && k < inputs.size(); ++k) {
+  for (std::size_t k = 0; k <= last; ++k) {
+    const model::ChipInput* in = next(k);
+    if (in == nullptr) return;
     while (w < writes.size() && writes[w].before_sample <= k) {
       chip.write_reg(writes[w].addr, writes[w].raw);
       ++w;
     }
     if (before) before(k);
-    const model::ChipOutput out = chip.step(inputs[k]);
-    if (!on_sample(k, out)) return;
+    const model::ChipOutput out = chip.step(*in);
+    if (!on_sample(k, *in, out)) return;
   }
+}
+
+/// Sample k's input of a stream held in memory.
+auto from_vector(const std::vector<model::ChipInput>& inputs) {
+  return [&inputs](std::size_t k) { return k < inputs.size() ? &inputs[k] : nullptr; };
 }
 
 /// Re-runs the stream with the trace on for samples [first, last]; returns the FST path.
@@ -36,9 +45,9 @@ std::string write_window(const std::vector<model::ChipInput>& inputs, const std:
   RtlChip chip(RtlChip::Build::kTraced);
   chip.trace_open(options.fst_path);
   const std::size_t first = mismatch > options.window_before ? mismatch - options.window_before : 0;
-  drive(chip, inputs, writes, mismatch + 1,
+  drive(chip, from_vector(inputs), writes, mismatch + 1,
         [&](std::size_t k) { chip.set_trace_active(k >= first); },
-        [](std::size_t, const model::ChipOutput&) { return true; });
+        [](std::size_t, const model::ChipInput&, const model::ChipOutput&) { return true; });
   chip.trace_close();
   return options.fst_path;
 }
@@ -78,8 +87,9 @@ std::optional<Mismatch> compare_outputs(std::size_t sample, const model::ChipOut
   return std::nullopt;
 }
 
-LockstepReport run_lockstep(const std::vector<model::ChipInput>& inputs, const std::vector<RegWrite>& writes,
-                            const Reference& reference, const LockstepOptions& options) {
+LockstepReport run_lockstep_from(const InputSource& next, const std::vector<model::ChipInput>& history,
+                                 const std::vector<RegWrite>& writes, const Reference& reference,
+                                 const LockstepOptions& options) {
   std::vector<RegWrite> sorted = writes;
   std::stable_sort(sorted.begin(), sorted.end(),
                    [](const RegWrite& a, const RegWrite& b) { return a.before_sample < b.before_sample; });
@@ -88,27 +98,33 @@ LockstepReport run_lockstep(const std::vector<model::ChipInput>& inputs, const s
   if (reference.reset) reference.reset();
   std::size_t w = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  drive(chip, inputs, sorted, inputs.empty() ? 0 : inputs.size() - 1,
+  drive(chip, next, sorted, std::numeric_limits<std::size_t>::max(),
         [&](std::size_t k) {
           while (w < sorted.size() && sorted[w].before_sample <= k) {
             reference.write(sorted[w].addr, sorted[w].raw);
             ++w;
           }
         },
-        [&](std::size_t k, const model::ChipOutput& out) {
+        [&](std::size_t k, const model::ChipInput& in, const model::ChipOutput& out) {
           ++report.samples;
           report.cycles += chip.last_sample_cycles();
           report.max_sample_cycles = std::max(report.max_sample_cycles, chip.last_sample_cycles());
-          const model::ChipOutput want = reference.step(inputs[k]);
+          const model::ChipOutput want = reference.step(in);
           report.first = compare_outputs(k, want, out);
           return !report.first.has_value();
         });
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report.first) {
     report.mismatches = 1;
-    report.first->fst_path = write_window(inputs, sorted, report.first->sample, options);
+    next(report.first->sample + 1);  // the waveform runs one sample past the mismatch, when there is one
+    report.first->fst_path = write_window(history, sorted, report.first->sample, options);
   }
   return report;
+}
+
+LockstepReport run_lockstep(const std::vector<model::ChipInput>& inputs, const std::vector<RegWrite>& writes,
+                            const Reference& reference, const LockstepOptions& options) {
+  return run_lockstep_from(from_vector(inputs), inputs, writes, reference, options);
 }
 
 }  // namespace wf::tb

@@ -65,6 +65,16 @@ struct LockstepReport {
 LockstepReport run_lockstep(const std::vector<model::ChipInput>& inputs, const std::vector<RegWrite>& writes,
                             const Reference& reference, const LockstepOptions& options = {});
 
+/// Sample k's input, asked for k = 0, 1, 2, ... (and once more past a mismatch); nullptr past the last
+/// sample. The pointer is read before the next call.
+using InputSource = std::function<const model::ChipInput*(std::size_t k)>;
+
+/// run_lockstep over inputs that arrive as the run goes (e.g. from the thread that makes the trace):
+/// `history` holds every input `next` has returned, in order (the waveform re-run reads it).
+LockstepReport run_lockstep_from(const InputSource& next, const std::vector<model::ChipInput>& history,
+                                 const std::vector<RegWrite>& writes, const Reference& reference,
+                                 const LockstepOptions& options = {});
+
 /// Compares one output record; returns the first differing field (fields.def order) if any.
 std::optional<Mismatch> compare_outputs(std::size_t sample, const model::ChipOutput& expected,
                                         const model::ChipOutput& actual);

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace wf::tb {
@@ -172,9 +173,11 @@ Stimulus corner_stimulus() {
   return s;
 }
 
-std::vector<RegWrite> trace_writes(const model::Trace& trace) {
+std::vector<RegWrite> trace_writes(const model::Trace& trace) { return trace_writes(trace.regs); }
+
+std::vector<RegWrite> trace_writes(const std::array<std::int64_t, model::kRegCount>& regs) {
   std::vector<RegWrite> w;
-  for (int k = 0; k < model::kRegCount; ++k) w.push_back({0, k, trace.regs[static_cast<std::size_t>(k)]});
+  for (int k = 0; k < model::kRegCount; ++k) w.push_back({0, k, regs[static_cast<std::size_t>(k)]});
   w.push_back({0, kCtrlAddr, 0});     // state reset with the loaded settings (start position, gains)
   w.push_back({0, kStatusAddr, 0});   // loading registers is not part of the run's status
   return w;
@@ -213,6 +216,33 @@ LockstepReport cosim_trace(const model::Trace& trace, TraceReference reference, 
   recorded.write = [](int, std::int64_t) {};
   recorded.step = [&trace, &next](const model::ChipInput&) { return trace.records[next++].out; };
   return run_lockstep(inputs, writes, recorded, options);
+}
+
+LockstepReport cosim_stream(RecordPipe& pipe, TraceReference reference, const LockstepOptions& options) {
+  const std::optional<RecordPipe::Regs> regs = pipe.regs();
+  if (!regs) return {};
+  std::vector<model::ChipInput> inputs;
+  std::vector<model::ChipOutput> recorded_out;
+  const InputSource next = [&](std::size_t k) -> const model::ChipInput* {
+    while (inputs.size() <= k) {
+      model::ChipRecord rec;
+      if (!pipe.pop(rec)) return nullptr;
+      inputs.push_back(rec.in);
+      if (reference == TraceReference::kTrace) recorded_out.push_back(rec.out);
+    }
+    return &inputs[k];
+  };
+  model::Datapath dp;
+  std::size_t at = 0;
+  Reference recorded;
+  recorded.reset = [&at] { at = 0; };
+  recorded.write = [](int, std::int64_t) {};
+  recorded.step = [&recorded_out, &at](const model::ChipInput&) { return recorded_out[at++]; };
+  const LockstepReport r = run_lockstep_from(next, inputs, trace_writes(*regs),
+                                             reference == TraceReference::kModel ? model_reference(dp) : recorded,
+                                             options);
+  pipe.cancel();  // a run stopped at a mismatch wants no more records
+  return r;
 }
 
 }  // namespace wf::tb

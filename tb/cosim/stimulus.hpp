@@ -5,7 +5,9 @@
 #include "model/record/chip_record.hpp"
 #include "model/record/trace_io.hpp"
 #include "tb/cosim/lockstep.hpp"
+#include "tb/cosim/record_pipe.hpp"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -35,6 +37,8 @@ Stimulus corner_stimulus();
 
 /// The register writes that load a trace's register values (before sample 0).
 std::vector<RegWrite> trace_writes(const model::Trace& trace);
+/// The register writes that load these register values (registers.def order), as trace_writes(trace).
+std::vector<RegWrite> trace_writes(const std::array<std::int64_t, model::kRegCount>& regs);
 
 /// The fixed model as the reference side of the lock-step; `dp` must outlive the returned object.
 Reference model_reference(model::Datapath& dp);
@@ -52,5 +56,11 @@ enum class TraceReference {
 /// Co-simulates a trace (registers + records): the trace's registers are written, the block states
 /// reset and the status cleared before sample 0, then every record's inputs go through the RTL.
 LockstepReport cosim_trace(const model::Trace& trace, TraceReference reference, const LockstepOptions& options);
+
+/// cosim_trace on a trace that another thread is making into `pipe` (tb/cosim/record_pipe.hpp): the
+/// same writes, records and comparison, each record co-simulated as it arrives. Cancels the pipe when
+/// it returns (at the end or at the first mismatch). No registers (the producer made no sample): an
+/// empty report.
+LockstepReport cosim_stream(RecordPipe& pipe, TraceReference reference, const LockstepOptions& options);
 
 }  // namespace wf::tb

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tb/cosim/lockstep.hpp"
+#include "tb/cosim/record_pipe.hpp"
 #include "tb/cosim/rtl_chip.hpp"
 #include "tb/cosim/stimulus.hpp"
 
@@ -14,6 +15,7 @@
 #include <string>
 #include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 namespace {
 
@@ -139,6 +141,64 @@ TEST(CosimTop, MismatchStopsAndWritesWaveformFromTracedBuild) {
   EXPECT_EQ(r.first->fst_path, opt.fst_path);
   ASSERT_TRUE(std::filesystem::exists(opt.fst_path));
   EXPECT_GT(std::filesystem::file_size(opt.fst_path), 0u);
+  std::filesystem::remove(opt.fst_path);
+}
+
+TEST(CosimTop, TraceMadeOnAnotherThroughThePipe) {
+  // `wcefuse cosim RUN --threads 2`: the chip driver's chip (PipeChip) makes the records on one thread,
+  // cosim_stream co-simulates them on this one; against the re-run model and the recorded outputs.
+  const wf::tb::Stimulus s = wf::tb::random_stimulus(5, 3000);  // several chunks of the pipe
+  for (const auto ref : {wf::tb::TraceReference::kModel, wf::tb::TraceReference::kTrace}) {
+    wf::tb::RecordPipe pipe;
+    std::thread maker([&] {
+      wf::tb::PipeChip chip(pipe);
+      chip.write_reg(wf::model::Reg::FuseEnable, 1);
+      for (const auto& in : s.inputs) chip.step(in);
+      pipe.finish();
+    });
+    wf::tb::LockstepOptions opt;
+    opt.fst_path.clear();
+    const LockstepReport r = wf::tb::cosim_stream(pipe, ref, opt);
+    maker.join();
+    EXPECT_EQ(r.samples, s.inputs.size());
+    EXPECT_EQ(r.mismatches, 0u) << r.first->describe();
+  }
+}
+
+TEST(CosimTop, PipeMismatchStopsTheMaker) {
+  // A recorded output wrong at one sample: the run stops there with the waveform, and the maker, which
+  // has more records than the pipe holds, is stopped by PipeCancelled instead of blocking.
+  const wf::tb::Stimulus s = wf::tb::random_stimulus(11, 50);
+  constexpr std::size_t kWrongSample = 20;
+  constexpr std::size_t kMakerRecords = 200000;
+  wf::tb::RecordPipe pipe;
+  bool cancelled = false;
+  std::thread maker([&] {
+    wf::model::Datapath dp;
+    try {
+      pipe.set_regs(wf::host::ModelChip(dp).regs());
+      for (std::size_t k = 0; k < kMakerRecords; ++k) {
+        const wf::model::ChipInput& in = s.inputs[k % s.inputs.size()];
+        wf::model::ChipRecord rec{in, dp.step(in)};
+        if (k == kWrongSample) rec.out.dist ^= 1;
+        pipe.push(rec);
+      }
+    } catch (const wf::tb::PipeCancelled&) {
+      cancelled = true;
+    }
+    pipe.finish();
+  });
+  wf::tb::LockstepOptions opt;
+  opt.fst_path = (std::filesystem::temp_directory_path() / "wf_cosim_mismatch_pipe.fst").string();
+  std::filesystem::remove(opt.fst_path);
+  const LockstepReport r = wf::tb::cosim_stream(pipe, wf::tb::TraceReference::kTrace, opt);
+  maker.join();
+  ASSERT_TRUE(r.first.has_value());
+  EXPECT_EQ(r.first->sample, kWrongSample);
+  EXPECT_EQ(r.first->field, "dist");
+  EXPECT_EQ(r.samples, kWrongSample + 1);
+  EXPECT_TRUE(cancelled);
+  ASSERT_TRUE(std::filesystem::exists(opt.fst_path));
   std::filesystem::remove(opt.fst_path);
 }
 
