@@ -87,9 +87,9 @@ module wf_ahrs #(
 
   // Operands: 0..31 are registers, the rest are inputs, settings and constants. Registers whose values
   // are never live at the same time share an entry (each run of the micro-program below): GM with C (GM
-  // is read only by the normalization at pc 37, C is next written at pc 40 and last read at pc 23), TH
-  // with HG (HG is last read at pc 36, TH written from pc 56), QU with HM and V0 (both last read at pc
-  // 47, QU written from pc 64). Vectors stay consecutive entries (the normalization reads them so).
+  // is read only by the normalization at pc 35, C is next written at pc 38 and last read at pc 21), TH
+  // with HG (HG is last read at pc 34, TH written from pc 53), QU with HM and V0 (both last read at pc
+  // 45, QU written from pc 61). Vectors stay consecutive entries (the normalization reads them so).
   localparam int NumR = 22;   // entries in use: 0 .. NumR-1
   localparam logic [5:0] OQ0     = 6'd0;
   localparam logic [5:0] OQ1     = 6'd1;
@@ -136,7 +136,7 @@ module wf_ahrs #(
   localparam logic [5:0] OFSUM2  = 6'd42;
   localparam logic [5:0] OK2P31  = 6'd43;
 
-  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpSaveSign, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
+  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
   typedef enum logic [1:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero} cond_e;
   typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
   typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
@@ -152,6 +152,8 @@ module wf_ahrs #(
   logic [5:0]     a_sel, b_sel;
   logic [4:0]     a_dst;           // destinations are registers 0..31
   logic           neg, first, init_half, shl, wr;
+  logic           jmp;             // a MAC or accept step that also jumps to target when cond holds
+  logic           nrm;             // this step also starts the normalization of the next entry (unless it jumps)
   ct_e            ct;
   cond_e          cond;
   src_e           src;
@@ -168,6 +170,8 @@ module wf_ahrs #(
     init_half = 1'b0;
     shl       = 1'b0;
     wr        = 1'b0;
+    jmp       = 1'b0;
+    nrm       = 1'b0;
     ct        = CtRaw;
     cond      = CondAccZero;
     src       = SrcAcc;
@@ -179,80 +183,76 @@ module wf_ahrs #(
       PcW'(2): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
       PcW'(3): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; wr = 1'b1; a_dst = 5'(OHG1); ct = CtUnit; end
       PcW'(4): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; end
-      PcW'(6): begin op = OpJmpIf; cond = CondAccZero; target = PcW'(24); end
-      PcW'(7): begin op = OpNorm; src = SrcAcc; dst = DstV; end
-      PcW'(8): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
-      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(10): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; end
-      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(12): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; end
-      PcW'(13): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(14): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
-      PcW'(15): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
-      PcW'(16): begin op = OpMac; a_sel = OV2; b_sel = OHG2; end
-      PcW'(17): begin op = OpSaveSign; end
-      PcW'(18): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(20); end
-      PcW'(19): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(20): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(21): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(22): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(23): begin op = OpAcceptAcc; end
-      PcW'(24): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(55); end
-      PcW'(25): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
-      PcW'(26): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
-      PcW'(27): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(28): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
-      PcW'(29): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
-      PcW'(30): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
-      PcW'(31): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
-      PcW'(32): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
-      PcW'(33): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
-      PcW'(34): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
-      PcW'(35): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
-      PcW'(36): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; end
-      PcW'(37): begin op = OpNorm; src = SrcGm; dst = DstV; end
-      PcW'(38): begin op = OpJmpIf; cond = CondNormZero; target = PcW'(55); end
-      PcW'(39): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
-      PcW'(40): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(41): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
-      PcW'(42): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(43): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
-      PcW'(44): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(45): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
-      PcW'(46): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
-      PcW'(47): begin op = OpMac; a_sel = OV2; b_sel = OHM2; end
-      PcW'(48): begin op = OpSaveSign; end
-      PcW'(49): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(51); end
-      PcW'(50): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(51): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(52): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(53): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(54): begin op = OpAcceptMag; end
-      PcW'(55): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(56): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
-      PcW'(57): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(58): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
-      PcW'(59): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(60): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
-      PcW'(61): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
-      PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
-      PcW'(63): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
-      PcW'(64): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
-      PcW'(65): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
-      PcW'(66): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
-      PcW'(67): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
-      PcW'(68): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
-      PcW'(69): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
-      PcW'(70): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
-      PcW'(71): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
-      PcW'(72): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
-      PcW'(73): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
-      PcW'(74): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
-      PcW'(75): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
-      PcW'(76): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; end
-      PcW'(77): begin op = OpNorm; src = SrcQu; dst = DstQ; end
-      PcW'(78): begin op = OpEnd; end
+      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; nrm = 1'b1; jmp = 1'b1; cond = CondAccZero; target = PcW'(22); end
+      PcW'(6): begin op = OpNorm; src = SrcAcc; dst = DstV; end
+      PcW'(7): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
+      PcW'(8): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; end
+      PcW'(10): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; end
+      PcW'(12): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(13): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
+      PcW'(14): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
+      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; end
+      PcW'(16): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(18); nrm = 1'b1; end
+      PcW'(17): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(18): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(19): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(20): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(21): begin op = OpAcceptAcc; jmp = 1'b1; cond = CondMagZero; target = PcW'(52); end
+      PcW'(22): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(52); end
+      PcW'(23): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
+      PcW'(24): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
+      PcW'(25): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
+      PcW'(26): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
+      PcW'(27): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
+      PcW'(28): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
+      PcW'(29): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
+      PcW'(30): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
+      PcW'(31): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
+      PcW'(32): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
+      PcW'(33): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
+      PcW'(34): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; nrm = 1'b1; end
+      PcW'(35): begin op = OpNorm; src = SrcGm; dst = DstV; end
+      PcW'(36): begin op = OpJmpIf; cond = CondNormZero; target = PcW'(52); end
+      PcW'(37): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
+      PcW'(38): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(39): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
+      PcW'(40): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(41): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
+      PcW'(42): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(43): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
+      PcW'(44): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
+      PcW'(45): begin op = OpMac; a_sel = OV2; b_sel = OHM2; end
+      PcW'(46): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(48); nrm = 1'b1; end
+      PcW'(47): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(48): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(49): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(50): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(51): begin op = OpAcceptMag; end
+      PcW'(52): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(53): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
+      PcW'(54): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(55): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
+      PcW'(56): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(57): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
+      PcW'(58): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
+      PcW'(59): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
+      PcW'(60): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
+      PcW'(61): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
+      PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
+      PcW'(63): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
+      PcW'(64): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
+      PcW'(65): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
+      PcW'(66): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
+      PcW'(67): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
+      PcW'(68): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
+      PcW'(69): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
+      PcW'(70): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
+      PcW'(71): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
+      PcW'(72): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
+      PcW'(73): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
+      PcW'(74): begin op = OpNorm; src = SrcQu; dst = DstQ; end
 
       default: begin op = OpEnd; end
     endcase
@@ -268,7 +268,7 @@ module wf_ahrs #(
   logic signed [TrigW-1:0]   acc_tout_q, acc_tout_d, mag_tout_q, mag_tout_d;
   logic        [5:0]         fl_q, fl_d;
   logic                      sat_q, sat_d, zero_q, zero_d, restart_q, restart_d;
-  logic                      dot_nonneg_q, dot_nonneg_d, norm_zero_q, norm_zero_d;
+  logic                      norm_zero_q, norm_zero_d;
   logic                      reject_off_q, reject_off_d;
   logic                      done;
 
@@ -451,7 +451,7 @@ module wf_ahrs #(
     case (cond)
       CondAccZero:   cond_true = (acc_i == '0);
       CondMagZero:   cond_true = (mag_i == '0);
-      CondDotNonNeg: cond_true = dot_nonneg_q;
+      CondDotNonNeg: cond_true = (acc_q >= 0);  // the jump follows the dot product's last MAC
       default:       cond_true = norm_zero_q;
     endcase
   end
@@ -474,7 +474,6 @@ module wf_ahrs #(
     logic sat_d_c;
     logic zero_d_c;
     logic restart_d_c;
-    logic dot_nonneg_d_c;
     logic norm_zero_d_c;
     logic reject_off_d_c;
     logic norm_start_c;
@@ -494,7 +493,6 @@ module wf_ahrs #(
     sat_d_c        = sat_q;
     zero_d_c       = zero_q;
     restart_d_c    = restart_q;
-    dot_nonneg_d_c = dot_nonneg_q;
     norm_zero_d_c  = norm_zero_q;
     reject_off_d_c = reject_off_q;
     norm_start_c   = 1'b0;
@@ -549,18 +547,11 @@ module wf_ahrs #(
               sat_d_c = sat_q | wovf;
             end
           end
-          OpJmpIf: begin
-            if (cond_true) begin
-              pc_d_c = target;
-            end
-          end
-          OpNorm: begin
+          OpJmpIf: begin end  // taken below
+          OpNorm: begin  // not reached: the step before a normalization starts it (below)
             norm_start_c = 1'b1;
             pc_d_c       = pc_q;
             state_d_c    = StNormWait;
-          end
-          OpSaveSign: begin
-            dot_nonneg_d_c = (acc_q >= 0);
           end
           OpAcceptAcc, OpAcceptMag: begin
             if (acc_sel_mag) begin
@@ -584,7 +575,7 @@ module wf_ahrs #(
               fl_d_c[acc_sel_mag ? FlMagRec : FlAccRec] = 1'b1;
             end
           end
-          default: begin  // OpEnd
+          default: begin  // OpEnd (not in the ROM: normalizing q ends the pass, in StNormWr)
             fl_d_c[FlInit]    = init_q;
             fl_d_c[FlRateRec] = rate_rec_q;
             pc_d_c    = '0;
@@ -592,28 +583,47 @@ module wf_ahrs #(
             state_d_c = StIdle;
           end
         endcase
+        // A jump, or one folded into this MAC or accept step (its condition reads only inputs and
+        // registers, not the step's result); else the normalization the next entry names starts now, so
+        // that its first square is in the next cycle.
+        if ((op == OpJmpIf || jmp) && cond_true) begin
+          pc_d_c = target;
+        end else if (nrm) begin
+          norm_start_c = 1'b1;
+          state_d_c    = StNormWait;
+        end
       end
+      // A 3-vector's unit vector is written back in the normalization's last cycle: wf_normalize (N = 4)
+      // computes the zero fourth component last, so u_o holds the first three by then. The attitude
+      // (all four components) is written back in the next cycle, which also ends the pass: normalizing
+      // q is the micro-program's last operation (the ROM's OpEnd after it is not reached).
       StNormWait: begin
         if (norm_done) begin
-          state_d_c = StNormWr;
+          norm_zero_d_c = norm_zero;
+          if (norm_zero) begin
+            zero_d_c = 1'b1;
+          end
+          if (dst == DstQ) begin
+            state_d_c = StNormWr;
+          end else begin
+            for (int i = 0; i < 3; i++) begin
+              if (dst == DstV) r_d_c[SW*(32'(OV0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
+              else             r_d_c[SW*(32'(OC0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
+            end
+            pc_d_c    = pc_q + PcW'(1);
+            state_d_c = StRun;
+          end
         end
       end
       StNormWr: begin
-        norm_zero_d_c = norm_zero;
-        if (norm_zero) begin
-          zero_d_c = 1'b1;
+        if (!norm_zero_q) begin
+          for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
         end
-        case (dst)
-          DstV: for (int i = 0; i < 3; i++) r_d_c[SW*(32'(OV0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-          DstC: for (int i = 0; i < 3; i++) r_d_c[SW*(32'(OC0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-          default: begin
-            if (!norm_zero) begin
-              for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-            end
-          end
-        endcase
-        pc_d_c    = pc_q + PcW'(1);
-        state_d_c = StRun;
+        fl_d_c[FlInit]    = init_q;
+        fl_d_c[FlRateRec] = rate_rec_q;
+        pc_d_c    = '0;
+        done_c    = 1'b1;
+        state_d_c = StIdle;
       end
       default: state_d_c = StIdle;
     endcase
@@ -646,7 +656,6 @@ module wf_ahrs #(
     sat_d        = sat_d_c;
     zero_d       = zero_d_c;
     restart_d    = restart_d_c;
-    dot_nonneg_d = dot_nonneg_d_c;
     norm_zero_d  = norm_zero_d_c;
     reject_off_d = reject_off_d_c;
     norm_start   = norm_start_c;
@@ -663,7 +672,6 @@ module wf_ahrs #(
       sat_q        <= 1'b0;
       zero_q       <= 1'b0;
       restart_q    <= 1'b0;
-      dot_nonneg_q <= 1'b0;
       norm_zero_q  <= 1'b0;
       reject_off_q <= 1'b0;
     end else begin
@@ -675,7 +683,6 @@ module wf_ahrs #(
       sat_q        <= sat_d;
       zero_q       <= zero_d;
       restart_q    <= restart_d;
-      dot_nonneg_q <= dot_nonneg_d;
       norm_zero_q  <= norm_zero_d;
       reject_off_q <= reject_off_d;
     end

@@ -7,6 +7,16 @@ def mac(a, b, neg=0, first=0, half=0, shl=0, wr=None, ct='CtRaw'):
     ops.append(dict(op='OpMac', a=a, b=b, neg=neg, first=first, half=half, shl=shl, wr=wr, ct=ct))
 def ctl(op, **kw):
     d = dict(op=op); d.update(kw); ops.append(d)
+def norm(src, dst):
+    """A normalization call, started by the operation before it (in that operation's cycle, unless that
+    operation jumps), so the call costs no cycle of its own; the entry itself names src and dst for the
+    cycles the normalization runs."""
+    ops[-1]['nrm'] = 1
+    ctl('OpNorm', src=src, dst=dst)
+def jump_with_last(cond, target):
+    """A conditional jump taken in the same cycle as the last operation (a MAC or an accept step), so
+    it costs no cycle of its own; cond must not depend on that operation's result."""
+    ops[-1]['jmp'] = (cond, target)
 labels = {}
 def label(n): labels[n] = len(ops)
 def cross(a, b, dst, ct):  # dst = a x b
@@ -21,14 +31,13 @@ def feedback(v_src, half, accept, skip_norm_label, zero_exit=None):
     """Normalize the measurement into V (v_src), feedback C = V x half with its dot-product sign, C
     normalized when the dot is negative, |C|^2 and the rejection step (accept); zero_exit: where to
     jump when the normalized vector was zero."""
-    ctl('OpNorm', src=v_src, dst='DstV')
+    norm(v_src, 'DstV')
     if zero_exit:
         ctl('OpJmpIf', cond='CondNormZero', target=zero_exit)
     cross('V', half, 'C', 'CtUnit')
     dot('V', half)
-    ctl('OpSaveSign')
-    ctl('OpJmpIf', cond='CondDotNonNeg', target=skip_norm_label)
-    ctl('OpNorm', src='SrcC', dst='DstC')
+    ctl('OpJmpIf', cond='CondDotNonNeg', target=skip_norm_label)  # the dot is in the accumulator
+    norm('SrcC', 'DstC')
     label(skip_norm_label)
     dot('C', 'C')
     ctl(accept)
@@ -37,8 +46,9 @@ mac('Q1', 'Q3', first=1); mac('Q0', 'Q2', neg=1, wr='HG0', ct='CtUnit')
 mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', wr='HG1', ct='CtUnit')
 mac('Q0', 'Q0', first=1, half=1); mac('Q3', 'Q3', wr='HG2', ct='CtUnit')
 # accelerometer
-ctl('OpJmpIf', cond='CondAccZero', target='L_MAG')
+jump_with_last('CondAccZero', 'L_MAG')
 feedback('SrcAcc', 'HG', 'OpAcceptAcc', 'L_ACC_MAG2')
+jump_with_last('CondMagZero', 'L_TH')  # the L_MAG test, in the accept cycle (the zero-accelerometer path runs L_MAG's)
 label('L_MAG')
 ctl('OpJmpIf', cond='CondMagZero', target='L_TH')
 mac('Q1', 'Q2', first=1); mac('Q0', 'Q3', wr='HM0', ct='CtUnit')
@@ -60,9 +70,11 @@ terms = [
 for i, t in enumerate(terms):
     for k, (a, b, n) in enumerate(t):
         mac(a, b, neg=n, first=1 if k == 0 else 0, wr=f'QU{i}' if k == 3 else None, ct='CtQuat' if k == 3 else 'CtRaw')
-ctl('OpNorm', src='SrcQu', dst='DstQ')
-ctl('OpEnd')
+norm('SrcQu', 'DstQ')
+# normalizing q ends the pass (wf_ahrs's write-back state StNormWr ends it), so no OpEnd follows
 
+for name, pc in labels.items():  # a normalization is only entered from the operation that starts it
+    assert pc < len(ops) and ops[pc]['op'] != 'OpNorm', name
 out = []
 for pc, o in enumerate(ops):
     if o['op'] == 'OpMac':
@@ -79,6 +91,10 @@ for pc, o in enumerate(ops):
         fields = [f"op = OpNorm", f"src = {o['src']}", f"dst = {o['dst']}"]
     else:
         fields = [f"op = {o['op']}"]
+    if o.get('nrm'):
+        fields.append("nrm = 1'b1")
+    if 'jmp' in o:
+        fields += ["jmp = 1'b1", f"cond = {o['jmp'][0]}", f"target = PcW'({labels[o['jmp'][1]]})"]
     out.append(f"      PcW'({pc}): begin " + "; ".join(fields) + "; end")
 print("\n".join(out))
 print("// steps", len(ops))
