@@ -183,7 +183,7 @@ module wf_ahrs #(
       PcW'(2): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
       PcW'(3): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; wr = 1'b1; a_dst = 5'(OHG1); ct = CtUnit; end
       PcW'(4): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; nrm = 1'b1; jmp = 1'b1; cond = CondAccZero; target = PcW'(22); end
+      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; nrm = 1'b1; jmp = 1'b1; cond = CondAccZero; target = PcW'(21); end
       PcW'(6): begin op = OpNorm; src = SrcAcc; dst = DstV; end
       PcW'(7): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
       PcW'(8): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
@@ -193,66 +193,63 @@ module wf_ahrs #(
       PcW'(12): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
       PcW'(13): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
       PcW'(14): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
-      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; end
-      PcW'(16): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(18); nrm = 1'b1; end
-      PcW'(17): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(18): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(19): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(20): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(21): begin op = OpAcceptAcc; jmp = 1'b1; cond = CondMagZero; target = PcW'(52); end
-      PcW'(22): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(52); end
-      PcW'(23): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
-      PcW'(24): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
-      PcW'(25): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(26): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
-      PcW'(27): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
-      PcW'(28): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
-      PcW'(29): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
-      PcW'(30): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
-      PcW'(31): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
-      PcW'(32): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
-      PcW'(33): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
-      PcW'(34): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; nrm = 1'b1; end
-      PcW'(35): begin op = OpNorm; src = SrcGm; dst = DstV; end
-      PcW'(36): begin op = OpJmpIf; cond = CondNormZero; target = PcW'(52); end
-      PcW'(37): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
-      PcW'(38): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(39): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
-      PcW'(40): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(41): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
-      PcW'(42): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(43): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
-      PcW'(44): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
-      PcW'(45): begin op = OpMac; a_sel = OV2; b_sel = OHM2; end
-      PcW'(46): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(48); nrm = 1'b1; end
-      PcW'(47): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(48): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(49): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(50): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(51): begin op = OpAcceptMag; end
-      PcW'(52): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(53): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
-      PcW'(54): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(55): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
-      PcW'(56): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(57): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
-      PcW'(58): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
-      PcW'(59): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
-      PcW'(60): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
-      PcW'(61): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
-      PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
-      PcW'(63): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
-      PcW'(64): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
-      PcW'(65): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
-      PcW'(66): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
-      PcW'(67): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
-      PcW'(68): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
-      PcW'(69): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
-      PcW'(70): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
-      PcW'(71): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
-      PcW'(72): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
-      PcW'(73): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
-      PcW'(74): begin op = OpNorm; src = SrcQu; dst = DstQ; end
+      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(17); end
+      PcW'(16): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(17): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(18): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(19): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(20): begin op = OpAcceptAcc; jmp = 1'b1; cond = CondMagZero; target = PcW'(49); end
+      PcW'(21): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(49); end
+      PcW'(22): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
+      PcW'(23): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
+      PcW'(24): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
+      PcW'(25): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
+      PcW'(26): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
+      PcW'(27): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
+      PcW'(28): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
+      PcW'(29): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
+      PcW'(30): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
+      PcW'(31): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
+      PcW'(32): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
+      PcW'(33): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; nrm = 1'b1; end
+      PcW'(34): begin op = OpNorm; src = SrcGm; dst = DstV; jmp = 1'b1; cond = CondNormZero; target = PcW'(49); end
+      PcW'(35): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
+      PcW'(36): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(37): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
+      PcW'(38): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(39): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
+      PcW'(40): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(41): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
+      PcW'(42): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
+      PcW'(43): begin op = OpMac; a_sel = OV2; b_sel = OHM2; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(45); end
+      PcW'(44): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(45): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(46): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(47): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(48): begin op = OpAcceptMag; end
+      PcW'(49): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(50): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
+      PcW'(51): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(52): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
+      PcW'(53): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(54): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
+      PcW'(55): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
+      PcW'(56): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
+      PcW'(57): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
+      PcW'(58): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
+      PcW'(59): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
+      PcW'(60): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
+      PcW'(61): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
+      PcW'(62): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
+      PcW'(63): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
+      PcW'(64): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
+      PcW'(65): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
+      PcW'(66): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
+      PcW'(67): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
+      PcW'(68): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
+      PcW'(69): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
+      PcW'(70): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
+      PcW'(71): begin op = OpNorm; src = SrcQu; dst = DstQ; end
 
       default: begin op = OpEnd; end
     endcase
@@ -268,7 +265,6 @@ module wf_ahrs #(
   logic signed [TrigW-1:0]   acc_tout_q, acc_tout_d, mag_tout_q, mag_tout_d;
   logic        [5:0]         fl_q, fl_d;
   logic                      sat_q, sat_d, zero_q, zero_d, restart_q, restart_d;
-  logic                      norm_zero_q, norm_zero_d;
   logic                      reject_off_q, reject_off_d;
   logic                      done;
 
@@ -451,8 +447,8 @@ module wf_ahrs #(
     case (cond)
       CondAccZero:   cond_true = (acc_i == '0);
       CondMagZero:   cond_true = (mag_i == '0);
-      CondDotNonNeg: cond_true = (acc_q >= 0);  // the jump follows the dot product's last MAC
-      default:       cond_true = norm_zero_q;
+      CondDotNonNeg: cond_true = (mac >= 0);  // in the dot product's last MAC
+      default:       cond_true = norm_zero;   // held by wf_normalize from its shift step to the next start
     endcase
   end
 
@@ -474,7 +470,6 @@ module wf_ahrs #(
     logic sat_d_c;
     logic zero_d_c;
     logic restart_d_c;
-    logic norm_zero_d_c;
     logic reject_off_d_c;
     logic norm_start_c;
     logic done_c;
@@ -493,7 +488,6 @@ module wf_ahrs #(
     sat_d_c        = sat_q;
     zero_d_c       = zero_q;
     restart_d_c    = restart_q;
-    norm_zero_d_c  = norm_zero_q;
     reject_off_d_c = reject_off_q;
     norm_start_c   = 1'b0;
     done_c         = 1'b0;
@@ -596,10 +590,9 @@ module wf_ahrs #(
       // A 3-vector's unit vector is written back in the normalization's last cycle: wf_normalize (N = 4)
       // computes the zero fourth component last, so u_o holds the first three by then. The attitude
       // (all four components) is written back in the next cycle, which also ends the pass: normalizing
-      // q is the micro-program's last operation (the ROM's OpEnd after it is not reached).
+      // q is the micro-program's last operation (so the ROM has no OpEnd entry).
       StNormWait: begin
         if (norm_done) begin
-          norm_zero_d_c = norm_zero;
           if (norm_zero) begin
             zero_d_c = 1'b1;
           end
@@ -610,13 +603,14 @@ module wf_ahrs #(
               if (dst == DstV) r_d_c[SW*(32'(OV0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
               else             r_d_c[SW*(32'(OC0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
             end
-            pc_d_c    = pc_q + PcW'(1);
+            // the zero-vector exit folded into the normalization (CondNormZero)
+            pc_d_c    = (jmp && cond_true) ? target : pc_q + PcW'(1);
             state_d_c = StRun;
           end
         end
       end
       StNormWr: begin
-        if (!norm_zero_q) begin
+        if (!norm_zero) begin
           for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
         end
         fl_d_c[FlInit]    = init_q;
@@ -656,7 +650,6 @@ module wf_ahrs #(
     sat_d        = sat_d_c;
     zero_d       = zero_d_c;
     restart_d    = restart_d_c;
-    norm_zero_d  = norm_zero_d_c;
     reject_off_d = reject_off_d_c;
     norm_start   = norm_start_c;
     done         = done_c;
@@ -672,7 +665,6 @@ module wf_ahrs #(
       sat_q        <= 1'b0;
       zero_q       <= 1'b0;
       restart_q    <= 1'b0;
-      norm_zero_q  <= 1'b0;
       reject_off_q <= 1'b0;
     end else begin
       state_q      <= state_d;
@@ -683,7 +675,6 @@ module wf_ahrs #(
       sat_q        <= sat_d;
       zero_q       <= zero_d;
       restart_q    <= restart_d;
-      norm_zero_q  <= norm_zero_d;
       reject_off_q <= reject_off_d;
     end
   end

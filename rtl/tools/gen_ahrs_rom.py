@@ -14,8 +14,9 @@ def norm(src, dst):
     ops[-1]['nrm'] = 1
     ctl('OpNorm', src=src, dst=dst)
 def jump_with_last(cond, target):
-    """A conditional jump taken in the same cycle as the last operation (a MAC or an accept step), so
-    it costs no cycle of its own; cond must not depend on that operation's result."""
+    """A conditional jump taken in the same cycle as the last operation (a MAC or an accept step; a
+    normalization: in its last cycle), so it costs no cycle of its own; cond reads inputs and registers,
+    the sign of the last MAC's own accumulated value (CondDotNonNeg) or the normalization's zero flag."""
     ops[-1]['jmp'] = (cond, target)
 labels = {}
 def label(n): labels[n] = len(ops)
@@ -33,10 +34,10 @@ def feedback(v_src, half, accept, skip_norm_label, zero_exit=None):
     jump when the normalized vector was zero."""
     norm(v_src, 'DstV')
     if zero_exit:
-        ctl('OpJmpIf', cond='CondNormZero', target=zero_exit)
+        jump_with_last('CondNormZero', zero_exit)  # taken as the normalization ends
     cross('V', half, 'C', 'CtUnit')
     dot('V', half)
-    ctl('OpJmpIf', cond='CondDotNonNeg', target=skip_norm_label)  # the dot is in the accumulator
+    jump_with_last('CondDotNonNeg', skip_norm_label)
     norm('SrcC', 'DstC')
     label(skip_norm_label)
     dot('C', 'C')
