@@ -136,9 +136,9 @@ module wf_ahrs #(
   localparam logic [5:0] OFSUM2  = 6'd42;
   localparam logic [5:0] OK2P31  = 6'd43;
 
-  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
-  typedef enum logic [1:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero} cond_e;
-  typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
+  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpAccept, OpEnd} op_e;
+  typedef enum logic [2:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero, CondRet} cond_e;
+  typedef enum logic [1:0] {SrcMeas, SrcC, SrcQu} src_e;
   typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
   typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
   // The encodings of the design that had a separate start state (3'd1): with the 2-bit encoding,
@@ -154,6 +154,8 @@ module wf_ahrs #(
   logic           neg, first, init_half, shl, wr;
   logic           jmp;             // a MAC or accept step that also jumps to target when cond holds
   logic           nrm;             // this step also starts the normalization of the next entry (unless it jumps)
+  logic           bh;              // b is the pass's half vector: HG, or HM in the magnetometer pass
+  logic           call;            // this step starts the magnetometer pass of the feedback at target
   ct_e            ct;
   cond_e          cond;
   src_e           src;
@@ -172,9 +174,11 @@ module wf_ahrs #(
     wr        = 1'b0;
     jmp       = 1'b0;
     nrm       = 1'b0;
+    bh        = 1'b0;
+    call      = 1'b0;
     ct        = CtRaw;
     cond      = CondAccZero;
-    src       = SrcAcc;
+    src       = SrcMeas;
     dst       = DstV;
     target    = '0;
     case (pc_q)
@@ -184,22 +188,22 @@ module wf_ahrs #(
       PcW'(3): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; wr = 1'b1; a_dst = 5'(OHG1); ct = CtUnit; end
       PcW'(4): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
       PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; nrm = 1'b1; jmp = 1'b1; cond = CondAccZero; target = PcW'(21); end
-      PcW'(6): begin op = OpNorm; src = SrcAcc; dst = DstV; end
-      PcW'(7): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
-      PcW'(8): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; end
-      PcW'(10): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; end
-      PcW'(12): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(13): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
-      PcW'(14): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
-      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(17); end
+      PcW'(6): begin op = OpNorm; src = SrcMeas; dst = DstV; jmp = 1'b1; cond = CondNormZero; target = PcW'(34); end
+      PcW'(7): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; bh = 1'b1; end
+      PcW'(8): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; bh = 1'b1; end
+      PcW'(10): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; bh = 1'b1; end
+      PcW'(12): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(13): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; bh = 1'b1; end
+      PcW'(14): begin op = OpMac; a_sel = OV1; b_sel = OHG1; bh = 1'b1; end
+      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; bh = 1'b1; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(17); end
       PcW'(16): begin op = OpNorm; src = SrcC; dst = DstC; end
       PcW'(17): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
       PcW'(18): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
       PcW'(19): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(20): begin op = OpAcceptAcc; jmp = 1'b1; cond = CondMagZero; target = PcW'(49); end
-      PcW'(21): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(49); end
+      PcW'(20): begin op = OpAccept; jmp = 1'b1; cond = CondRet; target = PcW'(34); end
+      PcW'(21): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(34); end
       PcW'(22): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
       PcW'(23): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
       PcW'(24): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
@@ -211,45 +215,30 @@ module wf_ahrs #(
       PcW'(30): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
       PcW'(31): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
       PcW'(32): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
-      PcW'(33): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; nrm = 1'b1; end
-      PcW'(34): begin op = OpNorm; src = SrcGm; dst = DstV; jmp = 1'b1; cond = CondNormZero; target = PcW'(49); end
-      PcW'(35): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
-      PcW'(36): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(37): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
-      PcW'(38): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(39): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
-      PcW'(40): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(41): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
-      PcW'(42): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
-      PcW'(43): begin op = OpMac; a_sel = OV2; b_sel = OHM2; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(45); end
-      PcW'(44): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(45): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(46): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(47): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(48): begin op = OpAcceptMag; end
-      PcW'(49): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(50): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
-      PcW'(51): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(52): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
-      PcW'(53): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
-      PcW'(54): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
-      PcW'(55): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
-      PcW'(56): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
-      PcW'(57): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
-      PcW'(58): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
-      PcW'(59): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
-      PcW'(60): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
-      PcW'(61): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
-      PcW'(62): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
-      PcW'(63): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
-      PcW'(64): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
-      PcW'(65): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
-      PcW'(66): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
-      PcW'(67): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
-      PcW'(68): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
-      PcW'(69): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
-      PcW'(70): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
-      PcW'(71): begin op = OpNorm; src = SrcQu; dst = DstQ; end
+      PcW'(33): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; call = 1'b1; target = PcW'(6); end
+      PcW'(34): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(35): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
+      PcW'(36): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(37): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
+      PcW'(38): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE; first = 1'b1; shl = 1'b1; end
+      PcW'(39): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
+      PcW'(40): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
+      PcW'(41): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
+      PcW'(42): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
+      PcW'(43): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
+      PcW'(44): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
+      PcW'(45): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
+      PcW'(46): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
+      PcW'(47): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
+      PcW'(48): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
+      PcW'(49): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
+      PcW'(50): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
+      PcW'(51): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
+      PcW'(52): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
+      PcW'(53): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
+      PcW'(54): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
+      PcW'(55): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
+      PcW'(56): begin op = OpNorm; src = SrcQu; dst = DstQ; end
 
       default: begin op = OpEnd; end
     endcase
@@ -266,6 +255,7 @@ module wf_ahrs #(
   logic        [5:0]         fl_q, fl_d;
   logic                      sat_q, sat_d, zero_q, zero_d, restart_q, restart_d;
   logic                      reject_off_q, reject_off_d;
+  logic                      pass_mag_q, pass_mag_d;   // the feedback runs for the magnetometer (else the accelerometer)
   logic                      done;
 
   // ---- operand fetch -------------------------------------------------------------------------
@@ -316,9 +306,12 @@ module wf_ahrs #(
     logic [4*32-1:0] norm_v_c;
     norm_v_c = '0;
     case (src)
-      SrcAcc: for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
+      SrcMeas: begin
+        for (int i = 0; i < 3; i++) begin
+          norm_v_c[32*i +: 32] = pass_mag_q ? reg32(r_q, 32'(OGM0) + i) : 32'($signed(acc_i[CalW*i +: CalW]));
+        end
+      end
       SrcC:   for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
-      SrcGm:  for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
       default: for (int i = 0; i < 4; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
     endcase
     norm_v = norm_v_c;
@@ -342,6 +335,9 @@ module wf_ahrs #(
   logic signed [RW-1:0]   opa, opb;
   // Register operands through constant part-selects only: a plain 32:1 mux per operand.
   logic signed [RW-1:0] ra, rb;
+  // b's register: HM sits 3 entries above HG, so the magnetometer pass adds 3 to an HG select (bh).
+  logic [4:0] b_idx;
+  assign b_idx = (bh && pass_mag_q) ? (b_sel[4:0] + 5'(OHM0 - OHG0)) : b_sel[4:0];
   // Block-local results, each output assigned once: no intermediate value reaches another process
   // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
   always_comb begin : p_ra
@@ -351,7 +347,7 @@ module wf_ahrs #(
     rb_c = '0;
     for (int k = 0; k < NumR; k++) begin
       if (a_sel[4:0] == 5'(k)) ra_c = RW'($signed(r_q[SW*k +: SW]));
-      if (b_sel[4:0] == 5'(k)) rb_c = RW'($signed(r_q[SW*k +: SW]));
+      if (b_idx == 5'(k)) rb_c = RW'($signed(r_q[SW*k +: SW]));
     end
     ra = ra_c;
     rb = rb_c;
@@ -428,7 +424,7 @@ module wf_ahrs #(
   logic signed [TrigW-1:0] trig_in, tout_in, trig_out, tout_out, trig_step;
   logic                    used0, used, recovered;
   logic signed [ThrW-1:0]  thr;
-  assign acc_sel_mag = (op == OpAcceptMag);
+  assign acc_sel_mag = pass_mag_q;
   assign trig_in = acc_sel_mag ? mag_trig_q : acc_trig_q;
   assign tout_in = acc_sel_mag ? mag_tout_q : acc_tout_q;
   assign thr     = acc_sel_mag ? mag_reject_i : acc_reject_i;
@@ -448,7 +444,8 @@ module wf_ahrs #(
       CondAccZero:   cond_true = (acc_i == '0);
       CondMagZero:   cond_true = (mag_i == '0);
       CondDotNonNeg: cond_true = (mac >= 0);  // in the dot product's last MAC
-      default:       cond_true = norm_zero;   // held by wf_normalize from its shift step to the next start
+      CondNormZero:  cond_true = norm_zero;   // held by wf_normalize from its shift step to the next start
+      default:       cond_true = pass_mag_q || (mag_i == '0);  // CondRet: the feedback's return to L_TH
     endcase
   end
 
@@ -471,6 +468,7 @@ module wf_ahrs #(
     logic zero_d_c;
     logic restart_d_c;
     logic reject_off_d_c;
+    logic pass_mag_d_c;
     logic norm_start_c;
     logic done_c;
     state_d_c      = state_q;
@@ -489,6 +487,7 @@ module wf_ahrs #(
     zero_d_c       = zero_q;
     restart_d_c    = restart_q;
     reject_off_d_c = reject_off_q;
+    pass_mag_d_c   = pass_mag_q;
     norm_start_c   = 1'b0;
     done_c         = 1'b0;
     case (state_q)
@@ -519,6 +518,7 @@ module wf_ahrs #(
           end
         end
         reject_off_d_c = (gain_i == '0) || (period_i == '0);
+        pass_mag_d_c   = 1'b0;
         for (int i = 0; i < 3; i++) begin
           r_d_c[SW*(32'(OFA0) + i) +: SW] = '0;
           r_d_c[SW*(32'(OFM0) + i) +: SW] = '0;
@@ -547,7 +547,7 @@ module wf_ahrs #(
             pc_d_c       = pc_q;
             state_d_c    = StNormWait;
           end
-          OpAcceptAcc, OpAcceptMag: begin
+          OpAccept: begin
             if (acc_sel_mag) begin
               mag_trig_d_c = trig_out;
               mag_tout_d_c = tout_out;
@@ -584,6 +584,11 @@ module wf_ahrs #(
           pc_d_c = target;
         end else if (nrm) begin
           norm_start_c = 1'b1;
+          state_d_c    = StNormWait;
+        end else if (call) begin
+          norm_start_c = 1'b1;
+          pc_d_c       = target;
+          pass_mag_d_c = 1'b1;
           state_d_c    = StNormWait;
         end
       end
@@ -651,6 +656,7 @@ module wf_ahrs #(
     zero_d       = zero_d_c;
     restart_d    = restart_d_c;
     reject_off_d = reject_off_d_c;
+    pass_mag_d   = pass_mag_d_c;
     norm_start   = norm_start_c;
     done         = done_c;
   end
@@ -666,6 +672,7 @@ module wf_ahrs #(
       zero_q       <= 1'b0;
       restart_q    <= 1'b0;
       reject_off_q <= 1'b0;
+      pass_mag_q   <= 1'b0;
     end else begin
       state_q      <= state_d;
       pc_q         <= pc_d;
@@ -676,6 +683,7 @@ module wf_ahrs #(
       zero_q       <= zero_d;
       restart_q    <= restart_d;
       reject_off_q <= reject_off_d;
+      pass_mag_q   <= pass_mag_d;
     end
   end
 

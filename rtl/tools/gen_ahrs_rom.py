@@ -28,35 +28,42 @@ def cross(a, b, dst, ct):  # dst = a x b
 def dot(a, b):
     for i in range(3):
         mac(f'{a}{i}', f'{b}{i}', first=1 if i == 0 else 0)
-def feedback(v_src, half, accept, skip_norm_label, zero_exit=None):
-    """Normalize the measurement into V (v_src), feedback C = V x half with its dot-product sign, C
-    normalized when the dot is negative, |C|^2 and the rejection step (accept); zero_exit: where to
-    jump when the normalized vector was zero."""
-    norm(v_src, 'DstV')
-    if zero_exit:
-        jump_with_last('CondNormZero', zero_exit)  # taken as the normalization ends
-    cross('V', half, 'C', 'CtUnit')
-    dot('V', half)
-    jump_with_last('CondDotNonNeg', skip_norm_label)
+def feedback_body():
+    """The feedback of one measurement, once for both (a subroutine): normalize the measurement into V
+    (SrcMeas: the accelerometer, or GM in the magnetometer pass), C = V x H (H: HG, or HM in the
+    magnetometer pass) with the dot-product sign, C normalized when the dot is negative, |C|^2 and the
+    rejection step of the pass; a zero normalized vector exits to L_TH (only GM can be zero here)."""
+    label('L_FB')
+    norm('SrcMeas', 'DstV')
+    jump_with_last('CondNormZero', 'L_TH')  # taken as the normalization ends
+    cross('V', 'H', 'C', 'CtUnit')
+    dot('V', 'H')
+    jump_with_last('CondDotNonNeg', 'L_FB_MAG2')
     norm('SrcC', 'DstC')
-    label(skip_norm_label)
+    label('L_FB_MAG2')
     dot('C', 'C')
-    ctl(accept)
+    ctl('OpAccept')
+    # the return: the magnetometer pass to L_TH; the accelerometer pass skips the magnetometer when it
+    # is zero (the L_MAG test, in the accept cycle; the zero-accelerometer path runs L_MAG's)
+    jump_with_last('CondRet', 'L_TH')
+def call_feedback():
+    """The magnetometer pass of feedback_body, started by the last operation: it starts the
+    normalization and jumps to L_FB."""
+    ops[-1]['call'] = 'L_FB'
 # half gravity
 mac('Q1', 'Q3', first=1); mac('Q0', 'Q2', neg=1, wr='HG0', ct='CtUnit')
 mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', wr='HG1', ct='CtUnit')
 mac('Q0', 'Q0', first=1, half=1); mac('Q3', 'Q3', wr='HG2', ct='CtUnit')
 # accelerometer
 jump_with_last('CondAccZero', 'L_MAG')
-feedback('SrcAcc', 'HG', 'OpAcceptAcc', 'L_ACC_MAG2')
-jump_with_last('CondMagZero', 'L_TH')  # the L_MAG test, in the accept cycle (the zero-accelerometer path runs L_MAG's)
+feedback_body()
 label('L_MAG')
 ctl('OpJmpIf', cond='CondMagZero', target='L_TH')
 mac('Q1', 'Q2', first=1); mac('Q0', 'Q3', wr='HM0', ct='CtUnit')
 mac('Q0', 'Q0', first=1, half=1); mac('Q2', 'Q2', wr='HM1', ct='CtUnit')
 mac('Q2', 'Q3', first=1); mac('Q0', 'Q1', neg=1, wr='HM2', ct='CtUnit')
 cross('HG', 'MAG', 'GM', 'CtGm')
-feedback('SrcGm', 'HM', 'OpAcceptMag', 'L_MAG_MAG2', zero_exit='L_TH')
+call_feedback()
 label('L_TH')
 for i in range(3):
     mac(f'GYRO{i}', 'GSCALE', first=1, shl=1)
@@ -74,8 +81,8 @@ for i, t in enumerate(terms):
 norm('SrcQu', 'DstQ')
 # normalizing q ends the pass (wf_ahrs's write-back state StNormWr ends it), so no OpEnd follows
 
-for name, pc in labels.items():  # a normalization is only entered from the operation that starts it
-    assert pc < len(ops) and ops[pc]['op'] != 'OpNorm', name
+for name, pc in labels.items():  # a normalization is entered only from the operation that starts it
+    assert pc < len(ops) and (ops[pc]['op'] != 'OpNorm' or name == 'L_FB'), name
 out = []
 for pc, o in enumerate(ops):
     if o['op'] == 'OpMac':
@@ -84,6 +91,8 @@ for pc, o in enumerate(ops):
         if o['first']: fields.append("first = 1'b1")
         if o['half']: fields.append("init_half = 1'b1")
         if o['shl']: fields.append("shl = 1'b1")
+        if o['b'][0] == 'H' and o['b'][1:].isdigit():  # the pass's half vector: HG, or HM (3 entries up)
+            fields[2] = f"b_sel = OHG{o['b'][1:]}"; fields.append("bh = 1'b1")
         if o['wr']:
             fields.append("wr = 1'b1"); fields.append(f"a_dst = 5'(O{o['wr']})"); fields.append(f"ct = {o['ct']}")
     elif o['op'] == 'OpJmpIf':
@@ -94,6 +103,8 @@ for pc, o in enumerate(ops):
         fields = [f"op = {o['op']}"]
     if o.get('nrm'):
         fields.append("nrm = 1'b1")
+    if 'call' in o:
+        fields += ["call = 1'b1", f"target = PcW'({labels[o['call']]})"]
     if 'jmp' in o:
         fields += ["jmp = 1'b1", f"cond = {o['jmp'][0]}", f"target = PcW'({labels[o['jmp'][1]]})"]
     out.append(f"      PcW'({pc}): begin " + "; ".join(fields) + "; end")
