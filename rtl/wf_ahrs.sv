@@ -307,8 +307,10 @@ module wf_ahrs #(
     norm_v_c = '0;
     case (src)
       SrcMeas: begin
-        for (int i = 0; i < 3; i++) begin
-          norm_v_c[32*i +: 32] = pass_mag_q ? reg32(r_q, 32'(OGM0) + i) : 32'($signed(acc_i[CalW*i +: CalW]));
+        if (pass_mag_q) begin
+          for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
+        end else begin
+          for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
         end
       end
       SrcC:   for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
