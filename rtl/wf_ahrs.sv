@@ -5,8 +5,9 @@
 //   start cycle : over-range restart, gain ramp (GainDt cast)
 //   micro-program (ROM below, one product per cycle on the shared multiplier, exact accumulation, one
 //   cast per result): half gravity; accelerometer feedback (normalize, cross, dot, optional normalize,
-//   |fb|^2, rejection); half west, gravity x mag, normalize, feedback, rejection; half angle; q + q (x) th;
-//   normalize q.
+//   |fb|^2, rejection); half west, gravity x mag, the same feedback for GM (one subroutine, two passes);
+//   half angle; q + q (x) th; normalize q. Jumps and normalization starts are taken by the operation
+//   before them, so no cycle only waits (docs/rtl.md, "Block diagram").
 // Normalizations use one wf_normalize (N = 4; a 3-vector has a zero fourth component, which gives the
 // model's normalize<3> result exactly). The micro-program is generated (see docs/rtl.md).
 module wf_ahrs #(
