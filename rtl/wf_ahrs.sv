@@ -5,8 +5,9 @@
 //   start cycle : over-range restart, gain ramp (GainDt cast)
 //   micro-program (ROM below, one product per cycle on the shared multiplier, exact accumulation, one
 //   cast per result): half gravity; accelerometer feedback (normalize, cross, dot, optional normalize,
-//   |fb|^2, rejection); half west, gravity x mag, normalize, feedback, rejection; half angle; q + q (x) th;
-//   normalize q.
+//   |fb|^2, rejection); half west, gravity x mag, the same feedback for GM (one subroutine, two passes);
+//   half angle; q + q (x) th; normalize q. Jumps and normalization starts are taken by the operation
+//   before them, so no cycle only waits (docs/rtl.md, "Block diagram").
 // Normalizations use one wf_normalize (N = 4; a 3-vector has a zero fourth component, which gives the
 // model's normalize<3> result exactly). The micro-program is generated (see docs/rtl.md).
 module wf_ahrs #(
@@ -87,9 +88,9 @@ module wf_ahrs #(
 
   // Operands: 0..31 are registers, the rest are inputs, settings and constants. Registers whose values
   // are never live at the same time share an entry (each run of the micro-program below): GM with C (GM
-  // is read only by the normalization at pc 37, C is next written at pc 40 and last read at pc 23), TH
-  // with HG (HG is last read at pc 36, TH written from pc 56), QU with HM and V0 (both last read at pc
-  // 47, QU written from pc 64). Vectors stay consecutive entries (the normalization reads them so).
+  // is read only by the normalization at pc 35, C is next written at pc 38 and last read at pc 21), TH
+  // with HG (HG is last read at pc 34, TH written from pc 53), QU with HM and V0 (both last read at pc
+  // 45, QU written from pc 61). Vectors stay consecutive entries (the normalization reads them so).
   localparam int NumR = 22;   // entries in use: 0 .. NumR-1
   localparam logic [5:0] OQ0     = 6'd0;
   localparam logic [5:0] OQ1     = 6'd1;
@@ -138,9 +139,9 @@ module wf_ahrs #(
   localparam logic [5:0] OFSUM2  = 6'd44;
   localparam logic [5:0] OK2P31  = 6'd45;
 
-  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpSaveSign, OpAcceptAcc, OpAcceptMag, OpEnd} op_e;
-  typedef enum logic [1:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero} cond_e;
-  typedef enum logic [1:0] {SrcAcc, SrcC, SrcGm, SrcQu} src_e;
+  typedef enum logic [2:0] {OpMac, OpJmpIf, OpNorm, OpAccept, OpEnd} op_e;
+  typedef enum logic [2:0] {CondAccZero, CondMagZero, CondDotNonNeg, CondNormZero, CondRet} cond_e;
+  typedef enum logic [1:0] {SrcMeas, SrcC, SrcQu} src_e;
   typedef enum logic [1:0] {DstV, DstC, DstQ} dst_e;
   typedef enum logic [2:0] {CtRaw, CtUnit, CtGm, CtTh, CtQuat} ct_e;
   // The encodings of the design that had a separate start state (3'd1): with the 2-bit encoding,
@@ -154,6 +155,10 @@ module wf_ahrs #(
   logic [5:0]     a_sel, b_sel;
   logic [4:0]     a_dst;           // destinations are registers 0..31
   logic           neg, first, init_half, shl, wr;
+  logic           jmp;             // a MAC or accept step that also jumps to target when cond holds
+  logic           nrm;             // this step also starts the normalization of the next entry (unless it jumps)
+  logic           bh;              // b is the pass's half vector: HG, or HM in the magnetometer pass
+  logic           call;            // this step starts the magnetometer pass of the feedback at target
   ct_e            ct;
   cond_e          cond;
   src_e           src;
@@ -170,9 +175,13 @@ module wf_ahrs #(
     init_half = 1'b0;
     shl       = 1'b0;
     wr        = 1'b0;
+    jmp       = 1'b0;
+    nrm       = 1'b0;
+    bh        = 1'b0;
+    call      = 1'b0;
     ct        = CtRaw;
     cond      = CondAccZero;
-    src       = SrcAcc;
+    src       = SrcMeas;
     dst       = DstV;
     target    = '0;
     case (pc_q)
@@ -181,80 +190,58 @@ module wf_ahrs #(
       PcW'(2): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
       PcW'(3): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; wr = 1'b1; a_dst = 5'(OHG1); ct = CtUnit; end
       PcW'(4): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; end
-      PcW'(6): begin op = OpJmpIf; cond = CondAccZero; target = PcW'(24); end
-      PcW'(7): begin op = OpNorm; src = SrcAcc; dst = DstV; end
-      PcW'(8): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; end
-      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(10): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; end
-      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(12): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; end
-      PcW'(13): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(14): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; end
-      PcW'(15): begin op = OpMac; a_sel = OV1; b_sel = OHG1; end
-      PcW'(16): begin op = OpMac; a_sel = OV2; b_sel = OHG2; end
-      PcW'(17): begin op = OpSaveSign; end
-      PcW'(18): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(20); end
-      PcW'(19): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(20): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(21): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(22): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(23): begin op = OpAcceptAcc; end
-      PcW'(24): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(55); end
-      PcW'(25): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
-      PcW'(26): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
-      PcW'(27): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
-      PcW'(28): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
-      PcW'(29): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
-      PcW'(30): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
-      PcW'(31): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
-      PcW'(32): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
-      PcW'(33): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
-      PcW'(34): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
-      PcW'(35): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
-      PcW'(36): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; end
-      PcW'(37): begin op = OpNorm; src = SrcGm; dst = DstV; end
-      PcW'(38): begin op = OpJmpIf; cond = CondNormZero; target = PcW'(55); end
-      PcW'(39): begin op = OpMac; a_sel = OV1; b_sel = OHM2; first = 1'b1; end
-      PcW'(40): begin op = OpMac; a_sel = OV2; b_sel = OHM1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
-      PcW'(41): begin op = OpMac; a_sel = OV2; b_sel = OHM0; first = 1'b1; end
-      PcW'(42): begin op = OpMac; a_sel = OV0; b_sel = OHM2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
-      PcW'(43): begin op = OpMac; a_sel = OV0; b_sel = OHM1; first = 1'b1; end
-      PcW'(44): begin op = OpMac; a_sel = OV1; b_sel = OHM0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
-      PcW'(45): begin op = OpMac; a_sel = OV0; b_sel = OHM0; first = 1'b1; end
-      PcW'(46): begin op = OpMac; a_sel = OV1; b_sel = OHM1; end
-      PcW'(47): begin op = OpMac; a_sel = OV2; b_sel = OHM2; end
-      PcW'(48): begin op = OpSaveSign; end
-      PcW'(49): begin op = OpJmpIf; cond = CondDotNonNeg; target = PcW'(51); end
-      PcW'(50): begin op = OpNorm; src = SrcC; dst = DstC; end
-      PcW'(51): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
-      PcW'(52): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
-      PcW'(53): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
-      PcW'(54): begin op = OpAcceptMag; end
-      PcW'(55): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE0; first = 1'b1; shl = 1'b1; end
-      PcW'(56): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
-      PcW'(57): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE1; first = 1'b1; shl = 1'b1; end
-      PcW'(58): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
-      PcW'(59): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE2; first = 1'b1; shl = 1'b1; end
-      PcW'(60): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
-      PcW'(61): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
-      PcW'(62): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
-      PcW'(63): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
-      PcW'(64): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
-      PcW'(65): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
-      PcW'(66): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
-      PcW'(67): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
-      PcW'(68): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
-      PcW'(69): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
-      PcW'(70): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
-      PcW'(71): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
-      PcW'(72): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
-      PcW'(73): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
-      PcW'(74): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
-      PcW'(75): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
-      PcW'(76): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; end
-      PcW'(77): begin op = OpNorm; src = SrcQu; dst = DstQ; end
-      PcW'(78): begin op = OpEnd; end
+      PcW'(5): begin op = OpMac; a_sel = OQ3; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHG2); ct = CtUnit; nrm = 1'b1; jmp = 1'b1; cond = CondAccZero; target = PcW'(21); end
+      PcW'(6): begin op = OpNorm; src = SrcMeas; dst = DstV; jmp = 1'b1; cond = CondNormZero; target = PcW'(34); end
+      PcW'(7): begin op = OpMac; a_sel = OV1; b_sel = OHG2; first = 1'b1; bh = 1'b1; end
+      PcW'(8): begin op = OpMac; a_sel = OV2; b_sel = OHG1; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC0); ct = CtUnit; end
+      PcW'(9): begin op = OpMac; a_sel = OV2; b_sel = OHG0; first = 1'b1; bh = 1'b1; end
+      PcW'(10): begin op = OpMac; a_sel = OV0; b_sel = OHG2; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC1); ct = CtUnit; end
+      PcW'(11): begin op = OpMac; a_sel = OV0; b_sel = OHG1; first = 1'b1; bh = 1'b1; end
+      PcW'(12): begin op = OpMac; a_sel = OV1; b_sel = OHG0; neg = 1'b1; bh = 1'b1; wr = 1'b1; a_dst = 5'(OC2); ct = CtUnit; end
+      PcW'(13): begin op = OpMac; a_sel = OV0; b_sel = OHG0; first = 1'b1; bh = 1'b1; end
+      PcW'(14): begin op = OpMac; a_sel = OV1; b_sel = OHG1; bh = 1'b1; end
+      PcW'(15): begin op = OpMac; a_sel = OV2; b_sel = OHG2; bh = 1'b1; nrm = 1'b1; jmp = 1'b1; cond = CondDotNonNeg; target = PcW'(17); end
+      PcW'(16): begin op = OpNorm; src = SrcC; dst = DstC; end
+      PcW'(17): begin op = OpMac; a_sel = OC0; b_sel = OC0; first = 1'b1; end
+      PcW'(18): begin op = OpMac; a_sel = OC1; b_sel = OC1; end
+      PcW'(19): begin op = OpMac; a_sel = OC2; b_sel = OC2; end
+      PcW'(20): begin op = OpAccept; jmp = 1'b1; cond = CondRet; target = PcW'(34); end
+      PcW'(21): begin op = OpJmpIf; cond = CondMagZero; target = PcW'(34); end
+      PcW'(22): begin op = OpMac; a_sel = OQ1; b_sel = OQ2; first = 1'b1; end
+      PcW'(23): begin op = OpMac; a_sel = OQ0; b_sel = OQ3; wr = 1'b1; a_dst = 5'(OHM0); ct = CtUnit; end
+      PcW'(24): begin op = OpMac; a_sel = OQ0; b_sel = OQ0; first = 1'b1; init_half = 1'b1; end
+      PcW'(25): begin op = OpMac; a_sel = OQ2; b_sel = OQ2; wr = 1'b1; a_dst = 5'(OHM1); ct = CtUnit; end
+      PcW'(26): begin op = OpMac; a_sel = OQ2; b_sel = OQ3; first = 1'b1; end
+      PcW'(27): begin op = OpMac; a_sel = OQ0; b_sel = OQ1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OHM2); ct = CtUnit; end
+      PcW'(28): begin op = OpMac; a_sel = OHG1; b_sel = OMAG2; first = 1'b1; end
+      PcW'(29): begin op = OpMac; a_sel = OHG2; b_sel = OMAG1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM0); ct = CtGm; end
+      PcW'(30): begin op = OpMac; a_sel = OHG2; b_sel = OMAG0; first = 1'b1; end
+      PcW'(31): begin op = OpMac; a_sel = OHG0; b_sel = OMAG2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM1); ct = CtGm; end
+      PcW'(32): begin op = OpMac; a_sel = OHG0; b_sel = OMAG1; first = 1'b1; end
+      PcW'(33): begin op = OpMac; a_sel = OHG1; b_sel = OMAG0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OGM2); ct = CtGm; call = 1'b1; target = PcW'(6); end
+      PcW'(34): begin op = OpMac; a_sel = OGYRO0; b_sel = OGSCALE0; first = 1'b1; shl = 1'b1; end
+      PcW'(35): begin op = OpMac; a_sel = OFSUM0; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH0); ct = CtTh; end
+      PcW'(36): begin op = OpMac; a_sel = OGYRO1; b_sel = OGSCALE1; first = 1'b1; shl = 1'b1; end
+      PcW'(37): begin op = OpMac; a_sel = OFSUM1; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH1); ct = CtTh; end
+      PcW'(38): begin op = OpMac; a_sel = OGYRO2; b_sel = OGSCALE2; first = 1'b1; shl = 1'b1; end
+      PcW'(39): begin op = OpMac; a_sel = OFSUM2; b_sel = OGAIN; wr = 1'b1; a_dst = 5'(OTH2); ct = CtTh; end
+      PcW'(40): begin op = OpMac; a_sel = OQ0; b_sel = OK2P31; first = 1'b1; end
+      PcW'(41): begin op = OpMac; a_sel = OQ1; b_sel = OTH0; neg = 1'b1; end
+      PcW'(42): begin op = OpMac; a_sel = OQ2; b_sel = OTH1; neg = 1'b1; end
+      PcW'(43): begin op = OpMac; a_sel = OQ3; b_sel = OTH2; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU0); ct = CtQuat; end
+      PcW'(44): begin op = OpMac; a_sel = OQ1; b_sel = OK2P31; first = 1'b1; end
+      PcW'(45): begin op = OpMac; a_sel = OQ0; b_sel = OTH0; end
+      PcW'(46): begin op = OpMac; a_sel = OQ2; b_sel = OTH2; end
+      PcW'(47): begin op = OpMac; a_sel = OQ3; b_sel = OTH1; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU1); ct = CtQuat; end
+      PcW'(48): begin op = OpMac; a_sel = OQ2; b_sel = OK2P31; first = 1'b1; end
+      PcW'(49): begin op = OpMac; a_sel = OQ0; b_sel = OTH1; end
+      PcW'(50): begin op = OpMac; a_sel = OQ1; b_sel = OTH2; neg = 1'b1; end
+      PcW'(51): begin op = OpMac; a_sel = OQ3; b_sel = OTH0; wr = 1'b1; a_dst = 5'(OQU2); ct = CtQuat; end
+      PcW'(52): begin op = OpMac; a_sel = OQ3; b_sel = OK2P31; first = 1'b1; end
+      PcW'(53): begin op = OpMac; a_sel = OQ0; b_sel = OTH2; end
+      PcW'(54): begin op = OpMac; a_sel = OQ1; b_sel = OTH1; end
+      PcW'(55): begin op = OpMac; a_sel = OQ2; b_sel = OTH0; neg = 1'b1; wr = 1'b1; a_dst = 5'(OQU3); ct = CtQuat; nrm = 1'b1; end
+      PcW'(56): begin op = OpNorm; src = SrcQu; dst = DstQ; end
 
       default: begin op = OpEnd; end
     endcase
@@ -270,8 +257,8 @@ module wf_ahrs #(
   logic signed [TrigW-1:0]   acc_tout_q, acc_tout_d, mag_tout_q, mag_tout_d;
   logic        [5:0]         fl_q, fl_d;
   logic                      sat_q, sat_d, zero_q, zero_d, restart_q, restart_d;
-  logic                      dot_nonneg_q, dot_nonneg_d, norm_zero_q, norm_zero_d;
   logic                      reject_off_q, reject_off_d;
+  logic                      pass_mag_q, pass_mag_d;   // the feedback runs for the magnetometer (else the accelerometer)
   logic                      done;
 
   // ---- operand fetch -------------------------------------------------------------------------
@@ -324,9 +311,14 @@ module wf_ahrs #(
     logic [4*32-1:0] norm_v_c;
     norm_v_c = '0;
     case (src)
-      SrcAcc: for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
+      SrcMeas: begin
+        if (pass_mag_q) begin
+          for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
+        end else begin
+          for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = 32'($signed(acc_i[CalW*i +: CalW]));
+        end
+      end
       SrcC:   for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OC0) + i);
-      SrcGm:  for (int i = 0; i < 3; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OGM0) + i);
       default: for (int i = 0; i < 4; i++) norm_v_c[32*i +: 32] = reg32(r_q, 32'(OQU0) + i);
     endcase
     norm_v = norm_v_c;
@@ -350,6 +342,9 @@ module wf_ahrs #(
   logic signed [RW-1:0]   opa, opb;
   // Register operands through constant part-selects only: a plain 32:1 mux per operand.
   logic signed [RW-1:0] ra, rb;
+  // b's register: HM sits 3 entries above HG, so the magnetometer pass adds 3 to an HG select (bh).
+  logic [4:0] b_idx;
+  assign b_idx = (bh && pass_mag_q) ? (b_sel[4:0] + 5'(OHM0 - OHG0)) : b_sel[4:0];
   // Block-local results, each output assigned once: no intermediate value reaches another process
   // (Icarus 11 loops on those: docs/chip-pins.md, "Icarus").
   always_comb begin : p_ra
@@ -359,7 +354,7 @@ module wf_ahrs #(
     rb_c = '0;
     for (int k = 0; k < NumR; k++) begin
       if (a_sel[4:0] == 5'(k)) ra_c = RW'($signed(r_q[SW*k +: SW]));
-      if (b_sel[4:0] == 5'(k)) rb_c = RW'($signed(r_q[SW*k +: SW]));
+      if (b_idx == 5'(k)) rb_c = RW'($signed(r_q[SW*k +: SW]));
     end
     ra = ra_c;
     rb = rb_c;
@@ -436,7 +431,7 @@ module wf_ahrs #(
   logic signed [TrigW-1:0] trig_in, tout_in, trig_out, tout_out, trig_step;
   logic                    used0, used, recovered;
   logic signed [ThrW-1:0]  thr;
-  assign acc_sel_mag = (op == OpAcceptMag);
+  assign acc_sel_mag = pass_mag_q;
   assign trig_in = acc_sel_mag ? mag_trig_q : acc_trig_q;
   assign tout_in = acc_sel_mag ? mag_tout_q : acc_tout_q;
   assign thr     = acc_sel_mag ? mag_reject_i : acc_reject_i;
@@ -455,8 +450,9 @@ module wf_ahrs #(
     case (cond)
       CondAccZero:   cond_true = (acc_i == '0);
       CondMagZero:   cond_true = (mag_i == '0);
-      CondDotNonNeg: cond_true = dot_nonneg_q;
-      default:       cond_true = norm_zero_q;
+      CondDotNonNeg: cond_true = (mac >= 0);  // in the dot product's last MAC
+      CondNormZero:  cond_true = norm_zero;   // held by wf_normalize from its shift step to the next start
+      default:       cond_true = pass_mag_q || (mag_i == '0);  // CondRet: the feedback's return to L_TH
     endcase
   end
 
@@ -478,9 +474,8 @@ module wf_ahrs #(
     logic sat_d_c;
     logic zero_d_c;
     logic restart_d_c;
-    logic dot_nonneg_d_c;
-    logic norm_zero_d_c;
     logic reject_off_d_c;
+    logic pass_mag_d_c;
     logic norm_start_c;
     logic done_c;
     state_d_c      = state_q;
@@ -498,9 +493,8 @@ module wf_ahrs #(
     sat_d_c        = sat_q;
     zero_d_c       = zero_q;
     restart_d_c    = restart_q;
-    dot_nonneg_d_c = dot_nonneg_q;
-    norm_zero_d_c  = norm_zero_q;
     reject_off_d_c = reject_off_q;
+    pass_mag_d_c   = pass_mag_q;
     norm_start_c   = 1'b0;
     done_c         = 1'b0;
     case (state_q)
@@ -531,6 +525,7 @@ module wf_ahrs #(
           end
         end
         reject_off_d_c = (gain_i == '0) || (period_i == '0);
+        pass_mag_d_c   = 1'b0;
         for (int i = 0; i < 3; i++) begin
           r_d_c[SW*(32'(OFA0) + i) +: SW] = '0;
           r_d_c[SW*(32'(OFM0) + i) +: SW] = '0;
@@ -553,20 +548,13 @@ module wf_ahrs #(
               sat_d_c = sat_q | wovf;
             end
           end
-          OpJmpIf: begin
-            if (cond_true) begin
-              pc_d_c = target;
-            end
-          end
-          OpNorm: begin
+          OpJmpIf: begin end  // taken below
+          OpNorm: begin  // not reached: the step before a normalization starts it (below)
             norm_start_c = 1'b1;
             pc_d_c       = pc_q;
             state_d_c    = StNormWait;
           end
-          OpSaveSign: begin
-            dot_nonneg_d_c = (acc_q >= 0);
-          end
-          OpAcceptAcc, OpAcceptMag: begin
+          OpAccept: begin
             if (acc_sel_mag) begin
               mag_trig_d_c = trig_out;
               mag_tout_d_c = tout_out;
@@ -588,7 +576,7 @@ module wf_ahrs #(
               fl_d_c[acc_sel_mag ? FlMagRec : FlAccRec] = 1'b1;
             end
           end
-          default: begin  // OpEnd
+          default: begin  // OpEnd (not in the ROM: normalizing q ends the pass, in StNormWr)
             fl_d_c[FlInit]    = init_q;
             fl_d_c[FlRateRec] = rate_rec_q;
             pc_d_c    = '0;
@@ -596,28 +584,52 @@ module wf_ahrs #(
             state_d_c = StIdle;
           end
         endcase
+        // A jump, or one folded into this MAC or accept step (its condition reads only inputs and
+        // registers, not the step's result); else the normalization the next entry names starts now, so
+        // that its first square is in the next cycle.
+        if ((op == OpJmpIf || jmp) && cond_true) begin
+          pc_d_c = target;
+        end else if (nrm) begin
+          norm_start_c = 1'b1;
+          state_d_c    = StNormWait;
+        end else if (call) begin
+          norm_start_c = 1'b1;
+          pc_d_c       = target;
+          pass_mag_d_c = 1'b1;
+          state_d_c    = StNormWait;
+        end
       end
+      // A 3-vector's unit vector is written back in the normalization's last cycle: wf_normalize (N = 4)
+      // computes the zero fourth component last, so u_o holds the first three by then. The attitude
+      // (all four components) is written back in the next cycle, which also ends the pass: normalizing
+      // q is the micro-program's last operation (so the ROM has no OpEnd entry).
       StNormWait: begin
         if (norm_done) begin
-          state_d_c = StNormWr;
+          if (norm_zero) begin
+            zero_d_c = 1'b1;
+          end
+          if (dst == DstQ) begin
+            state_d_c = StNormWr;
+          end else begin
+            for (int i = 0; i < 3; i++) begin
+              if (dst == DstV) r_d_c[SW*(32'(OV0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
+              else             r_d_c[SW*(32'(OC0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
+            end
+            // the zero-vector exit folded into the normalization (CondNormZero)
+            pc_d_c    = (jmp && cond_true) ? target : pc_q + PcW'(1);
+            state_d_c = StRun;
+          end
         end
       end
       StNormWr: begin
-        norm_zero_d_c = norm_zero;
-        if (norm_zero) begin
-          zero_d_c = 1'b1;
+        if (!norm_zero) begin
+          for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
         end
-        case (dst)
-          DstV: for (int i = 0; i < 3; i++) r_d_c[SW*(32'(OV0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-          DstC: for (int i = 0; i < 3; i++) r_d_c[SW*(32'(OC0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-          default: begin
-            if (!norm_zero) begin
-              for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
-            end
-          end
-        endcase
-        pc_d_c    = pc_q + PcW'(1);
-        state_d_c = StRun;
+        fl_d_c[FlInit]    = init_q;
+        fl_d_c[FlRateRec] = rate_rec_q;
+        pc_d_c    = '0;
+        done_c    = 1'b1;
+        state_d_c = StIdle;
       end
       default: state_d_c = StIdle;
     endcase
@@ -650,9 +662,8 @@ module wf_ahrs #(
     sat_d        = sat_d_c;
     zero_d       = zero_d_c;
     restart_d    = restart_d_c;
-    dot_nonneg_d = dot_nonneg_d_c;
-    norm_zero_d  = norm_zero_d_c;
     reject_off_d = reject_off_d_c;
+    pass_mag_d   = pass_mag_d_c;
     norm_start   = norm_start_c;
     done         = done_c;
   end
@@ -667,9 +678,8 @@ module wf_ahrs #(
       sat_q        <= 1'b0;
       zero_q       <= 1'b0;
       restart_q    <= 1'b0;
-      dot_nonneg_q <= 1'b0;
-      norm_zero_q  <= 1'b0;
       reject_off_q <= 1'b0;
+      pass_mag_q   <= 1'b0;
     end else begin
       state_q      <= state_d;
       pc_q         <= pc_d;
@@ -679,9 +689,8 @@ module wf_ahrs #(
       sat_q        <= sat_d;
       zero_q       <= zero_d;
       restart_q    <= restart_d;
-      dot_nonneg_q <= dot_nonneg_d;
-      norm_zero_q  <= norm_zero_d;
       reject_off_q <= reject_off_d;
+      pass_mag_q   <= pass_mag_d;
     end
   end
 
