@@ -72,7 +72,7 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
     fit = "Testbed: the scenario files as they are (`--no-fit`).\n";
   } else {
     fit = fmt::format("**Fit set and how it was fitted.** Testbed error parameters: `{}`, applied on top of every\n"
-                      "scenario. It was written by `wcefuse bench fit` (rerun: that one command, about 16 minutes on this machine): a\n"
+                      "scenario. It was written by `wcefuse bench fit` (rerun: that one command, 13 to 16 minutes on this machine): a\n"
                       "coordinate-wise grid search, each parameter over a grid bounded by what it can physically be\n"
                       "(docs/testbed.md, \"Error mechanisms\"), minimizing the sum over the fit set of\n"
                       "((ours − thesis) / tolerance)², tolerance = the thesis's own sd where it gives one, else 15 % of its value.\n"

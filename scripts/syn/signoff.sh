@@ -144,8 +144,13 @@ fi
 needed=("$equiv")
 [ "$until_step" = equivalence ] || needed+=("${scenarios[@]}")
 for s in "${needed[@]}"; do
-  [ -e "$out/runs/$s.vec" ] && continue
-  nice "$wcefuse" simulate "golden/scenarios/$s.toml" -o "$out/runs/$s" -q
+  # A trace is made again when the tool or the scenario changed since (or with WF_SIGNOFF_FRESH=1): an
+  # old trace carries the register map of the tool that wrote it.
+  if fresh "$out/runs/$s.vec" "$wcefuse" "golden/scenarios/$s.toml"; then
+    reused+=("trace-$s")
+    continue
+  fi
+  nice "$wcefuse" simulate "golden/scenarios/$s.toml" -o "$out/runs/$s" -q --force
   nice "$wcefuse" trace "$out/runs/$s" -o "$out/runs/$s/trace.csv" --method "$method" > /dev/null
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done

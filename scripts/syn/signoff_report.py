@@ -135,7 +135,7 @@ def markdown(r, cfg, crit):
         "fusion": "done: position, prediction, direction and alpha without reset. Left: narrower position "
                   "and moment formats; sharing the normalizer with the AHRS",
         "registers": "done: the registered write address and data without reset (one clamp shared by all "
-                     "settings mapped larger, 16.6 against 13.4 kGE: the 39 clamps compare with constants). "
+                     "settings mapped larger, 16.6 against 13.4 kGE: one clamp per setting, each against constants). "
                      "Left: the settings keep their reset (read back over the bus); stored widths of the "
                      "clamped range (CamMask 4, HeadingAxis 2 bits ...), narrower formats (the trade-off study)",
         "mul": "left: an iterative radix-4 multiplier (17 cycles per product) instead of the 34 x 34 array "
