@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <random>
 
@@ -183,6 +185,15 @@ std::vector<RegWrite> trace_writes(const std::array<std::int64_t, model::kRegCou
   return w;
 }
 
+Reference recorded_reference(std::function<model::ChipOutput(std::size_t)> out_at) {
+  auto next = std::make_shared<std::size_t>(0);
+  Reference r;
+  r.reset = [next] { *next = 0; };
+  r.write = [](int, std::int64_t) {};
+  r.step = [next, out_at = std::move(out_at)](const model::ChipInput&) { return out_at((*next)++); };
+  return r;
+}
+
 Reference model_reference(model::Datapath& dp) {
   Reference r;
   r.reset = [&dp] { dp = model::Datapath(); };
@@ -210,12 +221,8 @@ LockstepReport cosim_trace(const model::Trace& trace, TraceReference reference, 
   const std::vector<RegWrite> writes = trace_writes(trace);
   model::Datapath dp;
   if (reference == TraceReference::kModel) return run_lockstep(inputs, writes, model_reference(dp), options);
-  std::size_t next = 0;
-  Reference recorded;
-  recorded.reset = [&next] { next = 0; };
-  recorded.write = [](int, std::int64_t) {};
-  recorded.step = [&trace, &next](const model::ChipInput&) { return trace.records[next++].out; };
-  return run_lockstep(inputs, writes, recorded, options);
+  return run_lockstep(inputs, writes, recorded_reference([&trace](std::size_t k) { return trace.records[k].out; }),
+                      options);
 }
 
 LockstepReport cosim_stream(RecordPipe& pipe, TraceReference reference, const LockstepOptions& options) {
@@ -233,14 +240,10 @@ LockstepReport cosim_stream(RecordPipe& pipe, TraceReference reference, const Lo
     return &inputs[k];
   };
   model::Datapath dp;
-  std::size_t at = 0;
-  Reference recorded;
-  recorded.reset = [&at] { at = 0; };
-  recorded.write = [](int, std::int64_t) {};
-  recorded.step = [&recorded_out, &at](const model::ChipInput&) { return recorded_out[at++]; };
-  const LockstepReport r = run_lockstep_from(next, inputs, trace_writes(*regs),
-                                             reference == TraceReference::kModel ? model_reference(dp) : recorded,
-                                             options);
+  const Reference ref = reference == TraceReference::kModel
+                            ? model_reference(dp)
+                            : recorded_reference([&recorded_out](std::size_t k) { return recorded_out[k]; });
+  const LockstepReport r = run_lockstep_from(next, inputs, trace_writes(*regs), ref, options);
   pipe.cancel();  // a run stopped at a mismatch wants no more records
   return r;
 }

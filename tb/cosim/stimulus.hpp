@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace wf::tb {
@@ -42,6 +43,8 @@ std::vector<RegWrite> trace_writes(const std::array<std::int64_t, model::kRegCou
 
 /// The fixed model as the reference side of the lock-step; `dp` must outlive the returned object.
 Reference model_reference(model::Datapath& dp);
+/// Expected outputs read back in sample order, sample k's from `out_at(k)`: a recorded trace's outputs.
+Reference recorded_reference(std::function<model::ChipOutput(std::size_t)> out_at);
 
 }  // namespace wf::tb
 
