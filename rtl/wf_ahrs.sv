@@ -478,6 +478,8 @@ module wf_ahrs #(
     logic pass_mag_d_c;
     logic norm_start_c;
     logic done_c;
+    logic clear_rej_c;
+    logic end_pass_c;
     state_d_c      = state_q;
     pc_d_c         = pc_q;
     r_d_c          = r_q;
@@ -497,6 +499,8 @@ module wf_ahrs #(
     pass_mag_d_c   = pass_mag_q;
     norm_start_c   = 1'b0;
     done_c         = 1'b0;
+    clear_rej_c    = 1'b0;
+    end_pass_c     = 1'b0;
     case (state_q)
       // The start cycle (start_i, wf_top's previous block in its last step) does the start work: it
       // reads only the settings and gyro_i, which wf_calib computes combinationally from the latched
@@ -510,10 +514,7 @@ module wf_ahrs #(
           gain_d_c     = gain_init_i;
           init_d_c     = 1'b1;
           rate_rec_d_c = 1'b1;
-          acc_trig_d_c = '0;
-          mag_trig_d_c = '0;
-          acc_tout_d_c = period_s;
-          mag_tout_d_c = period_s;
+          clear_rej_c  = 1'b1;
         end
         if (over || init_q) begin
           gain_d_c = ramp;
@@ -577,11 +578,7 @@ module wf_ahrs #(
             end
           end
           default: begin  // OpEnd (not in the ROM: normalizing q ends the pass, in StNormWr)
-            fl_d_c[FlInit]    = init_q;
-            fl_d_c[FlRateRec] = rate_rec_q;
-            pc_d_c    = '0;
-            done_c    = 1'b1;
-            state_d_c = StIdle;
+            end_pass_c = 1'b1;
           end
         endcase
         // A jump, or one folded into this MAC or accept step (its condition reads only inputs and
@@ -625,14 +622,18 @@ module wf_ahrs #(
         if (!norm_zero) begin
           for (int i = 0; i < 4; i++) r_d_c[SW*(32'(OQ0) + i) +: SW] = SW'($signed(norm_u[UnitW*i +: UnitW]));
         end
-        fl_d_c[FlInit]    = init_q;
-        fl_d_c[FlRateRec] = rate_rec_q;
-        pc_d_c    = '0;
-        done_c    = 1'b1;
-        state_d_c = StIdle;
+        end_pass_c = 1'b1;
       end
       default: state_d_c = StIdle;
     endcase
+    // The end of a pass: the filter's flags are published, and the block is done and idle.
+    if (end_pass_c) begin
+      fl_d_c[FlInit]    = init_q;
+      fl_d_c[FlRateRec] = rate_rec_q;
+      pc_d_c    = '0;
+      done_c    = 1'b1;
+      state_d_c = StIdle;
+    end
     if (init_i) begin
       r_d_c[SW*OQ0[4:0] +: SW] = SW'(1) <<< QuatF;
       r_d_c[SW*OQ1[4:0] +: SW] = '0;
@@ -641,11 +642,16 @@ module wf_ahrs #(
       gain_d_c     = gain_init_i;
       init_d_c     = 1'b1;
       rate_rec_d_c = 1'b0;
+      clear_rej_c  = 1'b1;
+      fl_d_c       = '0;
+    end
+    // A filter (re)start, by init_i or by the rate-recovery restart in StIdle, clears the rejection
+    // counters and times out both sources at once.
+    if (clear_rej_c) begin
       acc_trig_d_c = '0;
       mag_trig_d_c = '0;
       acc_tout_d_c = period_s;
       mag_tout_d_c = period_s;
-      fl_d_c       = '0;
     end
     state_d      = state_d_c;
     pc_d         = pc_d_c;

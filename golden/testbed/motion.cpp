@@ -23,15 +23,7 @@ struct Builder {
     const double target = std::clamp(s + ds, s_min, s_max);
     ds = target - s;
     if (std::abs(ds) < kMinMove || speed <= 0.0) return;
-    Move m;
-    m.t0 = t;
-    m.s0 = s;
-    m.ds = ds;
-    m.ramp = std::max(ramp, 0.0);
-    m.v = speed;
-    if (m.ramp > 0.0 && std::abs(ds) < m.v * m.ramp) m.v = std::abs(ds) / m.ramp;  // never reaches cruise
-    m.duration = std::abs(ds) / m.v + m.ramp;
-    moves.push_back(m);
+    const Move& m = moves.emplace_back(t, s, ds, speed, ramp);
     t += m.duration;
     s = target;
   }
@@ -44,6 +36,12 @@ struct Builder {
 };
 
 }  // namespace
+
+Move::Move(double t0_s, double s0_m, double ds_m, double speed_mps, double ramp_s)
+    : t0(t0_s), duration(0.0), s0(s0_m), ds(ds_m), v(speed_mps), ramp(std::max(ramp_s, 0.0)) {
+  if (ramp > 0.0 && std::abs(ds) < v * ramp) v = std::abs(ds) / ramp;  // never reaches cruise
+  duration = std::abs(ds) / v + ramp;
+}
 
 double move_offset(const Move& m, double tau) {
   tau = std::clamp(tau, 0.0, m.duration);

@@ -45,14 +45,18 @@ struct MotionSegment {
   BurstSettings bursts{};        ///< bursts: how the pushes are drawn
 };
 
-/// One smooth move: from rest at s0 to rest at s0 + ds, peak speed v, ramps of r seconds.
+/// One smooth move: from rest at s0 to rest at s0 + ds, peak speed v, raised-cosine ramps of r seconds.
 struct Move {
-  double t0 = 0.0;
-  double duration = 0.0;
-  double s0 = 0.0;
-  double ds = 0.0;
-  double v = 0.0;
-  double ramp = 0.0;
+  /// The move that starts at `t0_s` from arc `s0_m` by `ds_m` (≠ 0) at up to `speed_mps` (> 0), with ramps
+  /// of `ramp_s` (a negative ramp is none). Its peak speed and duration follow: a move too short to reach
+  /// the speed within its two ramps peaks lower.
+  Move(double t0_s, double s0_m, double ds_m, double speed_mps, double ramp_s);
+  double t0;        ///< start time, s
+  double duration;  ///< from rest to rest, s
+  double s0;        ///< arc at the start, m
+  double ds;        ///< arc travelled (signed), m
+  double v;         ///< peak speed, m/s
+  double ramp;      ///< each ramp's length, s
 };
 
 /// A segment's time span with its roll rate and squeeze flag.
