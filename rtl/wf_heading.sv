@@ -5,10 +5,10 @@
 // Iterative: 4 + 2 + 2 products on the shared multiplier, 8 cycles. No clip flag: the AHRS hands over a
 // normalized q, so |h| = |q|^2 stays far inside Heading (docs/model.md, "heading"); the casts still saturate.
 module wf_heading #(
-  parameter int QuatW     = 32,
-  parameter int QuatF     = 30,
-  parameter int HeadW     = 32,
-  parameter int HeadF     = 30,
+  parameter int QuatW     = wf_formats_pkg::QuatW,
+  parameter int QuatF     = wf_formats_pkg::QuatF,
+  parameter int HeadW     = wf_formats_pkg::HeadingW,
+  parameter int HeadF     = wf_formats_pkg::HeadingF,
   parameter int HeadQuant = wf_formats_pkg::HeadingQuant,
   parameter int HeadOvf   = wf_formats_pkg::HeadingOvf,
   parameter int MulW      = 34
