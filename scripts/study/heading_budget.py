@@ -16,6 +16,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import tomllib
@@ -78,6 +79,12 @@ def merged_scenario(src, extra, dst, device_seed=None):
     return dst
 
 
+def has_magnet(sc):
+    """The capsule carries the Method 2 magnet (as scripts/plot/method1_results.py decides)."""
+    capsule = sc.get("capsule", {})
+    return bool(capsule.get("magnet", capsule.get("kind", "method2") != "method1"))
+
+
 def split(truth, track):
     """(azimuth mean, azimuth RMS, elevation RMS) of the long-axis error after the start-up, degrees."""
     t = track["t_s"]
@@ -100,12 +107,15 @@ def main():
     ap.add_argument("--algorithms", default="hardware,kalman")
     ap.add_argument("--switches", default=",".join(SWITCHES))
     ap.add_argument("--arith", default="float")
+    ap.add_argument("--seed", type=int, default=None, help="run every scenario with this seed (and device seed)")
     ap.add_argument("--config-extra", default="", help="lines added to the [ahrs] section of every run")
     a = ap.parse_args()
     exe = os.path.join(a.bin, "wcefuse")
     os.makedirs(a.out, exist_ok=True)
     rows = []
     for sw in a.switches.split(","):
+        if sw not in SWITCHES and sw.startswith("gain_"):  # any hardware AHRS gain: gain_0.03
+            SWITCHES[sw] = ("", f"gain = {float(sw[5:])!r}\n", f"(d) hardware AHRS gain {sw[5:]}")
         scen_extra, ahrs_extra, what = SWITCHES[sw]
         cals = {}
         for name in a.scenarios.split(","):
@@ -113,6 +123,12 @@ def main():
             with open(src, "rb") as f:
                 sc = tomllib.load(f)
             seed = int(sc["scenario"].get("device_seed", sc["scenario"].get("seed", 1)))
+            if a.seed is not None:  # another draw of the same scenario: its run and its devices
+                seed = a.seed
+                text = re.sub(r"(?m)^seed = .*$", f"seed = {seed}", open(src).read())
+                src = os.path.join(a.out, f"{name}_seed{seed}.toml")
+                os.makedirs(a.out, exist_ok=True)
+                open(src, "w").write(text)
             d = os.path.join(a.out, sw)
             os.makedirs(d, exist_ok=True)
             if seed not in cals:
@@ -138,6 +154,9 @@ def main():
                 with open(cfg, "w") as f:
                     f.write(f'[ahrs]\nalgorithm = "{algo}"\n{ahrs_extra}{a.config_extra}\n[odometry]\n')
                     f.write(f"start_position_mm = [{start[0]!r}, {start[1]!r}, {start[2]!r}]\nframe_yaw_deg = {decl!r}\n")
+                    if has_magnet(sc):  # clipped magnetometer: yaw from the truth at the end of the start-up
+                        h3 = [float(np.interp(STARTUP_S, truth["t_s"], truth[f"h{c}"])) for c in "xyz"]
+                        f.write(f"start_heading = [{h3[0]!r}, {h3[1]!r}, {h3[2]!r}]\n")
                 out = os.path.join(rd, f"track_{algo}_{a.arith}.csv")
                 run([exe, "localize", rd, "--method", "odometry-imu", "--arith", a.arith, "--config", cfg,
                      "--calibration", cals[seed], "-o", out, "-q"])

@@ -73,7 +73,7 @@ struct KalmanAhrsConfig {
 /// Kalman AHRS for comparison.
 struct AhrsConfig {
   std::string algorithm = "hardware";   ///< "hardware" (Fusion-like), "madgwick" or "kalman"
-  double gain = 0.5;                    ///< feedback gain after start-up, 1/s per unit residual
+  double gain = 0.02;                   ///< feedback gain after start-up, 1/s per unit residual (time constant 1/gain: 50 s)
   double initial_gain = 10.0;           ///< feedback gain at start-up, ramped down to `gain`
   double initialisation_period_s = 3.0; ///< start-up ramp duration, s
   double gyroscope_range_dps = 250.0;   ///< gyroscope full scale; above 98 % of it the filter restarts, deg/s
