@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Heading error budget of Method 1: heading RMS per simulator switch (docs/method1.md, "Where the heading error comes from").
 
-Usage: /usr/bin/python3 scripts/study/heading_budget.py [--bin build/bin] [--out /tmp/wf-heading-budget]
+Usage: /usr/bin/python3 scripts/heading_budget.py [--bin build/bin] [--out /tmp/wf-heading-budget]
        [--scenarios line_600mm,peristalsis_150mm,calib_rotation] [--algorithms hardware,kalman] [--arith float]
 
 For each switch (a scenario override that zeroes one error mechanism of golden/testbed, or an [ahrs] override), every
@@ -23,7 +23,7 @@ import tomllib
 
 import numpy as np
 
-REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STARTUP_S = 3.0
 
 # name -> (scenario TOML appended to every scenario, [ahrs]/[calibration] config lines, what it zeroes)
