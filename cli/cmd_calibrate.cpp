@@ -24,6 +24,7 @@ struct CalibrateArgs {
   std::size_t belt_samples = 50;
   bool no_belt_soft_iron = false;
   bool no_gyro_scale = false;
+  bool accel_matrix = false;
   bool no_verify = false;
 };
 
@@ -35,6 +36,9 @@ void run_calibrate(const CalibrateArgs& a) {
   if (a.belt_samples == 0) run.belt.clear();
   wf::golden::method1::EllipsoidFit fit;
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
+  // By default the calibration is one the chip can run too (`--arith fixed`, `rtl`), so that float and
+  // chip localize from the same calibrated inputs.
+  if (!a.accel_matrix) wf::golden::method1::accel_offset_only(cal);
   // The gyro scale is fitted against the attitude the calibrated accelerometer and magnetometer give.
   wf::golden::method1::GyroScaleFit gyro_fit;
   if (!a.no_gyro_scale && !run.capsule.empty())
@@ -114,6 +118,9 @@ void setup_calibrate(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-gyro-scale", args->no_gyro_scale,
                 "Do not fit the gyroscope's per-axis scale (default: fitted on the rotation, 1 when not observable)");
+  sub->add_flag("--accel-matrix", args->accel_matrix,
+                "Write the accelerometer's full ellipsoid fit (S and b; float arithmetic only: the chip applies an "
+                "offset, so `--arith fixed` refuses it). Default: the offset that centres the fit, S = identity");
   sub->add_flag("--no-belt-soft-iron", args->no_belt_soft_iron,
                 "Do not fit the belt magnetometers' S and b (eq 5.10; default: fitted when the belt was turned)");
   wf::cli::add_no_verify_flag(*sub, args->no_verify);

@@ -29,6 +29,19 @@ RunData sweep(const test::SyntheticWorld& w) {
   });
 }
 
+TEST(Calibration, AccelOffsetOnlyKeepsTheFitsCentre) {
+  CalibrationConfig cal;
+  const Eigen::Matrix3d s{{1.02, 0.01, -0.03}, {0.01, 0.97, 0.02}, {-0.03, 0.02, 1.01}};
+  const Vec3 centre(0.3, -0.2, 0.5);
+  const Vec3 b = -s * centre;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)] = s(r, c);
+  cal.imu_accel_b_mps2 = {b.x(), b.y(), b.z()};
+  method1::accel_offset_only(cal);
+  EXPECT_EQ(cal.imu_accel_s, CalibrationConfig{}.imu_accel_s);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(cal.imu_accel_b_mps2[static_cast<std::size_t>(k)], -centre(k), 1e-12);
+}
+
 TEST(Calibration, EllipsoidFitRecoversSoftAndHardIron) {
   test::SyntheticWorld w;
   w.mag_noise_uT = 0.3;

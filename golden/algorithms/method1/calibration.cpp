@@ -231,4 +231,14 @@ CalibrationConfig calibrate_run(const RunData& run, double field_uT, EllipsoidFi
   return cal;
 }
 
+void accel_offset_only(CalibrationConfig& cal) {
+  Eigen::Matrix3d s;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) s(r, c) = cal.imu_accel_s[static_cast<std::size_t>(r)][static_cast<std::size_t>(c)];
+  const Vec3 b(cal.imu_accel_b_mps2[0], cal.imu_accel_b_mps2[1], cal.imu_accel_b_mps2[2]);
+  const Vec3 offset = s.inverse() * b;  // S (raw - centre) = S raw + b, so -centre = S^-1 b
+  cal.imu_accel_s = CalibrationConfig{}.imu_accel_s;
+  cal.imu_accel_b_mps2 = {offset.x(), offset.y(), offset.z()};
+}
+
 }  // namespace wf::golden::method1

@@ -59,4 +59,9 @@ Triple gyro_bias_from_still_start(const std::vector<CapsuleSample>& capsule, con
 CalibrationConfig calibrate_run(const RunData& run, double field_uT, EllipsoidFit* fit_out = nullptr,
                                   double still_s = 5.0, double gravity_mps2 = 9.80665);
 
+/// Reduces the accelerometer's fitted ellipsoid to what the chip applies (host/chip_driver: an offset only,
+/// since only the specific force's direction reaches the AHRS): S = identity and the offset that centres
+/// the ellipsoid, b = -centre = S^-1 b (m/s^2). A no-op for an identity S.
+void accel_offset_only(CalibrationConfig& cal);
+
 }  // namespace wf::golden::method1

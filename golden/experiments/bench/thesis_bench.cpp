@@ -398,9 +398,8 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
         // The thesis calibrated its Method 1 capsule (eq 3.3) before the experiments; so does the bench.
         tick("calib_rotation", k);
         imu_calibration = method1::calibrate_run(simulate_file(o, "calib_rotation", k, CapsuleKind::kMethod1), 0.0);
-        // The chip calibrates the accelerometer by an offset only (host/chip_driver): its arithmetic gets
-        // the fitted offset without the scale matrix (only the direction reaches the AHRS).
-        if (method1.arith != kFloat) imu_calibration->imu_accel_s = CalibrationConfig{}.imu_accel_s;
+        // The chip calibrates the accelerometer by an offset only (host/chip_driver).
+        if (method1.arith != kFloat) method1::accel_offset_only(*imu_calibration);
       }
       tick(x.scenario, k);
       const Scenario sc = load_file(o, x.scenario);
