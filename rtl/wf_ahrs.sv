@@ -40,7 +40,7 @@ module wf_ahrs #(
   parameter int GScaleW     = wf_formats_pkg::GyroScaleW,
   parameter int GScaleF     = wf_formats_pkg::GyroScaleF,
   parameter int PeriodW     = wf_formats_pkg::Count16W,
-  parameter int MulW        = 34
+  parameter int MulW        = wf_formats_pkg::MulW
 ) (
   input  logic                        clk_i,
   input  logic                        rst_ni,

@@ -24,7 +24,7 @@ module wf_calib #(
   parameter int MagQuant = wf_formats_pkg::MagCalQuant,
   parameter int MagOvf   = wf_formats_pkg::MagCalOvf,
   parameter int ClipW    = wf_formats_pkg::Count16W,
-  parameter int MulW     = 34
+  parameter int MulW     = wf_formats_pkg::MulW
 ) (
   input  logic                         clk_i,
   input  logic                         rst_ni,

@@ -25,7 +25,7 @@ module wf_flow_accum #(
   parameter int DistF     = wf_formats_pkg::DistF,
   parameter int DistQuant = wf_formats_pkg::DistQuant,
   parameter int DistOvf   = wf_formats_pkg::DistOvf,
-  parameter int MulW      = 34
+  parameter int MulW      = wf_formats_pkg::MulW
 ) (
   input  logic                              clk_i,
   input  logic                              rst_ni,

@@ -625,6 +625,7 @@ package wf_formats_pkg;
   localparam int IsqrtSeedCount = 24;
   localparam int IsqrtSeedFirst = 8;  // table index = mant[25:21] - IsqrtSeedFirst
   localparam int IsqrtNewtonSteps = 3;
+  localparam int MulW = 34;  // shared multiplier operand bits (model/formats/mul_width.hpp)
   // entry k at bits [16*k +: 16]
   localparam logic [383:0] IsqrtSeedTable = {
       16'h4082, 16'h418f, 16'h42a9, 16'h43d2, 16'h450a, 16'h4655, 

@@ -30,7 +30,7 @@ module wf_fusion #(
   parameter int InnovOvf   = wf_formats_pkg::InnovOvf,
   parameter int UnitQuant  = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf    = wf_formats_pkg::UnitOvf,
-  parameter int MulW       = 34
+  parameter int MulW       = wf_formats_pkg::MulW
 ) (
   input  logic                          clk_i,
   input  logic                          rst_ni,

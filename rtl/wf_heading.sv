@@ -11,7 +11,7 @@ module wf_heading #(
   parameter int HeadF     = 30,
   parameter int HeadQuant = wf_formats_pkg::HeadingQuant,
   parameter int HeadOvf   = wf_formats_pkg::HeadingOvf,
-  parameter int MulW      = 34
+  parameter int MulW      = wf_formats_pkg::MulW
 ) (
   input  logic                          clk_i,
   input  logic                          rst_ni,

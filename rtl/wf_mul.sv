@@ -2,7 +2,7 @@
 // operand mux while it is the active block, one product per cycle (an iterative datapath: docs/rtl.md).
 // Products are exact (MulW + MulW bits), as fixed-point products are before their cast.
 module wf_mul #(
-  parameter int MulW = 34
+  parameter int MulW = wf_formats_pkg::MulW
 ) (
   input  logic signed [MulW-1:0]   a_i,
   input  logic signed [MulW-1:0]   b_i,

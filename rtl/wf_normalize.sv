@@ -26,7 +26,7 @@ module wf_normalize #(
   parameter int UnitQuant   = wf_formats_pkg::UnitQuant,
   parameter int UnitOvf     = wf_formats_pkg::UnitOvf,
   parameter int NewtonSteps = wf_formats_pkg::IsqrtNewtonSteps,
-  parameter int MulW        = 34
+  parameter int MulW        = wf_formats_pkg::MulW
 ) (
   input  logic                      clk_i,
   input  logic                      rst_ni,

@@ -68,7 +68,8 @@ module wf_top (
   output logic [wf_formats_pkg::FieldFlagsW-1:0] flags_o
 );
   localparam int NumCams   = 4;
-  localparam int MulW      = 34;
+  // Shared multiplier width: derived from the formats (model/formats/mul_width.hpp, the widest operand).
+  localparam int MulW      = wf_formats_pkg::MulW;
 
   // ---- control --------------------------------------------------------------------------------
   // Each block after the first starts in its predecessor's last step (done_o) and runs from the next

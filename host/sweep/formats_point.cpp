@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <iterator>
 #include <regex>
 #include <sstream>
@@ -41,8 +43,31 @@ std::vector<model::FormatInfo> chip_formats() {
   };
 }
 
-std::vector<FormatOverride> read_format_overrides(golden::TomlReader formats) {
-  std::vector<FormatOverride> out;
+std::string knob_key(std::string_view knob_name) {
+  std::string key;
+  for (std::size_t k = 0; k < knob_name.size(); ++k) {
+    const auto c = static_cast<unsigned char>(knob_name[k]);
+    if (std::isupper(c) && k != 0) key += '_';
+    key += static_cast<char>(std::tolower(c));
+  }
+  return key;
+}
+
+std::vector<model::KnobInfo> chip_knobs() {
+  return {
+#define WF_KNOB(N, V, LO, HI, D) model::KnobInfo{#N, V, LO, HI, D},
+#include "model/formats/formats.def"
+#undef WF_KNOB
+  };
+}
+
+SetOverrides read_format_overrides(golden::TomlReader formats) {
+  SetOverrides all;
+  for (const model::KnobInfo& k : chip_knobs()) {
+    const std::string key = knob_key(k.name);
+    if (formats.has(key)) all.knobs.push_back({k.name, static_cast<int>(formats.integer(key, k.value, k.lo, k.hi))});
+  }
+  std::vector<FormatOverride>& out = all.formats;
   for (const model::FormatInfo& base : chip_formats()) {
     if (!formats.has(base.name)) continue;
     golden::TomlReader t = formats.table(base.name);
@@ -63,8 +88,22 @@ std::vector<FormatOverride> read_format_overrides(golden::TomlReader formats) {
     t.finish();
     out.push_back(o);
   }
-  formats.finish();  // a table naming no format of formats.def is refused here, at its line
-  return out;
+  formats.finish();  // a table naming no format or knob of formats.def is refused here, at its line
+  return all;
+}
+
+std::vector<model::KnobInfo> knobs_with_overrides(const std::vector<KnobOverride>& overrides, const std::string& file) {
+  std::vector<model::KnobInfo> knobs = chip_knobs();
+  for (const KnobOverride& o : overrides) {
+    const auto k = std::find_if(knobs.begin(), knobs.end(), [&](const model::KnobInfo& x) { return o.name == x.name; });
+    if (k == knobs.end()) throw golden::ScenarioError(fmt::format("{}: no knob named '{}'", file, o.name));
+    if (o.value < k->lo || o.value > k->hi) {
+      throw golden::ScenarioError(
+          fmt::format("{}: {} = {} is outside {} .. {} ({})", file, knob_key(k->name), o.value, k->lo, k->hi, k->what));
+    }
+    k->value = o.value;
+  }
+  return knobs;
 }
 
 std::vector<model::FormatInfo> formats_with_overrides(const std::vector<FormatOverride>& overrides,
@@ -82,6 +121,21 @@ std::vector<model::FormatInfo> formats_with_overrides(const std::vector<FormatOv
     }
     if (!found) throw golden::ScenarioError(fmt::format("{}: no format named '{}'", file, o.name));
   }
+  const int broken_width = model::first_broken_width_rule(set);
+  if (broken_width >= 0) {
+    const model::WidthRule& r = model::kWidthRules[broken_width];
+    std::string widths;
+    for (const std::string_view n : r.formats) {
+      if (!n.empty()) widths += fmt::format("{}{}.W = {}", widths.empty() ? "" : ", ", n, model::width_of(set, n).value());
+    }
+    const char* relation = r.relation == model::WidthRelation::kWidestAtLeast ? "the widest must have at least"
+                           : r.relation == model::WidthRelation::kEachAtMost  ? "each must have at most"
+                                                                              : "all must have the same width";
+    const std::string bound = r.relation == model::WidthRelation::kSameAsFirst ? "" : fmt::format(" {} bits", r.bits);
+    throw golden::ScenarioError(fmt::format("{}: the formats break a width rule of the RTL: {}: {}{}: {} "
+                                            "(model/formats/rules.hpp)",
+                                            file, widths, relation, bound, r.why));
+  }
   const int broken = model::first_broken_rule(set);
   if (broken >= 0) {
     const model::FormatRule& r = model::kFormatRules[broken];
@@ -93,15 +147,30 @@ std::vector<model::FormatInfo> formats_with_overrides(const std::vector<FormatOv
   return set;
 }
 
-std::string formats_def_text(std::string_view base_def, const std::vector<model::FormatInfo>& set) {
+std::string formats_def_text(std::string_view base_def, const std::vector<model::FormatInfo>& set,
+                             const std::vector<model::KnobInfo>& knobs) {
   // WF_FORMAT(Name, W, I, Signed, Quant, Ovf, ...): the fields a point may change keep their column.
   static const std::regex kLine(R"(^WF_FORMAT\((\s*)(\w+),(\s*)(-?\d+),(\s*)(-?\d+),(\s*[01],)(\s*)(\w+),(\s*)(\w+),(.*)$)");
+  // WF_KNOB(Name, Value, Lo, Hi, what): the value keeps its column.
+  static const std::regex kKnobLine(R"(^WF_KNOB\((\w+),(\s*)(-?\d+),(.*)$)");
   std::istringstream in{std::string(base_def)};
   std::ostringstream out;
   std::size_t next = 0;
+  std::size_t next_knob = 0;
   std::string line;
   while (std::getline(in, line)) {
     std::smatch m;
+    if (std::regex_match(line, m, kKnobLine)) {
+      if (next_knob >= knobs.size() || m[1].str() != knobs[next_knob].name) {
+        throw std::invalid_argument(fmt::format("formats set: knob {} of formats.def is '{}', the set has '{}'", next_knob,
+                                                m[1].str(), next_knob < knobs.size() ? knobs[next_knob].name : "(none)"));
+      }
+      const std::string value = std::to_string(knobs[next_knob++].value);
+      const int width = static_cast<int>(m[2].length() + m[3].length());
+      out << "WF_KNOB(" << m[1].str() << ',' << fmt::format("{:>{}}", value, std::max(width, static_cast<int>(value.size()) + 1))
+          << ',' << m[4].str() << '\n';
+      continue;
+    }
     if (!std::regex_match(line, m, kLine)) {
       out << line << '\n';
       continue;
@@ -124,6 +193,9 @@ std::string formats_def_text(std::string_view base_def, const std::vector<model:
   }
   if (next != set.size()) {
     throw std::invalid_argument(fmt::format("formats set: formats.def has {} formats, the set {}", next, set.size()));
+  }
+  if (next_knob != knobs.size()) {
+    throw std::invalid_argument(fmt::format("formats set: formats.def has {} knobs, the set {}", next_knob, knobs.size()));
   }
   return out.str();
 }

@@ -38,7 +38,7 @@ bool valid_set_name(const std::string& n) {
 /// One [formats.NAME] entry: an inline table of overrides, or the path of a TOML with a [formats] table.
 FormatsSet read_set(golden::TomlReader& formats, const std::string& name, const fs::path& manifest_dir,
                     const std::string& file) {
-  std::vector<FormatOverride> overrides;
+  SetOverrides overrides;
   std::string where = file;
   const std::uint32_t line = formats.line_of(name);
   bool is_path = false;
@@ -59,8 +59,10 @@ FormatsSet read_set(golden::TomlReader& formats, const std::string& name, const 
     overrides = read_format_overrides(formats.table(name));
     where = fmt::format("{}:{}: formats.{}", file, line, name);
   }
-  std::vector<model::FormatInfo> set = formats_with_overrides(overrides, where);
-  return {name, set, formats_set_sha256(set)};
+  std::vector<model::FormatInfo> set = formats_with_overrides(overrides.formats, where);
+  std::vector<model::KnobInfo> knobs = knobs_with_overrides(overrides.knobs, where);
+  std::string sha = formats_set_sha256(set, knobs);
+  return {name, std::move(set), std::move(sha), std::move(knobs)};
 }
 
 std::size_t count(golden::TomlReader& t, std::string_view key, std::size_t def) {
@@ -77,17 +79,19 @@ std::string read_text_file(const std::filesystem::path& file) {
   return os.str();
 }
 
-std::string formats_set_sha256(const std::vector<model::FormatInfo>& set) {
+std::string formats_set_sha256(const std::vector<model::FormatInfo>& set, const std::vector<model::KnobInfo>& knobs) {
   std::string canon;
   for (const model::FormatInfo& f : set) {
     canon += fmt::format("{} {} {} {} {} {}\n", f.name, f.w, f.i, f.is_signed ? 1 : 0, fx::name(f.quant), fx::name(f.ovf));
   }
+  for (const model::KnobInfo& k : knobs) canon += fmt::format("knob {} {}\n", k.name, k.value);
   return golden::io::sha256_hex(canon);
 }
 
-bool is_compiled_set(const std::vector<model::FormatInfo>& set) {
+bool is_compiled_set(const FormatsSet& set) {
   const std::vector<model::FormatInfo> chip(std::begin(model::kFormats), std::end(model::kFormats));
-  return formats_set_sha256(set) == formats_set_sha256(chip);
+  const std::vector<model::KnobInfo> chip_knobs(std::begin(model::kKnobs), std::end(model::kKnobs));
+  return formats_set_sha256(set.formats, set.knobs) == formats_set_sha256(chip, chip_knobs);
 }
 
 SweepManifest read_manifest(const std::string& file, const std::string& scenarios_dir) {
@@ -108,7 +112,8 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
       sweep.fail("formats", fmt::format("'{}' is listed twice", name));
     if (name == kChipFormats) {
       const std::vector<model::FormatInfo> chip = chip_formats();
-      m.formats_sets.push_back({name, chip, formats_set_sha256(chip)});
+      const std::vector<model::KnobInfo> knobs = chip_knobs();
+      m.formats_sets.push_back({name, chip, formats_set_sha256(chip, knobs), knobs});
       continue;
     }
     if (!valid_set_name(name)) sweep.fail("formats", fmt::format("'{}': a set name has letters, digits and '_' only", name));

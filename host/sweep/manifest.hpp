@@ -21,7 +21,8 @@ inline constexpr const char* kMeasureAddedError = "added_error";
 struct FormatsSet {
   std::string name;                         ///< "chip" or the manifest's [formats.NAME]
   std::vector<model::FormatInfo> formats;   ///< every format of formats.def, overrides applied
-  std::string sha256;                       ///< hash of the set's widths and modes (formats_set_sha256)
+  std::string sha256;                       ///< hash of the set's widths, modes and knobs (formats_set_sha256)
+  std::vector<model::KnobInfo> knobs;       ///< every knob of formats.def, overrides applied
 };
 
 /// A manifest as read: every axis resolved (scenario paths absolute, seeds per scenario known).
@@ -58,10 +59,10 @@ std::vector<SweepPoint> sweep_points(const SweepManifest& manifest);
 /// The bytes of a file; ScenarioError naming it when it cannot be read.
 std::string read_text_file(const std::filesystem::path& file);
 
-/// SHA-256 (hex) of a formats set's names, widths, integer bits, signedness and modes.
-std::string formats_set_sha256(const std::vector<model::FormatInfo>& set);
+/// SHA-256 (hex) of a formats set's names, widths, integer bits, signedness and modes, and its knobs' values.
+std::string formats_set_sha256(const std::vector<model::FormatInfo>& set, const std::vector<model::KnobInfo>& knobs);
 
-/// True when `set` is the formats set this program was compiled with.
-bool is_compiled_set(const std::vector<model::FormatInfo>& set);
+/// True when `set` (formats and knobs) is the formats set this program was compiled with.
+bool is_compiled_set(const FormatsSet& set);
 
 }  // namespace wf::host

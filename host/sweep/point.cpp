@@ -68,7 +68,7 @@ std::filesystem::path point_file(const std::filesystem::path& dir, const SweepPo
 PointResult run_point(const SweepManifest& manifest, const SweepPoint& p) {
   const auto set = std::find_if(manifest.formats_sets.begin(), manifest.formats_sets.end(),
                                 [&](const FormatsSet& s) { return s.name == p.formats; });
-  if (set == manifest.formats_sets.end() || !is_compiled_set(set->formats)) {
+  if (set == manifest.formats_sets.end() || !is_compiled_set(*set)) {
     throw std::runtime_error(fmt::format("point {}: formats set '{}' is not the set this wcefuse was compiled with "
                                          "(a formats point runs from a build of its set; docs/sweep.md)",
                                          p.id, p.formats));

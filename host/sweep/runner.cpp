@@ -89,7 +89,7 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
   if (fs::exists(exe)) return exe;  // built by an earlier run of the same program
   fs::create_directories(home);
   const fs::path def = home / "formats.def";
-  golden::io::write_file_atomic(def, formats_def_text(read_text_file(run.source_dir / "model/formats/formats.def"), set.formats));
+  golden::io::write_file_atomic(def, formats_def_text(read_text_file(run.source_dir / "model/formats/formats.def"), set.formats, set.knobs));
   const fs::path tree = run.dir / "builds" / "tree";
   std::vector<std::string> cfg = {"cmake", "-S", run.source_dir.string(), "-B", tree.string(), "-G", "Ninja",
                                   "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DWF_FORMATS_DEF=" + def.string(),
@@ -119,7 +119,7 @@ std::vector<PointJob> point_jobs(const SweepRun& run, const SweepManifest& manif
       const auto set = std::find_if(manifest.formats_sets.begin(), manifest.formats_sets.end(),
                                     [&](const FormatsSet& s) { return s.name == p.formats; });
       if (set == manifest.formats_sets.end()) throw std::runtime_error("point " + p.id + ": unknown formats set");
-      it = exe_of_set.emplace(p.formats, is_compiled_set(set->formats) ? run.exe : formats_build(run, *set)).first;
+      it = exe_of_set.emplace(p.formats, is_compiled_set(*set) ? run.exe : formats_build(run, *set)).first;
     }
     jobs.push_back({it->second, p.id});
   }

@@ -47,18 +47,23 @@ struct CastSite {
   static constexpr int src_bits = SrcBits;    ///< source word length bound, bits
   using raw = exact_t<SrcBits>;               ///< the integer type the source must be computed in
 
+  /// True for the source types a block may pass: raw, or int128 when a narrower formats set (a sweep point)
+  /// makes raw int64 while the block computes the source in 128 bits (it fits SrcBits <= 64 bits).
+  template <class V>
+  static constexpr bool kAccepted = std::same_as<V, raw> || (std::same_as<V, i128> && std::same_as<raw, std::int64_t>);
+
   /// Casts v (FromLo fraction bits) into To; a clip ORs bit into status.
   template <class V>
-    requires(std::same_as<V, raw> && FromLo == FromHi)
+    requires(kAccepted<V> && FromLo == FromHi)
   static constexpr std::int64_t apply(V v, std::uint32_t& status, std::uint32_t bit) {
-    return cast<To, FromLo, SrcBits>(v, status, bit);
+    return cast<To, FromLo, SrcBits>(static_cast<raw>(v), status, bit);
   }
   /// Casts v with `from` fraction bits (FromLo <= from <= FromHi) into To; a clip ORs bit into status.
   template <class V>
-    requires std::same_as<V, raw>
+    requires kAccepted<V>
   static constexpr std::int64_t apply(V v, int from, std::uint32_t& status, std::uint32_t bit) {
     assert(from >= FromLo && from <= FromHi);
-    return cast<To, FromLo, SrcBits>(v, status, bit, from);
+    return cast<To, FromLo, SrcBits>(static_cast<raw>(v), status, bit, from);
   }
 };
 

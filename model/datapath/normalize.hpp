@@ -20,8 +20,8 @@ inline constexpr std::array<std::uint16_t, 24> kIsqrtSeeds = {
 inline constexpr int kIsqrtSeedBits = 5;
 /// Table index = top kIsqrtSeedBits of the mantissa minus this (the mantissa is >= 1/4).
 inline constexpr unsigned kIsqrtSeedFirst = 8;
-/// Newton iterations after the seed.
-inline constexpr int kIsqrtNewtonSteps = 3;
+/// Newton iterations after the seed: the formats set's knob IsqrtNewtonSteps (formats.def; docs/model.md, "Knobs").
+inline constexpr int kIsqrtNewtonSteps = knobs::IsqrtNewtonSteps;
 /// Proven bound on the relative error of isqrt_mant (exhaustive test).
 inline constexpr double kIsqrtRelErrorBound = 4.0e-9;
 /// Bound on | |normalize(v)| - 1 |: argument rounding to IsqrtMant (2^-25 relative at m = 1/4, halved

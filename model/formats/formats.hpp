@@ -94,6 +94,58 @@ static_assert(same_names_as_base(), "WF_FORMATS_DEF: the alternative set must de
                                     "model/formats/formats.def, in the same order (only widths and modes change)");
 #endif
 
+/// One knob: an integer of the datapath that is not a format (formats.def WF_KNOB; docs/model.md, "Knobs").
+struct KnobInfo {
+  const char* name;  ///< name used in the model and the SV package (wf_formats_pkg::Name)
+  int value;         ///< the compiled set's value
+  int lo;            ///< smallest legal value
+  int hi;            ///< largest legal value
+  const char* what;  ///< what it counts
+};
+
+/// One constant per knob, the compiled set's value: knobs::IsqrtNewtonSteps ...
+namespace knobs {
+#define WF_KNOB(N, V, LO, HI, D)                                                        \
+  inline constexpr int N = (V);                                                         \
+  static_assert((V) >= (LO) && (V) <= (HI), "formats.def: knob " #N " outside [" #LO ", " #HI "]");
+#ifdef WF_FORMATS_DEF_FILE
+#include WF_FORMATS_DEF_FILE
+#else
+#include "model/formats/formats.def"
+#endif
+#undef WF_KNOB
+}  // namespace knobs
+
+/// All knobs of the compiled set, in definition order.
+inline constexpr KnobInfo kKnobs[] = {
+#define WF_KNOB(N, V, LO, HI, D) {#N, V, LO, HI, D},
+#ifdef WF_FORMATS_DEF_FILE
+#include WF_FORMATS_DEF_FILE
+#else
+#include "model/formats/formats.def"
+#endif
+#undef WF_KNOB
+};
+
+#ifdef WF_FORMATS_DEF_FILE
+/// The knob names of formats.def, in its order: an alternative set must define exactly these.
+inline constexpr const char* kBaseKnobNames[] = {
+#define WF_KNOB(N, V, LO, HI, D) #N,
+#include "model/formats/formats.def"
+#undef WF_KNOB
+};
+/// True when the alternative set names the knobs of formats.def, in the same order.
+constexpr bool same_knobs_as_base() {
+  if (std::size(kKnobs) != std::size(kBaseKnobNames)) return false;
+  for (std::size_t k = 0; k < std::size(kKnobs); ++k) {
+    if (std::string_view(kKnobs[k].name) != kBaseKnobNames[k]) return false;
+  }
+  return true;
+}
+static_assert(same_knobs_as_base(), "WF_FORMATS_DEF: the alternative set must define the knobs (WF_KNOB) of "
+                                    "model/formats/formats.def, in the same order");
+#endif
+
 /// Register addresses of the datapath (registers.def order).
 enum class Reg : std::uint8_t {
 #define WF_REG(N, FMT, RST, LO, HI, D) N,

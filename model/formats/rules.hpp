@@ -39,7 +39,65 @@ inline constexpr FormatRule kFormatRules[] = {
      "the gyro half angle joins the AHRS's Unit*Unit products by a left shift"},
     {{"Pos", ""}, RuleRelation::kAtLeast, {"FixPos", ""}, "a host fix enters the fusion as an exact left shift"},
     {{"Dmx", ""}, RuleRelation::kAtLeast, {"Dist", ""}, "|D_mx| is added to the distance (Dmx has the finer LSB)"},
+    {{"Heading", ""}, RuleRelation::kEqual, {"Unit", ""}, "the fusion takes the heading as a Unit direction (D = D_mx * h)"},
 };
+
+/// How a width rule bounds its formats' total bits.
+enum class WidthRelation : std::uint8_t {
+  kWidestAtLeast,  ///< the widest of the formats has at least `bits` bits
+  kEachAtMost,     ///< every one of the formats has at most `bits` bits
+  kSameAsFirst,    ///< every one of the formats has the first one's width (`bits` unused)
+};
+
+/// One rule on total widths (W) that the RTL's fixed word sizes rely on (unused names: "").
+struct WidthRule {
+  std::array<std::string_view, 4> formats;  ///< the formats it bounds
+  WidthRelation relation;                   ///< how
+  int bits;                                 ///< the bound
+  const char* why;                          ///< which RTL word needs it
+};
+
+/// Every width rule of the RTL (rtl/wf_ahrs.sv, rtl/wf_fusion.sv).
+inline constexpr WidthRule kWidthRules[] = {
+    {{"Unit", "CrossGM", "HalfAngle", "Quat"}, WidthRelation::kWidestAtLeast, 32,
+     "the AHRS operand registers are as wide as the widest of these and its normalization reads 32 bits of one"},
+    {{"ImuCal", "CrossGM", "Unit", "Quat"}, WidthRelation::kEachAtMost, 32,
+     "the AHRS normalization takes its vectors (acceleration, GM, C, q) as 32-bit words"},
+    {{"Heading", "Unit", "", ""}, WidthRelation::kSameAsFirst, 0,
+     "the fusion reads the heading words as Unit words"},
+};
+
+/// Total bits of the format named name in formats (nothing when no format has that name).
+constexpr std::optional<int> width_of(std::span<const FormatInfo> formats, std::string_view name) {
+  for (const FormatInfo& f : formats) {
+    if (name == f.name) return f.w;
+  }
+  return std::nullopt;
+}
+
+/// True when the formats satisfy the width rule (false also when a name is missing).
+constexpr bool width_rule_holds(std::span<const FormatInfo> formats, const WidthRule& rule) {
+  int widest = 0;
+  std::optional<int> first;
+  for (const std::string_view n : rule.formats) {
+    if (n.empty()) continue;
+    const std::optional<int> w = width_of(formats, n);
+    if (!w) return false;
+    if (!first) first = *w;
+    widest = *w > widest ? *w : widest;
+    if (rule.relation == WidthRelation::kEachAtMost && *w > rule.bits) return false;
+    if (rule.relation == WidthRelation::kSameAsFirst && *w != *first) return false;
+  }
+  return rule.relation != WidthRelation::kWidestAtLeast || widest >= rule.bits;
+}
+
+/// Index of the first width rule the formats break, or -1 when all hold.
+constexpr int first_broken_width_rule(std::span<const FormatInfo> formats) {
+  for (std::size_t k = 0; k < std::size(kWidthRules); ++k) {
+    if (!width_rule_holds(formats, kWidthRules[k])) return static_cast<int>(k);
+  }
+  return -1;
+}
 
 /// Fraction bits of the format named name in formats (0 for "", the unused slot of a side; nothing when no
 /// format has that name).
@@ -78,6 +136,9 @@ constexpr int first_broken_rule(std::span<const FormatInfo> formats) {
 
 // The compiled formats (formats.def, or the set a sweep point names) must satisfy every rule; a sweep checks
 // a set before building it and says which rule breaks (model/formats/rules.hpp).
+static_assert(first_broken_width_rule(kFormats) == -1,
+              "the formats break a width rule of kWidthRules (model/formats/rules.hpp): check the set with "
+              "model::first_broken_width_rule");
 static_assert(first_broken_rule(kFormats) == -1,
               "the formats break a rule of kFormatRules (model/formats/rules.hpp): check the set with "
               "model::first_broken_rule");

@@ -9,6 +9,7 @@
 #include "model/formats/cast.hpp"
 #include "model/formats/chip_pins.hpp"
 #include "model/formats/formats.hpp"
+#include "model/formats/mul_width.hpp"
 #include "model/record/chip_record.hpp"
 
 #include <cctype>
@@ -122,6 +123,7 @@ std::string sv_package_text() {
   os << "  localparam int IsqrtSeedCount = " << kIsqrtSeeds.size() << ";\n";
   os << "  localparam int IsqrtSeedFirst = 8;  // table index = mant[25:21] - IsqrtSeedFirst\n";
   os << "  localparam int IsqrtNewtonSteps = " << kIsqrtNewtonSteps << ";\n";
+  os << "  localparam int MulW = " << kMulWidth << ";  // shared multiplier operand bits (model/formats/mul_width.hpp)\n";
   const int seed_w = fmts::IsqrtSeed::info.w;
   os << "  // entry k at bits [" << seed_w << "*k +: " << seed_w << "]\n";
   os << "  localparam logic [" << seed_w * static_cast<int>(kIsqrtSeeds.size()) - 1 << ":0] IsqrtSeedTable = {";

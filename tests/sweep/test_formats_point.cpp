@@ -23,7 +23,14 @@ std::string chip_formats_def() {
 std::vector<FormatOverride> overrides_of(const std::string& text) {
   const toml::table root = golden::parse_toml(text, "point.toml");
   golden::TomlReader reader(&root, "", std::make_shared<const std::string>("point.toml"));
-  return read_format_overrides(reader.table("formats"));
+  return read_format_overrides(reader.table("formats")).formats;
+}
+
+/// The knob overrides of the [formats] table of TOML text.
+std::vector<KnobOverride> knob_overrides_of(const std::string& text) {
+  const toml::table root = golden::parse_toml(text, "point.toml");
+  golden::TomlReader reader(&root, "", std::make_shared<const std::string>("point.toml"));
+  return read_format_overrides(reader.table("formats")).knobs;
 }
 
 /// The message of the ScenarioError that f throws ("" when it throws none).
@@ -39,14 +46,14 @@ std::string error_of(F&& f) {
 
 TEST(SweepFormatsPoint, NoOverridesWritesTheChipsFormatsBack) {
   const std::string base = chip_formats_def();
-  EXPECT_EQ(formats_def_text(base, formats_with_overrides({}, "point.toml")), base);
+  EXPECT_EQ(formats_def_text(base, formats_with_overrides({}, "point.toml"), chip_knobs()), base);
 }
 
 TEST(SweepFormatsPoint, OverridesChangeOnlyTheirFormats) {
   const auto set = formats_with_overrides(overrides_of("[formats.Pos]\nw = 44\n[formats.Dist]\nw = 44\n"
                                                        "[formats.Innov]\nquant = \"RND_CONV\"\n"),
                                           "point.toml");
-  const std::string text = formats_def_text(chip_formats_def(), set);
+  const std::string text = formats_def_text(chip_formats_def(), set, chip_knobs());
   EXPECT_NE(text.find("WF_FORMAT(Pos,         44, 14, 1, RND, SAT,"), std::string::npos) << text;
   EXPECT_NE(text.find("WF_FORMAT(Dist,        44, 14, 1, RND, SAT,"), std::string::npos);
   EXPECT_NE(text.find("WF_FORMAT(Innov,       32,  4, 1, RND_CONV, SAT,"), std::string::npos);
@@ -67,6 +74,30 @@ TEST(SweepFormatsPoint, BadOverridesNameTheLineAndKey) {
   EXPECT_NE(error_of([] { overrides_of("[formats.Quat]\nw = 65\n"); }).find("formats.Quat.w"), std::string::npos);
   EXPECT_NE(error_of([] { overrides_of("[formats.Quat]\novf = \"WRAP\"\n"); }).find("never wraps"), std::string::npos);
   EXPECT_NE(error_of([] { overrides_of("[formats.Quat]\nquant = \"ROUND\"\n"); }).find("quantization mode"),
+            std::string::npos);
+}
+
+TEST(SweepFormatsPoint, AWidthTheRtlCannotHoldIsRefusedNamingTheRule) {
+  // The AHRS normalization takes the quaternion as a 32-bit word.
+  const std::string msg =
+      error_of([] { formats_with_overrides(overrides_of("[formats.Quat]\nw = 40\ni = 10\n"), "point.toml"); });
+  EXPECT_NE(msg.find("point.toml: the formats break a width rule"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Quat.W = 40"), std::string::npos) << msg;
+}
+
+TEST(SweepFormatsPoint, KnobsAreReadWrittenAndRangeChecked) {
+  const auto knobs = knobs_with_overrides(knob_overrides_of("[formats]\nisqrt_newton_steps = 2\n"), "point.toml");
+  const std::string text = formats_def_text(chip_formats_def(), formats_with_overrides({}, "point.toml"), knobs);
+  EXPECT_NE(text.find("WF_KNOB(IsqrtNewtonSteps, 2, 1, 4,"), std::string::npos) << text;
+  EXPECT_NE(text.find("WF_KNOB(MulSpareBits,     1, 0, 4,"), std::string::npos) << text;
+  // A knob and format overrides in one table.
+  EXPECT_EQ(knob_overrides_of("[formats]\nmul_spare_bits = 0\n[formats.Pos]\nw = 44\n").at(0).name, "MulSpareBits");
+  const std::string range = error_of([] { knob_overrides_of("[formats]\nisqrt_newton_steps = 7\n"); });
+  EXPECT_NE(range.find("point.toml:2"), std::string::npos) << range;
+  EXPECT_NE(range.find("isqrt_newton_steps"), std::string::npos) << range;
+  EXPECT_NE(error_of([] { knobs_with_overrides({{"IsqrtNewtonSteps", 0}}, "point.toml"); }).find("outside 1 .. 4"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { knobs_with_overrides({{"NewtonSteps", 2}}, "point.toml"); }).find("no knob named"),
             std::string::npos);
 }
 

@@ -41,8 +41,8 @@ TEST(SweepManifest, CrossProductOfTheAxes) {
   const SweepManifest m = read_manifest(f);
   ASSERT_EQ(m.formats_sets.size(), 2u);
   EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);
-  EXPECT_TRUE(is_compiled_set(m.formats_sets[0].formats));
-  EXPECT_FALSE(is_compiled_set(m.formats_sets[1].formats));
+  EXPECT_TRUE(is_compiled_set(m.formats_sets[0]));
+  EXPECT_FALSE(is_compiled_set(m.formats_sets[1]));
   const std::vector<SweepPoint> points = sweep_points(m);
   ASSERT_EQ(points.size(), 2u * 2u * 2u * 2u);
   std::set<std::string> ids;
