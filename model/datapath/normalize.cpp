@@ -100,17 +100,19 @@ template <int N>
 }
 }  // namespace
 
-std::int64_t isqrt_mant(std::uint32_t mant) {
+std::int64_t isqrt_mant(std::uint32_t mant, int steps) {
   const std::int64_t seed = seed_of(mant);
   bool ok = true;
   std::int64_t y = seed;
-  for (int k = 0; k < kIsqrtNewtonSteps; ++k) y = newton_fast(mant, y, ok);
+  for (int k = 0; k < steps; ++k) y = newton_fast(mant, y, ok);
   if (!ok) {  // a temporary would have clipped (no mantissa does, see the exhaustive test): the exact steps
     y = seed;
-    for (int k = 0; k < kIsqrtNewtonSteps; ++k) y = newton(mant, y);
+    for (int k = 0; k < steps; ++k) y = newton(mant, y);
   }
   return y;
 }
+
+std::int64_t isqrt_mant(std::uint32_t mant) { return isqrt_mant(mant, kIsqrtNewtonSteps); }
 
 template <int N>
 Normalized<N> normalize(const std::array<std::int64_t, N>& v) {

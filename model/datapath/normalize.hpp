@@ -1,8 +1,8 @@
 #pragma once
 // Bit-level inverse square root and vector normalization (docs/model.md, "Nonlinear step").
 // Algorithm: argument scaled by an even power of two into [1/4, 1)
-// (IsqrtMant, 26 bits, rounded half up, saturated below 1), 24-entry seed table on its top 5 bits, three Newton steps
-// y <- y * (3 - m*y^2) / 2 in IsqrtY with half-up rounding after every product.
+// (IsqrtMant, 26 bits, rounded half up, saturated below 1), 24-entry seed table on its top 5 bits, IsqrtNewtonSteps
+// (formats.def knob, 3 for the chip) Newton steps y <- y * (3 - m*y^2) / 2 in IsqrtY with half-up rounding after every product.
 // Error bound, proven exhaustively over every IsqrtMant value (tests/model/test_model_isqrt_exhaustive.cpp):
 //   |y * sqrt(m) - 1| <= kIsqrtRelErrorBound.
 #include "model/formats/cast.hpp"
@@ -22,16 +22,25 @@ inline constexpr int kIsqrtSeedBits = 5;
 inline constexpr unsigned kIsqrtSeedFirst = 8;
 /// Newton iterations after the seed: the formats set's knob IsqrtNewtonSteps (formats.def; docs/model.md, "Knobs").
 inline constexpr int kIsqrtNewtonSteps = knobs::IsqrtNewtonSteps;
+/// Proven bound on the relative error of isqrt_mant with `steps` Newton steps, 1 .. 4 (the knob's range;
+/// exhaustive test, which measured 1.31e-3, 2.58e-6, 2.77e-9, 2.71e-9: from 3 steps on, IsqrtY's
+/// roundings and not the iteration limit it).
+constexpr double isqrt_rel_error_bound(int steps) {
+  return steps <= 1 ? 1.4e-3 : steps == 2 ? 2.7e-6 : 4.0e-9;
+}
 /// Proven bound on the relative error of isqrt_mant (exhaustive test).
-inline constexpr double kIsqrtRelErrorBound = 4.0e-9;
+inline constexpr double kIsqrtRelErrorBound = isqrt_rel_error_bound(kIsqrtNewtonSteps);
 /// Bound on | |normalize(v)| - 1 |: argument rounding to IsqrtMant (2^-25 relative at m = 1/4, halved
-/// by the square root: 1.5e-8) plus kIsqrtRelErrorBound plus the Unit roundings.
-inline constexpr double kNormalizeMagnitudeBound = 2.0e-8;
+/// by the square root: 1.5e-8) plus kIsqrtRelErrorBound plus the Unit roundings (2.0e-8 at 3 steps).
+inline constexpr double kNormalizeMagnitudeBound = 1.6e-8 + kIsqrtRelErrorBound;
 /// Bound on each component's error against v/|v| (magnitude bound plus half-LSB roundings of Unit).
-inline constexpr double kNormalizeErrorBound = 2.2e-8;
+inline constexpr double kNormalizeErrorBound = kNormalizeMagnitudeBound + 2.0e-9;
 
 /// Inverse square root of a mantissa m = mant * 2^-24 in [1/4, 1): returns y ~ 1/sqrt(m), IsqrtY raw.
 std::int64_t isqrt_mant(std::uint32_t mant);
+/// isqrt_mant with `steps` Newton steps instead of the set's kIsqrtNewtonSteps (what a set with another
+/// IsqrtNewtonSteps computes; for the precision test of the knob).
+std::int64_t isqrt_mant(std::uint32_t mant, int steps);
 
 /// Result of normalize(): unit vector (Unit raw) and whether the input was the zero vector.
 template <int N>

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string_view>
 
 namespace wf::model {
 namespace {
@@ -61,6 +62,26 @@ TEST(ModelNormalize, IsqrtBoundHoldsForEveryMantissa) {
   RecordProperty("isqrt_worst_rel_error", std::to_string(worst));
   std::printf("isqrt worst relative error %.3e at mant %u (bound %.1e)\n", worst, worst_m, kIsqrtRelErrorBound);
   EXPECT_LE(worst, kIsqrtRelErrorBound);
+}
+
+// The bound of every legal value of the knob IsqrtNewtonSteps (formats.def), so that a formats set with
+// other steps has a proven bound too.
+TEST(ModelNormalize, IsqrtBoundHoldsForEveryNewtonStepCount) {
+  constexpr std::uint32_t kLo = 1u << (fmts::IsqrtMant::F - 2);
+  constexpr std::uint32_t kHi = 1u << fmts::IsqrtMant::F;
+  for (const KnobInfo& knob : kKnobs) {
+    if (std::string_view(knob.name) != "IsqrtNewtonSteps") continue;
+    for (int steps = knob.lo; steps <= knob.hi; ++steps) {
+      double worst = 0.0;
+      for (std::uint32_t m = kLo; m < kHi; ++m) {
+        const double y = std::ldexp(static_cast<double>(isqrt_mant(m, steps)), -fmts::IsqrtY::F);
+        worst = std::fmax(worst, std::fabs(y * std::sqrt(std::ldexp(static_cast<double>(m), -fmts::IsqrtMant::F)) - 1.0));
+      }
+      std::printf("isqrt with %d Newton steps: worst relative error %.3e (bound %.1e)\n", steps, worst,
+                  isqrt_rel_error_bound(steps));
+      EXPECT_LE(worst, isqrt_rel_error_bound(steps)) << steps;
+    }
+  }
 }
 
 }  // namespace

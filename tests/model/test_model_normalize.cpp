@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace wf::model {
@@ -29,6 +30,27 @@ TEST(ModelNormalize, RandomVectorsWithinBound) {
   }
   std::printf("normalize worst component error %.3e (bound %.1e)\n", worst, kNormalizeErrorBound);
   EXPECT_LE(worst, kNormalizeErrorBound);
+}
+
+// The knob IsqrtNewtonSteps (formats.def): one step less than the chip's 3 costs three decades of isqrt
+// precision; a sample of mantissas (every one: test_model_isqrt_exhaustive, label slow).
+TEST(ModelNormalize, TwoNewtonStepsAreCoarserThanThree) {
+  constexpr std::uint32_t kLo = 1u << (fmts::IsqrtMant::F - 2);
+  constexpr std::uint32_t kHi = 1u << fmts::IsqrtMant::F;
+  constexpr std::uint32_t kStride = 97;  // ~520 000 of the 50 M mantissas
+  double worst[2] = {0.0, 0.0};
+  for (std::uint32_t m = kLo; m < kHi; m += kStride) {
+    const double r = std::sqrt(std::ldexp(static_cast<double>(m), -fmts::IsqrtMant::F));
+    for (const int steps : {2, 3}) {
+      const double y = std::ldexp(static_cast<double>(isqrt_mant(m, steps)), -fmts::IsqrtY::F);
+      worst[steps - 2] = std::fmax(worst[steps - 2], std::fabs(y * r - 1.0));
+    }
+  }
+  std::printf("isqrt worst relative error (sample): 2 steps %.3e, 3 steps %.3e\n", worst[0], worst[1]);
+  EXPECT_LE(worst[0], isqrt_rel_error_bound(2));
+  EXPECT_LE(worst[1], isqrt_rel_error_bound(3));
+  EXPECT_GT(worst[0], 100.0 * isqrt_rel_error_bound(3));
+  EXPECT_EQ(isqrt_mant(kLo + 12345), isqrt_mant(kLo + 12345, kIsqrtNewtonSteps));
 }
 
 TEST(ModelNormalize, ExtremeAndZeroVectors) {
