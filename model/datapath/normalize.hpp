@@ -30,11 +30,15 @@ constexpr double isqrt_rel_error_bound(int steps) {
 }
 /// Proven bound on the relative error of isqrt_mant (exhaustive test).
 inline constexpr double kIsqrtRelErrorBound = isqrt_rel_error_bound(kIsqrtNewtonSteps);
+/// 2^e for the bounds below (std::ldexp is not constexpr).
+constexpr double pow2(int e) { return e >= 0 ? (e == 0 ? 1.0 : 2.0 * pow2(e - 1)) : 0.5 * pow2(e + 1); }
+/// Unit LSBs relative to the chip's (Unit F = 30): the bounds' Unit rounding terms scale with it.
+inline constexpr double kUnitLsbScale = pow2(30 - fmts::Unit::F);
 /// Bound on | |normalize(v)| - 1 |: argument rounding to IsqrtMant (2^-25 relative at m = 1/4, halved
-/// by the square root: 1.5e-8) plus kIsqrtRelErrorBound plus the Unit roundings (2.0e-8 at 3 steps).
-inline constexpr double kNormalizeMagnitudeBound = 1.6e-8 + kIsqrtRelErrorBound;
-/// Bound on each component's error against v/|v| (magnitude bound plus half-LSB roundings of Unit).
-inline constexpr double kNormalizeErrorBound = kNormalizeMagnitudeBound + 2.0e-9;
+/// by the square root: 1.5e-8) plus kIsqrtRelErrorBound plus the Unit roundings (2.0e-8 for the chip).
+inline constexpr double kNormalizeMagnitudeBound = 1.5e-8 + kIsqrtRelErrorBound + 1.0e-9 * kUnitLsbScale;
+/// Bound on each component's error against v/|v| (magnitude bound plus half-LSB roundings of Unit; 2.2e-8).
+inline constexpr double kNormalizeErrorBound = kNormalizeMagnitudeBound + 2.0e-9 * kUnitLsbScale;
 
 /// Inverse square root of a mantissa m = mant * 2^-24 in [1/4, 1): returns y ~ 1/sqrt(m), IsqrtY raw.
 std::int64_t isqrt_mant(std::uint32_t mant);

@@ -57,10 +57,13 @@ TEST(ModelNormalize, ExtremeAndZeroVectors) {
   const auto z = normalize<4>({0, 0, 0, 0});
   EXPECT_TRUE(z.zero);
   const std::int64_t m = -(std::int64_t{1} << 31);
+  // The chip's Unit and Newton steps: 1e-8 (what they reach, tighter than the bound); a coarser formats
+  // set: its bound.
+  const double tol = fmts::Unit::F >= 30 && kIsqrtNewtonSteps >= 3 ? 1e-8 : kNormalizeErrorBound;
   const auto big = normalize<4>({m, m, m, m});
-  for (const std::int64_t c : big.v) EXPECT_NEAR(std::ldexp(double(c), -30), -0.5, 1e-8);
+  for (const std::int64_t c : big.v) EXPECT_NEAR(std::ldexp(double(c), -fmts::Unit::F), -0.5, tol);
   const auto one = normalize<3>({1, 0, 0});
-  EXPECT_NEAR(std::ldexp(double(one.v[0]), -30), 1.0, 1e-8);
+  EXPECT_NEAR(std::ldexp(double(one.v[0]), -fmts::Unit::F), 1.0, tol);
 }
 
 }  // namespace
