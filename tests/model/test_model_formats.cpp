@@ -2,6 +2,7 @@
 // generated SystemVerilog package being current.
 #include "model/datapath/registers.hpp"
 #include "model/formats/cast.hpp"
+#include "model/formats/mul_width.hpp"
 #include "model/formats/rules.hpp"
 #include "model/formats/sv_package.hpp"
 
@@ -148,6 +149,49 @@ TEST(ModelFormatRules, AMissingFormatBreaksTheRulesNamingIt) {
   EXPECT_FALSE(side_fraction_bits(no_unit, rule.left) && side_fraction_bits(no_unit, rule.right));
   EXPECT_FALSE(fraction_bits_of(no_unit, "Unit").has_value());
   EXPECT_EQ(fraction_bits_of(no_unit, ""), 0);
+}
+
+/// The chip's formats with format `name` at w total bits, keeping its fraction bits.
+std::vector<FormatInfo> with_width(std::vector<FormatInfo> set, std::string_view name, int w) {
+  for (FormatInfo& f : set) {
+    if (name == f.name) {
+      f.i += w - f.w;
+      f.w = w;
+    }
+  }
+  return set;
+}
+
+TEST(ModelFormatRules, WidthRulesHoldForTheChipAndNameTheirBreak) {
+  const std::vector<FormatInfo> chip(std::begin(kFormats), std::end(kFormats));
+  EXPECT_EQ(first_broken_width_rule(chip), -1);
+  // A 40-bit quaternion: the AHRS normalization takes q as a 32-bit word.
+  const int wide = first_broken_width_rule(with_width(chip, "Quat", 40));
+  ASSERT_GE(wide, 0);
+  EXPECT_EQ(kWidthRules[wide].relation, WidthRelation::kEachAtMost);
+  // The heading narrower than Unit: the fusion reads the heading words as Unit words.
+  const int head = first_broken_width_rule(with_width(chip, "Heading", 24));
+  ASSERT_GE(head, 0);
+  EXPECT_EQ(kWidthRules[head].relation, WidthRelation::kSameAsFirst);
+}
+
+TEST(ModelMulWidth, FollowsTheWidestOperand) {
+  std::vector<FormatInfo> set(std::begin(kFormats), std::end(kFormats));
+  // The chip: 33 operand bits (Unit + carry, |Dmx|, 2^HalfAngle.F) and the spare bit.
+  EXPECT_EQ(widest_mul_operand(set), 33);
+  EXPECT_EQ(mul_width(set, 1), 34);
+  // Narrower Unit, Dmx and HalfAngle: the widest operands are the 32-bit formats (CrossGM, MagCal, ...).
+  for (const char* name : {"Unit", "Quat", "Heading", "GainDt", "Threshold"}) set = with_width(set, name, 24);
+  set = with_width(set, "Dmx", 28);
+  for (FormatInfo& f : set) {
+    if (std::string_view(f.name) == "HalfAngle") f = FormatInfo{f.name, 28, 1, true, f.quant, f.ovf, f.unit, f.what};
+  }
+  EXPECT_EQ(widest_mul_operand(set), 32);
+  // A wider operand widens the multiplier: a 40-bit CountMean.
+  EXPECT_EQ(widest_mul_operand(with_width(set, "CountMean", 40)), 40);
+  // An unsigned operand needs a sign bit: IsqrtMant's 26 bits are a 27-bit signed operand.
+  const MulOperand mant{"IsqrtMant", MulOperandKind::kWord, 0, ""};
+  EXPECT_EQ(mul_operand_bits(set, mant), fmts::IsqrtMant::info.w + 1);
 }
 
 }  // namespace
