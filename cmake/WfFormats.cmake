@@ -18,6 +18,13 @@ if(WF_FORMATS_DEF)
   set(WF_FORMATS_PKG_SV ${CMAKE_BINARY_DIR}/generated/rtl/wf_formats_pkg.sv)
   set(WF_CHIP_RECORD_MD ${CMAKE_BINARY_DIR}/generated/docs/chip-record.md)
   file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/generated/rtl ${CMAKE_BINARY_DIR}/generated/docs)
+  if(NOT EXISTS ${WF_FORMATS_PKG_SV})
+    # The verilated RTL is set up at configure time (tb/cosim) and needs the package file then; until the
+    # first build writes this set's package, the chip's stands in (same names). The build regenerates it
+    # before verilating (wf_formats_pkg is a dependency of the verilated libraries), so no model is built
+    # from the stand-in.
+    configure_file(${PROJECT_SOURCE_DIR}/rtl/wf_formats_pkg.sv ${WF_FORMATS_PKG_SV} COPYONLY)
+  endif()
 else()
   set(WF_FORMATS_DEF_ABS "")
   set(WF_FORMATS_PKG_SV ${PROJECT_SOURCE_DIR}/rtl/wf_formats_pkg.sv)
