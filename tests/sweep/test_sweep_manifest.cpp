@@ -88,6 +88,20 @@ TEST(SweepManifest, RefusesBadManifestsAtTheirLine) {
   expect("no_sweep", "[formats]\n", "[sweep]");
 }
 
+TEST(SweepManifest, AKnobIsPartOfTheSetAndItsHash) {
+  const SweepManifest m = read_manifest(manifest("knob", kAxes + "formats = [\"chip\", \"newton2\"]\n"
+                                                                 "[formats.newton2]\nisqrt_newton_steps = 2\n"));
+  ASSERT_EQ(m.formats_sets.size(), 2u);
+  EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);  // the same formats, another knob
+  EXPECT_FALSE(is_compiled_set(m.formats_sets[1]));
+  ASSERT_EQ(m.formats_sets[1].knobs.at(0).name, std::string("IsqrtNewtonSteps"));
+  EXPECT_EQ(m.formats_sets[1].knobs.at(0).value, 2);
+  const std::string bad = manifest("bad_knob", kAxes + "formats = [\"n\"]\n[formats.n]\nisqrt_newton_steps = 9\n");
+  const std::string e = error_of(bad);
+  EXPECT_NE(e.find(bad + ":6"), std::string::npos) << e;
+  EXPECT_NE(e.find("isqrt_newton_steps"), std::string::npos) << e;
+}
+
 TEST(SweepManifest, AFormatsSetMayBeAFile) {
   const fs::path dir = fs::temp_directory_path();
   const fs::path set = dir / ("wf_sweep_" + std::to_string(::getpid()) + "_pos44.toml");
