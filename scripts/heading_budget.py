@@ -12,16 +12,18 @@ error into azimuth (mean and RMS, degrees about the vertical) and elevation, fro
 Not run by the tests (about 10 s per switch and scenario).
 """
 import argparse
-import csv
 import json
 import math
 import os
 import re
-import subprocess
 import sys
 import tomllib
 
 import numpy as np
+
+# The runner and CSV reader of the Method 1 results page: one way to run the tool and read its files.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot"))
+from method1_results import read_csv, run  # noqa: E402
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 STARTUP_S = 3.0
@@ -45,20 +47,6 @@ SWITCHES = {
     "gain_0.05": ("", "gain = 0.05\n", "(d) hardware AHRS gain 0.05"),
     "gain_0.02": ("", "gain = 0.02\n", "(d) hardware AHRS gain 0.02"),
 }
-
-
-def run(cmd):
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit(f"failed: {' '.join(cmd)}\n{r.stdout}\n{r.stderr}")
-    return r.stdout
-
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    data = np.array([[float(v) for v in r] for r in rows[1:]])
-    return {h: data[:, i] for i, h in enumerate(rows[0])}
 
 
 def merged_scenario(src, extra, dst, device_seed=None):

@@ -82,15 +82,16 @@ inline constexpr FormatInfo kFormats[] = {
 };
 
 #ifdef WF_FORMATS_DEF_FILE
-/// True when the alternative set names the formats of formats.def, in the same order.
-constexpr bool same_names_as_base() {
-  if (std::size(kFormats) != std::size(kBaseFormatNames)) return false;
-  for (std::size_t k = 0; k < std::size(kFormats); ++k) {
-    if (std::string_view(kFormats[k].name) != kBaseFormatNames[k]) return false;
+/// True when `items` (formats or knobs of the alternative set) carry `names` (formats.def's), in order.
+template <class Item, std::size_t N, std::size_t M>
+constexpr bool same_names_as_base(const Item (&items)[N], const char* const (&names)[M]) {
+  if (N != M) return false;
+  for (std::size_t k = 0; k < N; ++k) {
+    if (std::string_view(items[k].name) != names[k]) return false;
   }
   return true;
 }
-static_assert(same_names_as_base(), "WF_FORMATS_DEF: the alternative set must define the formats of "
+static_assert(same_names_as_base(kFormats, kBaseFormatNames), "WF_FORMATS_DEF: the alternative set must define the formats of "
                                     "model/formats/formats.def, in the same order (only widths and modes change)");
 #endif
 
@@ -134,15 +135,7 @@ inline constexpr const char* kBaseKnobNames[] = {
 #include "model/formats/formats.def"
 #undef WF_KNOB
 };
-/// True when the alternative set names the knobs of formats.def, in the same order.
-constexpr bool same_knobs_as_base() {
-  if (std::size(kKnobs) != std::size(kBaseKnobNames)) return false;
-  for (std::size_t k = 0; k < std::size(kKnobs); ++k) {
-    if (std::string_view(kKnobs[k].name) != kBaseKnobNames[k]) return false;
-  }
-  return true;
-}
-static_assert(same_knobs_as_base(), "WF_FORMATS_DEF: the alternative set must define the knobs (WF_KNOB) of "
+static_assert(same_names_as_base(kKnobs, kBaseKnobNames), "WF_FORMATS_DEF: the alternative set must define the knobs (WF_KNOB) of "
                                     "model/formats/formats.def, in the same order");
 #endif
 
