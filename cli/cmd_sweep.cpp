@@ -7,6 +7,7 @@
 #include "host/sweep/manifest.hpp"
 #include "host/sweep/point.hpp"
 #include "host/sweep/runner.hpp"
+#include "host/sweep/signoff.hpp"
 
 #include <fmt/core.h>
 
@@ -32,10 +33,29 @@ struct SweepArgs {
 void run_sweep(const SweepArgs& a) {
   const wf::host::SweepManifest manifest = wf::host::read_manifest(a.manifest);
   const std::vector<wf::host::SweepPoint> points = wf::host::sweep_points(manifest);
+  const std::vector<wf::host::SignoffPoint> signoffs = wf::host::signoff_points(manifest);
   const fs::path dir = fs::absolute(a.output);
   fs::create_directories(dir / "points");
+  const fs::path self = fs::read_symlink("/proc/self/exe");
 
   if (!a.point.empty()) {
+    const auto so = std::find_if(signoffs.begin(), signoffs.end(), [&](const auto& q) { return q.id == a.point; });
+    if (so != signoffs.end()) {  // a sign-off job: this program is the build of its set (point_jobs)
+      const auto set = std::find_if(manifest.formats_sets.begin(), manifest.formats_sets.end(),
+                                    [&](const auto& s) { return s.name == so->formats; });
+      // Done meanwhile (another sweep on the same folder, a requeued task): a finished job is not run again.
+      if (wf::host::read_signoff(wf::host::signoff_file(dir, *so), *so)) {
+        if (!a.quiet) fmt::print("{}: already done\n", so->id);
+        return;
+      }
+      if (!wf::host::is_compiled_set(set->formats)) {
+        throw wf::cli::UserError(fmt::format("--point {}: formats set '{}' is not the set this wcefuse was compiled with",
+                                             a.point, so->formats));
+      }
+      (void)wf::host::run_signoff(manifest, *so, dir, WF_SOURCE_DIR, self, wf::host::formats_pkg_of(self, WF_SOURCE_DIR));
+      if (!a.quiet) fmt::print("{}: wrote {}\n", so->id, wf::host::signoff_file(dir, *so).string());
+      return;
+    }
     const auto p = std::find_if(points.begin(), points.end(), [&](const auto& q) { return q.id == a.point; });
     if (p == points.end()) throw wf::cli::UserError(fmt::format("--point {}: no such point in {}", a.point, a.manifest));
     const wf::host::PointResult r = wf::host::run_point(manifest, *p);
@@ -45,24 +65,26 @@ void run_sweep(const SweepArgs& a) {
   }
 
   const std::vector<wf::host::SweepPoint> pending = wf::host::pending_points(points, dir);
+  const std::vector<wf::host::SignoffPoint> pending_so = wf::host::pending_signoffs(signoffs, dir);
   if (!a.quiet) {
     fmt::print("{} points, {} to run ({} runner), results in {}\n", points.size(), pending.size(), a.runner,
                dir.string());
+    if (!signoffs.empty()) fmt::print("{} sign-offs, {} to run\n", signoffs.size(), pending_so.size());
   }
   wf::host::SweepRun run;
-  run.exe = fs::read_symlink("/proc/self/exe");
+  run.exe = self;
   run.source_dir = WF_SOURCE_DIR;
   run.manifest = fs::absolute(a.manifest);
   run.dir = dir;
   run.jobs = a.jobs;
   run.progress = !a.quiet && ::isatty(STDERR_FILENO) != 0;
-  const std::vector<wf::host::PointJob> jobs = wf::host::point_jobs(run, manifest, pending);
+  const std::vector<wf::host::PointJob> jobs = wf::host::point_jobs(run, manifest, pending, pending_so);
   if (a.runner == "slurm") {
     wf::host::run_slurm(run, jobs);
   } else {
     wf::host::run_local(run, jobs);
   }
-  wf::host::merge_points(points, dir);
+  wf::host::merge_points(points, dir, signoffs);
   if (!a.quiet) fmt::print("wrote {} and {}\n", (dir / "sweep.csv").string(), (dir / "sweep.json").string());
 }
 

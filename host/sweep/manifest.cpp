@@ -146,15 +146,50 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
       sweep.fail("methods", fmt::format("'{}' is not one of odometry-imu, odometry-mag, magnetofuse", meth));
   }
   m.measures = sweep.strings("measure", {kMeasureAddedError});
+  if (m.measures.empty()) sweep.fail("measure", "expected a non-empty array");
   for (const std::string& meas : m.measures) {
-    if (meas != kMeasureAddedError)
-      sweep.fail("measure", fmt::format("'{}' is not a measure the sweep has (added_error; docs/sweep.md)", meas));
+    if (meas != kMeasureAddedError && meas != kMeasureSignoff)
+      sweep.fail("measure", fmt::format("'{}' is not a measure the sweep has (added_error, signoff; docs/sweep.md)", meas));
+    if (std::count(m.measures.begin(), m.measures.end(), meas) > 1)
+      sweep.fail("measure", fmt::format("'{}' is listed twice", meas));
   }
+  if (!measures(m, kMeasureAddedError))  // the table's rows are the points; a sign-off is joined to them
+    sweep.fail("measure", "must list \"added_error\" (the table's rows; the sign-off is joined to them)");
+  // The sign-off's activity scenarios are golden scenarios by name: signoff.sh simulates
+  // golden/scenarios/NAME.toml itself.
+  m.signoff_activity = sweep.strings("signoff_activity", {});
+  if (sweep.has("signoff_activity") && m.signoff_activity.empty())
+    sweep.fail("signoff_activity", "an empty list (leave the key out for scripts/syn/signoff.toml's scenarios)");
+  for (const std::string& s : m.signoff_activity) {
+    if (!valid_set_name(s) || !fs::is_regular_file(fs::path(scenarios_dir) / (s + ".toml")))
+      sweep.fail("signoff_activity", fmt::format("'{}': no scenario {}/{}.toml", s, scenarios_dir, s));
+  }
+  if (sweep.has("signoff_activity") && !measures(m, kMeasureSignoff))
+    sweep.fail("signoff_activity", "set, but measure does not list \"signoff\"");
   m.max_samples = count(sweep, "max_samples", 0);
   m.max_solver_samples = count(sweep, "max_solver_samples", kMaxSolverSamples);
   sweep.finish();
   root.finish();
   return m;
+}
+
+bool measures(const SweepManifest& manifest, std::string_view measure) {
+  return std::find(manifest.measures.begin(), manifest.measures.end(), measure) != manifest.measures.end();
+}
+
+std::vector<SignoffPoint> signoff_points(const SweepManifest& m) {
+  std::vector<SignoffPoint> out;
+  if (!measures(m, kMeasureSignoff)) return out;
+  std::string activity;
+  for (const std::string& s : m.signoff_activity) activity += s + ",";
+  for (const FormatsSet& set : m.formats_sets) {
+    // What decides the sign-off's result in the manifest: the set and the activity scenarios (the flow's
+    // other settings are scripts/syn/signoff.toml's and the RTL's, outside the manifest).
+    const std::string hash =
+        golden::io::sha256_hex(fmt::format("signoff\nformats {}\nactivity {}\n", set.sha256, activity)).substr(0, kIdHashDigits);
+    out.push_back({fmt::format("signoff-{}-{}", set.name, hash), set.name, set.sha256, hash});
+  }
+  return out;
 }
 
 std::vector<SweepPoint> sweep_points(const SweepManifest& m) {

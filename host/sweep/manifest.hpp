@@ -14,8 +14,10 @@ namespace wf::host {
 
 /// The name of the compiled formats set (model/formats/formats.def) on the formats axis.
 inline constexpr const char* kChipFormats = "chip";
-/// The one measure the sweep knows so far: fixed vs float on the same inputs (docs/precision.md).
+/// Measure: fixed vs float on the same inputs, per point (docs/precision.md).
 inline constexpr const char* kMeasureAddedError = "added_error";
+/// Measure: the gate-level sign-off (scripts/syn/signoff.sh), one job per formats set (docs/sweep.md).
+inline constexpr const char* kMeasureSignoff = "signoff";
 
 /// One formats set of the formats axis.
 struct FormatsSet {
@@ -34,7 +36,12 @@ struct SweepManifest {
   std::vector<std::string> measures;         ///< [sweep] measure, default {"added_error"}
   std::size_t max_samples = 0;               ///< [sweep] max_samples: samples kept per scenario (0: all)
   std::size_t max_solver_samples = 0;        ///< [sweep] max_solver_samples (docs/precision.md), set on read
+  /// [sweep] signoff_activity: the sign-off's activity scenarios (names); empty: scripts/syn/signoff.toml's
+  std::vector<std::string> signoff_activity;
 };
+
+/// True when the manifest measures `measure` (kMeasureAddedError, kMeasureSignoff).
+bool measures(const SweepManifest& manifest, std::string_view measure);
 
 /// One point of the sweep: one formats set, one scenario, one seed, one method.
 struct SweepPoint {
@@ -52,8 +59,20 @@ struct SweepPoint {
 /// (with a '/' or ending in .toml) are relative to the manifest's folder.
 SweepManifest read_manifest(const std::string& file, const std::string& scenarios_dir = "golden/scenarios");
 
+/// One sign-off job: one formats set through scripts/syn/signoff.sh (docs/sweep.md, "Sign-off").
+struct SignoffPoint {
+  std::string id;              ///< "signoff-SET-HASH"
+  std::string formats;         ///< formats set name
+  std::string formats_sha256;  ///< that set's hash
+  std::string hash;            ///< hash of the set and the sign-off's settings in the manifest (its file name)
+};
+
 /// The cross product formats × scenarios × seeds × methods, in manifest order.
 std::vector<SweepPoint> sweep_points(const SweepManifest& manifest);
+
+/// One sign-off job per distinct formats set, in manifest order; empty unless the manifest measures
+/// kMeasureSignoff.
+std::vector<SignoffPoint> signoff_points(const SweepManifest& manifest);
 
 /// The bytes of a file; ScenarioError naming it when it cannot be read.
 std::string read_text_file(const std::filesystem::path& file);

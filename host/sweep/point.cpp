@@ -50,6 +50,32 @@ ordered_json result_row(const PointResult& r) {
   return j;
 }
 
+/// The sign-off of a point's formats set among `signoffs`; null when the set has none.
+const SignoffResult* signoff_of(const PointResult& r, const std::vector<SignoffResult>& signoffs) {
+  for (const SignoffResult& s : signoffs) {
+    if (s.point.formats == r.point.formats) return &s;
+  }
+  return nullptr;
+}
+
+ordered_json opt(const std::optional<double>& v) { return v ? ordered_json(*v) : ordered_json(nullptr); }
+
+/// A table row: the point's result and its set's sign-off columns.
+ordered_json table_row(const PointResult& r, const std::vector<SignoffResult>& signoffs) {
+  ordered_json j = result_row(r);
+  const SignoffResult* s = signoff_of(r, signoffs);
+  j["signoff_ge"] = s != nullptr ? ordered_json(s->ge) : ordered_json(nullptr);
+  j["signoff_fmax_mhz"] = s != nullptr ? ordered_json(s->fmax_mhz) : ordered_json(nullptr);
+  j["signoff_nj_per_sample"] = s != nullptr ? opt(s->nj_per_sample) : ordered_json(nullptr);
+  j["signoff_mismatches"] = s != nullptr ? ordered_json(s->mismatches) : ordered_json(nullptr);
+  return j;
+}
+
+// Decimals of the sign-off columns: those of signoff.json (scripts/syn/signoff_report.py rounds so).
+constexpr int kGeDecimals = 1;
+constexpr int kFmaxDecimals = 3;
+constexpr int kEnergyDecimals = 4;
+
 void sort_rows(std::vector<PointResult>& results) {
   std::sort(results.begin(), results.end(), [](const PointResult& a, const PointResult& b) {
     return std::tie(a.point.formats, a.point.scenario, a.point.seed, a.point.method, a.point.id) <
@@ -107,28 +133,40 @@ std::optional<PointResult> read_point(const std::filesystem::path& file, const S
   }
 }
 
-std::string sweep_csv(std::vector<PointResult> results) {
+std::string sweep_csv(std::vector<PointResult> results, const std::vector<SignoffResult>& signoffs) {
   sort_rows(results);
   std::ostringstream os;
   os << "formats,scenario,seed,method,id,samples,applies,fixes,rows,pos_mean_mm,pos_max_mm,heading_mean_deg,"
-        "heading_max_deg,status,goals\n";
+        "heading_max_deg,status,goals,signoff_ge,signoff_fmax_mhz,signoff_nj_per_sample,signoff_mismatches\n";
   for (const PointResult& r : results) {
     const MethodPrecision& m = r.precision;
     os << r.point.formats << ',' << r.point.scenario << ',' << r.point.seed << ',' << r.point.method << ','
        << r.point.id << ',' << r.samples << ',' << (r.applies ? 1 : 0) << ',' << (m.fixes.empty() ? "-" : m.fixes)
        << ',' << m.rows << ',' << fixed(m.pos_mean_mm) << ',' << fixed(m.pos_max_mm) << ','
        << fixed(m.heading_mean_deg) << ',' << fixed(m.heading_max_deg) << ',' << status_names(m.status) << ','
-       << (!r.applies ? "n/a" : meets_goals(m) ? "met" : "missed") << '\n';
+       << (!r.applies ? "n/a" : meets_goals(m) ? "met" : "missed");
+    if (const SignoffResult* so = signoff_of(r, signoffs)) {
+      os << ',' << fmt::format("{:.{}f}", so->ge, kGeDecimals) << ',' << fmt::format("{:.{}f}", so->fmax_mhz, kFmaxDecimals)
+         << ',' << (so->nj_per_sample ? fmt::format("{:.{}f}", *so->nj_per_sample, kEnergyDecimals) : "-") << ','
+         << so->mismatches << '\n';
+    } else {
+      os << ",-,-,-,-\n";  // no sign-off of this set (the manifest does not measure it)
+    }
   }
   return os.str();
 }
 
-std::string sweep_json(std::vector<PointResult> results) {
+std::string sweep_json(std::vector<PointResult> results, const std::vector<SignoffResult>& signoffs) {
   sort_rows(results);
   ordered_json rows = ordered_json::array();
-  for (const PointResult& r : results) rows.push_back(result_row(r));
+  for (const PointResult& r : results) rows.push_back(table_row(r, signoffs));
+  std::vector<SignoffResult> sets = signoffs;
+  std::sort(sets.begin(), sets.end(), [](const SignoffResult& a, const SignoffResult& b) { return a.point.formats < b.point.formats; });
+  ordered_json so = ordered_json::array();
+  for (const SignoffResult& s : sets) so.push_back(ordered_json::parse(signoff_json(s)));
   ordered_json j{{"goals", {{"pos_mean_mm", kGoalMeanMm}, {"pos_max_mm", kGoalMaxMm}, {"heading_max_deg", kGoalHeadingDeg}}},
-                 {"points", rows}};
+                 {"points", rows},
+                 {"signoff", so}};
   return j.dump(2) + "\n";
 }
 

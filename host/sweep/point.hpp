@@ -3,6 +3,7 @@
 // result into the sweep's table (DIR/sweep.csv, DIR/sweep.json). docs/sweep.md.
 #include "host/chip_driver/precision.hpp"
 #include "host/sweep/manifest.hpp"
+#include "host/sweep/signoff.hpp"
 
 #include <filesystem>
 #include <optional>
@@ -35,8 +36,10 @@ std::string point_json(const PointResult& r);
 std::optional<PointResult> read_point(const std::filesystem::path& file, const SweepPoint& p);
 
 /// The merged table as CSV: one row per point sorted by formats, scenario, seed, method; fixed decimals.
-std::string sweep_csv(std::vector<PointResult> results);
-/// The same table as JSON.
-std::string sweep_json(std::vector<PointResult> results);
+/// Each row carries its formats set's sign-off from `signoffs` (area GE, fmax MHz, nJ per sample,
+/// gate-level mismatches), or "-" when the set has none.
+std::string sweep_csv(std::vector<PointResult> results, const std::vector<SignoffResult>& signoffs = {});
+/// The same table as JSON (null where a row has no sign-off), with the sign-offs per set.
+std::string sweep_json(std::vector<PointResult> results, const std::vector<SignoffResult>& signoffs = {});
 
 }  // namespace wf::host

@@ -5,62 +5,23 @@
 #include "golden/common/io/sha256.hpp"
 #include "host/sweep/formats_point.hpp"
 #include "host/sweep/point.hpp"
+#include "host/sweep/process.hpp"
+#include "host/sweep/signoff.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <cstdlib>
-#include <cstring>
 #include <map>
 #include <stdexcept>
 #include <thread>
 #include <string_view>
 
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace wf::host {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-/// True when `program` is found on PATH.
-bool on_path(std::string_view program) {
-  const char* path = std::getenv("PATH");
-  if (path == nullptr) return false;
-  std::string_view rest(path);
-  while (!rest.empty()) {
-    const std::size_t colon = rest.find(':');
-    const fs::path candidate = fs::path(std::string(rest.substr(0, colon))) / std::string(program);
-    if (::access(candidate.c_str(), X_OK) == 0) return true;
-    if (colon == std::string_view::npos) break;
-    rest.remove_prefix(colon + 1);
-  }
-  return false;
-}
-
-/// Runs argv (argv[0] looked up on PATH) with this process's stdio and waits; returns its exit code.
-int run_program(const std::vector<std::string>& args) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  if (::posix_spawnp(&pid, argv[0], nullptr, nullptr, argv.data(), environ) != 0) {
-    throw std::runtime_error(fmt::format("cannot start {}", args.front()));
-  }
-  int status = 0;
-  // Only a signal interrupting the wait is retried; any other failure (ECHILD) would never end.
-  while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw std::runtime_error(fmt::format("waiting for {}: {}", args.front(), std::strerror(errno)));
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
 
 /// The point job's arguments after the program: `sweep --point ID MANIFEST -o DIR -q`.
 std::vector<std::string> point_args(const SweepRun& run, const std::string& id) {
@@ -77,7 +38,11 @@ std::string sh_quote(const std::string& s) {
 /// Hex digits of a formats set's hash in its build folder's name.
 constexpr std::size_t kBuildHashDigits = 12;
 
-/// The wcefuse of one formats set, DIR/builds/<hash>/wcefuse, built when absent. One build tree per sweep
+/// The formats package kept next to a formats build's program.
+constexpr const char* kBuildPkgName = "wf_formats_pkg.sv";
+
+/// The wcefuse of one formats set, DIR/builds/<hash>/wcefuse, built when absent, with the set's formats
+/// package (DIR/builds/<hash>/wf_formats_pkg.sv, what the sign-off maps). One build tree per sweep
 /// (DIR/builds/tree) is reconfigured for each set: the set is on the model library's interface only
 /// (cmake/WfFormats.cmake), so a new set recompiles the model and its users, not golden/ or firmware/.
 fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
@@ -86,7 +51,7 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
   const std::string key = golden::io::sha256_hex(set.sha256 + golden::io::sha256_file(run.exe));
   const fs::path home = run.dir / "builds" / key.substr(0, kBuildHashDigits);
   const fs::path exe = home / "wcefuse";
-  if (fs::exists(exe)) return exe;  // built by an earlier run of the same program
+  if (fs::exists(exe) && fs::exists(home / kBuildPkgName)) return exe;  // built by an earlier run of the same program
   fs::create_directories(home);
   const fs::path def = home / "formats.def";
   golden::io::write_file_atomic(def, formats_def_text(read_text_file(run.source_dir / "model/formats/formats.def"), set.formats));
@@ -98,9 +63,14 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
   fmt::print(stderr, "formats set '{}': building wcefuse in {}\n", set.name, tree.string());
   if (run_program(cfg) != 0) throw std::runtime_error(fmt::format("formats set '{}': cmake configure failed in {}", set.name, tree.string()));
   const int jobs = run.jobs > 0 ? run.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  if (run_program({"cmake", "--build", tree.string(), "--target", "wcefuse", "-j", std::to_string(jobs)}) != 0)
+  // wf_formats_pkg: the set's SystemVerilog package (tree/generated/rtl/, cmake/WfFormats.cmake).
+  if (run_program({"cmake", "--build", tree.string(), "--target", "wcefuse", "wf_formats_pkg", "-j", std::to_string(jobs)}) != 0)
     throw std::runtime_error(fmt::format("formats set '{}': the build failed in {}", set.name, tree.string()));
-  // Copied, then renamed: a half-copied program is never taken for a build.
+  // Copied, then renamed: a half-copied program or package is never taken for a build (the package first:
+  // the program's presence says the build is complete).
+  const fs::path pkg_tmp = home / "wf_formats_pkg.sv.tmp";
+  fs::copy_file(tree / "generated" / "rtl" / kBuildPkgName, pkg_tmp, fs::copy_options::overwrite_existing);
+  fs::rename(pkg_tmp, home / kBuildPkgName);
   const fs::path tmp = home / "wcefuse.tmp";
   fs::copy_file(tree / "bin" / "wcefuse", tmp, fs::copy_options::overwrite_existing);
   fs::rename(tmp, exe);
@@ -110,20 +80,35 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
 }  // namespace
 
 std::vector<PointJob> point_jobs(const SweepRun& run, const SweepManifest& manifest,
-                                 const std::vector<SweepPoint>& pending) {
+                                 const std::vector<SweepPoint>& pending, const std::vector<SignoffPoint>& signoffs) {
   std::map<std::string, fs::path> exe_of_set;  // formats set name -> the program that runs its points
-  std::vector<PointJob> jobs;
-  for (const SweepPoint& p : pending) {
-    auto it = exe_of_set.find(p.formats);
+  const auto program = [&](const std::string& formats, const std::string& id) {
+    auto it = exe_of_set.find(formats);
     if (it == exe_of_set.end()) {
       const auto set = std::find_if(manifest.formats_sets.begin(), manifest.formats_sets.end(),
-                                    [&](const FormatsSet& s) { return s.name == p.formats; });
-      if (set == manifest.formats_sets.end()) throw std::runtime_error("point " + p.id + ": unknown formats set");
-      it = exe_of_set.emplace(p.formats, is_compiled_set(set->formats) ? run.exe : formats_build(run, *set)).first;
+                                    [&](const FormatsSet& s) { return s.name == formats; });
+      if (set == manifest.formats_sets.end()) throw std::runtime_error("point " + id + ": unknown formats set");
+      it = exe_of_set.emplace(formats, is_compiled_set(set->formats) ? run.exe : formats_build(run, *set)).first;
     }
-    jobs.push_back({it->second, p.id});
-  }
+    return it->second;
+  };
+  std::vector<PointJob> jobs;
+  for (const SignoffPoint& s : signoffs) jobs.push_back({program(s.formats, s.id), s.id});
+  for (const SweepPoint& p : pending) jobs.push_back({program(p.formats, p.id), p.id});
   return jobs;
+}
+
+fs::path formats_pkg_of(const fs::path& exe, const fs::path& source_dir) {
+  const fs::path kept = exe.parent_path() / kBuildPkgName;
+  return fs::exists(kept) ? kept : source_dir / "rtl" / kBuildPkgName;
+}
+
+std::vector<SignoffPoint> pending_signoffs(const std::vector<SignoffPoint>& signoffs, const fs::path& dir) {
+  std::vector<SignoffPoint> out;
+  for (const SignoffPoint& s : signoffs) {
+    if (!read_signoff(signoff_file(dir, s), s)) out.push_back(s);
+  }
+  return out;
 }
 
 std::vector<SweepPoint> pending_points(const std::vector<SweepPoint>& points, const fs::path& dir) {
@@ -186,8 +171,9 @@ void run_slurm(const SweepRun& run, const std::vector<PointJob>& jobs) {
   }
 }
 
-void merge_points(const std::vector<SweepPoint>& points, const fs::path& dir) {
+void merge_points(const std::vector<SweepPoint>& points, const fs::path& dir, const std::vector<SignoffPoint>& signoffs) {
   std::vector<PointResult> results;
+  std::vector<SignoffResult> signed_off;
   std::string missing;
   std::size_t n_missing = 0;
   for (const SweepPoint& p : points) {
@@ -197,12 +183,19 @@ void merge_points(const std::vector<SweepPoint>& points, const fs::path& dir) {
       missing += " " + p.id;
     }
   }
-  if (n_missing > 0) {
-    throw std::runtime_error(fmt::format("{} of {} points have no complete result:{}{}", n_missing, points.size(),
-                                         missing, n_missing > 5 ? " ..." : ""));
+  for (const SignoffPoint& s : signoffs) {
+    if (auto r = read_signoff(signoff_file(dir, s), s)) {
+      signed_off.push_back(*r);
+    } else if (++n_missing <= 5) {
+      missing += " " + s.id;
+    }
   }
-  golden::io::write_file_atomic(dir / "sweep.csv", sweep_csv(results));
-  golden::io::write_file_atomic(dir / "sweep.json", sweep_json(results));
+  if (n_missing > 0) {
+    throw std::runtime_error(fmt::format("{} of {} points and sign-offs have no complete result:{}{}", n_missing,
+                                         points.size() + signoffs.size(), missing, n_missing > 5 ? " ..." : ""));
+  }
+  golden::io::write_file_atomic(dir / "sweep.csv", sweep_csv(results, signed_off));
+  golden::io::write_file_atomic(dir / "sweep.json", sweep_json(results, signed_off));
 }
 
 }  // namespace wf::host

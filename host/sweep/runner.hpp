@@ -29,12 +29,21 @@ struct PointJob {
 /// The points whose result file is absent or incomplete (read_point), in point order.
 std::vector<SweepPoint> pending_points(const std::vector<SweepPoint>& points, const std::filesystem::path& dir);
 
+/// The sign-off jobs whose result file is absent or incomplete (read_signoff), in manifest order.
+std::vector<SignoffPoint> pending_signoffs(const std::vector<SignoffPoint>& signoffs, const std::filesystem::path& dir);
+
 /// The jobs of `pending`. A point whose formats set is not the one this program was compiled with runs
 /// from a build of that set, DIR/builds/<hash>/ (configured and built here, target wcefuse only, once per
 /// distinct set and kept for the next run; cmake -DWF_FORMATS_DEF, docs/model.md "Alternative formats").
-/// Throws std::runtime_error when a build fails.
+/// The sign-off jobs of `signoffs` come first (the longest jobs start first) and run from the same
+/// program as their set's points. Throws std::runtime_error when a build fails.
 std::vector<PointJob> point_jobs(const SweepRun& run, const SweepManifest& manifest,
-                                 const std::vector<SweepPoint>& pending);
+                                 const std::vector<SweepPoint>& pending, const std::vector<SignoffPoint>& signoffs = {});
+
+/// The formats package (SystemVerilog) of the set the program `exe` was compiled with: the package kept
+/// next to a formats build (DIR/builds/<hash>/wf_formats_pkg.sv), else the source tree's
+/// rtl/wf_formats_pkg.sv (the chip's set).
+std::filesystem::path formats_pkg_of(const std::filesystem::path& exe, const std::filesystem::path& source_dir);
 
 /// Runs `jobs` through GNU parallel (`parallel --will-cite`). Throws std::runtime_error when parallel is
 /// missing or a job failed.
@@ -47,8 +56,9 @@ std::string sbatch_script(const SweepRun& run, const std::vector<PointJob>& jobs
 /// std::runtime_error when sbatch is missing or a task failed.
 void run_slurm(const SweepRun& run, const std::vector<PointJob>& jobs);
 
-/// Reads every point's result and writes DIR/sweep.csv and DIR/sweep.json. Throws std::runtime_error
-/// naming the points without a complete result.
-void merge_points(const std::vector<SweepPoint>& points, const std::filesystem::path& dir);
+/// Reads every point's and sign-off's result and writes DIR/sweep.csv and DIR/sweep.json. Throws
+/// std::runtime_error naming the points or sign-offs without a complete result.
+void merge_points(const std::vector<SweepPoint>& points, const std::filesystem::path& dir,
+                  const std::vector<SignoffPoint>& signoffs = {});
 
 }  // namespace wf::host

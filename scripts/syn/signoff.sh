@@ -128,7 +128,9 @@ fi
 # ---- 3. traces and gate-level simulation ----------------------------------------------------------
 wcefuse=${WCEFUSE:-build/bin/wcefuse}
 method=$(setting activity method)
-read -r -a scenarios <<< "$(setting activity scenarios)"
+# WF_SIGNOFF_SCENARIOS="A B": the activity scenarios instead of signoff.toml's (the sweep's
+# signoff_activity, docs/sweep.md); energy per sample is reported on the first.
+read -r -a scenarios <<< "${WF_SIGNOFF_SCENARIOS:-$(setting activity scenarios)}"
 equiv=$(setting activity equivalence_scenario)
 win_from=$(setting activity window_from)
 win_n=$(setting activity window_records)

@@ -1,9 +1,10 @@
 # tests/sweep: the word-length sweep (host/sweep, docs/sweep.md): a point's formats overrides read strictly,
 # the format rules enforced with the rule named, the formats-set file the build compiles; manifests and
-# point ids; the local runner end to end (the 4-point smoke sweep) and, under `slow`, the Slurm runner on
+# point ids; the per-set sign-off job's result joined to the table (a fake result); the local runner end to end (the 4-point smoke sweep) and, under `slow`, the Slurm runner on
 # a single-node Slurm the test starts itself.
 wf_add_gtest(NAME test_sweep_formats_point SOURCES test_formats_point.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_manifest SOURCES test_sweep_manifest.cpp LIBS wf::host_sweep LABELS unit)
+wf_add_gtest(NAME test_sweep_signoff SOURCES test_sweep_signoff.cpp LIBS wf::host_sweep wf::golden_io LABELS unit)
 if(TARGET wcefuse)
   wf_add_gtest(NAME test_sweep_local SOURCES test_sweep_local.cpp LABELS unit TIMEOUT 180)
   target_compile_definitions(test_sweep_local PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
@@ -15,4 +16,12 @@ endif()
 if(TARGET test_sweep_slurm)  # not defined in a unit-tests-only build (the asan preset)
   target_compile_definitions(test_sweep_slurm PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
   add_dependencies(test_sweep_slurm wcefuse)
+endif()
+# The trade-off page's generator (scripts/plot/tradeoff.py, docs/tradeoff.md) on a hand-made sweep.json, so it stays
+# runnable; Debian's python3 (numpy, matplotlib), the page and PNGs into the build tree.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME test_tradeoff_page
+    COMMAND /usr/bin/python3 tests/sweep/test_tradeoff.py ${CMAKE_CURRENT_BINARY_DIR}/tradeoff
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_tradeoff_page PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "test_tradeoff: ok")
 endif()
