@@ -46,19 +46,24 @@ struct CastSite {
   static constexpr int from_hi = FromHi;      ///< largest source fraction bits
   static constexpr int src_bits = SrcBits;    ///< source word length bound, bits
   using raw = exact_t<SrcBits>;               ///< the integer type the source must be computed in
+  /// The source may also come computed in i128 when it fits 64 bits: a narrower formats set (a sweep
+  /// point, docs/sweep.md) shrinks a product the datapath writes in i128 for the chip's set below 64
+  /// bits; its value has at most SrcBits bits, so the conversion to raw is exact.
+  template <class V>
+  static constexpr bool computed_wide_enough = std::same_as<V, raw> || std::same_as<V, fx::i128>;
 
   /// Casts v (FromLo fraction bits) into To; a clip ORs bit into status.
   template <class V>
-    requires(std::same_as<V, raw> && FromLo == FromHi)
+    requires(computed_wide_enough<V> && FromLo == FromHi)
   static constexpr std::int64_t apply(V v, std::uint32_t& status, std::uint32_t bit) {
-    return cast<To, FromLo, SrcBits>(v, status, bit);
+    return cast<To, FromLo, SrcBits>(static_cast<raw>(v), status, bit);
   }
   /// Casts v with `from` fraction bits (FromLo <= from <= FromHi) into To; a clip ORs bit into status.
   template <class V>
-    requires std::same_as<V, raw>
+    requires computed_wide_enough<V>
   static constexpr std::int64_t apply(V v, int from, std::uint32_t& status, std::uint32_t bit) {
     assert(from >= FromLo && from <= FromHi);
-    return cast<To, FromLo, SrcBits>(v, status, bit, from);
+    return cast<To, FromLo, SrcBits>(static_cast<raw>(v), status, bit, from);
   }
 };
 
