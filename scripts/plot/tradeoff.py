@@ -52,7 +52,7 @@ def summarize(rows, signoffs):
     for r in rows:
         s = sets.setdefault(r["formats"], {"name": r["formats"], "points": 0, "applies": 0, "met": 0,
                                            "mean": 0.0, "max": 0.0, "heading": 0.0, "scenarios": set(),
-                                           "long_status": set(), "long_rows": 0})
+                                           "long_status": set(), "long_rows": 0, "long_samples": set()})
         s["points"] += 1
         s["scenarios"].add(r["scenario"])
         if not r["applies"]:
@@ -64,6 +64,7 @@ def summarize(rows, signoffs):
         s["heading"] = max(s["heading"], r["heading_max_deg"])
         if r["scenario"] == LONG_RUN:
             s["long_rows"] += 1
+            s["long_samples"].add(r["samples"])
             if r["status_names"] != "none":
                 s["long_status"].update(r["status_names"].split())
     for s in sets.values():
@@ -142,9 +143,11 @@ def page(sets, goals, silicon_goals, sweep_dir, png_rel, args):
     L.append("")
     L.append("## Per formats set")
     L.append("")
+    long_samples = sorted({n for s in sets for n in s["long_samples"]})
     L.append("Worst over every point of the set that applies (every scenario, every method); "
-             f"{LONG_RUN} status: the sticky bits over its rows. Sign-off: the set's gate-level flow "
-             "(0 mismatches: the netlist equals the model for that set).")
+             f"{LONG_RUN} status: the sticky bits over its rows"
+             + (f" ({', '.join(map(str, long_samples))} samples)" if long_samples else "")
+             + ". Sign-off: the set's gate-level flow (0 mismatches: the netlist equals the model for that set).")
     L.append("")
     L.append("| set | points (apply) | goals met | mean mm | max mm | heading max deg | "
              f"{LONG_RUN} status | GE | fmax MHz | nJ/sample | mismatches |")
