@@ -1,7 +1,7 @@
 // The sign-off as a sweep measure (docs/sweep.md, "Sign-off"), its manifest and merge side only: one
 // sign-off job per formats set with a content-only id, the result file read back (a fake one here: the
 // real flow takes minutes, scripts/sweep_signoff_point.sh runs it), and its figures joined to the set's
-// rows of the table, byte for byte the same on every merge.
+// rows of the table, byte for byte the same on every merge; the committed study manifest is legal.
 #include "host/sweep/manifest.hpp"
 #include "host/sweep/point.hpp"
 #include "host/sweep/runner.hpp"
@@ -152,6 +152,20 @@ TEST(SweepSignoff, ResultFileRoundTripAndJoinIsByteStable) {
   // A table without the measure says so in every row.
   EXPECT_NE(sweep_csv({*read_point(point_file(d, points[0]), points[0])}).find(",-,-,-,-\n"), std::string::npos);
   fs::remove_all(d);
+}
+
+// The committed study (docs/sweep.md, "The study"): every set legal, at least 20 besides the chip's, every
+// scenario of golden/scenarios, both measures.
+TEST(SweepStudy, PrecisionManifestIsLegalAndComplete) {
+  const SweepManifest m = read_manifest("study/precision.toml");
+  EXPECT_GE(m.formats_sets.size(), 21u);
+  EXPECT_EQ(m.formats_sets.front().name, "chip");
+  std::size_t scenarios = 0;
+  for (const auto& e : fs::directory_iterator("golden/scenarios")) scenarios += e.path().extension() == ".toml" ? 1 : 0;
+  EXPECT_EQ(m.scenario_files.size(), scenarios);
+  EXPECT_EQ(m.methods.size(), 3u);
+  EXPECT_TRUE(measures(m, kMeasureAddedError));
+  EXPECT_EQ(signoff_points(m).size(), m.formats_sets.size());
 }
 
 }  // namespace
