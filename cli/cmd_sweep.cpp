@@ -48,7 +48,7 @@ void run_sweep(const SweepArgs& a) {
         if (!a.quiet) fmt::print("{}: already done\n", so->id);
         return;
       }
-      if (!wf::host::is_compiled_set(set->formats)) {
+      if (!wf::host::is_compiled_set(*set)) {
         throw wf::cli::UserError(fmt::format("--point {}: formats set '{}' is not the set this wcefuse was compiled with",
                                              a.point, so->formats));
       }

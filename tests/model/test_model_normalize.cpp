@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 namespace wf::model {
@@ -31,14 +32,38 @@ TEST(ModelNormalize, RandomVectorsWithinBound) {
   EXPECT_LE(worst, kNormalizeErrorBound);
 }
 
+// The knob IsqrtNewtonSteps (formats.def): one step less than the chip's 3 costs three decades of isqrt
+// precision; a sample of mantissas (every one: test_model_isqrt_exhaustive, label slow).
+TEST(ModelNormalize, TwoNewtonStepsAreCoarserThanThree) {
+  constexpr std::uint32_t kLo = 1u << (fmts::IsqrtMant::F - 2);
+  constexpr std::uint32_t kHi = 1u << fmts::IsqrtMant::F;
+  constexpr std::uint32_t kStride = 97;  // ~520 000 of the 50 M mantissas
+  double worst[2] = {0.0, 0.0};
+  for (std::uint32_t m = kLo; m < kHi; m += kStride) {
+    const double r = std::sqrt(std::ldexp(static_cast<double>(m), -fmts::IsqrtMant::F));
+    for (const int steps : {2, 3}) {
+      const double y = std::ldexp(static_cast<double>(isqrt_mant(m, steps)), -fmts::IsqrtY::F);
+      worst[steps - 2] = std::fmax(worst[steps - 2], std::fabs(y * r - 1.0));
+    }
+  }
+  std::printf("isqrt worst relative error (sample): 2 steps %.3e, 3 steps %.3e\n", worst[0], worst[1]);
+  EXPECT_LE(worst[0], isqrt_rel_error_bound(2));
+  EXPECT_LE(worst[1], isqrt_rel_error_bound(3));
+  EXPECT_GT(worst[0], 100.0 * isqrt_rel_error_bound(3));
+  EXPECT_EQ(isqrt_mant(kLo + 12345), isqrt_mant(kLo + 12345, kIsqrtNewtonSteps));
+}
+
 TEST(ModelNormalize, ExtremeAndZeroVectors) {
   const auto z = normalize<4>({0, 0, 0, 0});
   EXPECT_TRUE(z.zero);
   const std::int64_t m = -(std::int64_t{1} << 31);
+  // The chip's Unit and Newton steps: 1e-8 (what they reach, tighter than the bound); a coarser formats
+  // set: its bound.
+  const double tol = fmts::Unit::F >= 30 && kIsqrtNewtonSteps >= 3 ? 1e-8 : kNormalizeErrorBound;
   const auto big = normalize<4>({m, m, m, m});
-  for (const std::int64_t c : big.v) EXPECT_NEAR(std::ldexp(double(c), -30), -0.5, 1e-8);
+  for (const std::int64_t c : big.v) EXPECT_NEAR(std::ldexp(double(c), -fmts::Unit::F), -0.5, tol);
   const auto one = normalize<3>({1, 0, 0});
-  EXPECT_NEAR(std::ldexp(double(one.v[0]), -30), 1.0, 1e-8);
+  EXPECT_NEAR(std::ldexp(double(one.v[0]), -fmts::Unit::F), 1.0, tol);
 }
 
 }  // namespace

@@ -41,8 +41,8 @@ TEST(SweepManifest, CrossProductOfTheAxes) {
   const SweepManifest m = read_manifest(f);
   ASSERT_EQ(m.formats_sets.size(), 2u);
   EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);
-  EXPECT_TRUE(is_compiled_set(m.formats_sets[0].formats));
-  EXPECT_FALSE(is_compiled_set(m.formats_sets[1].formats));
+  EXPECT_TRUE(is_compiled_set(m.formats_sets[0]));
+  EXPECT_FALSE(is_compiled_set(m.formats_sets[1]));
   const std::vector<SweepPoint> points = sweep_points(m);
   ASSERT_EQ(points.size(), 2u * 2u * 2u * 2u);
   std::set<std::string> ids;
@@ -86,6 +86,20 @@ TEST(SweepManifest, RefusesBadManifestsAtTheirLine) {
   expect("bad_override", kAxes + "formats = [\"w\"]\n[formats.w.Pos]\nw = 99\n", "formats.w.Pos.w");
   expect("broken_rule", kAxes + "formats = [\"w\"]\n[formats.w.Quat]\nw = 20\n", "rule");
   expect("no_sweep", "[formats]\n", "[sweep]");
+}
+
+TEST(SweepManifest, AKnobIsPartOfTheSetAndItsHash) {
+  const SweepManifest m = read_manifest(manifest("knob", kAxes + "formats = [\"chip\", \"newton2\"]\n"
+                                                                 "[formats.newton2]\nisqrt_newton_steps = 2\n"));
+  ASSERT_EQ(m.formats_sets.size(), 2u);
+  EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);  // the same formats, another knob
+  EXPECT_FALSE(is_compiled_set(m.formats_sets[1]));
+  ASSERT_EQ(m.formats_sets[1].knobs.at(0).name, std::string("IsqrtNewtonSteps"));
+  EXPECT_EQ(m.formats_sets[1].knobs.at(0).value, 2);
+  const std::string bad = manifest("bad_knob", kAxes + "formats = [\"n\"]\n[formats.n]\nisqrt_newton_steps = 9\n");
+  const std::string e = error_of(bad);
+  EXPECT_NE(e.find(bad + ":6"), std::string::npos) << e;
+  EXPECT_NE(e.find("isqrt_newton_steps"), std::string::npos) << e;
 }
 
 TEST(SweepManifest, AFormatsSetMayBeAFile) {
