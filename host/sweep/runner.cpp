@@ -60,12 +60,19 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
                                   "-DCMAKE_BUILD_TYPE=RelWithDebInfo", "-DWF_FORMATS_DEF=" + def.string(),
                                   "-DWF_WITH_VERILATOR=OFF", "-DWF_BUILD_BENCH=OFF"};
   if (on_path("ccache")) cfg.insert(cfg.end(), {"-DCMAKE_CXX_COMPILER_LAUNCHER=ccache", "-DCMAKE_C_COMPILER_LAUNCHER=ccache"});
-  fmt::print(stderr, "formats set '{}': building wcefuse in {}\n", set.name, tree.string());
-  if (run_program(cfg) != 0) throw std::runtime_error(fmt::format("formats set '{}': cmake configure failed in {}", set.name, tree.string()));
+  // The build's output is kept beside the set's program, so a failure can be read after the sweep stops.
+  const fs::path configure_log = home / "configure.log";
+  const fs::path build_log = home / "build.log";
+  fmt::print(stderr, "formats set '{}': building wcefuse in {} (log: {})\n", set.name, tree.string(), build_log.string());
+  if (run_program(cfg, {}, configure_log) != 0)
+    throw std::runtime_error(fmt::format("formats set '{}': cmake configure failed in {} (its output: {})", set.name,
+                                         tree.string(), configure_log.string()));
   const int jobs = run.jobs > 0 ? run.jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   // wf_formats_pkg: the set's SystemVerilog package (tree/generated/rtl/, cmake/WfFormats.cmake).
-  if (run_program({"cmake", "--build", tree.string(), "--target", "wcefuse", "wf_formats_pkg", "-j", std::to_string(jobs)}) != 0)
-    throw std::runtime_error(fmt::format("formats set '{}': the build failed in {}", set.name, tree.string()));
+  if (run_program({"cmake", "--build", tree.string(), "--target", "wcefuse", "wf_formats_pkg", "-j", std::to_string(jobs)}, {},
+                  build_log) != 0)
+    throw std::runtime_error(fmt::format("formats set '{}': the build failed in {} (its output: {})", set.name,
+                                         tree.string(), build_log.string()));
   // Copied, then renamed: a half-copied program or package is never taken for a build (the package first:
   // the program's presence says the build is complete).
   const fs::path pkg_tmp = home / "wf_formats_pkg.sv.tmp";
