@@ -1,6 +1,7 @@
 // Sweep manifests (docs/sweep.md): read strictly with FILE:LINE and the key; the cross product of the
 // axes; point ids derived from the content only.
 #include "host/sweep/manifest.hpp"
+#include "tests/sweep/manifest_error.hpp"
 
 #include "golden/testbed/scenario_error.hpp"
 
@@ -22,15 +23,7 @@ std::string manifest(const std::string& name, const std::string& text) {
   return p.string();
 }
 
-/// The message of the ScenarioError reading `file` throws ("" when none).
-std::string error_of(const std::string& file) {
-  try {
-    (void)read_manifest(file);
-  } catch (const golden::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using sweep_test::error_of;
 
 const std::string kAxes = "[sweep]\nscenarios = [\"speed_70mm_s\", \"line_150mm\"]\nmethods = [\"odometry-imu\", \"magnetofuse\"]\n";
 

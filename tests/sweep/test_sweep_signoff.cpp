@@ -6,6 +6,7 @@
 #include "host/sweep/point.hpp"
 #include "host/sweep/runner.hpp"
 #include "host/sweep/signoff.hpp"
+#include "tests/sweep/manifest_error.hpp"
 
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/testbed/scenario_error.hpp"
@@ -37,14 +38,7 @@ std::string manifest(const fs::path& dir, const std::string& text) {
   return p.string();
 }
 
-std::string error_of(const std::string& file) {
-  try {
-    (void)read_manifest(file);
-  } catch (const golden::ScenarioError& e) {
-    return e.what();
-  }
-  return "";
-}
+using sweep_test::error_of;
 
 std::string slurp(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
