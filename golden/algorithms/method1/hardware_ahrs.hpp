@@ -7,7 +7,9 @@
 
 namespace wf::golden::method1 {
 
-/// Settings of the hardware AHRS, in user units; set_settings() derives the working constants.
+/// Settings of the hardware AHRS, in user units; set_settings() derives the working constants. The defaults
+/// are x-io Fusion's (what the comparison with it runs); a run's settings come from [ahrs] (AhrsConfig,
+/// hardware_ahrs_settings), whose gain is lower for a calibrated gyroscope (docs/method1.md).
 struct HardwareAhrsSettings {
   double gain = 0.5;                      ///< feedback gain after start-up (rad/s per unit residual)
   double initial_gain = 10.0;             ///< feedback gain at start-up, ramped linearly down to gain
