@@ -1,5 +1,6 @@
 // A sweep point's job, its result file, and the merged table (docs/sweep.md).
 #include "host/sweep/point.hpp"
+#include "host/sweep/result_file.hpp"
 
 #include "golden/common/config/load.hpp"
 #include "host/chip_driver/sim_run.hpp"
@@ -114,23 +115,13 @@ PointResult run_point(const SweepManifest& manifest, const SweepPoint& p) {
 std::string point_json(const PointResult& r) { return result_row(r).dump(2) + "\n"; }
 
 std::optional<PointResult> read_point(const std::filesystem::path& file, const SweepPoint& p) {
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
-  const ordered_json j = ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) return std::nullopt;
-  try {
-    const ordered_json axes = point_axes(p);
-    for (auto it = axes.begin(); it != axes.end(); ++it) {
-      if (!j.contains(it.key()) || j.at(it.key()) != it.value()) return std::nullopt;
-    }
+  return read_result_file(file, point_axes(p), [&p](const ordered_json& j) {
     PointResult r;
     r.point = p;
     r.precision.method = p.method;
     visit_measured(r, [&j](const char* key, auto& v) { v = j.at(key).get<std::decay_t<decltype(v)>>(); });
     return r;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;  // a field missing or of the wrong type: not a complete result
-  }
+  });
 }
 
 std::string sweep_csv(std::vector<PointResult> results, const std::vector<SignoffResult>& signoffs) {

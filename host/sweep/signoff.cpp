@@ -3,6 +3,7 @@
 
 #include "golden/common/io/atomic_file.hpp"
 #include "host/sweep/process.hpp"
+#include "host/sweep/result_file.hpp"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -99,22 +100,12 @@ std::string signoff_json(const SignoffResult& r) {
 }
 
 std::optional<SignoffResult> read_signoff(const fs::path& file, const SignoffPoint& s) {
-  std::ifstream in(file);
-  if (!in) return std::nullopt;
-  const ordered_json j = ordered_json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (j.is_discarded() || !j.is_object()) return std::nullopt;
-  try {
-    const ordered_json axes = signoff_axes(s);
-    for (auto it = axes.begin(); it != axes.end(); ++it) {
-      if (!j.contains(it.key()) || j.at(it.key()) != it.value()) return std::nullopt;
-    }
+  return read_result_file(file, signoff_axes(s), [&s](const ordered_json& j) {
     SignoffResult r;
     r.point = s;
     visit_signoff(r, [&j](const char* key, auto& v) { take(j, key, v); });
     return r;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;  // a field missing or of the wrong type: not a complete result
-  }
+  });
 }
 
 SignoffResult run_signoff(const SweepManifest& manifest, const SignoffPoint& s, const fs::path& dir,
