@@ -8,9 +8,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <regex>
-#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -56,13 +54,6 @@ template <class T>
 void take(const ordered_json& j, const char* key, std::optional<T>& v) {
   const ordered_json& x = j.at(key);
   v = x.is_null() ? std::nullopt : std::optional<T>(x.get<T>());
-}
-
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
 }
 
 }  // namespace
@@ -125,7 +116,9 @@ SignoffResult run_signoff(const SweepManifest& manifest, const SignoffPoint& s, 
   if (rc != 0) {
     // Stopped on gate-level mismatches: the netlist is not the model's for this set. That is a result
     // (the confirmation failed), reported with the mapping's area and timing and no energy.
-    const std::string eq = slurp(work / "equivalence.log");
+    // No equivalence log: the flow stopped before the gate-level run, a failure rather than a result.
+    const fs::path eq_log = work / "equivalence.log";
+    const std::string eq = fs::exists(eq_log) ? read_text_file(eq_log) : std::string();
     std::smatch m;
     if (!std::regex_search(eq, m, std::regex("(^|\n)mismatches ([0-9]+)")) || m[2] == "0") {
       throw std::runtime_error(fmt::format("sign-off of formats set '{}' failed (exit code {}); log {}", s.formats, rc,
@@ -142,13 +135,13 @@ SignoffResult run_signoff(const SweepManifest& manifest, const SignoffPoint& s, 
                                  "--quick", "--formats-pkg", pkg.string()},
                                 {}, quick / "report.log");
     if (qrc != 0) throw std::runtime_error(fmt::format("sign-off of '{}': the area/timing report failed; {}", s.formats, (quick / "report.log").string()));
-    SignoffResult r = signoff_from_report(s, slurp(quick / "signoff.json"), (quick / "signoff.json").string());
+    SignoffResult r = signoff_from_report(s, read_text_file(quick / "signoff.json"), (quick / "signoff.json").string());
     r.mismatches = std::stoll(mismatches);
     r.records = has_records ? std::stoll(rec[2].str()) : 0;
     golden::io::write_file_atomic(signoff_file(dir, s), signoff_json(r));
     return r;
   }
-  SignoffResult r = signoff_from_report(s, slurp(report), report.string());
+  SignoffResult r = signoff_from_report(s, read_text_file(report), report.string());
   golden::io::write_file_atomic(signoff_file(dir, s), signoff_json(r));
   return r;
 }
