@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -35,7 +36,7 @@ Vec3 body_rate(const Eigen::Matrix3d& before, const Eigen::Matrix3d& after, doub
 
 RunData simulate(const Scenario& sc) { return simulate(sc, sc.info.seed); }
 
-RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progress) {
+RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progress, std::size_t max_samples) {
   // A device's fixed errors come from the device seed, everything that changes from run to run from the
   // run's seed; each from its own stream, so one mechanism's draws never shift another's.
   const std::uint64_t device_seed = sc.info.device_seed.value_or(seed);
@@ -84,7 +85,8 @@ RunData simulate(const Scenario& sc, std::uint64_t seed, const ProgressFn& progr
   run.sample_period_s = dt;
   run.capsule_timer_hz = sc.capsule.timer_hz;
   run.imu_scale = imu.scale();
-  const auto n = static_cast<std::size_t>(std::llround(sc.info.duration_s * sc.info.sample_rate_hz));
+  const auto whole = static_cast<std::size_t>(std::llround(sc.info.duration_s * sc.info.sample_rate_hz));
+  const std::size_t n = max_samples > 0 ? std::min(whole, max_samples) : whole;
   const std::size_t per_sample = bytes_per_sample(sc.belt.positions_m.size(), static_cast<std::size_t>(sc.camera.count));
   io::check_memory(static_cast<std::uintmax_t>(n) * per_sample,
                    fmt::format("simulating '{}' ({} samples of {} bytes: {} s at {} Hz)", sc.info.name, n, per_sample,

@@ -11,13 +11,7 @@ using namespace wf::golden;  // this file converts golden run data for the chip
 SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples,
                            std::optional<std::uint64_t> seed) {
   const Scenario sc = load_scenario(scenario_toml);
-  SimulatedRun out{simulate(sc, seed.value_or(sc.info.seed)), sc.capsule.has_magnet};
-  if (max_samples > 0) {
-    if (out.run.capsule.size() > max_samples) out.run.capsule.resize(max_samples);
-    if (out.run.belt.size() > max_samples) out.run.belt.resize(max_samples);
-    if (out.run.truth.size() > max_samples) out.run.truth.resize(max_samples);
-  }
-  return out;
+  return {simulate(sc, seed.value_or(sc.info.seed), {}, max_samples), sc.capsule.has_magnet};
 }
 
 std::uint64_t scenario_seed(const std::string& scenario_toml) { return load_scenario(scenario_toml).info.seed; }

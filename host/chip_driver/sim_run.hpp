@@ -17,7 +17,7 @@ struct SimulatedRun {
   bool has_magnet = false;  ///< the capsule carries the magnet (Method 2 applies)
 };
 
-/// Loads and simulates a scenario TOML with its own seed (or `seed` when given); keeps only the first
+/// Loads and simulates a scenario TOML with its own seed (or `seed` when given); simulates only the first
 /// `max_samples` samples (0: all).
 SimulatedRun simulate_file(const std::string& scenario_toml, std::size_t max_samples = 0,
                            std::optional<std::uint64_t> seed = std::nullopt);

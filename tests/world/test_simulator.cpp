@@ -74,6 +74,20 @@ TEST(Simulator, SameSeedIdenticalDifferentSeedDiffers) {
   EXPECT_EQ(a.scenario_toml, sc.source_text);
 }
 
+// A run cut at max_samples is the whole run's beginning, so a sweep point that keeps 500 samples measures
+// the same samples as before, without simulating the rest.
+TEST(Simulator, MaxSamplesSimulatesTheWholeRunsFirstSamples) {
+  const Scenario sc = load("l_shape");
+  RunData whole = simulate(sc, 11);
+  const RunData cut = simulate(sc, 11, {}, 400);
+  ASSERT_EQ(cut.truth.size(), 400U);
+  whole.truth.resize(400);
+  whole.belt.resize(400);
+  whole.capsule.resize(400);
+  EXPECT_TRUE(identical(cut, whole));
+  EXPECT_EQ(simulate(sc, 11, {}, 100000).truth.size(), 1500U);  // a limit past the end keeps the whole run
+}
+
 /// Mean gyro reading over the first `n` capsule samples (the capsule is still there), LSB.
 Vec3 still_gyro_mean(const RunData& run, std::size_t n) {
   Vec3 sum = Vec3::Zero();
