@@ -1,7 +1,10 @@
-// `wcefuse bench thesis [-o OUT] [--seeds N] [--fit FILE | --no-fit] [--results docs/results.md] [--no-plots]`:
-// runs the thesis's experiments on the simulated testbed (simulate, localize with every method, compare
-// with truth) over N seeds, prints one table against the thesis's values, writes OUT/results.json,
-// docs/results.md and plots. `wcefuse bench fit`: fits the testbed's error parameters to the fit set.
+// `wcefuse bench thesis [-o OUT] [--seeds N] [--runner local|slurm|inline] [--jobs J] [--fit FILE | --no-fit]
+// [--results docs/results.md] [--no-plots]`: runs the thesis's experiments on the simulated testbed
+// (simulate, localize with every method, compare with truth) over N seeds, prints one table against the
+// thesis's values, writes OUT/results.json, docs/results.md and plots. Each seed is one job of this same
+// program on the sweep's runners (host/sweep/runner.hpp; docs/sweep.md, "The bench on the runners"),
+// writing OUT/seeds/<index>.json; the merge computes the table. `wcefuse bench fit`: fits the testbed's
+// error parameters to the fit set.
 #include "cli/command.hpp"
 #include "cli/localizers.hpp"
 #include "cli/rtl_available.hpp"
@@ -9,12 +12,16 @@
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/experiments/bench/testbed_fit.hpp"
 #include "golden/experiments/bench/thesis_bench.hpp"
+#include "golden/common/io/sha256.hpp"
+#include "host/sweep/manifest.hpp"
+#include "host/sweep/runner.hpp"
 
 #include <fmt/core.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdlib>
+#include <filesystem>
 #include <functional>
 #include <sstream>
 #include <fstream>
@@ -32,9 +39,21 @@ struct BenchOptions {
   std::string arith = "float";
   std::string fit = wf::golden::fusion::kDefaultTestbedFit;
   int seeds = 1;
+  std::string runner = "local";  // where the seed jobs run: local (GNU parallel), slurm, inline (this process)
+  int jobs = 0;                  // seed jobs at once with the local runner (0: one per core)
   bool no_fit = false;
   bool no_plots = false;
+  int seed_job = -1;             // internal: run only this seed index and write OUT/seeds/<index>.json
+  std::string inputs_sha256;     // internal: the seed job's inputs hash, computed once by the bench
 };
+
+namespace fs = std::filesystem;
+
+/// The seed file of seed index `k` in the output folder.
+fs::path seed_file(const std::string& out, int k) { return fs::path(out) / "seeds" / (std::to_string(k) + ".json"); }
+
+/// The seed file's bytes; "" when it does not exist yet (the seed has not run).
+std::string seed_text(const fs::path& file) { return fs::exists(file) ? wf::host::read_text_file(file) : std::string(); }
 
 struct FitCliOptions {
   std::string priors = "golden/experiments/bench/testbed_priors.toml";
@@ -95,7 +114,12 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
          "(golden/experiments/eval). Method 2 methods run on the Method 2 capsule (magnet, one camera), Method 1\n"
          "(`odometry-imu`) on the Method 1 capsule (`[capsule] kind = \"method1\"`: no magnet, four cameras, a\n"
          "usable magnetometer). Each cell is the mean over the seeds and the half-width of its 95 % interval\n"
-         "(Student's t). The same rows are in `results.json` of the output folder.\n\n" +
+         "(Student's t). The same rows are in `results.json` of the output folder.\n" +
+         (o.runner == "inline"
+              ? std::string("The seeds ran one after the other in one process (`--runner inline`).\n\n")
+              : fmt::format("Each seed ran as one job through the {} runner (`--runner {}`; docs/sweep.md, \"The bench on the\n"
+                            "runners\"), its rows merged in seed order: the numbers do not depend on the runner.\n\n",
+                            o.runner == "slurm" ? "Slurm" : "local (GNU parallel)", o.runner)) +
          fit +
          "\n**Fit set and predictions.** The rows under \"Fit set\" are the only numbers the parameters were\n"
          "chosen for; every other row is a prediction, compared with the thesis and never tuned to\n"
@@ -109,6 +133,68 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
          "Plots (PNG, `scripts/plot/thesis_plots.py`): thesis_fig6_5_tracks.png, thesis_fig6_4_stationary.png,\n"
          "thesis_table6_1_speed.png, thesis_fig6_1_alpha.png, thesis_fig4_4_method1.png in the output folder\n"
          "(default out/bench/).\n";
+}
+
+// One seed job (`--seed-job K`, what every runner starts): seed index K alone, its rows to OUT/seeds/K.json.
+void run_seed_job(const BenchOptions& o, wf::golden::fusion::BenchOptions b) {
+  const fs::path file = seed_file(o.out, o.seed_job);
+  // Done meanwhile (a requeued task, another bench on the same folder): a finished seed is not run again.
+  if (wf::golden::fusion::read_seed_rows(seed_text(file), o.seed_job, o.inputs_sha256)) return;
+  b.first_seed = o.seed_job;
+  b.seeds = 1;
+  const wf::golden::fusion::BenchResult part = wf::golden::fusion::run_bench_seeds(b);
+  fs::create_directories(file.parent_path());
+  wf::golden::io::write_file_atomic(file, wf::golden::fusion::seed_rows_json(part, o.seed_job, o.inputs_sha256));
+}
+
+// The seeds as jobs of this program on the sweep's local or Slurm runner, then the merge of their files.
+wf::golden::fusion::BenchResult run_seed_jobs(const BenchOptions& o, const wf::golden::fusion::BenchOptions& b) {
+  const fs::path self = fs::read_symlink("/proc/self/exe");
+  // Also loads every scenario the bench reads: a missing or damaged one is named before any job starts.
+  const std::string inputs = wf::golden::fusion::bench_inputs_sha256(b, wf::golden::io::sha256_file(self));
+  const auto done = [&](int k) {
+    return wf::golden::fusion::read_seed_rows(seed_text(seed_file(o.out, k)), k, inputs);
+  };
+  std::vector<wf::host::PointJob> jobs;
+  for (int k = 0; k < o.seeds; ++k) {
+    if (!done(k)) jobs.push_back({self, std::to_string(k)});
+  }
+  const fs::path out = fs::absolute(o.out);
+  fmt::print(stderr, "bench thesis: {} seed(s), {} to run ({} runner), seed files in {}\n", o.seeds, jobs.size(),
+             o.runner, (out / "seeds").string());
+  wf::host::SweepRun run;
+  run.exe = self;
+  run.dir = out;
+  run.jobs = o.jobs;
+  run.progress = isatty(fileno(stderr)) != 0;
+  run.command.args = {"bench", "thesis", "--seed-job", wf::host::kJobId, "--inputs-sha256", inputs,
+                      "-o", out.string(), "--scenarios", fs::absolute(o.scenarios).string(), "--arith", o.arith};
+  if (o.no_fit) {
+    run.command.args.emplace_back("--no-fit");
+  } else {
+    run.command.args.insert(run.command.args.end(), {"--fit", fs::absolute(o.fit).string()});
+  }
+  run.command.slurm_name = "wcefuse-bench";
+  run.command.script = "bench.sbatch";
+  run.command.title = "wcefuse bench thesis: one array task per seed (docs/sweep.md, \"The bench on the runners\"). "
+                      "Written by `wcefuse bench thesis`.";
+  fs::create_directories(out / "seeds");
+  if (o.runner == "slurm") {
+    wf::host::run_slurm(run, jobs);
+  } else {
+    wf::host::run_local(run, jobs);
+  }
+  std::vector<wf::golden::fusion::BenchResult> parts;
+  std::string missing;
+  for (int k = 0; k < o.seeds; ++k) {
+    if (auto part = done(k)) {
+      parts.push_back(std::move(*part));
+    } else {
+      missing += " " + seed_file(o.out, k).string();
+    }
+  }
+  if (!missing.empty()) throw std::runtime_error("bench thesis: seeds without a complete result:" + missing);
+  return wf::golden::fusion::merge_bench_seeds(b, parts);
 }
 
 void run_bench(const BenchOptions& o) {
@@ -125,11 +211,24 @@ void run_bench(const BenchOptions& o) {
     b.overlay_source = o.fit;
   }
   wf::cli::register_all_localizers();
-  b.progress = progress_bar("bench thesis");
+  if (o.seed_job >= 0) {
+    if (o.inputs_sha256.empty()) throw wf::cli::UserError("bench thesis --seed-job: needs --inputs-sha256");
+    try {
+      run_seed_job(o, b);
+    } catch (const std::exception& e) {
+      throw wf::cli::UserError(fmt::format("bench thesis, seed index {}: {}", o.seed_job, e.what()));
+    }
+    return;
+  }
   wf::golden::fusion::BenchResult r;
   const auto t0 = std::chrono::steady_clock::now();
   try {
-    r = wf::golden::fusion::run_thesis_bench(b);
+    if (o.runner == "inline") {
+      b.progress = progress_bar("bench thesis");
+      r = wf::golden::fusion::run_thesis_bench(b);
+    } else {
+      r = run_seed_jobs(o, b);
+    }
   } catch (const std::exception& e) {
     throw wf::cli::UserError(e.what());
   }
@@ -185,6 +284,17 @@ void setup_bench(CLI::App& app) {
       ->capture_default_str();
   thesis->add_option("--seeds", opts->seeds, "runs per scenario: its seed, +1, ... (mean and 95 % interval)")
       ->capture_default_str();
+  thesis->add_option("--runner", opts->runner,
+                     "where the seed jobs run: local (GNU parallel), slurm (an sbatch array), inline (this process)")
+      ->check(CLI::IsMember({"local", "slurm", "inline"}))
+      ->capture_default_str();
+  thesis->add_option("--jobs", opts->jobs, "seed jobs at once with the local runner (default: one per core)")
+      ->check(CLI::PositiveNumber);
+  // Internal: the job every runner starts for one seed (docs/sweep.md); hidden from --help.
+  thesis->add_option("--seed-job", opts->seed_job, "run only this seed index into OUT/seeds/<index>.json")
+      ->check(CLI::NonNegativeNumber)
+      ->group("");
+  thesis->add_option("--inputs-sha256", opts->inputs_sha256, "the seed job's inputs hash")->group("");
   thesis->add_option("--fit", opts->fit, "testbed error overlay written by `bench fit`")->capture_default_str();
   thesis->add_flag("--no-fit", opts->no_fit, "the scenario files' own error values, no overlay");
   thesis->add_flag("--no-plots", opts->no_plots, "skip the PNG plots");

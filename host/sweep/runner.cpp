@@ -23,9 +23,16 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// The point job's arguments after the program: `sweep --point ID MANIFEST -o DIR -q`.
-std::vector<std::string> point_args(const SweepRun& run, const std::string& id) {
-  return {"sweep", "--point", id, run.manifest.string(), "-o", run.dir.string(), "-q"};
+/// The command of a run's jobs: its own, else the sweep's point job.
+JobCommand command_of(const SweepRun& run) { return run.command.args.empty() ? point_command(run) : run.command; }
+
+/// A job's arguments after the program, `id` (a runner's placeholder for it) where kJobId stands.
+std::vector<std::string> job_args(const JobCommand& command, const std::string& id) {
+  std::vector<std::string> out = command.args;
+  for (std::string& a : out) {
+    if (a == kJobId) a = id;
+  }
+  return out;
 }
 
 /// A word for a POSIX shell, single-quoted.
@@ -86,6 +93,15 @@ fs::path formats_build(const SweepRun& run, const FormatsSet& set) {
 
 }  // namespace
 
+JobCommand point_command(const SweepRun& run) {
+  JobCommand c;
+  c.args = {"sweep", "--point", kJobId, run.manifest.string(), "-o", run.dir.string(), "-q"};
+  c.slurm_name = "wcefuse-sweep";
+  c.script = "sweep.sbatch";
+  c.title = "A wcefuse sweep: one array task per point (docs/sweep.md). Written by `wcefuse sweep`.";
+  return c;
+}
+
 std::vector<PointJob> point_jobs(const SweepRun& run, const SweepManifest& manifest,
                                  const std::vector<SweepPoint>& pending, const std::vector<SignoffPoint>& signoffs) {
   std::map<std::string, fs::path> exe_of_set;  // formats set name -> the program that runs its points
@@ -139,16 +155,17 @@ void run_local(const SweepRun& run, const std::vector<PointJob>& jobs) {
   if (run.jobs > 0) args.insert(args.end(), {"--jobs", std::to_string(run.jobs)});
   if (run.progress) args.push_back("--bar");
   args.push_back("{1}");
-  for (std::string& a : point_args(run, "{2}")) args.push_back(a);
+  for (std::string& a : job_args(command_of(run), "{2}")) args.push_back(a);
   const int rc = run_program(args);
   fs::remove(list);
-  if (rc != 0) throw std::runtime_error(fmt::format("{} of {} point jobs failed (parallel exit code {})",
+  if (rc != 0) throw std::runtime_error(fmt::format("{} of {} jobs failed (parallel exit code {})",
                                                     rc < 101 ? std::to_string(rc) : "some", jobs.size(), rc));
 }
 
 std::string sbatch_script(const SweepRun& run, const std::vector<PointJob>& jobs) {
-  std::string s = "#!/bin/bash\n# A wcefuse sweep: one array task per point (docs/sweep.md). Written by `wcefuse sweep`.\n";
-  s += "#SBATCH --job-name=wcefuse-sweep\n";
+  const JobCommand command = command_of(run);
+  std::string s = "#!/bin/bash\n# " + command.title + "\n";
+  s += "#SBATCH --job-name=" + command.slurm_name + "\n";
   s += fmt::format("#SBATCH --array=0-{}\n", jobs.size() - 1);
   s += "#SBATCH --ntasks=1\n#SBATCH --cpus-per-task=1\n";
   s += fmt::format("#SBATCH --chdir={}\n", fs::current_path().string());
@@ -158,7 +175,7 @@ std::string sbatch_script(const SweepRun& run, const std::vector<PointJob>& jobs
   s += ")\nids=(\n";
   for (const PointJob& j : jobs) s += "  " + j.id + "\n";
   s += ")\nexec \"${exes[$SLURM_ARRAY_TASK_ID]}\"";
-  for (const std::string& a : point_args(run, "${ids[$SLURM_ARRAY_TASK_ID]}")) {
+  for (const std::string& a : job_args(command, "${ids[$SLURM_ARRAY_TASK_ID]}")) {
     s += " " + (a.rfind("${", 0) == 0 ? "\"" + a + "\"" : sh_quote(a));
   }
   return s + "\n";
@@ -168,7 +185,7 @@ void run_slurm(const SweepRun& run, const std::vector<PointJob>& jobs) {
   if (jobs.empty()) return;
   if (!on_path("sbatch")) throw std::runtime_error("the slurm runner needs sbatch (Debian package 'slurm-wlm')");
   fs::create_directories(run.dir / "slurm");
-  const fs::path script = run.dir / "sweep.sbatch";
+  const fs::path script = run.dir / command_of(run).script;
   golden::io::write_file_atomic(script, sbatch_script(run, jobs));
   // --wait: sbatch returns when every task has ended, with the highest task exit code.
   const int rc = run_program({"sbatch", "--parsable", "--wait", script.string()});

@@ -10,6 +10,19 @@
 
 namespace wf::host {
 
+/// The command the runners start for every job of a run, after the program: the same arguments for
+/// every job but for its id, which goes where an argument is kJobId. The sweep's is point_command; the
+/// bench's seed jobs have their own (cli/cmd_bench.cpp, docs/sweep.md "The bench on the runners").
+struct JobCommand {
+  std::vector<std::string> args;   ///< the arguments after the program, kJobId standing for the job's id
+  std::string slurm_name;          ///< the Slurm job's name (`#SBATCH --job-name`)
+  std::string script;              ///< the Slurm job script's file name, in the output folder
+  std::string title;               ///< the job script's comment: what it runs and who wrote it
+};
+
+/// Stands for the job's id in JobCommand::args.
+inline constexpr const char* kJobId = "{id}";
+
 /// Where and how the point jobs run.
 struct SweepRun {
   std::filesystem::path exe;       ///< this program: runs the points of the formats set it was compiled with
@@ -18,9 +31,13 @@ struct SweepRun {
   std::filesystem::path dir;       ///< the output folder, absolute
   int jobs = 0;                    ///< jobs at once (0: one per core)
   bool progress = true;            ///< show a progress display
+  JobCommand command;              ///< what every job runs (empty args: the sweep's point job, point_command)
 };
 
-/// One point job: the program that runs it (`EXE sweep --point ID MANIFEST -o DIR`) and the point's id.
+/// The sweep's point job: `sweep --point ID MANIFEST -o DIR -q`, script DIR/sweep.sbatch.
+JobCommand point_command(const SweepRun& run);
+
+/// One job: the program that runs it (for a point, `EXE sweep --point ID MANIFEST -o DIR`) and its id.
 struct PointJob {
   std::filesystem::path exe;  ///< this program, or the build of the point's formats set
   std::string id;             ///< the point's id
@@ -45,14 +62,15 @@ std::vector<PointJob> point_jobs(const SweepRun& run, const SweepManifest& manif
 /// rtl/wf_formats_pkg.sv (the chip's set).
 std::filesystem::path formats_pkg_of(const std::filesystem::path& exe, const std::filesystem::path& source_dir);
 
-/// Runs `jobs` through GNU parallel (`parallel --will-cite`). Throws std::runtime_error when parallel is
-/// missing or a job failed.
+/// Runs `jobs` (each `EXE` and run.command with its id) through GNU parallel (`parallel --will-cite`).
+/// Throws std::runtime_error when parallel is missing or a job failed.
 void run_local(const SweepRun& run, const std::vector<PointJob>& jobs);
 
-/// The Slurm job script for `jobs`: one array task per point, each running its point job.
+/// The Slurm job script for `jobs`: one array task per job, each running run.command with its id.
 std::string sbatch_script(const SweepRun& run, const std::vector<PointJob>& jobs);
 
-/// Writes DIR/sweep.sbatch, submits it with `sbatch --wait` and returns when the array is done. Throws
+/// Writes the job script (DIR/sweep.sbatch for a sweep), submits it with `sbatch --wait` and returns when
+/// the array is done (task logs in DIR/slurm/). Throws
 /// std::runtime_error when sbatch is missing or a task failed.
 void run_slurm(const SweepRun& run, const std::vector<PointJob>& jobs);
 

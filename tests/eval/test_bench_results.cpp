@@ -11,10 +11,15 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace wf::golden::fusion {
 namespace {
@@ -136,6 +141,89 @@ TEST(BenchResults, FitLossAndTolerance) {
   EXPECT_NEAR(fit_tolerance(r.rows[0]), 0.86, 1e-12);
   EXPECT_NEAR(fit_tolerance(r.rows[1]), 0.15 * 3.1, 1e-12);
   EXPECT_NEAR(fit_loss(r.rows), std::pow((0.9 - 1.82) / 0.86, 2), 1e-12);
+}
+
+// The hand-made bench as two seed jobs' parts: seed 0 has every row, seed 1 all but the one-seed row.
+std::vector<BenchResult> hand_made_parts() {
+  const BenchResult whole = hand_made_bench();
+  std::vector<BenchResult> parts(2);
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    for (const ResultRow& row : whole.rows) {
+      if (k >= row.values.size()) continue;
+      ResultRow one;
+      one.experiment = row.experiment;
+      one.method = row.method;
+      one.metric = row.metric;
+      one.values = {row.values[k]};
+      parts[k].rows.push_back(one);
+    }
+  }
+  return parts;
+}
+
+// A seed file keeps the very doubles (non-finite ones too) and is refused when it is another seed's, from
+// other inputs, or cut short; the merge of the parts in seed order is the whole bench, byte for byte.
+TEST(BenchResults, SeedFilesRoundTripAndMergeToTheWhole) {
+  std::vector<BenchResult> parts = hand_made_parts();
+  parts[1].rows[1].values = {0.1 + 0.2};  // a double with no short decimal form
+  BenchResult odd = parts[0];
+  odd.rows[0].values = {eval::kNaN};
+  odd.rows[1].values = {std::numeric_limits<double>::infinity()};
+  odd.rows[2].values = {-std::numeric_limits<double>::infinity()};
+  for (const BenchResult& p : {parts[0], parts[1], odd}) {
+    const std::string text = seed_rows_json(p, 3, "abc");
+    const std::optional<BenchResult> back = read_seed_rows(text, 3, "abc");
+    ASSERT_TRUE(back.has_value()) << text;
+    ASSERT_EQ(back->rows.size(), p.rows.size());
+    for (std::size_t i = 0; i < p.rows.size(); ++i) {
+      EXPECT_EQ(back->rows[i].experiment, p.rows[i].experiment);
+      EXPECT_EQ(back->rows[i].metric, p.rows[i].metric);
+      ASSERT_EQ(back->rows[i].values.size(), 1u);
+      const double a = back->rows[i].values[0];
+      const double b = p.rows[i].values[0];
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << a << " vs " << b;
+    }
+    EXPECT_FALSE(read_seed_rows(text, 2, "abc").has_value());   // another seed's file
+    EXPECT_FALSE(read_seed_rows(text, 3, "abd").has_value());   // other inputs
+    EXPECT_FALSE(read_seed_rows(text.substr(0, text.size() / 2), 3, "abc").has_value());  // half-written
+  }
+  EXPECT_FALSE(read_seed_rows("", 0, "abc").has_value());
+  BenchOptions o;
+  o.out_dir = "";  // no summary CSVs
+  const BenchResult merged = merge_bench_seeds(o, hand_made_parts());
+  EXPECT_EQ(merged.seeds, 2);
+  EXPECT_EQ(results_json(merged), results_json(hand_made_bench()));
+}
+
+// The inputs hash follows what decides a seed's rows, and names a damaged scenario before any job runs.
+TEST(BenchResults, InputsHashCoversScenarioBytesOverlayArithAndProgram) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("wf_bench_inputs_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  for (const auto& e : fs::directory_iterator("golden/scenarios"))
+    if (e.path().extension() == ".toml") fs::copy_file(e.path(), dir / e.path().filename());
+  BenchOptions o;
+  o.scenarios_dir = dir.string();
+  const std::string base = bench_inputs_sha256(o, "p");
+  EXPECT_EQ(bench_inputs_sha256(o, "p"), base);
+  EXPECT_NE(bench_inputs_sha256(o, "q"), base);
+  BenchOptions fixed = o;
+  fixed.arith = "fixed";
+  EXPECT_NE(bench_inputs_sha256(fixed, "p"), base);
+  BenchOptions overlay = o;
+  overlay.overlay_text = "# nothing\n";
+  EXPECT_NE(bench_inputs_sha256(overlay, "p"), base);
+  std::ofstream(dir / "line_300mm.toml", std::ios::app) << "# a comment changes the bytes\n";
+  EXPECT_NE(bench_inputs_sha256(o, "p"), base);
+  fs::remove(dir / "belt_motion_2.toml");
+  try {
+    (void)bench_inputs_sha256(o, "p");
+    ADD_FAILURE() << "a missing scenario was not named";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("belt_motion_2.toml"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # tests/sweep: the word-length sweep (host/sweep, docs/sweep.md): a point's formats overrides read strictly,
 # the format rules enforced with the rule named, the formats-set file the build compiles; manifests and
 # point ids; the per-set sign-off job's result joined to the table (a fake result); the local runner end to end (the 4-point smoke sweep) and, under `slow`, the Slurm runner on
-# a single-node Slurm the test starts itself.
+# a single-node Slurm the test starts itself; the thesis bench's seeds on both runners (under `slow`).
 wf_add_gtest(NAME test_sweep_formats_point SOURCES test_formats_point.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_manifest SOURCES test_sweep_manifest.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_signoff SOURCES test_sweep_signoff.cpp LIBS wf::host_sweep wf::golden_io LABELS unit)
@@ -9,6 +9,13 @@ if(TARGET wcefuse)
   wf_add_gtest(NAME test_sweep_local SOURCES test_sweep_local.cpp LABELS unit TIMEOUT 180)
   target_compile_definitions(test_sweep_local PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
   add_dependencies(test_sweep_local wcefuse)
+endif()
+if(TARGET wcefuse)
+  # `bench thesis --seeds 2` on the local runner against the one-process loop (docs/sweep.md, "The bench on
+  # the runners"): about 15 s here, so under `slow`.
+  wf_add_gtest(NAME test_bench_seeds SOURCES test_bench_seeds.cpp LABELS slow TIMEOUT 300)
+  target_compile_definitions(test_bench_seeds PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
+  add_dependencies(test_bench_seeds wcefuse)
 endif()
 if(TARGET wcefuse)
   wf_add_gtest(NAME test_sweep_slurm SOURCES test_sweep_slurm.cpp LABELS slow TIMEOUT 300)

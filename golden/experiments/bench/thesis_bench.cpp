@@ -9,6 +9,8 @@
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
 
+#include "golden/common/io/sha256.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -244,6 +246,8 @@ class Rows {
     for (auto& r : rows_) r.summary = eval::summarize_seeds(r.values);
     return std::move(rows_);
   }
+  /// The rows with their values and no summary (one seed job's part of a bench).
+  std::vector<ResultRow> raw() { return std::move(rows_); }
 
  private:
   std::vector<ResultRow> rows_;
@@ -297,15 +301,83 @@ double distance_error_pct(const std::vector<TruthSample>& truth, const std::vect
 
 double reduction_pct(double error, double reference) { return kPercent * (1.0 - error / reference); }
 
+namespace {
+
+// The scenarios of the bench's experiments (each run on every seed).
+const std::vector<std::string> kTracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
+const std::vector<std::string> kBelts = {"belt_motion_1", "belt_motion_2", "belt_motion_3"};
+constexpr const char* kStationary = "stationary_60s";
+constexpr const char* kGutMotion = "gut_motion_shift";
+constexpr const char* kCalibration = "calib_rotation";  // Method 1's IMU calibration run
+constexpr const char* kSpeedPrefix = "speed_";
+constexpr const char* kSpeedSuffix = "mm_s";
+
+// One Method 1 experiment: its scenario, its results.json name, whether it is in the fit set.
+struct M1 {
+  const char* scenario;
+  const char* experiment;
+  bool fit;
+};
+const std::vector<M1> kM1All = {{"line_150mm", "m1_line_150mm", true},
+                                {"line_300mm", "m1_line_300mm", false},
+                                {"line_600mm", "m1_line_600mm", true},
+                                {"peristalsis_150mm", "m1_peristalsis_150mm", false},
+                                {"relative_motion_m1", "m1_relative_motion", false}};
+
+std::vector<int> speeds_of(const BenchOptions& o) {
+  return o.fit_set_only ? std::vector<int>{5, 70} : std::vector<int>{5, 10, 20, 30, 40, 50, 60, 70};
+}
+
+std::string speed_scenario(int v) { return kSpeedPrefix + std::to_string(v) + kSpeedSuffix; }
+
+std::vector<M1> m1_of(const BenchOptions& o) {
+  std::vector<M1> m1;
+  for (const auto& x : kM1All) {
+    if (!o.fit_set_only || x.fit) m1.push_back(x);
+  }
+  return m1;
+}
+
+// The column order of the text table.
+std::vector<std::string> bench_methods(const BenchOptions& o) {
+  std::vector<std::string> methods = kMethod2Columns;
+  for (const auto& e : o.extra_methods) methods.push_back(e);
+  methods.push_back(kMethod1Column);
+  return methods;
+}
+
+// Writes the tables of the plots that summarize over the seeds (speed.csv, method1.csv, alpha.csv).
+void write_summary_csvs(const BenchOptions& o, const BenchResult& r);
+
+}  // namespace
+
+std::vector<std::string> bench_scenarios(const BenchOptions& o) {
+  std::vector<std::string> names = {kStationary};
+  names.insert(names.end(), kTracks.begin(), kTracks.end());
+  for (int v : speeds_of(o)) names.push_back(speed_scenario(v));
+  names.push_back(kCalibration);
+  for (const auto& x : m1_of(o)) names.emplace_back(x.scenario);
+  if (!o.fit_set_only) {
+    names.emplace_back(kGutMotion);
+    names.insert(names.end(), kBelts.begin(), kBelts.end());
+  }
+  return names;
+}
+
 BenchResult run_thesis_bench(const BenchOptions& o) {
+  BenchResult r = merge_bench_seeds(o, {run_bench_seeds(o)});
+  if (o.progress) o.progress(1.0, "done");
+  return r;
+}
+
+BenchResult run_bench_seeds(const BenchOptions& o) {
   if (o.seeds < 1) throw std::runtime_error("bench thesis: --seeds must be at least 1");
+  if (o.first_seed < 0) throw std::runtime_error("bench thesis: the first seed index must be at least 0");
   register_method2_localizers();  // idempotent: the bench's own columns are always there
   register_method1_localizers();
   BenchResult r;
   r.seeds = o.seeds;
-  r.methods = kMethod2Columns;
-  for (const auto& e : o.extra_methods) r.methods.push_back(e);
-  r.methods.push_back(kMethod1Column);
+  r.methods = bench_methods(o);
   Localizers localizers;  // looked up before the first simulation, so an unknown method fails at once
   const auto wanted = [](const std::vector<std::string>& only, const std::string& name) {
     return only.empty() || std::find(only.begin(), only.end(), name) != only.end();
@@ -318,24 +390,10 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   const bool csv = !o.out_dir.empty();
   if (csv) std::filesystem::create_directories(o.out_dir);
   const bool all = !o.fit_set_only;
-  const std::vector<std::string> tracks = {"tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4"};
-  const std::vector<int> speeds_mm_s =
-      all ? std::vector<int>{5, 10, 20, 30, 40, 50, 60, 70} : std::vector<int>{5, 70};
-  const std::vector<std::string> belts = {"belt_motion_1", "belt_motion_2", "belt_motion_3"};
-  struct M1 {
-    const char* scenario;
-    const char* experiment;
-    bool fit;
-  };
-  const std::vector<M1> m1_all = {{"line_150mm", "m1_line_150mm", true},
-                                  {"line_300mm", "m1_line_300mm", false},
-                                  {"line_600mm", "m1_line_600mm", true},
-                                  {"peristalsis_150mm", "m1_peristalsis_150mm", false},
-                                  {"relative_motion_m1", "m1_relative_motion", false}};
-  std::vector<M1> m1;
-  for (const auto& x : m1_all) {
-    if (all || x.fit) m1.push_back(x);
-  }
+  const std::vector<std::string>& tracks = kTracks;
+  const std::vector<int> speeds_mm_s = speeds_of(o);
+  const std::vector<std::string>& belts = kBelts;
+  const std::vector<M1> m1 = m1_of(o);
   const double per_seed = 2.0 + static_cast<double>(tracks.size() + speeds_mm_s.size() + m1.size()) +
                           (all ? 1.0 + static_cast<double>(belts.size()) + 1.0 : 0.0);
   const double steps = per_seed * o.seeds;
@@ -346,22 +404,21 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
   };
   r.camera = load_file(o, tracks.front()).camera;
   Rows rows;
-  std::map<int, std::map<std::string, std::vector<double>>> speed_means;  // speed -> method -> per seed
   const auto mag_errors = [&](const std::string& experiment, const MethodErrors& e) {
     for (const auto& [mn, st] : e) rows.add(experiment, mn, kErrorMean, st.mean_mm);
   };
 
-  for (int k = 0; k < o.seeds; ++k) {
-    const bool first = k == 0;
+  for (int k = o.first_seed; k < o.first_seed + o.seeds; ++k) {
+    const bool first = k == 0;  // the plots' track CSVs are the first seed's
     // Stationary 60 s (Fig 6.4).
-    if (run_scenario("stationary_60s")) {
-      tick("stationary_60s", k);
-      const RunData run = simulate_file(o, "stationary_60s", k, CapsuleKind::kMethod2);
+    if (run_scenario(kStationary)) {
+      tick(kStationary, k);
+      const RunData run = simulate_file(o, kStationary, k, CapsuleKind::kMethod2);
       const MethodTracks m = run_methods(run, localizers, o.config);
-      if (csv && first) write_tracks_csv(o.out_dir + "/track_stationary_60s.csv", run, m);
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_" + std::string(kStationary) + ".csv", run, m);
       for (const auto& [mn, st] : method_errors(run.truth, m)) {
-        rows.add("stationary_60s", mn, kErrorMean, st.mean_mm);
-        rows.add("stationary_60s", mn, kErrorSd, st.std_mm);
+        rows.add(kStationary, mn, kErrorMean, st.mean_mm);
+        rows.add(kStationary, mn, kErrorSd, st.std_mm);
       }
     }
     // Tracks (Fig 6.5, 6.6); the first one also carries the alpha study (Fig 6.1-6.3, 5.12).
@@ -382,13 +439,12 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     }
     // Speed against error (Table 6.1).
     for (int v : speeds_mm_s) {
-      const std::string name = "speed_" + std::to_string(v) + "mm_s";
+      const std::string name = speed_scenario(v);
       if (!run_scenario(name)) continue;
       tick(name, k);
       const RunData run = simulate_file(o, name, k, CapsuleKind::kMethod2);
       const MethodErrors e = method_errors(run.truth, run_methods(run, localizers, o.config));
       mag_errors(name, e);
-      for (const auto& [mn, st] : e) speed_means[v][mn].push_back(st.mean_mm);
     }
     // Method 1 on the Method 1 capsule (Fig 4.4, 4.7, 4.8): distance error of the net displacement.
     std::optional<CalibrationConfig> imu_calibration;
@@ -396,8 +452,8 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       if (!run_scenario(x.scenario) || !wanted(o.only_methods, kMethod1Column)) continue;
       if (!imu_calibration) {
         // The thesis calibrated its Method 1 capsule (eq 3.3) before the experiments; so does the bench.
-        tick("calib_rotation", k);
-        imu_calibration = method1::calibrate_run(simulate_file(o, "calib_rotation", k, CapsuleKind::kMethod1), 0.0);
+        tick(kCalibration, k);
+        imu_calibration = method1::calibrate_run(simulate_file(o, kCalibration, k, CapsuleKind::kMethod1), 0.0);
         // The chip calibrates the accelerometer by an offset only (host/chip_driver).
         if (method1.arith != kFloat) method1::accel_offset_only(*imu_calibration);
       }
@@ -416,11 +472,11 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
     // Gut motion: 4 cm up, 2 cm back (Fig 6.7). The lumen does not move; what the estimate keeps of the
     // body-frame shift is error.
     {
-      tick("gut_motion_shift", k);
-      const RunData run = simulate_file(o, "gut_motion_shift", k, CapsuleKind::kMethod2);
+      tick(kGutMotion, k);
+      const RunData run = simulate_file(o, kGutMotion, k, CapsuleKind::kMethod2);
       const MethodTracks m = run_methods(run, localizers, o.config);
-      if (csv && first) write_tracks_csv(o.out_dir + "/track_gut_motion_shift.csv", run, m);
-      mag_errors("gut_motion_shift", method_errors(run.truth, m));
+      if (csv && first) write_tracks_csv(o.out_dir + "/track_" + std::string(kGutMotion) + ".csv", run, m);
+      mag_errors(kGutMotion, method_errors(run.truth, m));
     }
     // Belt moves on the abdomen (Fig 6.8): error reduction of each method against magnetic only.
     {
@@ -463,13 +519,46 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       }
     }
   }
+  r.rows = rows.raw();
+  return r;
+}
+
+BenchResult merge_bench_seeds(const BenchOptions& o, const std::vector<BenchResult>& parts) {
+  BenchResult r;
+  r.methods = bench_methods(o);
+  r.seeds = 0;
+  Rows rows;
+  // In seed order, each part's rows in its order: the rows come out in the order the one-process loop
+  // adds them, with their values in seed order.
+  for (const BenchResult& part : parts) {
+    r.seeds += part.seeds;
+    for (const ResultRow& row : part.rows) {
+      for (const double v : row.values) rows.add(row.experiment, row.method, row.metric, v);
+    }
+  }
+  r.camera = load_file(o, kTracks.front()).camera;
   r.rows = rows.finish();
-  if (csv) {
+  if (!o.out_dir.empty()) write_summary_csvs(o, r);
+  return r;
+}
+
+namespace {
+
+void write_summary_csvs(const BenchOptions& o, const BenchResult& r) {
+  std::filesystem::create_directories(o.out_dir);
+  {
+    // speed -> method -> the speed's error_mean_mm row (its values per seed).
+    std::map<int, std::map<std::string, const ResultRow*>> speed_rows;
+    for (int v : speeds_of(o)) {
+      for (const auto& row : r.rows) {
+        if (row.experiment == speed_scenario(v) && row.metric == kErrorMean) speed_rows[v][row.method] = &row;
+      }
+    }
     std::ostringstream sp;
     sp << "speed_mm_s,method,mean_mm,ci95_mm\n";
-    for (const auto& [v, per] : speed_means) {
-      for (const auto& [mn, vals] : per) {
-        const eval::SeedSummary s = eval::summarize_seeds(vals);
+    for (const auto& [v, per] : speed_rows) {
+      for (const auto& [mn, row] : per) {
+        const eval::SeedSummary s = eval::summarize_seeds(row->values);
         sp << v << ',' << mn << ',' << s.mean << ',' << s.ci95 << '\n';
       }
     }
@@ -481,7 +570,7 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
         m1csv << row.experiment << ',' << row.thesis << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
     }
     io::write_file_atomic(o.out_dir + "/method1.csv", m1csv.str());
-    if (all) {
+    if (!o.fit_set_only) {
       std::ostringstream al;
       al << "label,alpha_min,alpha_max,mean_mm,ci95_mm\n";
       for (const auto& row : r.rows) {
@@ -496,9 +585,9 @@ BenchResult run_thesis_bench(const BenchOptions& o) {
       io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
     }
   }
-  if (o.progress) o.progress(1.0, "done");
-  return r;
 }
+
+}  // namespace
 
 namespace {
 // "mean ± ci95" of a row, or the mean alone for one seed.
@@ -557,6 +646,100 @@ std::string results_json(const BenchResult& r) {
     out.push_back(std::move(j));
   }
   return out.dump(2) + "\n";
+}
+
+}  // namespace wf::golden::fusion
+
+namespace wf::golden::fusion {
+
+namespace {
+constexpr const char* kSeedFormat = "wcefuse-bench-seed-1";  // the seed file's layout; bump when it changes
+
+// A value of a seed file: a JSON number when finite, else "nan", "inf" or "-inf" (JSON has none of them),
+// so the merge sees the very double the seed job computed.
+nlohmann::ordered_json exact_number(double v) {
+  if (std::isfinite(v)) return v;
+  if (std::isnan(v)) return "nan";
+  return v > 0 ? "inf" : "-inf";
+}
+
+std::optional<double> read_exact_number(const nlohmann::json& j) {
+  if (j.is_number()) return j.get<double>();
+  if (!j.is_string()) return std::nullopt;
+  const std::string s = j.get<std::string>();
+  if (s == "nan") return eval::kNaN;
+  if (s == "inf") return std::numeric_limits<double>::infinity();
+  if (s == "-inf") return -std::numeric_limits<double>::infinity();
+  return std::nullopt;
+}
+}  // namespace
+
+std::string bench_inputs_sha256(const BenchOptions& o, const std::string& program_sha256) {
+  std::string text = std::string(kSeedFormat) + "\nprogram " + program_sha256 + "\narith " + o.arith +
+                     "\nfit_set_only " + (o.fit_set_only ? "1" : "0") + "\noverlay " + io::sha256_hex(o.overlay_text) + "\n";
+  for (const auto& m : o.only_methods) text += "only_method " + m + "\n";
+  for (const auto& m : o.only_scenarios) text += "only_scenario " + m + "\n";
+  for (const auto& m : o.extra_methods) text += "extra_method " + m + "\n";
+  for (const auto& name : bench_scenarios(o)) {
+    (void)load_file(o, name);  // a missing or damaged scenario (or overlay) is named here, before any job runs
+    text += "scenario " + name + " " + io::sha256_file(std::filesystem::path(o.scenarios_dir) / (name + ".toml")) + "\n";
+  }
+  return io::sha256_hex(text);
+}
+
+std::string seed_rows_json(const BenchResult& part, int seed_index, const std::string& inputs_sha256) {
+  nlohmann::ordered_json j;
+  j["format"] = kSeedFormat;
+  j["inputs_sha256"] = inputs_sha256;
+  j["seed_index"] = seed_index;
+  j["seeds"] = part.seeds;
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (const auto& row : part.rows) {
+    nlohmann::ordered_json r;
+    r["experiment"] = row.experiment;
+    r["method"] = row.method;
+    r["metric"] = row.metric;
+    nlohmann::ordered_json values = nlohmann::ordered_json::array();
+    for (const double v : row.values) values.push_back(exact_number(v));
+    r["values"] = std::move(values);
+    rows.push_back(std::move(r));
+  }
+  j["rows"] = std::move(rows);
+  return j.dump(1) + "\n";
+}
+
+std::optional<BenchResult> read_seed_rows(const std::string& text, int seed_index, const std::string& inputs_sha256) {
+  const nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  const auto string_is = [&](const char* key, const std::string& want) {
+    return j.contains(key) && j[key].is_string() && j[key].get<std::string>() == want;
+  };
+  if (!string_is("format", kSeedFormat) || !string_is("inputs_sha256", inputs_sha256)) return std::nullopt;
+  if (!j.contains("seed_index") || !j["seed_index"].is_number_integer() || j["seed_index"].get<int>() != seed_index)
+    return std::nullopt;
+  if (!j.contains("seeds") || !j["seeds"].is_number_integer() || !j.contains("rows") || !j["rows"].is_array())
+    return std::nullopt;
+  BenchResult r;
+  r.seeds = j["seeds"].get<int>();
+  for (const auto& row : j["rows"]) {
+    if (!row.is_object()) return std::nullopt;
+    ResultRow out;
+    for (const auto& [key, field] : {std::pair{"experiment", &out.experiment}, std::pair{"method", &out.method},
+                                     std::pair{"metric", &out.metric}}) {
+      if (!row.contains(key) || !row[key].is_string()) return std::nullopt;
+      *field = row[key].get<std::string>();
+    }
+    if (!row.contains("values") || !row["values"].is_array()) return std::nullopt;
+    for (const auto& v : row["values"]) {
+      const std::optional<double> x = read_exact_number(v);
+      if (!x) return std::nullopt;
+      out.values.push_back(*x);
+    }
+    if (out.values.empty()) return std::nullopt;
+    r.rows.push_back(std::move(out));
+  }
+  if (r.rows.empty()) return std::nullopt;
+  return r;
 }
 
 }  // namespace wf::golden::fusion

@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -54,6 +55,7 @@ struct BenchOptions {
   std::string overlay_text;                        ///< testbed overlay TOML ("" = the scenario files as they are)
   std::string overlay_source;                      ///< its file name, for errors
   int seeds = 1;                                   ///< seeds per scenario: its own seed, +1, … (≥ 1)
+  int first_seed = 0;                              ///< index of the first seed run (run_bench_seeds): own seed + first_seed, …
   bool fit_set_only = false;                       ///< run only the experiments of the fit set (for `bench fit`)
   std::vector<std::string> only_scenarios;         ///< if not empty: skip every other scenario (for `bench fit`)
   std::vector<std::string> only_methods;           ///< if not empty: skip every other method (for `bench fit`)
@@ -77,6 +79,33 @@ struct BenchResult {
 /// Runs every experiment on every seed. Throws on a missing scenario file, a bad overlay or an
 /// unregistered extra method.
 BenchResult run_thesis_bench(const BenchOptions& options);
+
+/// One part of a bench (a seed job, docs/sweep.md "The bench on the runners"): every experiment on the
+/// seeds first_seed … first_seed + seeds − 1 only. Its rows carry their values (one per seed), no summary;
+/// it writes the plots' track CSVs when it runs seed index 0 and no summary table.
+BenchResult run_bench_seeds(const BenchOptions& options);
+
+/// The bench from its parts, in seed order: each row's values concatenated, summarized with
+/// eval::summarize_seeds, and the summary CSVs written to out_dir. merge_bench_seeds(o, {run_bench_seeds(o)})
+/// is run_thesis_bench(o); parts run one seed at a time give the same result, value for value.
+BenchResult merge_bench_seeds(const BenchOptions& options, const std::vector<BenchResult>& parts);
+
+/// The names of the scenario files (under scenarios_dir, without ".toml") the bench may read.
+std::vector<std::string> bench_scenarios(const BenchOptions& options);
+
+/// SHA-256 (hex) of everything that decides a seed's rows besides its index: every scenario file the bench
+/// reads (its bytes; each is loaded with the overlay, so a missing or damaged one throws here naming its
+/// file), the overlay text, the arithmetic, the selection options and `program_sha256` (the program's own
+/// bytes: the methods' configuration is compiled in).
+std::string bench_inputs_sha256(const BenchOptions& options, const std::string& program_sha256);
+
+/// One seed job's rows as JSON: experiment, method, metric and the values at full precision (non-finite
+/// ones as "nan", "inf", "-inf"), with the seed index and `inputs_sha256`.
+std::string seed_rows_json(const BenchResult& part, int seed_index, const std::string& inputs_sha256);
+
+/// The rows of a seed file; nullopt when `text` is not a complete seed file of `seed_index` with the
+/// same `inputs_sha256` (a half-written, damaged or stale file: the seed runs again).
+std::optional<BenchResult> read_seed_rows(const std::string& text, int seed_index, const std::string& inputs_sha256);
 
 /// The rows as results.json: a list of {"experiment", "method", "metric", "mean", "ci95", "thesis", "role"}
 /// (NaN written as null), deterministic.
