@@ -12,7 +12,7 @@ if(TARGET wcefuse)
 endif()
 if(TARGET wcefuse)
   # `bench thesis --seeds 2` on the local runner against the one-process loop (docs/sweep.md, "The bench on
-  # the runners"): about 15 s here, so under `slow`.
+  # the runners"): about 23 s here (load 7), so under `slow`.
   wf_add_gtest(NAME test_bench_seeds SOURCES test_bench_seeds.cpp LABELS slow TIMEOUT 300)
   target_compile_definitions(test_bench_seeds PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
   add_dependencies(test_bench_seeds wcefuse)
