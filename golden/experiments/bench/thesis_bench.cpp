@@ -5,11 +5,10 @@
 #include "golden/algorithms/method1/register.hpp"
 #include "golden/algorithms/localize/registry.hpp"
 #include "golden/common/io/atomic_file.hpp"
+#include "golden/common/io/sha256.hpp"
 #include "golden/common/records/units.hpp"
 #include "golden/testbed/scenario.hpp"
 #include "golden/testbed/simulator.hpp"
-
-#include "golden/common/io/sha256.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -546,44 +545,41 @@ namespace {
 
 void write_summary_csvs(const BenchOptions& o, const BenchResult& r) {
   std::filesystem::create_directories(o.out_dir);
-  {
-    // speed -> method -> the speed's error_mean_mm row (its values per seed).
-    std::map<int, std::map<std::string, const ResultRow*>> speed_rows;
-    for (int v : speeds_of(o)) {
-      for (const auto& row : r.rows) {
-        if (row.experiment == speed_scenario(v) && row.metric == kErrorMean) speed_rows[v][row.method] = &row;
-      }
-    }
-    std::ostringstream sp;
-    sp << "speed_mm_s,method,mean_mm,ci95_mm\n";
-    for (const auto& [v, per] : speed_rows) {
-      for (const auto& [mn, row] : per) {
-        const eval::SeedSummary s = eval::summarize_seeds(row->values);
-        sp << v << ',' << mn << ',' << s.mean << ',' << s.ci95 << '\n';
-      }
-    }
-    io::write_file_atomic(o.out_dir + "/speed.csv", sp.str());
-    std::ostringstream m1csv;
-    m1csv << "experiment,thesis_pct,mean_pct,ci95_pct\n";
+  // speed -> method -> the speed's error_mean_mm row (its summary over the seeds).
+  std::map<int, std::map<std::string, const ResultRow*>> speed_rows;
+  for (int v : speeds_of(o)) {
     for (const auto& row : r.rows) {
-      if (row.metric == kDistanceError)
-        m1csv << row.experiment << ',' << row.thesis << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
+      if (row.experiment == speed_scenario(v) && row.metric == kErrorMean) speed_rows[v][row.method] = &row;
     }
-    io::write_file_atomic(o.out_dir + "/method1.csv", m1csv.str());
-    if (!o.fit_set_only) {
-      std::ostringstream al;
-      al << "label,alpha_min,alpha_max,mean_mm,ci95_mm\n";
-      for (const auto& row : r.rows) {
-        if (row.experiment.rfind("alpha_", 0) != 0) continue;
-        const bool fixed = row.experiment.rfind("alpha_fixed_", 0) == 0;
-        const std::string label = row.experiment.substr(fixed ? 12 : 14);
-        const auto dash = label.find('-');
-        const std::string lo = fixed ? label : label.substr(0, dash);
-        const std::string hi = fixed ? label : label.substr(dash + 1);
-        al << label << ',' << lo << ',' << hi << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
-      }
-      io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
+  }
+  std::ostringstream sp;
+  sp << "speed_mm_s,method,mean_mm,ci95_mm\n";
+  for (const auto& [v, per] : speed_rows) {
+    for (const auto& [mn, row] : per) {
+      sp << v << ',' << mn << ',' << row->summary.mean << ',' << row->summary.ci95 << '\n';
     }
+  }
+  io::write_file_atomic(o.out_dir + "/speed.csv", sp.str());
+  std::ostringstream m1csv;
+  m1csv << "experiment,thesis_pct,mean_pct,ci95_pct\n";
+  for (const auto& row : r.rows) {
+    if (row.metric == kDistanceError)
+      m1csv << row.experiment << ',' << row.thesis << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
+  }
+  io::write_file_atomic(o.out_dir + "/method1.csv", m1csv.str());
+  if (!o.fit_set_only) {
+    std::ostringstream al;
+    al << "label,alpha_min,alpha_max,mean_mm,ci95_mm\n";
+    for (const auto& row : r.rows) {
+      if (row.experiment.rfind("alpha_", 0) != 0) continue;
+      const bool fixed = row.experiment.rfind("alpha_fixed_", 0) == 0;
+      const std::string label = row.experiment.substr(fixed ? 12 : 14);
+      const auto dash = label.find('-');
+      const std::string lo = fixed ? label : label.substr(0, dash);
+      const std::string hi = fixed ? label : label.substr(dash + 1);
+      al << label << ',' << lo << ',' << hi << ',' << row.summary.mean << ',' << row.summary.ci95 << '\n';
+    }
+    io::write_file_atomic(o.out_dir + "/alpha.csv", al.str());
   }
 }
 
@@ -647,10 +643,6 @@ std::string results_json(const BenchResult& r) {
   }
   return out.dump(2) + "\n";
 }
-
-}  // namespace wf::golden::fusion
-
-namespace wf::golden::fusion {
 
 namespace {
 constexpr const char* kSeedFormat = "wcefuse-bench-seed-1";  // the seed file's layout; bump when it changes
