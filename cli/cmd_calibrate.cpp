@@ -1,7 +1,9 @@
 // `wcefuse calibrate RUN_DIR -o calibration.toml`: magnetometer ellipsoid fit (eq 3.3), gyro bias and scale, the
-// belt's soft iron (eq 5.10) and offset equalizer from a calibration run (scenario calib_rotation).
+// belt's soft iron (eq 5.10) and offset equalizer from a calibration run (scenario calib_rotation), written with
+// the run's device seed.
 #include "cli/command.hpp"
 #include "cli/run_input.hpp"
+#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -12,6 +14,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace {
@@ -36,6 +39,8 @@ void run_calibrate(const CalibrateArgs& a) {
   if (a.belt_samples == 0) run.belt.clear();
   wf::golden::method1::EllipsoidFit fit;
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
+  // The corrections belong to the run's devices: the file names them, and localize refuses it on another device.
+  const std::optional<std::uint64_t> device_seed = wf::cli::run_device_seed(a.run_dir);
   // By default the calibration is one the chip can run too (`--arith fixed`, `rtl`), so that float and
   // chip localize from the same calibrated inputs.
   if (!a.accel_matrix) wf::golden::method1::accel_offset_only(cal);
@@ -52,7 +57,13 @@ void run_calibrate(const CalibrateArgs& a) {
     cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(
         wf::golden::method1::calibrated_belt(run.belt, cal), a.belt_samples);
 
-  wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal));
+  wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal, device_seed));
+  if (device_seed)
+    fmt::print("device seed {} (run '{}', seed {}): the file calibrates that device's IMU and belt only\n",
+               *device_seed, run.scenario_name, run.seed);
+  else
+    fmt::print("device: not recorded (no meta.json in {}): the file names no device and applies to any run\n",
+               a.run_dir);
 
   if (!run.capsule.empty()) {
     if (fit.ok) {

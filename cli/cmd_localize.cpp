@@ -1,5 +1,6 @@
-// `wcefuse localize RUN_DIR --method M [--arith A] [--config FILE] [--calibration FILE] [-o FILE]`:
-// runs a registered localization method on a run directory and writes its track.
+// `wcefuse localize RUN_DIR --method M [--arith A] [--config FILE] [--calibration FILE [--any-device]] [-o FILE]`:
+// runs a registered localization method on a run directory and writes its track (a calibration of another
+// device than the run's is refused).
 #include "cli/command.hpp"
 #include "golden/common/records/units.hpp"
 #include "cli/localizers.hpp"
@@ -27,6 +28,7 @@ struct LocalizeArgs {
   std::string output;
   bool quiet = false;
   bool no_verify = false;
+  bool any_device = false;
 };
 
 /// "odometry-imu/float, magnetic/float, ..." for error messages.
@@ -55,6 +57,8 @@ void run_localize(const LocalizeArgs& a) {
     throw wf::cli::UserError("no method '" + a.method + "' with --arith " + a.arith + "; available: " +
                              available_methods());
   const wf::golden::Config config = wf::cli::load_cli_config(a.config, a.calibration);
+  wf::cli::check_calibration_device(a.config, a.calibration, wf::cli::run_device_seed(a.run_dir), a.run_dir,
+                                   a.any_device);
   const wf::golden::RunData run = wf::cli::read_cli_run(a.run_dir, config, !a.no_verify);
   if (run.capsule.empty() && run.belt.empty())
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv with samples to localize from");
@@ -99,6 +103,7 @@ void setup_localize(CLI::App& app) {
       ->check(CLI::IsMember({"float", "fixed", "rtl"}));
   wf::cli::add_config_option(*sub, args->config);
   wf::cli::add_calibration_option(*sub, args->calibration);
+  wf::cli::add_any_device_flag(*sub, args->any_device);
   sub->add_option("-o,--output", args->output, "Track file (default RUN_DIR/track_<method>_<arith>.csv)");
   wf::cli::add_quiet_flag(*sub, args->quiet);
   wf::cli::add_no_verify_flag(*sub, args->no_verify);

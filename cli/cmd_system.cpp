@@ -56,6 +56,7 @@ struct SystemArgs {
   bool lossless = false;
   bool force = false;
   bool quiet = false;
+  bool any_device = false;
 };
 
 /// The chip of the run: the verilated RTL or the bit-accurate model.
@@ -89,6 +90,8 @@ void run_system_command(const SystemArgs& a) {
   } catch (const std::exception& e) {
     throw wf::cli::UserError(e.what());
   }
+  // Before any file is written.
+  wf::cli::check_calibration_device(a.config, a.calibration, world.device_seed, a.scenario, a.any_device);
   const double samples = static_cast<double>(world.belt.size());
   wf::golden::io::write_run_directory(a.output, world, {.force = a.force});
   const wf::golden::RunData run = wf::cli::read_cli_run(a.output, config, true);
@@ -136,6 +139,7 @@ void setup_system(CLI::App& app) {
   sub->add_option("--seed", args->seed, "random seed (default: [scenario] seed)");
   wf::cli::add_config_option(*sub, args->config);
   wf::cli::add_calibration_option(*sub, args->calibration);
+  wf::cli::add_any_device_flag(*sub, args->any_device);
   sub->add_flag("--force", args->force, "replace a non-empty run directory");
   wf::cli::add_quiet_flag(*sub, args->quiet);
   sub->callback([args] { run_system_command(*args); });

@@ -2,6 +2,7 @@
 #include "cli/run_input.hpp"
 
 #include "cli/command.hpp"
+#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
 
@@ -29,6 +30,35 @@ golden::RunData read_cli_run(const std::string& run_dir, const golden::Config& c
   read.verify_checksums = verify;
   print_integrity_note(run_dir, verify);
   return golden::io::read_run_directory(run_dir, read);
+}
+
+std::optional<std::uint64_t> run_device_seed(const std::string& run_dir) {
+  try {
+    const golden::io::RunMeta meta = golden::io::read_run_meta(run_dir);
+    if (meta.present) return meta.device_seed;
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    throw UserError(e.what());
+  }
+}
+
+void check_calibration_device(const std::string& config_path, const std::string& calibration_path,
+                              std::optional<std::uint64_t> run_device_seed, const std::string& run, bool any_device) {
+  std::optional<std::uint64_t> calibration_device;
+  try {
+    calibration_device = golden::settings_device_seed(config_path, calibration_path);
+  } catch (const golden::ConfigError& e) {
+    throw UserError(e.what());
+  }
+  const std::string why = golden::calibration_device_mismatch(calibration_device, run_device_seed);
+  if (why.empty()) return;
+  if (!any_device) throw UserError(run + ": " + why + "; --any-device applies it anyway");
+  fmt::print(stderr, "wcefuse: warning: {}: {} (applied anyway: --any-device)\n", run, why);
+}
+
+CLI::Option* add_any_device_flag(CLI::App& sub, bool& any_device) {
+  return sub.add_flag("--any-device", any_device,
+                      "Apply a calibration whose device seed is not the run's (default: refused), with a warning");
 }
 
 }  // namespace wf::cli

@@ -4,6 +4,10 @@
 #include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
 
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <optional>
 #include <string>
 
 namespace wf::cli {
@@ -18,5 +22,18 @@ void print_integrity_note(const std::string& run_dir, bool verify);
 /// Reads the run directory at the configured belt period and capsule timer rate, verifying it against
 /// meta.json when `verify` (after print_integrity_note).
 golden::RunData read_cli_run(const std::string& run_dir, const golden::Config& config, bool verify);
+
+/// The device seed of a run directory's devices (meta.json; runs written before device seeds: their seed),
+/// none for a directory without meta.json (the thesis layout).
+std::optional<std::uint64_t> run_device_seed(const std::string& run_dir);
+
+/// Refuses (UserError) the settings files --config and --calibration when their `[calibration] device_seed` is
+/// another device than the run's, `run_device_seed` (golden's calibration_device_mismatch); with `any_device`
+/// it warns on stderr and goes on. `run` names the run in the message.
+void check_calibration_device(const std::string& config_path, const std::string& calibration_path,
+                              std::optional<std::uint64_t> run_device_seed, const std::string& run, bool any_device);
+
+/// Adds `--any-device`: apply a calibration of another device than the run's, with a warning (docs/cli.md).
+CLI::Option* add_any_device_flag(CLI::App& sub, bool& any_device);
 
 }  // namespace wf::cli

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # What the belt's soft-iron calibration (eq 5.10, `wcefuse calibrate`, docs/method1.md "Calibration") does
-# to the magnetic error: tracks_3d_1..4 localized with `--method magnetic` and the calibration of a
-# calib_rotation run of the same simulated belt (--device-seed: the track's seed, which draws the
-# track's devices), once with the belt's S and b and once without (--no-belt-soft-iron). Twice: at the
+# to the magnetic error: tracks_3d_1..4 localized with `--method magnetic` and the calibration of the
+# calib_rotation run (every scenario names the bench's one device, so it is the same simulated belt),
+# once with the belt's S and b and once without (--no-belt-soft-iron). Twice: at the
 # scenarios' own belt errors, and with the belt's gain error alone raised to 3 % (placement and axis
 # errors off), where the gains are what limits the fix.
 #   scripts/belt_soft_iron.sh [OUT_DIR]     (about 1 minute; needs build/bin/wcefuse)
@@ -28,7 +28,7 @@ for kind in default gain3; do
   for k in 1 2 3 4; do
     s=tracks_3d_$k
     d=$out/$kind/$s
-    "$w" simulate "$(variant calib_rotation $kind)" -o "$d/cal" --device-seed "$k" --force -q
+    "$w" simulate "$(variant calib_rotation $kind)" -o "$d/cal" --force -q
     "$w" simulate "$(variant $s $kind)" -o "$d/run" --force -q
     "$w" calibrate "$d/cal" -o "$d/with.toml" > "$d/calibrate.log"
     "$w" calibrate "$d/cal" -o "$d/without.toml" --no-belt-soft-iron > /dev/null

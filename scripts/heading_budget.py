@@ -5,8 +5,8 @@ Usage: /usr/bin/python3 scripts/heading_budget.py [--bin build/bin] [--out /tmp/
        [--scenarios line_600mm,peristalsis_150mm,calib_rotation] [--algorithms hardware,kalman] [--arith float]
 
 For each switch (a scenario override that zeroes one error mechanism of golden/testbed, or an [ahrs] override), every
-scenario and the calib_rotation run of the same device (device seed = the scenario's seed) are simulated with the
-override, calibrated by `wcefuse calibrate`, localized with `wcefuse localize --method odometry-imu` and scored by
+scenario and the calib_rotation run of the same device (the scenario's `device_seed`: the bench's one device, unless
+--seed N makes another draw of both) are simulated with the override, calibrated by `wcefuse calibrate`, localized with `wcefuse localize --method odometry-imu` and scored by
 `wcefuse evaluate --frame lumen --heading-after 3`. Besides evaluate's heading RMS the script splits the long-axis
 error into azimuth (mean and RMS, degrees about the vertical) and elevation, from the track and truth.csv.
 Not run by the tests (about 10 s per switch and scenario).
@@ -49,11 +49,19 @@ SWITCHES = {
 }
 
 
+def with_scenario_key(text, key, value):
+    """The scenario text with `[scenario] key = value` (the key's line replaced, or added after the header)."""
+    line = re.compile(rf"(?m)^{key} = .*$")
+    if line.search(text):
+        return line.sub(f"{key} = {value}", text, count=1)
+    return text.replace("[scenario]\n", f"[scenario]\n{key} = {value}\n", 1)
+
+
 def merged_scenario(src, extra, dst, device_seed=None):
     """The scenario file with the switch's tables merged in (a table the file has gets the keys added)."""
     text = open(src).read()
     if device_seed is not None:
-        text = text.replace("[scenario]\n", f"[scenario]\ndevice_seed = {device_seed}\n", 1)
+        text = with_scenario_key(text, "device_seed", device_seed)
     for block in extra.strip().split("\n[") if extra.strip() else []:
         block = block if block.startswith("[") else "[" + block
         head, _, body = block.partition("\n")
@@ -95,7 +103,8 @@ def main():
     ap.add_argument("--algorithms", default="hardware,kalman")
     ap.add_argument("--switches", default=",".join(SWITCHES))
     ap.add_argument("--arith", default="float")
-    ap.add_argument("--seed", type=int, default=None, help="run every scenario with this seed (and device seed)")
+    ap.add_argument("--seed", type=int, default=None,
+                    help="run every scenario with this seed and this device seed (another capsule; default: as committed)")
     ap.add_argument("--config-extra", default="", help="lines added to the [ahrs] section of every run")
     a = ap.parse_args()
     exe = os.path.join(a.bin, "wcefuse")
@@ -110,10 +119,10 @@ def main():
             src = os.path.join(REPO, "golden", "scenarios", name + ".toml")
             with open(src, "rb") as f:
                 sc = tomllib.load(f)
-            seed = int(sc["scenario"].get("device_seed", sc["scenario"].get("seed", 1)))
+            seed = int(sc["scenario"].get("device_seed", sc["scenario"].get("seed", 1)))  # the device
             if a.seed is not None:  # another draw of the same scenario: its run and its devices
                 seed = a.seed
-                text = re.sub(r"(?m)^seed = .*$", f"seed = {seed}", open(src).read())
+                text = with_scenario_key(with_scenario_key(open(src).read(), "seed", seed), "device_seed", seed)
                 src = os.path.join(a.out, f"{name}_seed{seed}.toml")
                 os.makedirs(a.out, exist_ok=True)
                 open(src, "w").write(text)

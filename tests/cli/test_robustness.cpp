@@ -398,6 +398,33 @@ TEST_F(Robustness, EvaluateRefusesDamagedTracksAndTruth) {
   expect_refused({"evaluate", run.string()}, {"truth.csv", "meta.json"}, run);
 }
 
+TEST_F(Robustness, CalibrationOfAnotherDeviceIsRefused) {
+  const fs::path run = fresh_run();
+  const fs::path dir = case_dir();
+  const fs::path own = dir / "own.toml";
+  const ToolResult cal = run_tool({"calibrate", run.string(), "-o", own.string(), "--belt-samples", "0"}, logs());
+  ASSERT_EQ(cal.rc, 0) << cal.err;
+  EXPECT_NE(cal.out.find("device seed 1"), std::string::npos) << cal.out;  // says which device it calibrated
+  std::string text = read_bytes(own);
+  const std::size_t at = text.find("device_seed = 1 ");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 15, "device_seed = 2");
+  const fs::path other = dir / "other.toml";
+  write_bytes(other, text);
+  expect_refused({"localize", run.string(), "-m", "odometry-imu", "-q", "--calibration", other.string()},
+                 {"device seed 2", "device seed 1", "--any-device"}, run);
+  const ToolResult anyway = run_tool({"localize", run.string(), "-m", "odometry-imu", "-q", "--calibration",
+                                      other.string(), "--any-device", "-o", (dir / "anyway.csv").string()},
+                                     logs());
+  EXPECT_EQ(anyway.rc, 0) << anyway.err;
+  EXPECT_NE(anyway.err.find("warning"), std::string::npos) << anyway.err;
+  const ToolResult same = run_tool({"localize", run.string(), "-m", "odometry-imu", "-q", "--calibration",
+                                    own.string(), "-o", (dir / "same.csv").string()},
+                                   logs());
+  EXPECT_EQ(same.rc, 0) << same.err;
+  EXPECT_EQ(same.err.find("warning"), std::string::npos) << same.err;
+}
+
 // --- trace, calibrate, replay, cosim, precision --------------------------------------------------------
 
 TEST_F(Robustness, OtherRunReadersRefuseADamagedRun) {

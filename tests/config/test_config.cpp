@@ -1,5 +1,6 @@
 // Configuration: thesis.toml equals the struct defaults, has every key of both methods, and a wrong
 // key, type or value is an error naming file, line and key.
+#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 
 #include <gtest/gtest.h>
@@ -207,6 +208,36 @@ TEST(Config, CalibrationRoundTrip) {
     apply_config_text(bad, "[calibration]\nbelt_mag_s = [[[1, 0, 0], [0, 1, 0], [0, 0, 1]]]\n", "bad.toml");
   });
   EXPECT_NE(e.find("belt_mag_s"), std::string::npos) << e;
+}
+
+TEST(Config, CalibrationNamesItsDevice) {
+  const CalibrationConfig cal;
+  EXPECT_EQ(calibration_to_toml(cal, std::nullopt), calibration_to_toml(cal));  // no device: no key
+  EXPECT_FALSE(calibration_device_seed_of_text(calibration_to_toml(cal), "cal.toml").has_value());
+  const std::string text = calibration_to_toml(cal, 7);
+  EXPECT_EQ(calibration_device_seed_of_text(text, "cal.toml"), std::optional<std::uint64_t>(7));
+  Config c;  // the corrections load as before: the key is accepted, and changes none of them
+  apply_config_text(c, text, "cal.toml");
+  Config plain;
+  apply_config_text(plain, calibration_to_toml(cal), "cal.toml");
+  EXPECT_EQ(c.calibration.imu_gyro_scale, plain.calibration.imu_gyro_scale);
+  for (const char* bad : {"[calibration]\ndevice_seed = -1\n", "[calibration]\ndevice_seed = 1.5\n"}) {
+    Config b;
+    for (const std::string& e : {error_of([&] { apply_config_text(b, bad, "bad.toml"); }),
+                                 error_of([&] { calibration_device_seed_of_text(bad, "bad.toml"); })}) {
+      EXPECT_NE(e.find("bad.toml:2"), std::string::npos) << e;
+      EXPECT_NE(e.find("device_seed"), std::string::npos) << e;
+    }
+  }
+}
+
+TEST(Config, CalibrationOfAnotherDeviceIsAMismatch) {
+  EXPECT_EQ(calibration_device_mismatch(std::nullopt, 3), "");  // a calibration naming no device applies to any run
+  EXPECT_EQ(calibration_device_mismatch(1, 1), "");
+  EXPECT_EQ(calibration_device_mismatch(1, std::nullopt), "");  // a run without meta.json: unknown device
+  const std::string why = calibration_device_mismatch(1, 2);
+  EXPECT_NE(why.find("device seed 1"), std::string::npos) << why;
+  EXPECT_NE(why.find("device seed 2"), std::string::npos) << why;
 }
 
 }  // namespace

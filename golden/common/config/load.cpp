@@ -3,6 +3,7 @@
 // section in apply_table is that section's validation table: every key's range (numbers must be finite)
 // and the order between keys (lower < upper), checked where the file is loaded, not in the solvers.
 #include "golden/common/config/load.hpp"
+#include "golden/common/config/calibration_device.hpp"
 
 #include "golden/common/io/format_error.hpp"
 #include "golden/common/io/limits.hpp"
@@ -56,6 +57,17 @@ class SectionReader {
     read(*node, key, value);
     if (const std::string error = as_error(check(value)); !error.empty()) fail(node->source(), key, error);
     out = std::move(value);
+  }
+
+  /// Reads an optional integer >= 0 into `out` when present; never required (absence means unset).
+  void get_unsigned(const char* key, std::optional<std::uint64_t>& out) {
+    known_.insert(key);
+    const toml::node* node = table_ ? table_->get(key) : nullptr;
+    if (!node) return;
+    if (!node->is_integer()) fail(node->source(), key, "expected an integer");
+    const auto v = node->value<std::int64_t>().value_or(-1);
+    if (v < 0) fail(node->source(), key, "must be an integer >= 0");
+    out = static_cast<std::uint64_t>(v);
   }
 
   /// A rule between keys (e.g. alpha_min <= alpha_max) on the values after this file: when `ok` is false,
@@ -314,6 +326,9 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
     s.get("belt_mag_s", c.calibration.belt_mag_s, within(-kMaxUnit, kMaxUnit));
     s.get("belt_mag_b_uT", c.calibration.belt_mag_b_uT, within(-kMaxFieldUt, kMaxFieldUt));
+    // Which device the corrections belong to: no correction itself, read by calibration_device_seed.
+    std::optional<std::uint64_t> device_seed;
+    s.get_unsigned("device_seed", device_seed);
     s.order(c.calibration.belt_mag_s.size() == c.calibration.belt_mag_b_uT.size(), "belt_mag_s", "belt_mag_b_uT",
             "belt_mag_s and belt_mag_b_uT need one entry per belt sensor each");
     s.finish();
@@ -340,14 +355,63 @@ void apply_config_text(Config& config, std::string_view text, const std::string&
   config = std::move(updated);
 }
 
-void apply_config_file(Config& config, const std::string& path) {
-  std::string text;
+namespace {
+
+/// The text of a settings file (bounded), an unreadable file as a ConfigError.
+std::string settings_text(const std::string& path) {
   try {
-    text = io::read_file_bounded(path, io::kMaxSettingsFileBytes, "configuration file");
+    return io::read_file_bounded(path, io::kMaxSettingsFileBytes, "configuration file");
   } catch (const io::IoError& e) {
     throw ConfigError(std::string(e.what()));
   }
-  apply_config_text(config, text, path);
+}
+
+}  // namespace
+
+void apply_config_file(Config& config, const std::string& path) { apply_config_text(config, settings_text(path), path); }
+
+std::optional<std::uint64_t> calibration_device_seed_of_text(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(where(source, e.source()) + ": " + std::string(e.description()));
+  }
+  const toml::node* n = root.get("calibration");
+  const toml::table* t = n ? n->as_table() : nullptr;
+  SectionReader s(t, "calibration", source, t ? t->source() : root.source(), false);
+  std::optional<std::uint64_t> device_seed;
+  s.get_unsigned("device_seed", device_seed);
+  return device_seed;
+}
+
+std::optional<std::uint64_t> settings_device_seed(const std::string& config_path, const std::string& calibration_path) {
+  std::optional<std::uint64_t> device_seed;
+  for (const std::string* path : {&config_path, &calibration_path}) {
+    if (path->empty()) continue;
+    if (const auto d = calibration_device_seed_of_text(settings_text(*path), *path)) device_seed = d;
+  }
+  return device_seed;
+}
+
+std::string calibration_to_toml(const CalibrationConfig& cal, std::optional<std::uint64_t> device_seed) {
+  std::string text = calibration_to_toml(cal);
+  if (!device_seed) return text;
+  const std::string header = "[calibration]\n";
+  text.insert(text.find(header) + header.size(),
+              "device_seed = " + std::to_string(*device_seed) +
+                  "  # the device fitted (its runs' meta.json device_seed): localize refuses the file on another\n");
+  return text;
+}
+
+std::string calibration_device_mismatch(std::optional<std::uint64_t> calibration_device_seed,
+                                        std::optional<std::uint64_t> run_device_seed) {
+  if (!calibration_device_seed || !run_device_seed || *calibration_device_seed == *run_device_seed) return {};
+  const std::string run = std::to_string(*run_device_seed);
+  return "the calibration is of device seed " + std::to_string(*calibration_device_seed) +
+         " but the run measures device seed " + run +
+         ": another simulated IMU and belt, whose scale errors, biases and offsets it does not correct (calibrate a "
+         "calib_rotation run simulated with --device-seed " + run + ")";
 }
 
 Config default_config() {

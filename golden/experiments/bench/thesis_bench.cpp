@@ -4,6 +4,7 @@
 #include "golden/algorithms/method1/calibration.hpp"
 #include "golden/algorithms/method1/register.hpp"
 #include "golden/algorithms/localize/registry.hpp"
+#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/sha256.hpp"
 #include "golden/common/records/units.hpp"
@@ -100,13 +101,16 @@ Scenario load_file(const BenchOptions& o, const std::string& name) {
   return sc;
 }
 
-// The scenario `name` with seed index k (its own seed + k), checked to use the capsule its experiment needs.
+// The scenario `name` with seed index k (its own seed + k; on its own devices, or with device_per_seed on its
+// device seed + k), checked to use the capsule its experiment needs.
 RunData simulate_file(const BenchOptions& o, const std::string& name, int k, CapsuleKind kind) {
-  const Scenario sc = load_file(o, name);
+  Scenario sc = load_file(o, name);
   if (sc.capsule.kind != kind)
     throw std::runtime_error("bench thesis: scenario " + name + " must use the " +
                              (kind == CapsuleKind::kMethod1 ? "method1" : "method2") + " capsule ([capsule] kind)");
-  return simulate(sc, sc.info.seed + static_cast<std::uint64_t>(k));
+  const auto step = static_cast<std::uint64_t>(k);
+  if (o.device_per_seed) sc.info.device_seed = sc.info.device_seed.value_or(sc.info.seed) + step;
+  return simulate(sc, sc.info.seed + step);
 }
 
 std::string mean_sd_text(const eval::ErrorStats& e) { return table_number(e.mean_mm) + " ± " + table_number(e.std_mm); }
@@ -259,7 +263,7 @@ constexpr const char* kReduction = "reduction_pct";
 constexpr const char* kDistanceError = "distance_error_pct";
 
 // Method 1's configuration for one run, with the IMU calibration `wcefuse calibrate` fits on the
-// calib_rotation run of the same seed (the same simulated IMU): the estimate starts at the first lumen truth point in the
+// calib_rotation run of the same seed index (of the same device, checked by the caller): the estimate starts at the first lumen truth point in the
 // AHRS's earth frame turned by the magnetic declination (docs/method1.md, "Output frame").
 Config method1_config(const Config& base, const CalibrationConfig& calibration, const RunData& run,
                       double declination_rad) {
@@ -447,18 +451,24 @@ BenchResult run_bench_seeds(const BenchOptions& o) {
     }
     // Method 1 on the Method 1 capsule (Fig 4.4, 4.7, 4.8): distance error of the net displacement.
     std::optional<CalibrationConfig> imu_calibration;
+    std::uint64_t calibrated_device = 0;  // the device seed of the run it was fitted on
     for (const auto& x : m1) {
       if (!run_scenario(x.scenario) || !wanted(o.only_methods, kMethod1Column)) continue;
       if (!imu_calibration) {
         // The thesis calibrated its Method 1 capsule (eq 3.3) before the experiments; so does the bench.
         tick(kCalibration, k);
-        imu_calibration = method1::calibrate_run(simulate_file(o, kCalibration, k, CapsuleKind::kMethod1), 0.0);
+        const RunData calib_run = simulate_file(o, kCalibration, k, CapsuleKind::kMethod1);
+        imu_calibration = method1::calibrate_run(calib_run, 0.0);
+        calibrated_device = calib_run.device_seed;
         // The chip calibrates the accelerometer by an offset only (host/chip_driver).
         if (method1.arith != kFloat) method1::accel_offset_only(*imu_calibration);
       }
       tick(x.scenario, k);
       const Scenario sc = load_file(o, x.scenario);
       const RunData run = simulate_file(o, x.scenario, k, CapsuleKind::kMethod1);
+      // As `wcefuse localize`: a calibration of another capsule is an error, not a silent wrong correction.
+      if (const std::string why = calibration_device_mismatch(calibrated_device, run.device_seed); !why.empty())
+        throw std::runtime_error(std::string("bench thesis: ") + x.scenario + ": " + why);
       const Config cfg = method1_config(o.config, *imu_calibration, run, sc.ambient.declination_rad);
       const MethodTracks m = {{kMethod1Column, localize(method1, run, cfg)}};
       if (csv && first) write_tracks_csv(o.out_dir + "/track_" + x.experiment + ".csv", run, m);
@@ -668,7 +678,8 @@ std::optional<double> read_exact_number(const nlohmann::json& j) {
 
 std::string bench_inputs_sha256(const BenchOptions& o, const std::string& program_sha256) {
   std::string text = std::string(kSeedFormat) + "\nprogram " + program_sha256 + "\narith " + o.arith +
-                     "\nfit_set_only " + (o.fit_set_only ? "1" : "0") + "\noverlay " + io::sha256_hex(o.overlay_text) + "\n";
+                     "\nfit_set_only " + (o.fit_set_only ? "1" : "0") +
+                     "\ndevice_per_seed " + (o.device_per_seed ? "1" : "0") + "\noverlay " + io::sha256_hex(o.overlay_text) + "\n";
   for (const auto& m : o.only_methods) text += "only_method " + m + "\n";
   for (const auto& m : o.only_scenarios) text += "only_scenario " + m + "\n";
   for (const auto& m : o.extra_methods) text += "extra_method " + m + "\n";
