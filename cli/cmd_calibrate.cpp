@@ -59,7 +59,7 @@ void run_calibrate(const CalibrateArgs& a) {
 
   wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal, device_seed));
   if (device_seed)
-    fmt::print("device seed {} (run '{}', seed {}): the file calibrates that device's IMU and belt only\n",
+    fmt::print("device seed {} (run '{}', seed {}): the file calibrates that device only\n",
                *device_seed, run.scenario_name, run.seed);
   else
     fmt::print("device: not recorded (no meta.json in {}): the file names no device and applies to any run\n",

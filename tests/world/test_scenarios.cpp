@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -32,6 +34,17 @@ TEST(Scenarios, EveryIssueScenarioExistsAndLoads) {
     found.insert(sc.info.name);
   }
   for (const auto& name : expected) EXPECT_TRUE(found.count(name)) << "missing scenario " << name;
+}
+
+// The bench's one capsule and belt (docs/testbed.md, "The scenarios"): calib_rotation calibrates every other
+// scenario's devices only if they all name the same device seed.
+TEST(Scenarios, EveryScenarioNamesTheBenchsOneDevice) {
+  const std::optional<std::uint64_t> bench = load_scenario(kScenarioDir / "calib_rotation.toml").info.device_seed;
+  ASSERT_TRUE(bench.has_value());
+  for (const auto& entry : std::filesystem::directory_iterator(kScenarioDir)) {
+    if (entry.path().extension() != ".toml") continue;
+    EXPECT_EQ(load_scenario(entry.path()).info.device_seed, bench) << entry.path().string();
+  }
 }
 
 TEST(Scenarios, Tracks3dStayInTheWorkspaceAboveTheBelt) {

@@ -97,7 +97,8 @@ Vec3 still_gyro_mean(const RunData& run, std::size_t n) {
 
 TEST(Simulator, DeviceSeedKeepsTheDevicesAndNothingElse) {
   Scenario sc = load("line_150mm");
-  ASSERT_FALSE(sc.info.device_seed.has_value());
+  ASSERT_EQ(sc.info.device_seed, std::optional<std::uint64_t>(1));  // the committed scenarios: the bench's device
+  sc.info.device_seed.reset();
   const RunData own = simulate(sc, 2);  // no device seed: the run's seed draws the devices too
   EXPECT_EQ(own.device_seed, 2U);
   sc.info.device_seed = 2;
@@ -117,7 +118,8 @@ TEST(Simulator, DeviceSeedKeepsTheDevicesAndNothingElse) {
 
 TEST(Simulator, DeviceSeedFromTheScenarioFile) {
   std::string text = load("line_150mm").source_text;
-  text.replace(text.find("[scenario]\n"), 11, "[scenario]\ndevice_seed = 7\n");
+  ASSERT_NE(text.find("device_seed = 1"), std::string::npos);  // every committed scenario names one
+  text.replace(text.find("device_seed = 1"), 15, "device_seed = 7");
   EXPECT_EQ(parse_scenario(text, "t.toml").info.device_seed, std::optional<std::uint64_t>(7));
   text.replace(text.find("device_seed = 7"), 15, "device_seed = -1");
   EXPECT_THROW(parse_scenario(text, "t.toml"), ScenarioError);
