@@ -41,7 +41,7 @@ struct BenchOptions {
   int seeds = 1;
   std::string runner = "local";  // where the seed jobs run: local (GNU parallel), slurm, inline (this process)
   int jobs = 0;                  // seed jobs at once with the local runner (0: one per core)
-  bool device_per_seed = false;
+  bool one_device = false;       // every seed on the scenarios' own devices (default: seed k on new ones)
   bool no_fit = false;
   bool no_plots = false;
   int seed_job = -1;             // internal: run only this seed index and write OUT/seeds/<index>.json
@@ -109,10 +109,10 @@ std::string preamble(const BenchOptions& o, const std::string& overlay, double s
   return "# Results: the thesis's experiments on the simulated testbed\n\n"
          "Written by `wcefuse bench thesis" +
          (o.seeds > 1 ? fmt::format(" --seeds {}", o.seeds) : std::string()) +
-         (o.device_per_seed ? " --device-per-seed" : "") +
+         (o.one_device ? " --one-device" : "") +
          "` (cli/cmd_bench.cpp, golden/experiments/bench/thesis_bench.cpp); do not edit by hand.\n"
          "Every scenario of golden/scenarios is simulated with its own seed and the next ones (one run per seed),\n" +
-         std::string(o.device_per_seed ? "each seed on new devices (device seed + seed index; Method 1 calibrated on\n"
+         std::string(!o.one_device ? "each seed on new devices (device seed + seed index; Method 1 calibrated on\n"
                                          "calib_rotation of the same device),\n"
                                        : "each seed a repetition on the scenario's devices (`device_seed`: the bench's one "
                                          "capsule and belt,\ndocs/testbed.md; Method 1 calibrated on calib_rotation of that "
@@ -176,7 +176,7 @@ wf::golden::fusion::BenchResult run_seed_jobs(const BenchOptions& o, const wf::g
   run.progress = isatty(fileno(stderr)) != 0;
   run.command.args = {"bench", "thesis", "--seed-job", wf::host::kJobId, "--inputs-sha256", inputs,
                       "-o", out.string(), "--scenarios", fs::absolute(o.scenarios).string(), "--arith", o.arith};
-  if (o.device_per_seed) run.command.args.emplace_back("--device-per-seed");
+  if (o.one_device) run.command.args.emplace_back("--one-device");
   if (o.no_fit) {
     run.command.args.emplace_back("--no-fit");
   } else {
@@ -214,7 +214,7 @@ void run_bench(const BenchOptions& o) {
   b.scenarios_dir = o.scenarios;
   b.arith = o.arith;
   b.seeds = o.seeds;
-  b.device_per_seed = o.device_per_seed;
+  b.device_per_seed = !o.one_device;
   if (!o.no_fit) {
     b.overlay_text = read_text(o.fit, "bench thesis --fit");
     b.overlay_source = o.fit;
@@ -304,8 +304,9 @@ void setup_bench(CLI::App& app) {
       ->check(CLI::NonNegativeNumber)
       ->group("");
   thesis->add_option("--inputs-sha256", opts->inputs_sha256, "the seed job's inputs hash")->group("");
-  thesis->add_flag("--device-per-seed", opts->device_per_seed,
-                   "each seed also draws new devices (device seed + seed index); default: the scenarios' own devices");
+  thesis->add_flag("--one-device", opts->one_device,
+                   "every seed a repetition on the scenarios' own devices; default: seed k on new devices (device "
+                   "seed + k), the population the testbed fit describes");
   thesis->add_option("--fit", opts->fit, "testbed error overlay written by `bench fit`")->capture_default_str();
   thesis->add_flag("--no-fit", opts->no_fit, "the scenario files' own error values, no overlay");
   thesis->add_flag("--no-plots", opts->no_plots, "skip the PNG plots");

@@ -56,9 +56,10 @@ struct BenchOptions {
   std::string overlay_source;                      ///< its file name, for errors
   int seeds = 1;                                   ///< seeds per scenario: its own seed, +1, … (≥ 1)
   int first_seed = 0;                              ///< index of the first seed run (run_bench_seeds): own seed + first_seed, …
-  /// Seed k also draws new devices (the scenario's device seed + k): the spread over capsules and belts. Default:
-  /// every seed is a new repetition on the scenario's devices (the bench's one capsule and belt, docs/testbed.md).
-  bool device_per_seed = false;
+  /// Seed k also draws new devices (the scenario's device seed + k): the spread over capsules and belts, the
+  /// population golden/experiments/bench/testbed_fit.toml was fitted to (docs/testbed.md). Off: every seed is a
+  /// repetition on the scenario's devices (the bench's one capsule and belt).
+  bool device_per_seed = true;
   bool fit_set_only = false;                       ///< run only the experiments of the fit set (for `bench fit`)
   std::vector<std::string> only_scenarios;         ///< if not empty: skip every other scenario (for `bench fit`)
   std::vector<std::string> only_methods;           ///< if not empty: skip every other method (for `bench fit`)
