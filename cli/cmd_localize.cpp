@@ -14,6 +14,8 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 
 namespace {
@@ -64,6 +66,8 @@ void run_localize(const LocalizeArgs& a) {
   options.arith = a.arith;
   options.run_dir = a.run_dir;
   options.quiet = a.quiet;
+  std::vector<std::string> notes;
+  options.notes = &notes;
   const auto track = entry->fn(run, config, options);
 
   const std::filesystem::path out =
@@ -83,6 +87,7 @@ void run_localize(const LocalizeArgs& a) {
              last.p_m.z() * kMmPerM);
   fmt::print("  path length {:.2f} mm, net displacement {:.2f} mm\n", track_length_m(track) * kMmPerM,
              (last.p_m - first.p_m).norm() * kMmPerM);
+  for (const auto& note : notes) fmt::print("  {}\n", note);
   fmt::print("  wrote {}\n", out.string());
 }
 

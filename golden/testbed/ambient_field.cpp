@@ -1,6 +1,8 @@
 // Geomagnetic field with gradient and slowly varying interference.
 #include "golden/testbed/ambient_field.hpp"
 
+#include "golden/testbed/magnet_field.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -46,6 +48,13 @@ Vec3 AmbientField::at(const Vec3& p, double t) const {
     b += (std::sin(c.omega * t + c.phase) * spatial) * c.amplitude;
   }
   if (s_.mains_rms_T > 0.0) b += std::sin(2.0 * std::numbers::pi * s_.mains_hz * t + mains_phase_) * mains_amplitude_;
+  if (!s_.disturbances.empty()) b += disturbance_at(p);
+  return b;
+}
+
+Vec3 AmbientField::disturbance_at(const Vec3& p) const {
+  Vec3 b = Vec3::Zero();
+  for (const auto& d : s_.disturbances) b += dipole_field(d.moment_Am2, p - d.position_m);  // eq 5.1's dipole
   return b;
 }
 

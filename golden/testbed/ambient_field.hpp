@@ -1,13 +1,20 @@
 #pragma once
 // The magnetic field of the room without the capsule magnet: the geomagnetic field with a small
 // spatial gradient, plus slowly varying interference (lifts, cars, equipment) as a sum of slow
-// sinusoids with a spatial gradient of their own. Body frame, T.
+// sinusoids with a spatial gradient of their own, plus local disturbances (magnetized steel near the
+// path: a bed frame, a trolley, an instrument) as point dipoles fixed in the room. Body frame, T.
 #include "golden/common/records/samples.hpp"
 #include "golden/testbed/rng.hpp"
 
 #include <vector>
 
 namespace wf::golden {
+
+/// A magnetized object fixed in the room, seen as a point dipole (`[[sensors.ambient.disturbance]]`).
+struct FieldDisturbance {
+  Vec3 position_m = Vec3::Zero();   ///< where the dipole sits, body frame, m
+  Vec3 moment_Am2 = Vec3::Zero();   ///< its magnetic moment (induced plus remanent), body frame, A*m^2
+};
 
 /// Settings of the ambient field ([sensors.ambient]). Body frame: z up, x towards magnetic north.
 struct AmbientFieldSettings {
@@ -26,6 +33,9 @@ struct AmbientFieldSettings {
   /// pairwise differences of eq 5.5 do not cancel it (0: none).
   double mains_rms_T = 0.0;
   double mains_hz = 50.0;              ///< power-line frequency, Hz (Europe 50)
+  /// Local disturbances fixed in the room (docs/testbed.md, "Local disturbances"); none by default, and they
+  /// draw nothing, so a scenario without them keeps every stream and every sample.
+  std::vector<FieldDisturbance> disturbances;
 };
 
 /// The ambient field model with its random parts drawn once per run.
@@ -37,6 +47,8 @@ class AmbientField {
   Vec3 at(const Vec3& p, double t) const;
   /// The uniform geomagnetic vector (no gradient, no interference), T.
   const Vec3& earth() const { return earth_; }
+  /// The local disturbances' field alone at body-frame point p (m), T (zero without disturbances).
+  Vec3 disturbance_at(const Vec3& p) const;
 
  private:
   struct Component {

@@ -284,6 +284,18 @@ void read_camera(TomlReader r, CameraSettings& c) {
   r.finish();
 }
 
+constexpr double kMaxMoment_Am2 = 1e3;  // A*m^2: a tonne of fully magnetized steel is ~1e5; room objects ~0.01-10
+
+FieldDisturbance read_disturbance(TomlReader r) {
+  FieldDisturbance d;
+  if (!r.has("position_m")) r.fail("position_m", "required key is missing");
+  if (!r.has("moment_Am2")) r.fail("moment_Am2", "required key is missing");
+  d.position_m = r.vec3("position_m", d.position_m, -kMaxCoord, kMaxCoord);
+  d.moment_Am2 = r.vec3("moment_Am2", d.moment_Am2, -kMaxMoment_Am2, kMaxMoment_Am2);
+  r.finish();
+  return d;
+}
+
 void read_ambient(TomlReader r, AmbientFieldSettings& a) {
   a.intensity_T = r.number("intensity_uT", a.intensity_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   a.inclination_rad = r.number("inclination_deg", a.inclination_rad / units::kDegToRad, -90.0, 90.0) * units::kDegToRad;
@@ -299,6 +311,10 @@ void read_ambient(TomlReader r, AmbientFieldSettings& a) {
   a.reference_m = r.vec3("reference_m", a.reference_m, -kMaxCoord, kMaxCoord);
   a.mains_rms_T = r.number("mains_rms_uT", a.mains_rms_T / units::kTPerUt, 0.0, 1e4) * units::kTPerUt;
   a.mains_hz = r.number("mains_hz", a.mains_hz, 1.0, 1e4);
+  if (r.has("disturbance")) {  // an overlay that lists disturbances replaces the scenario's
+    a.disturbances.clear();
+    for (auto& d : r.table_array("disturbance")) a.disturbances.push_back(read_disturbance(std::move(d)));
+  }
   r.finish();
 }
 

@@ -297,12 +297,28 @@ FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, Chi
   return run_fixed_method2(belt, mf, at, config, run.imu_scale, method, make_chip);
 }
 
+method1::MagneticRejectionCount magnetic_rejection_count(const model::Trace& trace) {
+  method1::MagneticRejectionCount count;
+  for (const auto& rec : trace.records)
+    count.add((rec.out.flags & model::live::MagIgnored) != 0, (rec.out.flags & model::live::MagRecovery) != 0);
+  return count;
+}
+
+void note_magnetic_rejection(const FixedRun& run, ChipMethod method, const golden::Config& config,
+                             const golden::LocalizeOptions& options) {
+  if (options.notes == nullptr || method != ChipMethod::kOdometryImu) return;
+  options.notes->push_back(
+      method1::describe_magnetic_rejection(magnetic_rejection_count(run.trace), config.capsule.sample_period_s));
+}
+
 void register_fixed_localizers() {
   for (const ChipMethod m : {ChipMethod::kOdometryImu, ChipMethod::kOdometryMag, ChipMethod::kMagnetOFuse}) {
     golden::register_localizer(
         method_name(m), "fixed",
-        [m](const golden::RunData& run, const golden::Config& config, const golden::LocalizeOptions&) {
-          return run_fixed(run, config, m).track;
+        [m](const golden::RunData& run, const golden::Config& config, const golden::LocalizeOptions& options) {
+          FixedRun r = run_fixed(run, config, m);
+          note_magnetic_rejection(r, m, config, options);
+          return std::move(r.track);
         },
         "bit-accurate fixed-point chip model (model/datapath) of " + method_name(m));
   }

@@ -7,7 +7,9 @@
 // The three methods map onto one chip by registers: odometry-imu (AHRS heading, no fix), odometry-mag
 // (host moment direction, start at the first fix), magnetofuse (host moment direction, fuse every fix).
 #include "golden/algorithms/fusion/magnetofuse.hpp"
+#include "golden/algorithms/localize/registry.hpp"
 #include "golden/algorithms/method1/imu_calibration.hpp"
+#include "golden/algorithms/method1/method1.hpp"
 #include "golden/common/config/config.hpp"
 #include "golden/common/records/samples.hpp"
 #include "host/chip_driver/chip.hpp"
@@ -106,6 +108,14 @@ class Method2Stream {
 /// Whole method from run data (Method 2 runs the float magnetic solver first).
 FixedRun run_fixed(const golden::RunData& run, const golden::Config& config, ChipMethod method,
                    const ChipMaker& make_chip = {});
+
+/// How often the chip's magnetic rejection fired over a trace: every record's live MagIgnored and MagRecovery
+/// flags, counted by golden's rule (the float pipeline's count of the same flags).
+golden::method1::MagneticRejectionCount magnetic_rejection_count(const model::Trace& trace);
+
+/// Adds the rejection count of an odometry-imu run to `options.notes` (other methods run no AHRS: nothing).
+void note_magnetic_rejection(const FixedRun& run, ChipMethod method, const golden::Config& config,
+                             const golden::LocalizeOptions& options);
 
 /// Registers odometry-imu, odometry-mag and magnetofuse with --arith fixed in the localize registry.
 void register_fixed_localizers();

@@ -35,6 +35,7 @@ SCENARIOS = [
     ("line_150mm", "line", "3 % distance error (Fig 4.4)", 3.0),
     ("line_300mm", "line", "3.1 % (Fig 4.4)", 3.1),
     ("line_600mm", "line", "3.71 % (Fig 4.4)", 3.71),
+    ("line_600mm_disturbed", "line", "line_600mm beside magnetized steel (not in the thesis)", None),
     ("peristalsis_150mm", "line", "≈ 7.4 % (Fig 4.7)", 7.4),
     ("speed_5mm_s", "speed", "tracked (Fig 4.5)", None),
     ("speed_10mm_s", "speed", "tracked", None),

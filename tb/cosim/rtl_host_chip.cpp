@@ -31,8 +31,10 @@ void register_rtl_localizers() {
        {host::ChipMethod::kOdometryImu, host::ChipMethod::kOdometryMag, host::ChipMethod::kMagnetOFuse}) {
     golden::register_localizer(
         host::method_name(m), "rtl",
-        [m](const golden::RunData& run, const golden::Config& config, const golden::LocalizeOptions&) {
-          return host::run_fixed(run, config, m, rtl_chip_maker()).track;
+        [m](const golden::RunData& run, const golden::Config& config, const golden::LocalizeOptions& options) {
+          host::FixedRun r = host::run_fixed(run, config, m, rtl_chip_maker());
+          host::note_magnetic_rejection(r, m, config, options);
+          return std::move(r.track);
         },
         "verilated RTL (rtl/wf_top.sv) of " + host::method_name(m) + ", through the same chip driver as --arith fixed");
   }

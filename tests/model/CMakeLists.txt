@@ -13,6 +13,8 @@ if(TARGET wf_host_chip_driver)
     LIBS wf::host_chip_driver wf::golden_io LABELS unit)
   wf_add_gtest(NAME test_model_fixed_vs_float SOURCES test_model_fixed_vs_float.cpp
     LIBS wf::host_chip_driver wf::golden_io LABELS unit)
+  wf_add_gtest(NAME test_model_magnetic_rejection SOURCES test_model_magnetic_rejection.cpp
+    LIBS wf::host_chip_driver wf::golden_world LABELS unit)
   wf_add_gtest(NAME test_model_fixed_vs_float_exam SOURCES test_model_fixed_vs_float_exam.cpp
     LIBS wf::host_chip_driver wf::golden_io LABELS slow TIMEOUT 3600)
   wf_add_bench(NAME bench_model SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/bench_model.cpp

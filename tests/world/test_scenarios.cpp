@@ -15,7 +15,7 @@ const std::filesystem::path kScenarioDir = "golden/scenarios";
 
 TEST(Scenarios, EveryIssueScenarioExistsAndLoads) {
   const std::set<std::string> expected = {
-      "stationary_60s", "line_150mm", "line_300mm", "line_600mm", "l_shape", "peristalsis_150mm",
+      "stationary_60s", "line_150mm", "line_300mm", "line_600mm", "line_600mm_disturbed", "l_shape", "peristalsis_150mm",
       "speed_5mm_s", "speed_10mm_s", "speed_20mm_s", "speed_30mm_s", "speed_40mm_s", "speed_50mm_s",
       "speed_60mm_s", "speed_70mm_s", "tracks_3d_1", "tracks_3d_2", "tracks_3d_3", "tracks_3d_4",
       "gut_motion_return", "gut_motion_shift", "belt_motion_1", "belt_motion_2", "belt_motion_3",
@@ -113,6 +113,34 @@ TEST(Scenarios, OutOfRangeIsRejectedWithFileLineAndKey) {
                   {"bad.toml:3:", "scenario.duration_s"});
   expect_rejected(kGood + "[sensors.imu]\naccel_full_scale_g = 3\n", {"bad.toml:9:", "sensors.imu.accel_full_scale_g"});
   expect_rejected(kGood + "[[gut_motion]]\ntype = \"wobble\"\n", {"bad.toml:9:", "gut_motion[0].type"});
+}
+
+TEST(Scenarios, DisturbancesAreReadCheckedAndNoneByDefault) {
+  EXPECT_TRUE(parse_scenario(kGood, "good.toml").ambient.disturbances.empty());
+  EXPECT_TRUE(load_scenario(kScenarioDir / "line_600mm.toml").ambient.disturbances.empty());
+  const Scenario sc = parse_scenario(kGood + "[[sensors.ambient.disturbance]]\nposition_m = [0.3, 0.25, 0.07]\n"
+                                             "moment_Am2 = [0, 0.5, 0]\n[[sensors.ambient.disturbance]]\n"
+                                             "position_m = [1, 2, 3]\nmoment_Am2 = [-1, 0, 2]\n",
+                                     "good.toml");
+  ASSERT_EQ(sc.ambient.disturbances.size(), 2U);
+  EXPECT_EQ(sc.ambient.disturbances[0].position_m, Vec3(0.3, 0.25, 0.07));
+  EXPECT_EQ(sc.ambient.disturbances[0].moment_Am2, Vec3(0.0, 0.5, 0.0));
+  EXPECT_EQ(sc.ambient.disturbances[1].moment_Am2, Vec3(-1.0, 0.0, 2.0));
+  expect_rejected(kGood + "[[sensors.ambient.disturbance]]\nposition_m = [0, 0, 0]\n",
+                  {"bad.toml:", "sensors.ambient.disturbance[0].moment_Am2", "missing"});
+  expect_rejected(kGood + "[[sensors.ambient.disturbance]]\nposition_m = [0, 0, 0]\nmoment_Am2 = [0, 2000, 0]\n",
+                  {"bad.toml:10:", "sensors.ambient.disturbance[0].moment_Am2", "out of range"});
+  expect_rejected(kGood + "[[sensors.ambient.disturbance]]\nposition_m = [0, 0, 0]\nmoment_Am2 = [0, 1, 0]\n"
+                          "strength = 1\n",
+                  {"bad.toml:11:", "sensors.ambient.disturbance[0].strength", "unknown key"});
+  // An overlay that lists disturbances replaces the scenario's; one that lists none keeps them.
+  Scenario overlaid = sc;
+  apply_scenario_overlay(overlaid, "[sensors.ambient]\nmains_rms_uT = 1\n", "overlay.toml");
+  EXPECT_EQ(overlaid.ambient.disturbances.size(), 2U);
+  apply_scenario_overlay(overlaid, "[[sensors.ambient.disturbance]]\nposition_m = [0, 0, 1]\nmoment_Am2 = [0, 0, 1]\n",
+                         "overlay.toml");
+  ASSERT_EQ(overlaid.ambient.disturbances.size(), 1U);
+  EXPECT_EQ(overlaid.ambient.disturbances[0].position_m, Vec3(0.0, 0.0, 1.0));
 }
 
 TEST(Scenarios, MissingAndSyntaxErrorsNameTheFile) {

@@ -4,6 +4,7 @@
 #include "golden/testbed/belt_magnetometers.hpp"
 #include "golden/testbed/cameras.hpp"
 #include "golden/testbed/imu.hpp"
+#include "golden/testbed/magnet_field.hpp"
 #include "golden/testbed/rf_link.hpp"
 #include "golden/testbed/rng.hpp"
 #include "tests/world/exact_camera.hpp"
@@ -35,6 +36,36 @@ TEST(Rng, SameSeedSameNumbersAndStandardNormal) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 1.0, 0.01);
   EXPECT_NE(derive_seed(1, "a"), derive_seed(1, "b"));
   EXPECT_NE(derive_seed(1, "a"), derive_seed(2, "a"));
+}
+
+TEST(AmbientField, DisturbanceIsTheDipoleFieldAndNoneByDefault) {
+  AmbientFieldSettings s;
+  EXPECT_TRUE(s.disturbances.empty());
+  Rng r0(7);
+  const AmbientField plain(s, r0);
+  const Vec3 centre(0.30, 0.25, 0.07);
+  const Vec3 moment(0.0, 0.5, 0.0);
+  EXPECT_EQ(plain.disturbance_at(centre + Vec3(0.0, -0.2, 0.0)), Vec3::Zero());
+  s.disturbances.push_back({centre, moment});
+  Rng r1(7);
+  const AmbientField disturbed(s, r1);  // the same draws: the disturbance takes none
+  const double k = kMu0 / (4.0 * std::numbers::pi);
+  const double t = 3.0;
+  // On the moment's axis at 0.2 m: 2 k m / r^3 along the moment (12.5 uT); broadside: -k m / r^3.
+  const Vec3 on_axis = centre + Vec3(0.0, -0.2, 0.0);
+  const Vec3 d_axis = disturbed.at(on_axis, t) - plain.at(on_axis, t);
+  EXPECT_NEAR(d_axis.y(), 2.0 * k * 0.5 / 0.008, 1e-15);
+  EXPECT_NEAR(d_axis.x(), 0.0, 1e-18);
+  EXPECT_NEAR(d_axis.z(), 0.0, 1e-18);
+  EXPECT_NEAR(d_axis.y(), 12.5e-6, 1e-14);
+  const Vec3 broadside = centre + Vec3(0.2, 0.0, 0.0);
+  const Vec3 d_side = disturbed.at(broadside, t) - plain.at(broadside, t);
+  EXPECT_NEAR(d_side.y(), -k * 0.5 / 0.008, 1e-15);
+  EXPECT_NEAR(d_side.x(), 0.0, 1e-18);
+  // Anywhere: the field of golden's dipole (eq 5.1), and the rest of the room unchanged.
+  const Vec3 p(0.1, -0.2, 0.3);
+  EXPECT_EQ(disturbed.disturbance_at(p), dipole_field(moment, p - centre));
+  EXPECT_LT((disturbed.at(p, t) - disturbed.disturbance_at(p) - plain.at(p, t)).norm(), 1e-18);
 }
 
 TEST(BeltMagnetometers, NoiseRmsIsTheConfiguredOne) {

@@ -109,6 +109,35 @@ TEST(Simulator, DeviceSeedFromTheScenarioFile) {
   EXPECT_THROW(parse_scenario(text, "t.toml"), ScenarioError);
 }
 
+TEST(Simulator, ADisturbanceChangesTheMagnetometersAndNothingElse) {
+  // line_600mm_disturbed is line_600mm plus one dipole: without it, the same run bit for bit (a disturbance
+  // draws no random numbers); with it, only the IMU magnetometer and the belt's fields change.
+  Scenario sc = load("line_600mm_disturbed");
+  ASSERT_EQ(sc.ambient.disturbances.size(), 1U);
+  sc.info.duration_s = 40.0;  // past mid-path (x = 0.30 m at t = 32 s), where the object is closest
+  Scenario plain = load("line_600mm");
+  plain.info.duration_s = sc.info.duration_s;
+  const RunData disturbed = simulate(sc, 1);
+  const RunData reference = simulate(plain, 1);
+  sc.ambient.disturbances.clear();
+  EXPECT_TRUE(identical(simulate(sc, 1), reference));
+  ASSERT_EQ(disturbed.capsule.size(), reference.capsule.size());
+  bool mag_differs = false;
+  bool belt_differs = false;
+  for (std::size_t k = 0; k < disturbed.capsule.size(); ++k) {
+    const auto& d = disturbed.capsule[k];
+    const auto& r = reference.capsule[k];
+    EXPECT_EQ(d.accel, r.accel);
+    EXPECT_EQ(d.gyro, r.gyro);
+    EXPECT_TRUE(same_cameras(d.cameras, r.cameras));
+    mag_differs = mag_differs || d.mag != r.mag;
+    for (std::size_t i = 0; i < disturbed.belt[k].b_T.size(); ++i)
+      belt_differs = belt_differs || !same_vec(disturbed.belt[k].b_T[i], reference.belt[k].b_T[i]);
+  }
+  EXPECT_TRUE(mag_differs);
+  EXPECT_TRUE(belt_differs);
+}
+
 std::string file_bytes(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream s;

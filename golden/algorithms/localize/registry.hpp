@@ -19,6 +19,9 @@ struct LocalizeOptions {
   std::string arith = "float";  ///< "float", "fixed" or "rtl"
   std::string run_dir;          ///< run directory (for methods that need more files), may be empty
   bool quiet = false;           ///< no progress output on stderr
+  /// Where a localizer may add one-line notes about its run (e.g. how often the AHRS rejected the
+  /// magnetometer), printed by `wcefuse localize`; null: nobody listens.
+  std::vector<std::string>* notes = nullptr;
 };
 
 /// A localization method: run data + configuration -> estimated track.

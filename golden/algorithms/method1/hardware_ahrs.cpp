@@ -26,9 +26,10 @@ double rejection_limit(double angle_deg) {
 }
 
 /// One sensor's accept / reject / forced-recovery decision (shared by accel and mag).
-/// Returns true when the residual is to be used.
+/// Returns true when the residual is to be used; `recovered` says it was used only because the recovery
+/// trigger forced it back (the chip's live AccRecovery / MagRecovery flag).
 bool accept_residual(double residual_sq, double limit, bool initialising, int period, int& trigger,
-                     int& timeout) {
+                     int& timeout, bool& recovered) {
   bool ignored = true;
   if (initialising || residual_sq <= limit) {
     ignored = false;
@@ -36,8 +37,10 @@ bool accept_residual(double residual_sq, double limit, bool initialising, int pe
   } else {
     trigger += 1;
   }
+  recovered = false;
   if (trigger > timeout) {
     timeout = 0;  // keep accepting until the trigger has decayed back to zero
+    recovered = ignored;
     ignored = false;
   } else {
     timeout = period;
@@ -132,11 +135,12 @@ void HardwareAhrs::update(const Vec3& gyro_radps, const Vec3& accel, const Vec3&
   // 3. Gravity residual: measured up (accel direction) x estimated up.
   Vec3 accel_term = Vec3::Zero();
   s.accelerometer_ignored = true;
+  s.accelerometer_recovery = false;
   if (norm_squared(accel) > 0.0) {
     s.half_accelerometer_feedback = ahrs_feedback(normalised(accel), half_g);
     if (accept_residual(norm_squared(s.half_accelerometer_feedback), k.acceleration_rejection, s.initialising,
                         k.recovery_trigger_period, s.acceleration_recovery_trigger,
-                        s.acceleration_recovery_timeout)) {
+                        s.acceleration_recovery_timeout, s.accelerometer_recovery)) {
       s.accelerometer_ignored = false;
       accel_term = s.half_accelerometer_feedback;
     }
@@ -146,11 +150,13 @@ void HardwareAhrs::update(const Vec3& gyro_radps, const Vec3& accel, const Vec3&
   //    field matters, so inclination and any vertical disturbance do not tilt the attitude.
   Vec3 mag_term = Vec3::Zero();
   s.magnetometer_ignored = true;
+  s.magnetometer_recovery = false;
   const Vec3 west_measured = cross(half_g, mag);
   if (norm_squared(west_measured) > 0.0) {
     s.half_magnetometer_feedback = ahrs_feedback(normalised(west_measured), half_west());
     if (accept_residual(norm_squared(s.half_magnetometer_feedback), k.magnetic_rejection, s.initialising,
-                        k.recovery_trigger_period, s.magnetic_recovery_trigger, s.magnetic_recovery_timeout)) {
+                        k.recovery_trigger_period, s.magnetic_recovery_trigger, s.magnetic_recovery_timeout,
+                        s.magnetometer_recovery)) {
       s.magnetometer_ignored = false;
       mag_term = s.half_magnetometer_feedback;
     }

@@ -40,6 +40,8 @@ struct HardwareAhrsState {
   bool angular_rate_recovery = false;  ///< restarted because the gyro exceeded its range
   bool accelerometer_ignored = false;  ///< accel feedback not applied in the last sample
   bool magnetometer_ignored = false;   ///< mag feedback not applied in the last sample
+  bool accelerometer_recovery = false; ///< accel above its rejection limit but forced back in the last sample
+  bool magnetometer_recovery = false;  ///< mag above its rejection limit but forced back in the last sample
   int acceleration_recovery_trigger = 0;  ///< rejection counter, 0 .. recovery_trigger_period
   int acceleration_recovery_timeout = 0;  ///< threshold the trigger must pass to force accel back
   int magnetic_recovery_trigger = 0;      ///< as above for the magnetometer

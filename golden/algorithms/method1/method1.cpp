@@ -10,6 +10,8 @@
 #include "golden/algorithms/method1/output_frame.hpp"
 #include "golden/common/records/units.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 
 namespace wf::golden::method1 {
@@ -76,6 +78,7 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
       o.initialising = hardware.state().initialising;
       o.accelerometer_ignored = hardware.state().accelerometer_ignored;
       o.magnetometer_ignored = hardware.state().magnetometer_ignored;
+      o.magnetometer_recovery = hardware.state().magnetometer_recovery;
     } else if (kind == AhrsKind::kMadgwick) {
       madgwick.update(r.gyro_radps, r.accel_mps2, r.mag_uT, r.dt_s);
       o.q = madgwick.quaternion();
@@ -105,6 +108,29 @@ std::vector<Method1Sample> run_method1(const RunData& run, const Config& config,
     o.p_m = frame.position(o.p_m);
   }
   return out;
+}
+
+void MagneticRejectionCount::add(bool magnetometer_ignored, bool magnetometer_recovery) {
+  ++samples;
+  if (magnetometer_ignored) ++ignored;
+  if (magnetometer_recovery) ++recovered;
+  const bool fired = magnetometer_ignored || magnetometer_recovery;
+  if (fired && !in_episode_) ++episodes;
+  in_episode_ = fired;
+}
+
+MagneticRejectionCount count_magnetic_rejection(const std::vector<Method1Sample>& samples) {
+  MagneticRejectionCount c;
+  for (const auto& s : samples) c.add(s.magnetometer_ignored, s.magnetometer_recovery);
+  return c;
+}
+
+std::string describe_magnetic_rejection(const MagneticRejectionCount& c, double sample_period_s) {
+  return fmt::format(
+      "AHRS magnetic rejection: magnetometer ignored in {} of {} samples ({:.2f} s), forced back by the "
+      "recovery trigger in {} ({:.2f} s), {} episodes",
+      c.ignored, c.samples, static_cast<double>(c.ignored) * sample_period_s, c.recovered,
+      static_cast<double>(c.recovered) * sample_period_s, c.episodes);
 }
 
 std::vector<TrackSample> to_track(const std::vector<Method1Sample>& samples) {

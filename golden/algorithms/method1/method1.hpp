@@ -8,6 +8,7 @@
 #include "golden/algorithms/method1/imu_calibration.hpp"
 #include "golden/algorithms/method1/vector_ops.hpp"
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -30,7 +31,29 @@ struct Method1Sample {
   bool initialising = false;    ///< AHRS start-up ramp active (hardware AHRS)
   bool accelerometer_ignored = false;  ///< AHRS rejected the accelerometer this sample
   bool magnetometer_ignored = false;   ///< AHRS rejected the magnetometer this sample
+  bool magnetometer_recovery = false;  ///< beyond the rejection angle but forced back (hardware AHRS)
 };
+
+/// How often the AHRS's magnetic rejection fired over a run, counted from each sample's flags as the chip's
+/// live MagIgnored and MagRecovery flags give them (docs/method1.md, "Magnetic disturbances along the path").
+struct MagneticRejectionCount {
+  std::size_t samples = 0;    ///< AHRS updates counted
+  std::size_t ignored = 0;    ///< magnetometer not used: west residual beyond the rejection angle, or no reading
+  std::size_t recovered = 0;  ///< beyond the angle, but used because the recovery trigger forced it back
+  std::size_t episodes = 0;   ///< runs of consecutive samples that were ignored or recovered
+  /// Adds one sample's flags (after the start-up ramp; a sample in the ramp is never rejected).
+  void add(bool magnetometer_ignored, bool magnetometer_recovery);
+
+ private:
+  bool in_episode_ = false;
+};
+
+/// The count of `samples`' flags.
+MagneticRejectionCount count_magnetic_rejection(const std::vector<Method1Sample>& samples);
+
+/// One line for `wcefuse localize`: "AHRS magnetic rejection: N of M samples ignored (x s), ...";
+/// `sample_period_s` turns samples into seconds.
+std::string describe_magnetic_rejection(const MagneticRejectionCount& count, double sample_period_s);
 
 /// Runs Method 1 with the given filter over the run's capsule samples, calibrated by host_calibration().
 std::vector<Method1Sample> run_method1(const RunData& run, const Config& config, AhrsKind ahrs);

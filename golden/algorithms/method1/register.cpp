@@ -10,9 +10,13 @@ namespace wf::golden {
 void register_method1_localizers() {
   register_localizer(
       "odometry-imu", "float",
-      [](const RunData& run, const Config& config, const LocalizeOptions&) {
+      [](const RunData& run, const Config& config, const LocalizeOptions& options) {
         const auto kind = method1::parse_ahrs_kind(config.ahrs.algorithm);
-        return method1::to_track(method1::run_method1(run, config, kind));
+        const auto samples = method1::run_method1(run, config, kind);
+        if (options.notes != nullptr && kind != method1::AhrsKind::kMadgwick)  // Madgwick has no rejection
+          options.notes->push_back(method1::describe_magnetic_rejection(method1::count_magnetic_rejection(samples),
+                                                                        config.capsule.sample_period_s));
+        return method1::to_track(samples);
       },
       "Method 1: IMU heading (AHRS) x side-wall camera displacement (eq 3.4-3.6)");
   register_live_localizer(
