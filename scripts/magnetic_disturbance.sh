@@ -17,15 +17,19 @@ for s in line_600mm line_600mm_disturbed; do "$w" simulate "golden/scenarios/$s.
 
 # label|[ahrs] keys (one per line, \n-separated)
 settings=(
-  "default (10°, 5 s)|"
+  "default (5°, 60 s)|"
   "rejection off|magnetic_rejection_deg = 0.0"
-  "5°, 5 s|magnetic_rejection_deg = 5.0"
-  "3°, 5 s|magnetic_rejection_deg = 3.0"
-  "10°, 20 s|recovery_trigger_period_s = 20.0"
-  "10°, 60 s|recovery_trigger_period_s = 60.0"
-  "5°, 60 s|magnetic_rejection_deg = 5.0\nrecovery_trigger_period_s = 60.0"
+  "10°, 5 s (x-io Fusion's)|magnetic_rejection_deg = 10.0\nrecovery_trigger_period_s = 5.0"
+  "5°, 5 s|magnetic_rejection_deg = 5.0\nrecovery_trigger_period_s = 5.0"
+  "3°, 5 s|magnetic_rejection_deg = 3.0\nrecovery_trigger_period_s = 5.0"
+  "10°, 20 s|magnetic_rejection_deg = 10.0\nrecovery_trigger_period_s = 20.0"
+  "10°, 60 s|magnetic_rejection_deg = 10.0\nrecovery_trigger_period_s = 60.0"
   "3°, 60 s|magnetic_rejection_deg = 3.0\nrecovery_trigger_period_s = 60.0"
-  "gain 0.5 (x-io Fusion's), 10°, 5 s|gain = 0.5"
+  "5°, 120 s|recovery_trigger_period_s = 120.0"
+  "gain 0.5 (x-io Fusion's), 10°, 5 s|gain = 0.5\nmagnetic_rejection_deg = 10.0\nrecovery_trigger_period_s = 5.0"
+  "gain 0.5, 5°, 60 s|gain = 0.5"
+  "Kalman AHRS, 10°, 5 s|algorithm = \"kalman\"\nmagnetic_rejection_deg = 10.0\nrecovery_trigger_period_s = 5.0"
+  "Kalman AHRS, 5°, 60 s|algorithm = \"kalman\""
 )
 echo "| [ahrs] setting | line_600mm float | line_600mm_disturbed float | ignored / forced back, s | line_600mm_disturbed fixed | ignored / forced back, s |"
 echo "|---|---|---|---|---|---|"
@@ -40,6 +44,7 @@ for entry in "${settings[@]}"; do
     set -- $run
     d="$out/$1"
     track="$d/track_${k}_$2.csv"
+    if [ "$2" = fixed ] && grep -q kalman "$cfg"; then row+=" | – | –"; continue; fi  # the chip runs the hardware AHRS
     note=$("$w" localize "$d" --method odometry-imu --arith "$2" --config "$cfg" --calibration "$out/calibration.toml" \
              -o "$track" -q | grep "magnetic rejection" || true)
     "$w" evaluate "$d" "$track" --frame lumen --heading-after 3 --report "$d/report_${k}_$2.json" > /dev/null

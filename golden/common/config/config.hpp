@@ -78,8 +78,8 @@ struct AhrsConfig {
   double initialisation_period_s = 3.0; ///< start-up ramp duration, s
   double gyroscope_range_dps = 250.0;   ///< gyroscope full scale; above 98 % of it the filter restarts, deg/s
   double acceleration_rejection_deg = 10.0;  ///< gravity residual above which accel is ignored, deg
-  double magnetic_rejection_deg = 10.0;      ///< west residual above which mag is ignored, deg
-  double recovery_trigger_period_s = 5.0;    ///< rejection time after which a sensor is forced back, s
+  double magnetic_rejection_deg = 5.0;       ///< west residual above which mag is ignored, deg (docs/config.md)
+  double recovery_trigger_period_s = 60.0;   ///< rejection time after which a sensor is forced back, s (> 1/gain)
   double madgwick_beta = 0.1;           ///< Madgwick gradient-descent gain, rad/s
   KalmanAhrsConfig kalman;              ///< the Kalman AHRS (keys kalman_*); its magnetic rejection is magnetic_rejection_deg
   double gyro_bias_still_s = 1.5;       ///< start-up window whose mean gyro is taken as residual bias, s (0 = off)
