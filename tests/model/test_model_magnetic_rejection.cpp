@@ -1,7 +1,7 @@
 // The AHRS's magnetic rejection on a local disturbance (docs/method1.md, "Magnetic disturbances along the
 // path"): the object of line_600mm_disturbed turns the field by up to 27 deg near mid-path, so the
 // west-residual rejection must fire there, in the float golden (HardwareAhrs state) and in the fixed chip
-// (its live MagIgnored / MagRecovery flags), and not at all on the same run without the object.
+// (its live MagIgnored / MagRecovery flags), and without the object only on isolated noisy samples.
 #include "golden/algorithms/localize/registry.hpp"
 #include "golden/algorithms/method1/method1.hpp"
 #include "golden/algorithms/method1/register.hpp"
@@ -61,12 +61,16 @@ TEST(MagneticRejection, FiresOnTheDisturbedLineInFloatAndInTheChip) {
   EXPECT_NEAR(static_cast<double>(c.fixed_count.recovered), static_cast<double>(c.float_count.recovered), 5.0);
 }
 
-TEST(MagneticRejection, NeverFiresWithoutTheObject) {
+TEST(MagneticRejection, FiresOnlyOnIsolatedNoisySamplesWithoutTheObject) {
+  // The default angle (5 deg) is 3.5 times the noise of one sample's west direction: the magnetometer's
+  // noise alone trips it now and then, on single samples, never for long enough to force a recovery.
   const Counts c = counts_of(golden::simulate(short_run(false)));
-  EXPECT_EQ(c.float_count.ignored, 0U);
-  EXPECT_EQ(c.float_count.recovered, 0U);
-  EXPECT_EQ(c.fixed_count.ignored, 0U);
-  EXPECT_EQ(c.fixed_count.recovered, 0U);
+  for (const auto* count : {&c.float_count, &c.fixed_count}) {
+    SCOPED_TRACE(count == &c.float_count ? "float" : "fixed");
+    EXPECT_LE(count->ignored, 5U);
+    EXPECT_EQ(count->ignored, count->episodes);  // each one alone
+    EXPECT_EQ(count->recovered, 0U);
+  }
 }
 
 TEST(MagneticRejection, LocalizeReportsTheCountInFloatAndFixed) {
