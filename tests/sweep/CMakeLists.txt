@@ -14,6 +14,8 @@ if(TARGET wcefuse)
   # `bench thesis --seeds 2` on the local runner against the one-process loop (docs/sweep.md, "The bench on
   # the runners"): about 23 s here (load 7), so under `slow`.
   wf_add_gtest(NAME test_bench_seeds SOURCES test_bench_seeds.cpp LABELS slow TIMEOUT 300)
+endif()
+if(TARGET test_bench_seeds)  # not defined in a unit-tests-only build (the asan preset)
   target_compile_definitions(test_bench_seeds PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
   add_dependencies(test_bench_seeds wcefuse)
 endif()
