@@ -5,26 +5,20 @@
 wf_add_gtest(NAME test_sweep_formats_point SOURCES test_formats_point.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_manifest SOURCES test_sweep_manifest.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_signoff SOURCES test_sweep_signoff.cpp LIBS wf::host_sweep wf::golden_io LABELS unit)
+# The tests that run the wcefuse program itself. The slow ones are not defined in a unit-tests-only build (the
+# asan preset), hence the TARGET check before their definitions.
 if(TARGET wcefuse)
   wf_add_gtest(NAME test_sweep_local SOURCES test_sweep_local.cpp LABELS unit TIMEOUT 180)
-  target_compile_definitions(test_sweep_local PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
-  add_dependencies(test_sweep_local wcefuse)
-endif()
-if(TARGET wcefuse)
   # `bench thesis --seeds 2` on the local runner against the one-process loop (docs/sweep.md, "The bench on
   # the runners"): about 23 s here (load 7), so under `slow`.
   wf_add_gtest(NAME test_bench_seeds SOURCES test_bench_seeds.cpp LABELS slow TIMEOUT 300)
-endif()
-if(TARGET test_bench_seeds)  # not defined in a unit-tests-only build (the asan preset)
-  target_compile_definitions(test_bench_seeds PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
-  add_dependencies(test_bench_seeds wcefuse)
-endif()
-if(TARGET wcefuse)
   wf_add_gtest(NAME test_sweep_slurm SOURCES test_sweep_slurm.cpp LABELS slow TIMEOUT 300)
-endif()
-if(TARGET test_sweep_slurm)  # not defined in a unit-tests-only build (the asan preset)
-  target_compile_definitions(test_sweep_slurm PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
-  add_dependencies(test_sweep_slurm wcefuse)
+  foreach(test IN ITEMS test_sweep_local test_bench_seeds test_sweep_slurm)
+    if(TARGET ${test})
+      target_compile_definitions(${test} PRIVATE WF_WCEFUSE_DIR="$<TARGET_FILE_DIR:wcefuse>")
+      add_dependencies(${test} wcefuse)
+    endif()
+  endforeach()
 endif()
 # The trade-off page's generator (scripts/plot/tradeoff.py, docs/tradeoff.md) on a hand-made sweep.json, so it stays
 # runnable; Debian's python3 (numpy, matplotlib), the page and PNGs into the build tree.
