@@ -3,7 +3,6 @@
 // the run's device seed.
 #include "cli/command.hpp"
 #include "cli/run_input.hpp"
-#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/common/io/run_dir.hpp"
@@ -40,7 +39,7 @@ void run_calibrate(const CalibrateArgs& a) {
   wf::golden::method1::EllipsoidFit fit;
   wf::golden::CalibrationConfig cal = wf::golden::method1::calibrate_run(run, a.field_uT, &fit);
   // The corrections belong to the run's devices: the file names them, and localize refuses it on another device.
-  const std::optional<std::uint64_t> device_seed = wf::cli::run_device_seed(a.run_dir);
+  cal.device_seed = wf::cli::run_device_seed(a.run_dir);
   // By default the calibration is one the chip can run too (`--arith fixed`, `rtl`), so that float and
   // chip localize from the same calibrated inputs.
   if (!a.accel_matrix) wf::golden::method1::accel_offset_only(cal);
@@ -57,10 +56,10 @@ void run_calibrate(const CalibrateArgs& a) {
     cal.belt_offsets_uT = wf::golden::method1::belt_offset_equalizer(
         wf::golden::method1::calibrated_belt(run.belt, cal), a.belt_samples);
 
-  wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal, device_seed));
-  if (device_seed)
+  wf::golden::io::write_file_atomic(a.output, wf::golden::calibration_to_toml(cal));
+  if (cal.device_seed)
     fmt::print("device seed {} (run '{}', seed {}): the file calibrates that device only\n",
-               *device_seed, run.scenario_name, run.seed);
+               *cal.device_seed, run.scenario_name, run.seed);
   else
     fmt::print("device: not recorded (no meta.json in {}): the file names no device and applies to any run\n",
                a.run_dir);

@@ -59,8 +59,7 @@ void run_localize(const LocalizeArgs& a) {
     throw wf::cli::UserError("no method '" + a.method + "' with --arith " + a.arith + "; available: " +
                              available_methods());
   const wf::golden::Config config = wf::cli::load_cli_config(a.config, a.calibration);
-  wf::cli::check_calibration_device(a.config, a.calibration, wf::cli::run_device_seed(a.run_dir), a.run_dir,
-                                   a.any_device);
+  wf::cli::check_calibration_device(config, wf::cli::run_device_seed(a.run_dir), a.run_dir, a.any_device);
   const wf::golden::RunData run = wf::cli::read_cli_run(a.run_dir, config, !a.no_verify);
   if (run.capsule.empty() && run.belt.empty())
     throw wf::cli::UserError(a.run_dir + ": no capsule.csv or belt.csv with samples to localize from");

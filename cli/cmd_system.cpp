@@ -91,7 +91,7 @@ void run_system_command(const SystemArgs& a) {
     throw wf::cli::UserError(e.what());
   }
   // Before any file is written.
-  wf::cli::check_calibration_device(a.config, a.calibration, world.device_seed, a.scenario, a.any_device);
+  wf::cli::check_calibration_device(config, world.device_seed, a.scenario, a.any_device);
   const double samples = static_cast<double>(world.belt.size());
   wf::golden::io::write_run_directory(a.output, world, {.force = a.force});
   const wf::golden::RunData run = wf::cli::read_cli_run(a.output, config, true);

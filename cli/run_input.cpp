@@ -2,7 +2,6 @@
 #include "cli/run_input.hpp"
 
 #include "cli/command.hpp"
-#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 #include "golden/common/io/run_dir.hpp"
 
@@ -42,15 +41,9 @@ std::optional<std::uint64_t> run_device_seed(const std::string& run_dir) {
   }
 }
 
-void check_calibration_device(const std::string& config_path, const std::string& calibration_path,
-                              std::optional<std::uint64_t> run_device_seed, const std::string& run, bool any_device) {
-  std::optional<std::uint64_t> calibration_device;
-  try {
-    calibration_device = golden::settings_device_seed(config_path, calibration_path);
-  } catch (const golden::ConfigError& e) {
-    throw UserError(e.what());
-  }
-  const std::string why = golden::calibration_device_mismatch(calibration_device, run_device_seed);
+void check_calibration_device(const golden::Config& config, std::optional<std::uint64_t> run_device_seed,
+                              const std::string& run, bool any_device) {
+  const std::string why = golden::calibration_device_mismatch(config.calibration.device_seed, run_device_seed);
   if (why.empty()) return;
   if (!any_device) throw UserError(run + ": " + why + "; --any-device applies it anyway");
   fmt::print(stderr, "wcefuse: warning: {}: {} (applied anyway: --any-device)\n", run, why);

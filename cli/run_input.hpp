@@ -27,11 +27,11 @@ golden::RunData read_cli_run(const std::string& run_dir, const golden::Config& c
 /// none for a directory without meta.json (the thesis layout).
 std::optional<std::uint64_t> run_device_seed(const std::string& run_dir);
 
-/// Refuses (UserError) the settings files --config and --calibration when their `[calibration] device_seed` is
-/// another device than the run's, `run_device_seed` (golden's calibration_device_mismatch); with `any_device`
-/// it warns on stderr and goes on. `run` names the run in the message.
-void check_calibration_device(const std::string& config_path, const std::string& calibration_path,
-                              std::optional<std::uint64_t> run_device_seed, const std::string& run, bool any_device);
+/// Refuses (UserError) the loaded settings when their `[calibration] device_seed` (from --config or
+/// --calibration) is another device than the run's, `run_device_seed` (golden's calibration_device_mismatch);
+/// with `any_device` it warns on stderr and goes on. `run` names the run in the message.
+void check_calibration_device(const golden::Config& config, std::optional<std::uint64_t> run_device_seed,
+                              const std::string& run, bool any_device);
 
 /// Adds `--any-device`: apply a calibration of another device than the run's, with a warning (docs/cli.md).
 CLI::Option* add_any_device_flag(CLI::App& sub, bool& any_device);

@@ -1,6 +1,5 @@
 // Configuration: thesis.toml equals the struct defaults, has every key of both methods, and a wrong
 // key, type or value is an error naming file, line and key.
-#include "golden/common/config/calibration_device.hpp"
 #include "golden/common/config/load.hpp"
 
 #include <gtest/gtest.h>
@@ -211,23 +210,24 @@ TEST(Config, CalibrationRoundTrip) {
 }
 
 TEST(Config, CalibrationNamesItsDevice) {
-  const CalibrationConfig cal;
-  EXPECT_EQ(calibration_to_toml(cal, std::nullopt), calibration_to_toml(cal));  // no device: no key
-  EXPECT_FALSE(calibration_device_seed_of_text(calibration_to_toml(cal), "cal.toml").has_value());
-  const std::string text = calibration_to_toml(cal, 7);
-  EXPECT_EQ(calibration_device_seed_of_text(text, "cal.toml"), std::optional<std::uint64_t>(7));
-  Config c;  // the corrections load as before: the key is accepted, and changes none of them
-  apply_config_text(c, text, "cal.toml");
-  Config plain;
-  apply_config_text(plain, calibration_to_toml(cal), "cal.toml");
-  EXPECT_EQ(c.calibration.imu_gyro_scale, plain.calibration.imu_gyro_scale);
+  CalibrationConfig cal;
+  EXPECT_EQ(calibration_to_toml(cal).find("device_seed"), std::string::npos);  // no device: no key
+  Config none;
+  apply_config_text(none, calibration_to_toml(cal), "cal.toml");
+  EXPECT_FALSE(none.calibration.device_seed.has_value());
+  cal.device_seed = 7;
+  Config c;
+  apply_config_text(c, calibration_to_toml(cal), "cal.toml");
+  EXPECT_EQ(c.calibration.device_seed, std::optional<std::uint64_t>(7));
+  Config later;  // a later layer that names no device keeps the earlier one's
+  apply_config_text(later, calibration_to_toml(cal), "cal.toml");
+  apply_config_text(later, "[calibration]\nimu_gyro_scale = [1, 1, 1]\n", "more.toml");
+  EXPECT_EQ(later.calibration.device_seed, std::optional<std::uint64_t>(7));
   for (const char* bad : {"[calibration]\ndevice_seed = -1\n", "[calibration]\ndevice_seed = 1.5\n"}) {
     Config b;
-    for (const std::string& e : {error_of([&] { apply_config_text(b, bad, "bad.toml"); }),
-                                 error_of([&] { calibration_device_seed_of_text(bad, "bad.toml"); })}) {
-      EXPECT_NE(e.find("bad.toml:2"), std::string::npos) << e;
-      EXPECT_NE(e.find("device_seed"), std::string::npos) << e;
-    }
+    const std::string e = error_of([&] { apply_config_text(b, bad, "bad.toml"); });
+    EXPECT_NE(e.find("bad.toml:2"), std::string::npos) << e;
+    EXPECT_NE(e.find("device_seed"), std::string::npos) << e;
   }
 }
 

@@ -5,6 +5,8 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace wf::golden {
@@ -107,6 +109,9 @@ struct CalibrationConfig {
   /// Belt soft iron (eq 5.10): per sensor, corrected = S·raw + b before the offset equalizer; empty: none.
   std::vector<Matrix3> belt_mag_s;       ///< S per belt sensor, unitless (3×3, rows)
   std::vector<Triple> belt_mag_b_uT;     ///< b per belt sensor, uT
+  /// The device these corrections were fitted on (`wcefuse calibrate`: the run's meta.json device_seed); a
+  /// calibration is refused on a run of another device (calibration_device_mismatch). None: any device.
+  std::optional<std::uint64_t> device_seed;
 };
 
 /// Limits of the validation tables that the magnetic solver's own settings check (check_settings in

@@ -3,7 +3,6 @@
 // section in apply_table is that section's validation table: every key's range (numbers must be finite)
 // and the order between keys (lower < upper), checked where the file is loaded, not in the solvers.
 #include "golden/common/config/load.hpp"
-#include "golden/common/config/calibration_device.hpp"
 
 #include "golden/common/io/format_error.hpp"
 #include "golden/common/io/limits.hpp"
@@ -326,9 +325,7 @@ void apply_table(Config& c, const toml::table& root, const std::string& file, bo
     s.get("belt_offsets_uT", c.calibration.belt_offsets_uT, within(-kMaxFieldUt, kMaxFieldUt));
     s.get("belt_mag_s", c.calibration.belt_mag_s, within(-kMaxUnit, kMaxUnit));
     s.get("belt_mag_b_uT", c.calibration.belt_mag_b_uT, within(-kMaxFieldUt, kMaxFieldUt));
-    // Which device the corrections belong to: no correction itself, read by calibration_device_seed.
-    std::optional<std::uint64_t> device_seed;
-    s.get_unsigned("device_seed", device_seed);
+    s.get_unsigned("device_seed", c.calibration.device_seed);
     s.order(c.calibration.belt_mag_s.size() == c.calibration.belt_mag_b_uT.size(), "belt_mag_s", "belt_mag_b_uT",
             "belt_mag_s and belt_mag_b_uT need one entry per belt sensor each");
     s.finish();
@@ -355,53 +352,14 @@ void apply_config_text(Config& config, std::string_view text, const std::string&
   config = std::move(updated);
 }
 
-namespace {
-
-/// The text of a settings file (bounded), an unreadable file as a ConfigError.
-std::string settings_text(const std::string& path) {
+void apply_config_file(Config& config, const std::string& path) {
+  std::string text;
   try {
-    return io::read_file_bounded(path, io::kMaxSettingsFileBytes, "configuration file");
+    text = io::read_file_bounded(path, io::kMaxSettingsFileBytes, "configuration file");
   } catch (const io::IoError& e) {
     throw ConfigError(std::string(e.what()));
   }
-}
-
-}  // namespace
-
-void apply_config_file(Config& config, const std::string& path) { apply_config_text(config, settings_text(path), path); }
-
-std::optional<std::uint64_t> calibration_device_seed_of_text(std::string_view text, const std::string& source) {
-  toml::table root;
-  try {
-    root = toml::parse(text, source);
-  } catch (const toml::parse_error& e) {
-    throw ConfigError(where(source, e.source()) + ": " + std::string(e.description()));
-  }
-  const toml::node* n = root.get("calibration");
-  const toml::table* t = n ? n->as_table() : nullptr;
-  SectionReader s(t, "calibration", source, t ? t->source() : root.source(), false);
-  std::optional<std::uint64_t> device_seed;
-  s.get_unsigned("device_seed", device_seed);
-  return device_seed;
-}
-
-std::optional<std::uint64_t> settings_device_seed(const std::string& config_path, const std::string& calibration_path) {
-  std::optional<std::uint64_t> device_seed;
-  for (const std::string* path : {&config_path, &calibration_path}) {
-    if (path->empty()) continue;
-    if (const auto d = calibration_device_seed_of_text(settings_text(*path), *path)) device_seed = d;
-  }
-  return device_seed;
-}
-
-std::string calibration_to_toml(const CalibrationConfig& cal, std::optional<std::uint64_t> device_seed) {
-  std::string text = calibration_to_toml(cal);
-  if (!device_seed) return text;
-  const std::string header = "[calibration]\n";
-  text.insert(text.find(header) + header.size(),
-              "device_seed = " + std::to_string(*device_seed) +
-                  "  # the device fitted (its runs' meta.json device_seed): localize refuses the file on another\n");
-  return text;
+  apply_config_text(config, text, path);
 }
 
 std::string calibration_device_mismatch(std::optional<std::uint64_t> calibration_device_seed,
@@ -433,6 +391,9 @@ std::string calibration_to_toml(const CalibrationConfig& cal) {
   auto triple = [&](const Triple& t) { o << "[" << t[0] << ", " << t[1] << ", " << t[2] << "]"; };
   o << "# Written by `wcefuse calibrate`; load with --calibration FILE (docs/config.md).\n";
   o << "[calibration]\n";
+  if (cal.device_seed)
+    o << "device_seed = " << *cal.device_seed
+      << "  # the device fitted (its runs' meta.json device_seed): localize refuses the file on another device\n";
   o << "imu_mag_s = [";
   for (int r = 0; r < 3; ++r) {
     if (r) o << ", ";
