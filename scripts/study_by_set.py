@@ -13,7 +13,9 @@ sets of a manifest (docs/sweep.md, "Points"), so the finished files are the whol
   /usr/bin/python3 scripts/study_by_set.py study/precision.toml -o OUT [--jobs 2] [--sets a,b,...]
 
 Run from the repository root (scenario names resolve under golden/scenarios of the working directory);
-WCEFUSE names the program (default build/bin/wcefuse). docs/sweep.md, "The study".
+WCEFUSE names the program (default build/bin/wcefuse). `--sets a,b --write-manifest FILE` writes the
+manifest of those sets only, for `wcefuse sweep FILE -o OUT` to merge the sets finished so far.
+docs/sweep.md, "The study".
 """
 import argparse
 import os
@@ -37,21 +39,23 @@ def toml_value(v):
     raise SystemExit(f"study_by_set: cannot write a {type(v).__name__} value back to TOML")
 
 
-def set_manifest(sweep, name, table):
-    """The manifest text of one formats set: the [sweep] table narrowed to it, and its own table."""
-    lines = ["# Written by scripts/study_by_set.py: one formats set of a study's manifest.", "[sweep]"]
+def sets_manifest(sweep, names, tables):
+    """The manifest text of some formats sets: the [sweep] table narrowed to them, and their own tables."""
+    lines = ["# Written by scripts/study_by_set.py: formats sets of a study's manifest.", "[sweep]"]
     for key, value in sweep.items():
-        lines.append(f"{key} = {toml_value([name] if key == 'formats' else value)}")
-    if isinstance(table, str):
-        raise SystemExit(f"study_by_set: formats set '{name}' names a file; give it as inline tables")
-    knobs = {k: v for k, v in (table or {}).items() if not isinstance(v, dict)}
-    formats = {k: v for k, v in (table or {}).items() if isinstance(v, dict)}
-    if knobs:
-        lines.append(f"[formats.{name}]")
-        lines += [f"{k} = {toml_value(v)}" for k, v in knobs.items()]
-    for fmt_name, fields in formats.items():
-        lines.append(f"[formats.{name}.{fmt_name}]")
-        lines += [f"{k} = {toml_value(v)}" for k, v in fields.items()]
+        lines.append(f"{key} = {toml_value(list(names) if key == 'formats' else value)}")
+    for name in names:
+        table = tables.get(name) or {}
+        if isinstance(table, str):
+            raise SystemExit(f"study_by_set: formats set '{name}' names a file; give it as inline tables")
+        knobs = {k: v for k, v in table.items() if not isinstance(v, dict)}
+        formats = {k: v for k, v in table.items() if isinstance(v, dict)}
+        if knobs:
+            lines.append(f"[formats.{name}]")
+            lines += [f"{k} = {toml_value(v)}" for k, v in knobs.items()]
+        for fmt_name, fields in formats.items():
+            lines.append(f"[formats.{name}.{fmt_name}]")
+            lines += [f"{k} = {toml_value(v)}" for k, v in fields.items()]
     return "\n".join(lines) + "\n"
 
 
@@ -61,6 +65,8 @@ def main():
     ap.add_argument("-o", "--output", required=True)
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--sets", help="comma-separated formats sets, in this order (default: the manifest's)")
+    ap.add_argument("--write-manifest", metavar="FILE",
+                    help="only write the manifest of --sets to FILE (to merge the sets finished so far) and stop")
     a = ap.parse_args()
     path = pathlib.Path(a.manifest)
     try:
@@ -75,6 +81,9 @@ def main():
     unknown = [s for s in order if s not in sweep["formats"]]
     if unknown:
         raise SystemExit(f"{path}: formats set(s) {', '.join(unknown)} not on the manifest's formats axis")
+    if a.write_manifest:
+        pathlib.Path(a.write_manifest).write_text(sets_manifest(sweep, order, tables))
+        return
     out = pathlib.Path(a.output)
     (out / "manifests").mkdir(parents=True, exist_ok=True)
     wcefuse = os.environ.get("WCEFUSE", "build/bin/wcefuse")
@@ -87,7 +96,7 @@ def main():
             reap(running, failed)
             time.sleep(POLL_S)
         one = out / "manifests" / f"{name}.toml"
-        one.write_text(set_manifest(sweep, name, tables.get(name)))
+        one.write_text(sets_manifest(sweep, [name], tables))
         print(f"study_by_set: set {k}/{len(order)} '{name}'", flush=True)
         running.append((name, subprocess.Popen([wcefuse, "sweep", str(one), "-o", str(out), "--jobs", str(a.jobs)])))
         time.sleep(POLL_S)

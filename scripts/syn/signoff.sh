@@ -164,12 +164,18 @@ sim_netlist
 # -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the netlist (split or not) disagreed with
 # the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier); Icarus with
 # the same cell models agreed, so the netlist was right and the simulator wrong.
-if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg"; then
+# -fno-const-bit-op-tree: the same kind of miscompile in the bit-operation tree rewrite (a known bug of
+# Verilator 5.0x on Yosys netlists, fixed upstream after 5.006): the chip's netlist ran right without
+# it, but the netlists of narrower formats sets (study/precision.toml's leanest, lean_newton2) ran 125
+# cycles a sample instead of 107 and disagreed on every field from the first record, while the RTL and
+# Yosys's unmapped netlist of the same set, and Icarus on the mapped one, agreed with the model.
+# The flags are inputs of the build (this script is among the files it must be newer than).
+if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg" scripts/syn/signoff.sh; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
 else
-  nice verilator --binary --timing --trace --trace-depth 2 -O1 -fno-dfg -Wno-fatal -Wno-lint -Wno-style \
-    -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
+  nice verilator --binary --timing --trace --trace-depth 2 -O1 -fno-dfg -fno-const-bit-op-tree -Wno-fatal \
+    -Wno-lint -Wno-style -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
     --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
     "$pkg" "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
     > "$out/verilator.log" 2>&1 || { tail -30 "$out/verilator.log"; exit 1; }
