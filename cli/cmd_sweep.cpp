@@ -1,6 +1,7 @@
-// `wcefuse sweep MANIFEST.toml -o DIR [--runner local|slurm] [--jobs N]`: runs every point of a sweep
-// manifest that has no result yet as an independent job of this same program, then merges the points'
-// results into DIR/sweep.csv and DIR/sweep.json (docs/sweep.md). Thin: the logic lives in host/sweep.
+// `wcefuse sweep MANIFEST.toml -o DIR [--runner local|slurm] [--jobs N] [--sets A,B] [--build-only]`: runs
+// every point of a sweep manifest that has no result yet as an independent job of this same program, then
+// merges the points' results into DIR/sweep.csv and DIR/sweep.json (docs/sweep.md). Thin: the logic lives in
+// host/sweep.
 #include "cli/command.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/testbed/scenario_error.hpp"
@@ -14,6 +15,8 @@
 #include <algorithm>
 #include <filesystem>
 #include <memory>
+#include <string>
+#include <vector>
 
 #include <unistd.h>
 
@@ -26,12 +29,15 @@ struct SweepArgs {
   std::string output;
   std::string runner = "local";
   int jobs = 0;
+  std::vector<std::string> sets;  // narrow the formats axis to these sets, in this order (empty: the manifest's)
+  bool build_only = false;        // build the programs the pending jobs need, run nothing
   std::string point;  // internal: run this one point (what every runner's job does)
   bool quiet = false;
 };
 
 void run_sweep(const SweepArgs& a) {
-  const wf::host::SweepManifest manifest = wf::host::read_manifest(a.manifest);
+  const wf::host::SweepManifest manifest = a.sets.empty() ? wf::host::read_manifest(a.manifest)
+                                                          : wf::host::with_sets(wf::host::read_manifest(a.manifest), a.sets);
   const std::vector<wf::host::SweepPoint> points = wf::host::sweep_points(manifest);
   const std::vector<wf::host::SignoffPoint> signoffs = wf::host::signoff_points(manifest);
   const fs::path dir = fs::absolute(a.output);
@@ -79,6 +85,17 @@ void run_sweep(const SweepArgs& a) {
   run.jobs = a.jobs;
   run.progress = !a.quiet && ::isatty(STDERR_FILENO) != 0;
   const std::vector<wf::host::PointJob> jobs = wf::host::point_jobs(run, manifest, pending, pending_so);
+  if (a.build_only) {  // the builds are what point_jobs leaves; a later run without --build-only reuses them
+    if (!a.quiet) {
+      std::vector<fs::path> programs;
+      for (const wf::host::PointJob& j : jobs) {
+        if (std::find(programs.begin(), programs.end(), j.exe) == programs.end()) programs.push_back(j.exe);
+      }
+      fmt::print("{} program(s) ready for the {} pending job(s), nothing run (--build-only)\n", programs.size(), jobs.size());
+      for (const fs::path& p : programs) fmt::print("  {}\n", p.string());
+    }
+    return;
+  }
   if (a.runner == "slurm") {
     wf::host::run_slurm(run, jobs);
   } else {
@@ -98,6 +115,12 @@ void setup_sweep(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--jobs", args->jobs, "Point jobs at once with the local runner (default: one per core)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--sets", args->sets,
+                  "Only these formats sets of the manifest, in this order (comma-separated); their results are "
+                  "the whole manifest's, and the table lists only them")
+      ->delimiter(',');
+  sub->add_flag("--build-only", args->build_only,
+                "Build the programs of the formats sets with pending jobs, then stop (no job runs, no table)");
   // Internal: the job every runner starts for one point; hidden from --help.
   sub->add_option("--point", args->point, "Run only the point with this id")->group("");
   wf::cli::add_quiet_flag(*sub, args->quiet);

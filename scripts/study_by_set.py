@@ -2,20 +2,19 @@
 """Runs a sweep manifest one formats set at a time, so that whatever stops it leaves whole sets done.
 
 `wcefuse sweep` builds every set's program first, then runs the jobs; a session that ends half-way
-leaves built programs (which do not outlive the machine) and few finished sets. This script gives each
-set in turn its own manifest (OUT/manifests/SET.toml: the manifest's [sweep] table with `formats` = that
-set, and only that set's [formats.SET] table) and runs `wcefuse sweep` on it into the same OUT: build the
-set, run its points and its sign-off, next set (the next set's build overlaps this set's jobs: two sets at
-most at once, one build at a time, since they share one build tree). A point's id and a sign-off's id do not depend on the other
-sets of a manifest (docs/sweep.md, "Points"), so the finished files are the whole manifest's: a later
-`wcefuse sweep MANIFEST -o OUT` runs only what is missing and merges the whole table.
+leaves built programs (which do not outlive the machine) and few finished sets. This script runs the sets
+in turn, each as `wcefuse sweep MANIFEST --sets SET` into the same OUT: first `--build-only` (the set's
+program), then its points and its sign-off. The next set's build overlaps the running set's jobs: two sets
+at most at once, and one build at a time (the builds share one tree, OUT/builds/tree). A point's id and a
+sign-off's id do not depend on the other sets of a manifest (docs/sweep.md, "Points"), so what a set leaves
+counts for the whole manifest. Once every set is done, one last `wcefuse sweep MANIFEST --sets ALL` (nothing
+left to run) writes the table of all of them into OUT/sweep.csv and OUT/sweep.json.
 
   /usr/bin/python3 scripts/study_by_set.py study/precision.toml -o OUT [--jobs 2] [--sets a,b,...]
 
 Run from the repository root (scenario names resolve under golden/scenarios of the working directory);
-WCEFUSE names the program (default build/bin/wcefuse). `--sets a,b --write-manifest FILE` writes the
-manifest of those sets only, for `wcefuse sweep FILE -o OUT` to merge the sets finished so far.
-docs/sweep.md, "The study".
+WCEFUSE names the program (default build/bin/wcefuse); STUDY_POLL_S the seconds between looks at the
+running sets (default 5). docs/sweep.md, "Running it across sessions".
 """
 import argparse
 import os
@@ -25,103 +24,17 @@ import sys
 import time
 import tomllib
 
-
-def toml_value(v):
-    """One TOML value of the manifest's kinds: string, integer, boolean, array of those."""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, str):
-        return '"' + v.replace("\\", "\\\\").replace('"', '\\"') + '"'
-    if isinstance(v, list):
-        return "[" + ", ".join(toml_value(x) for x in v) + "]"
-    raise SystemExit(f"study_by_set: cannot write a {type(v).__name__} value back to TOML")
+POLL_S = float(os.environ.get("STUDY_POLL_S", "5"))  # seconds between looks at the running sweeps
+MAX_RUNNING = 2  # sets whose jobs run at once: a set's sign-off holds one core for most of its run
 
 
-def sets_manifest(sweep, names, tables):
-    """The manifest text of some formats sets: the [sweep] table narrowed to them, and their own tables."""
-    lines = ["# Written by scripts/study_by_set.py: formats sets of a study's manifest.", "[sweep]"]
-    for key, value in sweep.items():
-        lines.append(f"{key} = {toml_value(list(names) if key == 'formats' else value)}")
-    for name in names:
-        table = tables.get(name) or {}
-        if isinstance(table, str):
-            raise SystemExit(f"study_by_set: formats set '{name}' names a file; give it as inline tables")
-        knobs = {k: v for k, v in table.items() if not isinstance(v, dict)}
-        formats = {k: v for k, v in table.items() if isinstance(v, dict)}
-        if knobs:
-            lines.append(f"[formats.{name}]")
-            lines += [f"{k} = {toml_value(v)}" for k, v in knobs.items()]
-        for fmt_name, fields in formats.items():
-            lines.append(f"[formats.{name}.{fmt_name}]")
-            lines += [f"{k} = {toml_value(v)}" for k, v in fields.items()]
-    return "\n".join(lines) + "\n"
-
-
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("manifest")
-    ap.add_argument("-o", "--output", required=True)
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--sets", help="comma-separated formats sets, in this order (default: the manifest's)")
-    ap.add_argument("--write-manifest", metavar="FILE",
-                    help="only write the manifest of --sets to FILE (to merge the sets finished so far) and stop")
-    a = ap.parse_args()
-    path = pathlib.Path(a.manifest)
+def manifest_sets(path):
+    """The manifest's formats axis, in its order (the sets' meaning is wcefuse's to read, not this script's)."""
     try:
-        manifest = tomllib.loads(path.read_text())
-    except tomllib.TOMLDecodeError as e:
-        raise SystemExit(f"{path}: {e}")
-    sweep = manifest.get("sweep")
-    if sweep is None or "formats" not in sweep:
-        raise SystemExit(f"{path}: no [sweep] formats axis")
-    tables = manifest.get("formats", {})
-    order = a.sets.split(",") if a.sets else list(sweep["formats"])
-    unknown = [s for s in order if s not in sweep["formats"]]
-    if unknown:
-        raise SystemExit(f"{path}: formats set(s) {', '.join(unknown)} not on the manifest's formats axis")
-    if a.write_manifest:
-        pathlib.Path(a.write_manifest).write_text(sets_manifest(sweep, order, tables))
-        return
-    out = pathlib.Path(a.output)
-    (out / "manifests").mkdir(parents=True, exist_ok=True)
-    wcefuse = os.environ.get("WCEFUSE", "build/bin/wcefuse")
-    failed = []
-    running = []  # (set name, process): at most two, and at most one of them still building
-    for k, name in enumerate(order, 1):
-        # The sweep builds a set in one shared tree (OUT/builds/tree), so the next set starts only once the
-        # running ones are past their build; its build then overlaps their jobs.
-        while len(running) >= 2 or any(building(p) for _, p in running):
-            reap(running, failed)
-            time.sleep(POLL_S)
-        one = out / "manifests" / f"{name}.toml"
-        one.write_text(sets_manifest(sweep, [name], tables))
-        print(f"study_by_set: set {k}/{len(order)} '{name}'", flush=True)
-        running.append((name, subprocess.Popen([wcefuse, "sweep", str(one), "-o", str(out), "--jobs", str(a.jobs)])))
-        time.sleep(POLL_S)
-    while running:
-        reap(running, failed)
-        time.sleep(POLL_S)
-    if failed:
-        sys.exit(f"study_by_set: {len(failed)} set(s) failed: {', '.join(failed)}")
-
-
-POLL_S = 5  # seconds between looks at the running sweeps
-
-
-def building(proc):
-    """Whether a running sweep is still before its jobs: it has not started GNU parallel yet."""
-    if proc.poll() is not None:
-        return False
-    for stat in pathlib.Path("/proc").glob("[0-9]*/stat"):
-        try:
-            fields = stat.read_text().rsplit(")", 1)[1].split()
-            if int(fields[1]) == proc.pid and b"parallel" in (stat.parent / "cmdline").read_bytes():
-                return False
-        except (OSError, IndexError, ValueError):
-            continue  # a process that ended while it was read
-    return True
+        sweep = tomllib.loads(path.read_text()).get("sweep", {})
+    except (OSError, tomllib.TOMLDecodeError) as e:
+        raise SystemExit(f"study_by_set: {path}: {e}")
+    return list(sweep.get("formats", ["chip"]))
 
 
 def reap(running, failed):
@@ -136,6 +49,37 @@ def reap(running, failed):
             failed.append(name)
         else:
             print(f"study_by_set: formats set '{name}' done", flush=True)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("manifest")
+    ap.add_argument("-o", "--output", required=True)
+    ap.add_argument("--jobs", type=int, default=2, help="point jobs at once within one set (wcefuse sweep --jobs)")
+    ap.add_argument("--sets", help="comma-separated formats sets, in this order (default: the manifest's)")
+    a = ap.parse_args()
+    order = a.sets.split(",") if a.sets else manifest_sets(pathlib.Path(a.manifest))
+    wcefuse = os.environ.get("WCEFUSE", "build/bin/wcefuse")
+    sweep = [wcefuse, "sweep", a.manifest, "-o", a.output]
+    failed = []
+    running = []  # (set name, process)
+    for k, name in enumerate(order, 1):
+        while len(running) >= MAX_RUNNING:
+            reap(running, failed)
+            time.sleep(POLL_S)
+        print(f"study_by_set: set {k}/{len(order)} '{name}'", flush=True)
+        if subprocess.run(sweep + ["--sets", name, "--build-only"]).returncode != 0:
+            print(f"study_by_set: formats set '{name}' failed to build; its log is above", flush=True)
+            failed.append(name)
+            continue
+        running.append((name, subprocess.Popen(sweep + ["--sets", name, "--jobs", str(a.jobs)])))
+    while running:
+        reap(running, failed)
+        time.sleep(POLL_S)
+    if failed:
+        sys.exit(f"study_by_set: {len(failed)} set(s) failed: {', '.join(failed)}")
+    sys.exit(subprocess.run(sweep + ["--sets", ",".join(order)]).returncode)
+
 
 if __name__ == "__main__":
     main()

@@ -178,6 +178,26 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
   return m;
 }
 
+SweepManifest with_sets(SweepManifest manifest, const std::vector<std::string>& names) {
+  if (names.empty()) throw golden::ScenarioError(fmt::format("{}: --sets names no formats set", manifest.file));
+  std::vector<FormatsSet> chosen;
+  for (const std::string& name : names) {
+    const auto has = [&](const FormatsSet& s) { return s.name == name; };
+    if (std::any_of(chosen.begin(), chosen.end(), has))
+      throw golden::ScenarioError(fmt::format("{}: --sets lists '{}' twice", manifest.file, name));
+    const auto set = std::find_if(manifest.formats_sets.begin(), manifest.formats_sets.end(), has);
+    if (set == manifest.formats_sets.end()) {
+      std::string axis;
+      for (const FormatsSet& s : manifest.formats_sets) axis += (axis.empty() ? "" : ", ") + s.name;
+      throw golden::ScenarioError(
+          fmt::format("{}: --sets: '{}' is not on the manifest's formats axis ({})", manifest.file, name, axis));
+    }
+    chosen.push_back(*set);
+  }
+  manifest.formats_sets = std::move(chosen);
+  return manifest;
+}
+
 bool measures(const SweepManifest& manifest, std::string_view measure) {
   return std::find(manifest.measures.begin(), manifest.measures.end(), measure) != manifest.measures.end();
 }

@@ -60,6 +60,12 @@ struct SweepPoint {
 /// (with a '/' or ending in .toml) are relative to the manifest's folder.
 SweepManifest read_manifest(const std::string& file, const std::string& scenarios_dir = "golden/scenarios");
 
+/// The manifest with its formats axis narrowed to `names`, in that order (`wcefuse sweep --sets`): a point's and
+/// a sign-off's id do not depend on the other sets (docs/sweep.md, "Points"), so the narrowed sweep's results
+/// are the whole manifest's. ScenarioError naming the manifest when a name is not on its formats axis or is
+/// given twice.
+SweepManifest with_sets(SweepManifest manifest, const std::vector<std::string>& names);
+
 /// One sign-off job: one formats set through scripts/syn/signoff.sh (docs/sweep.md, "Sign-off").
 struct SignoffPoint {
   std::string id;              ///< "signoff-SET-HASH"

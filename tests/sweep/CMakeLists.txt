@@ -1,7 +1,8 @@
 # tests/sweep: the word-length sweep (host/sweep, docs/sweep.md): a point's formats overrides read strictly,
 # the format rules enforced with the rule named, the formats-set file the build compiles; manifests and
 # point ids; the per-set sign-off job's result joined to the table (a fake result); the local runner end to end (the 4-point smoke sweep) and, under `slow`, the Slurm runner on
-# a single-node Slurm the test starts itself; the thesis bench's seeds on both runners (under `slow`).
+# a single-node Slurm the test starts itself; the thesis bench's seeds on both runners (under `slow`); the
+# study's set-by-set driver.
 wf_add_gtest(NAME test_sweep_formats_point SOURCES test_formats_point.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_manifest SOURCES test_sweep_manifest.cpp LIBS wf::host_sweep LABELS unit)
 wf_add_gtest(NAME test_sweep_signoff SOURCES test_sweep_signoff.cpp LIBS wf::host_sweep wf::golden_io LABELS unit)
@@ -27,4 +28,10 @@ if(EXISTS /usr/bin/python3)
     COMMAND /usr/bin/python3 tests/sweep/test_tradeoff.py ${CMAKE_CURRENT_BINARY_DIR}/tradeoff
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_tradeoff_page PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "test_tradeoff: ok")
+  # The study's set-by-set driver (scripts/study_by_set.py, docs/sweep.md) against a stand-in wcefuse that
+  # logs its calls: the order of builds and jobs, the failure of one set, the final merge.
+  add_test(NAME test_study_by_set
+    COMMAND /usr/bin/python3 tests/sweep/test_study_by_set.py ${CMAKE_CURRENT_BINARY_DIR}/study_by_set
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_study_by_set PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "test_study_by_set: ok")
 endif()

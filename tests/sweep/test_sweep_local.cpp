@@ -49,5 +49,21 @@ TEST(SweepLocal, SmokeSweepIsResumableAndByteStable) {
   fs::remove_all(dir);
 }
 
+TEST(SweepLocal, BuildOnlyRunsNothingAndSetsAreChecked) {
+  const fs::path dir = fresh_dir("sweep_build_only");
+  const fs::path out = dir / "out";
+  const std::string run = kSmokeManifest.string() + " -o " + out.string();
+  // The chip's set needs no build: this program runs its points, and nothing runs or merges.
+  ASSERT_EQ(wcefuse("sweep " + run + " --sets chip --build-only", dir / "1.log"), 0) << slurp(dir / "1.log");
+  EXPECT_NE(slurp(dir / "1.log").find("nothing run (--build-only)"), std::string::npos) << slurp(dir / "1.log");
+  EXPECT_TRUE(point_times(out).empty());
+  EXPECT_FALSE(fs::exists(out / "sweep.csv"));
+  // A set the manifest does not have is refused, naming it and the manifest's axis.
+  EXPECT_NE(wcefuse("sweep " + run + " --sets chip,lean", dir / "2.log"), 0);
+  EXPECT_NE(slurp(dir / "2.log").find("'lean' is not on the manifest's formats axis (chip)"), std::string::npos)
+      << slurp(dir / "2.log");
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace wf::host::sweep_test

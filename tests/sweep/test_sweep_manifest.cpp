@@ -95,6 +95,34 @@ TEST(SweepManifest, AKnobIsPartOfTheSetAndItsHash) {
   EXPECT_NE(e.find("isqrt_newton_steps"), std::string::npos) << e;
 }
 
+TEST(SweepManifest, SetsNarrowTheAxisWithoutChangingIds) {
+  const std::string f = manifest("sets", kAxes + "formats = [\"chip\", \"pos44\", \"newton2\"]\n"
+                                                 "[formats.pos44.Pos]\nw = 44\n[formats.pos44.Dist]\nw = 44\n"
+                                                 "[formats.newton2]\nisqrt_newton_steps = 2\n");
+  const SweepManifest whole = read_manifest(f);
+  const SweepManifest two = with_sets(whole, {"newton2", "chip"});
+  ASSERT_EQ(two.formats_sets.size(), 2u);
+  EXPECT_EQ(two.formats_sets[0].name, "newton2");  // the order given, not the manifest's
+  EXPECT_EQ(two.formats_sets[1].name, "chip");
+  // A set's points and sign-off keep their ids: what a narrowed sweep leaves is the whole manifest's.
+  std::set<std::string> ids;
+  for (const SweepPoint& p : sweep_points(whole)) ids.insert(p.id);
+  for (const SweepPoint& p : sweep_points(two)) EXPECT_EQ(ids.count(p.id), 1u) << p.id;
+  EXPECT_EQ(sweep_points(two).size(), sweep_points(whole).size() * 2 / 3);
+  const auto error = [&](const std::vector<std::string>& names) {
+    try {
+      (void)with_sets(whole, names);
+    } catch (const golden::ScenarioError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error({"pos4"}).find("'pos4' is not on the manifest's formats axis (chip, pos44, newton2)"), std::string::npos)
+      << error({"pos4"});
+  EXPECT_NE(error({"chip", "chip"}).find("lists 'chip' twice"), std::string::npos) << error({"chip", "chip"});
+  EXPECT_NE(error({}).find(f), std::string::npos) << error({});
+}
+
 TEST(SweepManifest, AFormatsSetMayBeAFile) {
   const fs::path dir = fs::temp_directory_path();
   const fs::path set = dir / ("wf_sweep_" + std::to_string(::getpid()) + "_pos44.toml");
