@@ -157,26 +157,21 @@ for s in "${needed[@]}"; do
   python3 scripts/syn/trace_vectors.py "$out/runs/$s/trace.csv" "$out/runs/$s.vec"
 done
 sim_netlist
-# Verilator, not Icarus: Icarus runs the 47k-cell netlist at a few cycles per second (zero-delay
-# event storms through the multiplier array); the vector bench is plain SystemVerilog either way.
-# The generated C++ of 47k cells is compiled at -O0: at -O2 the build alone takes longer than the run.
-# Only the netlist's nets are traced (depth 2: bench, DUT), not the pins inside each cell model.
-# -fno-dfg: with Verilator 5.006's data-flow-graph optimizer the netlist (split or not) disagreed with
-# the model on every record (an XNOR of two 0 inputs traced as 0 in the idle multiplier); Icarus with
-# the same cell models agreed, so the netlist was right and the simulator wrong.
-# -fno-const-bit-op-tree: the same kind of miscompile in the bit-operation tree rewrite (a known bug of
-# Verilator 5.0x on Yosys netlists, fixed upstream after 5.006): the chip's netlist ran right without
-# it, but the netlists of narrower formats sets (study/precision.toml's leanest, lean_newton2) ran 125
-# cycles a sample instead of 107 and disagreed on every field from the first record, while the RTL and
-# Yosys's unmapped netlist of the same set, and Icarus on the mapped one, agreed with the model.
-# The flags are inputs of the build (this script is among the files it must be newer than).
-if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg" scripts/syn/signoff.sh; then
+# The netlist's options are scripts/syn/netlist_sim_flags.sh's (why each: there); only the netlist's nets
+# are traced (depth 2: bench, DUT), not the pins inside each cell model. The options are inputs of the
+# build: they are kept in gl_flags.txt, rewritten only when they change, and the simulator must be newer
+# than that file (a simulator built with other options is not reused; an edit of a comment is no change).
+source scripts/syn/netlist_sim_flags.sh
+gl_flags=(--binary --timing --trace --trace-depth 2 -Wno-fatal -Wno-lint -Wno-style "${netlist_verilator_opts[@]}" -j 2
+  --top-module wf_top_vectors_tb -o gl_tb)
+if [ "$(cat "$out/gl_flags.txt" 2>/dev/null)" != "${gl_flags[*]}" ]; then
+  printf '%s' "${gl_flags[*]}" > "$out/gl_flags.txt"
+fi
+if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg" "$out/gl_flags.txt"; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
 else
-  nice verilator --binary --timing --trace --trace-depth 2 -O1 -fno-dfg -fno-const-bit-op-tree -Wno-fatal \
-    -Wno-lint -Wno-style -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -j 2 -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0" \
-    --top-module wf_top_vectors_tb -Mdir "$out/gl_obj" -o gl_tb \
+  nice verilator "${gl_flags[@]}" -Mdir "$out/gl_obj" \
     "$pkg" "$out/cells_fn.v" "$out/${top}_sim.v" tb/gate/wf_top_vectors_tb.sv \
     > "$out/verilator.log" 2>&1 || { tail -30 "$out/verilator.log"; exit 1; }
   stamp "gate-level simulator built"

@@ -5,8 +5,8 @@
 # reused (one per vectors.hex word count), so repeated runs of the same length compile once.
 # NETLIST_DIR: run the mapped gate-level netlist of wf_chip instead of the RTL: the directory of
 # `scripts/syn/signoff.sh OUT wf_chip` after `scripts/syn/chip_netlist.sh OUT` (wf_chip_sim.v and the
-# cell models cells_fn.v). Verilator builds it as signoff.sh does the wf_top netlist (-fno-dfg -fno-const-bit-op-tree, C++ at
-# -O0); the build takes minutes.
+# cell models cells_fn.v). Verilator builds it with the options signoff.sh gives the wf_top netlist
+# (scripts/syn/netlist_sim_flags.sh); the build takes minutes.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 dir=$(cd "$1" && pwd)
@@ -55,8 +55,8 @@ case "$sim" in
     if [ ! -x "$build/Vwf_chip_vectors_tb" ]; then
       mkdir -p "$build"
       if [ -n "$netlist" ]; then
-        # The netlist flags of scripts/syn/signoff.sh (why -fno-dfg, -fno-const-bit-op-tree and -O0: there).
-        opts=(-O1 -fno-dfg -fno-const-bit-op-tree -Wno-UNOPTFLAT -Wno-TIMESCALEMOD -MAKEFLAGS "OPT_FAST=-O0 OPT_SLOW=-O0 OPT_GLOBAL=-O0")
+        source "$root/scripts/syn/netlist_sim_flags.sh"
+        opts=("${netlist_verilator_opts[@]}")
       else
         opts=(-O2)
       fi
