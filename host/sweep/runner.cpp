@@ -16,6 +16,8 @@
 #include <thread>
 #include <string_view>
 
+#include <unistd.h>
+
 
 namespace wf::host {
 
@@ -148,7 +150,9 @@ void run_local(const SweepRun& run, const std::vector<PointJob>& jobs) {
   // The jobs go through a file, not the command line, so a sweep of any size fits: "EXE<TAB>ID" a line.
   std::string lines;
   for (const PointJob& j : jobs) lines += j.exe.string() + "\t" + j.id + "\n";
-  const fs::path list = run.dir / "pending.txt";
+  // One list per sweep process: two sweeps may share an output folder (scripts/study_by_set.py runs two
+  // formats sets at once into one), and neither may read or remove the other's list.
+  const fs::path list = run.dir / fmt::format("pending-{}.txt", ::getpid());
   golden::io::write_file_atomic(list, lines);
   std::vector<std::string> args = {"parallel", "--will-cite", "--quote", "--halt", "never", "--colsep", "\t",
                                    "--arg-file", list.string()};

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -160,6 +161,21 @@ TEST(SweepStudy, PrecisionManifestIsLegalAndComplete) {
   EXPECT_EQ(m.methods.size(), 3u);
   EXPECT_TRUE(measures(m, kMeasureAddedError));
   EXPECT_EQ(signoff_points(m).size(), m.formats_sets.size());
+}
+
+// study/exam_8h_seeds.toml copies some of the study's sets: each copy must be the study's set (the same
+// hash), or its results would be of another set under the same name.
+TEST(SweepStudy, TheSeedStudysSetsAreTheStudys) {
+  const SweepManifest study = read_manifest("study/precision.toml");
+  const SweepManifest seeds = read_manifest("study/exam_8h_seeds.toml");
+  ASSERT_GE(seeds.formats_sets.size(), 2u);
+  for (const FormatsSet& s : seeds.formats_sets) {
+    const auto same = std::find_if(study.formats_sets.begin(), study.formats_sets.end(),
+                                   [&](const FormatsSet& t) { return t.name == s.name; });
+    ASSERT_NE(same, study.formats_sets.end()) << s.name << " is not a set of study/precision.toml";
+    EXPECT_EQ(same->sha256, s.sha256) << s.name << " differs from study/precision.toml's";
+  }
+  EXPECT_GT(seeds.seeds.size(), 1u);
 }
 
 }  // namespace
