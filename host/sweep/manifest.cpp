@@ -35,11 +35,39 @@ bool valid_set_name(const std::string& n) {
   return !n.empty() && std::all_of(n.begin(), n.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
 }
 
-/// One [formats.NAME] entry: an inline table of overrides, or the path of a TOML with a [formats] table.
-FormatsSet read_set(golden::TomlReader& formats, const std::string& name, const fs::path& manifest_dir,
-                    const std::string& file) {
-  SetOverrides overrides;
-  std::string where = file;
+/// The overrides of a TOML file with one [formats] table (a set's file, or the manifest's `base`).
+SetOverrides read_overrides_file(const fs::path& p) {
+  const std::string text = read_text_file(p);
+  const toml::table t = golden::parse_toml(text, p.string());
+  golden::TomlReader root(&t, "", std::make_shared<const std::string>(p.string()));
+  SetOverrides overrides = read_format_overrides(root.table("formats"));
+  root.finish();
+  return overrides;
+}
+
+/// `first`'s overrides, then `then`'s: a later override of the same field wins (formats_with_overrides
+/// applies them in order).
+SetOverrides concatenated(const SetOverrides& first, const SetOverrides& then) {
+  SetOverrides all = first;
+  all.formats.insert(all.formats.end(), then.formats.begin(), then.formats.end());
+  all.knobs.insert(all.knobs.end(), then.knobs.begin(), then.knobs.end());
+  return all;
+}
+
+/// A formats set: the manifest's base (the compiled chip's formats when it has none) with `overrides`.
+FormatsSet formats_set(const std::string& name, const SetOverrides& base, const SetOverrides& overrides,
+                       const std::string& where) {
+  const SetOverrides all = concatenated(base, overrides);
+  std::vector<model::FormatInfo> set = formats_with_overrides(all.formats, where);
+  std::vector<model::KnobInfo> knobs = knobs_with_overrides(all.knobs, where);
+  std::string sha = formats_set_sha256(set, knobs);
+  return {name, std::move(set), std::move(sha), std::move(knobs)};
+}
+
+/// One [formats.NAME] entry: an inline table of overrides, or the path of a TOML with a [formats] table;
+/// its overrides apply on top of the manifest's base.
+FormatsSet read_set(golden::TomlReader& formats, const std::string& name, const SetOverrides& base,
+                    const fs::path& manifest_dir, const std::string& file) {
   const std::uint32_t line = formats.line_of(name);
   bool is_path = false;
   try {
@@ -49,20 +77,10 @@ FormatsSet read_set(golden::TomlReader& formats, const std::string& name, const 
   }
   if (is_path) {
     const fs::path p = manifest_dir / formats.string(name, "");
-    const std::string text = read_text_file(p);
-    const toml::table t = golden::parse_toml(text, p.string());
-    golden::TomlReader root(&t, "", std::make_shared<const std::string>(p.string()));
-    overrides = read_format_overrides(root.table("formats"));
-    root.finish();
-    where = p.string();
-  } else {
-    overrides = read_format_overrides(formats.table(name));
-    where = fmt::format("{}:{}: formats.{}", file, line, name);
+    return formats_set(name, base, read_overrides_file(p), p.string());
   }
-  std::vector<model::FormatInfo> set = formats_with_overrides(overrides.formats, where);
-  std::vector<model::KnobInfo> knobs = knobs_with_overrides(overrides.knobs, where);
-  std::string sha = formats_set_sha256(set, knobs);
-  return {name, std::move(set), std::move(sha), std::move(knobs)};
+  return formats_set(name, base, read_format_overrides(formats.table(name)),
+                     fmt::format("{}:{}: formats.{}", file, line, name));
 }
 
 std::size_t count(golden::TomlReader& t, std::string_view key, std::size_t def) {
@@ -105,20 +123,29 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
   golden::TomlReader sweep = root.table("sweep");
   if (!root.has("sweep")) sweep.fail("scenarios", "the manifest has no [sweep] table");
 
-  // Formats axis: names of "chip" or of [formats.NAME] sets.
+  // The base every set starts from: the compiled chip's formats, or a file of overrides to them (a study
+  // that must stay what it measured after the chip's formats change names the formats it started from).
+  SetOverrides base;
+  if (sweep.has("base")) {
+    const std::string name = sweep.string("base", "");
+    const fs::path p = dir / name;
+    if (!fs::is_regular_file(p)) sweep.fail("base", fmt::format("'{}': no formats file {}", name, p.string()));
+    base = read_overrides_file(p);
+    m.base_file = fs::weakly_canonical(fs::absolute(p)).string();
+  }
+
+  // Formats axis: names of "chip" (the base alone) or of [formats.NAME] sets.
   golden::TomlReader formats = root.table("formats");
   for (const std::string& name : sweep.strings("formats", {kChipFormats})) {
     if (std::any_of(m.formats_sets.begin(), m.formats_sets.end(), [&](const FormatsSet& s) { return s.name == name; }))
       sweep.fail("formats", fmt::format("'{}' is listed twice", name));
     if (name == kChipFormats) {
-      const std::vector<model::FormatInfo> chip = chip_formats();
-      const std::vector<model::KnobInfo> knobs = chip_knobs();
-      m.formats_sets.push_back({name, chip, formats_set_sha256(chip, knobs), knobs});
+      m.formats_sets.push_back(formats_set(name, base, {}, m.base_file.empty() ? file : m.base_file));
       continue;
     }
     if (!valid_set_name(name)) sweep.fail("formats", fmt::format("'{}': a set name has letters, digits and '_' only", name));
     if (!formats.has(name)) sweep.fail("formats", fmt::format("'{}' is neither \"chip\" nor a [formats.{}] set", name, name));
-    m.formats_sets.push_back(read_set(formats, name, dir, file));
+    m.formats_sets.push_back(read_set(formats, name, base, dir, file));
   }
   for (const std::string& key : formats.keys()) {  // a set the axis does not list is probably a typo
     if (std::none_of(m.formats_sets.begin(), m.formats_sets.end(), [&](const FormatsSet& s) { return s.name == key; }))

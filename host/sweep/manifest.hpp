@@ -12,7 +12,8 @@
 
 namespace wf::host {
 
-/// The name of the compiled formats set (model/formats/formats.def) on the formats axis.
+/// The name of the base formats set on the formats axis: the compiled chip's (model/formats/formats.def),
+/// or the manifest's [sweep] base when it names one.
 inline constexpr const char* kChipFormats = "chip";
 /// Measure: fixed vs float on the same inputs, per point (docs/precision.md).
 inline constexpr const char* kMeasureAddedError = "added_error";
@@ -22,7 +23,7 @@ inline constexpr const char* kMeasureSignoff = "signoff";
 /// One formats set of the formats axis.
 struct FormatsSet {
   std::string name;                         ///< "chip" or the manifest's [formats.NAME]
-  std::vector<model::FormatInfo> formats;   ///< every format of formats.def, overrides applied
+  std::vector<model::FormatInfo> formats;   ///< every format of formats.def, the base's then the set's overrides applied
   std::string sha256;                       ///< hash of the set's widths, modes and knobs (formats_set_sha256)
   std::vector<model::KnobInfo> knobs;       ///< every knob of formats.def, overrides applied
 };
@@ -30,6 +31,7 @@ struct FormatsSet {
 /// A manifest as read: every axis resolved (scenario paths absolute, seeds per scenario known).
 struct SweepManifest {
   std::string file;                          ///< the manifest's path, as given
+  std::string base_file;                     ///< [sweep] base, absolute; empty: the sets start from the chip's
   std::vector<FormatsSet> formats_sets;      ///< [sweep] formats, default {"chip"}
   std::vector<std::string> scenario_files;   ///< [sweep] scenarios, as absolute paths
   std::vector<std::uint64_t> seeds;          ///< [sweep] seeds; empty: each scenario's own seed

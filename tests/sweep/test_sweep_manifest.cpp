@@ -132,5 +132,29 @@ TEST(SweepManifest, AFormatsSetMayBeAFile) {
   EXPECT_EQ(read_manifest(inline_set).formats_sets[0].sha256, read_manifest(file_set).formats_sets[0].sha256);
 }
 
+// [sweep] base: the formats every set starts from ("chip" names the base alone), so a study keeps its sets
+// when the compiled chip's formats change; a set's override of what the base sets wins.
+TEST(SweepManifest, ABaseIsWhereEverySetStarts) {
+  const fs::path base = fs::temp_directory_path() / ("wf_sweep_" + std::to_string(::getpid()) + "_base.toml");
+  std::ofstream(base) << "[formats]\nisqrt_newton_steps = 2\n[formats.Pos]\nw = 44\n[formats.Dist]\nw = 44\n";
+  const SweepManifest based = read_manifest(manifest("based", kAxes + "base = \"" + base.filename().string() +
+                                                                  "\"\nformats = [\"chip\", \"n1\"]\n"
+                                                                  "[formats.n1]\nisqrt_newton_steps = 1\n"));
+  const SweepManifest spelled = read_manifest(
+      manifest("spelled", kAxes + "formats = [\"b\", \"n1\"]\n"
+                                  "[formats.b]\nisqrt_newton_steps = 2\n[formats.b.Pos]\nw = 44\n[formats.b.Dist]\nw = 44\n"
+                                  "[formats.n1]\nisqrt_newton_steps = 1\n[formats.n1.Pos]\nw = 44\n[formats.n1.Dist]\nw = 44\n"));
+  ASSERT_EQ(based.formats_sets.size(), 2u);
+  EXPECT_EQ(based.formats_sets[0].sha256, spelled.formats_sets[0].sha256);  // "chip" is the base
+  EXPECT_EQ(based.formats_sets[1].sha256, spelled.formats_sets[1].sha256);
+  EXPECT_FALSE(is_compiled_set(based.formats_sets[0]));
+  EXPECT_EQ(based.formats_sets[1].knobs.at(0).value, 1);
+  EXPECT_EQ(based.base_file, fs::weakly_canonical(base).string());
+  const std::string missing = manifest("no_base", kAxes + "base = \"nowhere.toml\"\n");
+  const std::string e = error_of(missing);
+  EXPECT_NE(e.find("base"), std::string::npos) << e;
+  EXPECT_NE(e.find("nowhere.toml"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace wf::host

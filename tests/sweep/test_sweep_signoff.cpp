@@ -178,5 +178,35 @@ TEST(SweepStudy, TheSeedStudysSetsAreTheStudys) {
   EXPECT_GT(seeds.seeds.size(), 1u);
 }
 
+
+// A committed study's results are its manifest's points: every point file and sign-off file is named by an
+// id (a hash) the manifest gives today. A change of the chip's formats that a study's base does not undo
+// would change its sets, so their ids, and the results would be of other sets than the manifest's.
+void expect_results_are_the_manifests(const std::string& manifest_file, const fs::path& results) {
+  SCOPED_TRACE(manifest_file);
+  const SweepManifest m = read_manifest(manifest_file);
+  std::vector<std::string> ids;
+  for (const SweepPoint& p : sweep_points(m)) ids.push_back(p.id + ".json");
+  std::size_t points = 0;
+  for (const auto& e : fs::directory_iterator(results / "points")) {
+    ++points;
+    EXPECT_NE(std::find(ids.begin(), ids.end(), e.path().filename().string()), ids.end())
+        << e.path().string() << " is not a point of " << manifest_file;
+  }
+  EXPECT_GT(points, 0u);
+  if (!fs::exists(results / "signoff")) return;
+  std::vector<std::string> hashes;
+  for (const SignoffPoint& s : signoff_points(m)) hashes.push_back(s.hash + ".json");
+  for (const auto& e : fs::directory_iterator(results / "signoff")) {
+    EXPECT_NE(std::find(hashes.begin(), hashes.end(), e.path().filename().string()), hashes.end())
+        << e.path().string() << " is not a sign-off of " << manifest_file;
+  }
+}
+
+TEST(SweepStudy, TheCommittedResultsAreTheManifestsPoints) {
+  expect_results_are_the_manifests("study/precision.toml", "study/results/precision");
+  expect_results_are_the_manifests("study/exam_8h_seeds.toml", "study/results/exam_8h_seeds");
+}
+
 }  // namespace
 }  // namespace wf::host
