@@ -131,26 +131,26 @@ package wf_formats_pkg;
   localparam logic [31:0] GyroScaleMin = 32'h80000000;
 
   // GainDt: feedback gain times sample period (gain*dt) [1], signed, RND, SAT
-  localparam int GainDtW = 32;
+  localparam int GainDtW = 28;
   localparam int GainDtI = 2;
-  localparam int GainDtF = 30;
+  localparam int GainDtF = 26;
   localparam bit GainDtSigned = 1'b1;
   localparam int GainDtQuant = QuantRnd;
   localparam int GainDtOvf = OvfSat;
-  typedef logic signed [31:0] gain_dt_t;
-  localparam logic [31:0] GainDtMax = 32'h7fffffff;
-  localparam logic [31:0] GainDtMin = 32'h80000000;
+  typedef logic signed [27:0] gain_dt_t;
+  localparam logic [27:0] GainDtMax = 28'h7ffffff;
+  localparam logic [27:0] GainDtMin = 28'h8000000;
 
   // Threshold: rejection threshold on |half feedback|^2 [1], signed, RND, SAT
-  localparam int ThresholdW = 32;
+  localparam int ThresholdW = 28;
   localparam int ThresholdI = 2;
-  localparam int ThresholdF = 30;
+  localparam int ThresholdF = 26;
   localparam bit ThresholdSigned = 1'b1;
   localparam int ThresholdQuant = QuantRnd;
   localparam int ThresholdOvf = OvfSat;
-  typedef logic signed [31:0] threshold_t;
-  localparam logic [31:0] ThresholdMax = 32'h7fffffff;
-  localparam logic [31:0] ThresholdMin = 32'h80000000;
+  typedef logic signed [27:0] threshold_t;
+  localparam logic [27:0] ThresholdMax = 28'h7ffffff;
+  localparam logic [27:0] ThresholdMin = 28'h8000000;
 
   // Count16: sample counts (recovery period) [sample], unsigned, TRN, SAT
   localparam int Count16W = 16;
@@ -263,15 +263,15 @@ package wf_formats_pkg;
   localparam logic [31:0] MagCalMin = 32'h80000000;
 
   // Unit: unit vectors, half gravity/west, feedback [1], signed, RND, SAT
-  localparam int UnitW = 32;
+  localparam int UnitW = 28;
   localparam int UnitI = 2;
-  localparam int UnitF = 30;
+  localparam int UnitF = 26;
   localparam bit UnitSigned = 1'b1;
   localparam int UnitQuant = QuantRnd;
   localparam int UnitOvf = OvfSat;
-  typedef logic signed [31:0] unit_t;
-  localparam logic [31:0] UnitMax = 32'h7fffffff;
-  localparam logic [31:0] UnitMin = 32'h80000000;
+  typedef logic signed [27:0] unit_t;
+  localparam logic [27:0] UnitMax = 28'h7ffffff;
+  localparam logic [27:0] UnitMin = 28'h8000000;
 
   // CrossGM: half gravity x magnetometer (before normalizing) [LSB], signed, RND, SAT
   localparam int CrossGMW = 32;
@@ -285,26 +285,26 @@ package wf_formats_pkg;
   localparam logic [31:0] CrossGMMin = 32'h80000000;
 
   // HalfAngle: half rotation angle per sample (adjusted gyro * dt/2) [rad], signed, RND, SAT
-  localparam int HalfAngleW = 32;
+  localparam int HalfAngleW = 29;
   localparam int HalfAngleI = 1;
-  localparam int HalfAngleF = 31;
+  localparam int HalfAngleF = 28;
   localparam bit HalfAngleSigned = 1'b1;
   localparam int HalfAngleQuant = QuantRnd;
   localparam int HalfAngleOvf = OvfSat;
-  typedef logic signed [31:0] half_angle_t;
-  localparam logic [31:0] HalfAngleMax = 32'h7fffffff;
-  localparam logic [31:0] HalfAngleMin = 32'h80000000;
+  typedef logic signed [28:0] half_angle_t;
+  localparam logic [28:0] HalfAngleMax = 29'hfffffff;
+  localparam logic [28:0] HalfAngleMin = 29'h10000000;
 
   // Quat: quaternion component (normalized and not) [1], signed, RND, SAT
-  localparam int QuatW = 32;
+  localparam int QuatW = 28;
   localparam int QuatI = 2;
-  localparam int QuatF = 30;
+  localparam int QuatF = 26;
   localparam bit QuatSigned = 1'b1;
   localparam int QuatQuant = QuantRnd;
   localparam int QuatOvf = OvfSat;
-  typedef logic signed [31:0] quat_t;
-  localparam logic [31:0] QuatMax = 32'h7fffffff;
-  localparam logic [31:0] QuatMin = 32'h80000000;
+  typedef logic signed [27:0] quat_t;
+  localparam logic [27:0] QuatMax = 28'h7ffffff;
+  localparam logic [27:0] QuatMin = 28'h8000000;
 
   // IsqrtSeed: inverse sqrt: seed table entry in (1, 2] [1], unsigned, RND, SAT
   localparam int IsqrtSeedW = 16;
@@ -340,15 +340,15 @@ package wf_formats_pkg;
   localparam logic [31:0] IsqrtYMin = 32'h80000000;
 
   // Heading: heading h = R(q) * axis, unit vector [1], signed, RND, SAT
-  localparam int HeadingW = 32;
+  localparam int HeadingW = 28;
   localparam int HeadingI = 2;
-  localparam int HeadingF = 30;
+  localparam int HeadingF = 26;
   localparam bit HeadingSigned = 1'b1;
   localparam int HeadingQuant = QuantRnd;
   localparam int HeadingOvf = OvfSat;
-  typedef logic signed [31:0] heading_t;
-  localparam logic [31:0] HeadingMax = 32'h7fffffff;
-  localparam logic [31:0] HeadingMin = 32'h80000000;
+  typedef logic signed [27:0] heading_t;
+  localparam logic [27:0] HeadingMax = 28'h7ffffff;
+  localparam logic [27:0] HeadingMin = 28'h8000000;
 
   // Dmx: displacement along the heading this sample, D_mx [m], signed, RND, SAT
   localparam int DmxW = 32;
@@ -362,37 +362,37 @@ package wf_formats_pkg;
   localparam logic [31:0] DmxMin = 32'h80000000;
 
   // Dist: total distance travelled, sum |D_mx| [m], signed, RND, SAT
-  localparam int DistW = 48;
-  localparam int DistI = 14;
-  localparam int DistF = 34;
+  localparam int DistW = 36;
+  localparam int DistI = 6;
+  localparam int DistF = 30;
   localparam bit DistSigned = 1'b1;
   localparam int DistQuant = QuantRnd;
   localparam int DistOvf = OvfSat;
-  typedef logic signed [47:0] dist_t;
-  localparam logic [47:0] DistMax = 48'h7fffffffffff;
-  localparam logic [47:0] DistMin = 48'h800000000000;
+  typedef logic signed [35:0] dist_t;
+  localparam logic [35:0] DistMax = 36'h7ffffffff;
+  localparam logic [35:0] DistMin = 36'h800000000;
 
   // Pos: fused / odometry position P and step D [m], signed, RND, SAT
-  localparam int PosW = 48;
-  localparam int PosI = 14;
-  localparam int PosF = 34;
+  localparam int PosW = 38;
+  localparam int PosI = 8;
+  localparam int PosF = 30;
   localparam bit PosSigned = 1'b1;
   localparam int PosQuant = QuantRnd;
   localparam int PosOvf = OvfSat;
-  typedef logic signed [47:0] pos_t;
-  localparam logic [47:0] PosMax = 48'h7fffffffffff;
-  localparam logic [47:0] PosMin = 48'h800000000000;
+  typedef logic signed [37:0] pos_t;
+  localparam logic [37:0] PosMax = 38'h1fffffffff;
+  localparam logic [37:0] PosMin = 38'h2000000000;
 
   // Innov: fusion innovation P_mag - (P_prev + D) [m], signed, RND, SAT
-  localparam int InnovW = 32;
+  localparam int InnovW = 28;
   localparam int InnovI = 4;
-  localparam int InnovF = 28;
+  localparam int InnovF = 24;
   localparam bit InnovSigned = 1'b1;
   localparam int InnovQuant = QuantRnd;
   localparam int InnovOvf = OvfSat;
-  typedef logic signed [31:0] innov_t;
-  localparam logic [31:0] InnovMax = 32'h7fffffff;
-  localparam logic [31:0] InnovMin = 32'h80000000;
+  typedef logic signed [27:0] innov_t;
+  localparam logic [27:0] InnovMax = 28'h7ffffff;
+  localparam logic [27:0] InnovMin = 28'h8000000;
 
   // ---- register map (address = index; writes outside [Lo, Hi] clamp and set StickyRegClamp) ----
   localparam int RegCount = 41;
@@ -509,29 +509,29 @@ package wf_formats_pkg;
   localparam logic [24:0] RegHiGyroRange = 25'hffffff;
   // Gain (GainDt): feedback gain * dt after start-up
   localparam logic [RegAddrW-1:0] RegAddrGain = 8'd22;
-  localparam logic [31:0] RegResetGain = 32'ha3d70a;
-  localparam logic [31:0] RegLoGain = 32'h0;
-  localparam logic [31:0] RegHiGain = 32'h40000000;
+  localparam logic [27:0] RegResetGain = 28'ha3d71;
+  localparam logic [27:0] RegLoGain = 28'h0;
+  localparam logic [27:0] RegHiGain = 28'h4000000;
   // GainInit (GainDt): feedback gain * dt at start-up
   localparam logic [RegAddrW-1:0] RegAddrGainInit = 8'd23;
-  localparam logic [31:0] RegResetGainInit = 32'hccccccd;
-  localparam logic [31:0] RegLoGainInit = 32'h0;
-  localparam logic [31:0] RegHiGainInit = 32'h40000000;
+  localparam logic [27:0] RegResetGainInit = 28'hcccccd;
+  localparam logic [27:0] RegLoGainInit = 28'h0;
+  localparam logic [27:0] RegHiGainInit = 28'h4000000;
   // GainStep (GainDt): start-up ramp: gain*dt decrement per sample
   localparam logic [RegAddrW-1:0] RegAddrGainStep = 8'd24;
-  localparam logic [31:0] RegResetGainStep = 32'h14c0c9;
-  localparam logic [31:0] RegLoGainStep = 32'h0;
-  localparam logic [31:0] RegHiGainStep = 32'h40000000;
+  localparam logic [27:0] RegResetGainStep = 28'h14c0d;
+  localparam logic [27:0] RegLoGainStep = 28'h0;
+  localparam logic [27:0] RegHiGainStep = 28'h4000000;
   // AccReject (Threshold): (0.5 sin(acceleration_rejection))^2; >= 1.5 never rejects
   localparam logic [RegAddrW-1:0] RegAddrAccReject = 8'd25;
-  localparam logic [31:0] RegResetAccReject = 32'h7b8266;
-  localparam logic [31:0] RegLoAccReject = 32'h0;
-  localparam logic [31:0] RegHiAccReject = 32'h60000000;
+  localparam logic [27:0] RegResetAccReject = 28'h7b826;
+  localparam logic [27:0] RegLoAccReject = 28'h0;
+  localparam logic [27:0] RegHiAccReject = 28'h6000000;
   // MagReject (Threshold): (0.5 sin(magnetic_rejection))^2; >= 1.5 never rejects
   localparam logic [RegAddrW-1:0] RegAddrMagReject = 8'd26;
-  localparam logic [31:0] RegResetMagReject = 32'h7b8266;
-  localparam logic [31:0] RegLoMagReject = 32'h0;
-  localparam logic [31:0] RegHiMagReject = 32'h60000000;
+  localparam logic [27:0] RegResetMagReject = 28'h7b826;
+  localparam logic [27:0] RegLoMagReject = 28'h0;
+  localparam logic [27:0] RegHiMagReject = 28'h6000000;
   // RecoveryPeriod (Count16): recovery trigger period, samples (0: rejection off)
   localparam logic [RegAddrW-1:0] RegAddrRecoveryPeriod = 8'd27;
   localparam logic [15:0] RegResetRecoveryPeriod = 16'hfa;
@@ -624,8 +624,8 @@ package wf_formats_pkg;
   localparam int IsqrtSeedBits = 5;
   localparam int IsqrtSeedCount = 24;
   localparam int IsqrtSeedFirst = 8;  // table index = mant[25:21] - IsqrtSeedFirst
-  localparam int IsqrtNewtonSteps = 3;
-  localparam int MulW = 34;  // shared multiplier operand bits (model/formats/mul_width.hpp)
+  localparam int IsqrtNewtonSteps = 2;
+  localparam int MulW = 33;  // shared multiplier operand bits (model/formats/mul_width.hpp)
   // entry k at bits [16*k +: 16]
   localparam logic [383:0] IsqrtSeedTable = {
       16'h4082, 16'h418f, 16'h42a9, 16'h43d2, 16'h450a, 16'h4655, 
@@ -667,18 +667,18 @@ package wf_formats_pkg;
   localparam int FieldFixMxW = 32;  // input, FixMoment
   localparam int FieldFixMyW = 32;  // input, FixMoment
   localparam int FieldFixMzW = 32;  // input, FixMoment
-  localparam int FieldQWW = 32;  // output, Quat
-  localparam int FieldQXW = 32;  // output, Quat
-  localparam int FieldQYW = 32;  // output, Quat
-  localparam int FieldQZW = 32;  // output, Quat
-  localparam int FieldHXW = 32;  // output, Heading
-  localparam int FieldHYW = 32;  // output, Heading
-  localparam int FieldHZW = 32;  // output, Heading
+  localparam int FieldQWW = 28;  // output, Quat
+  localparam int FieldQXW = 28;  // output, Quat
+  localparam int FieldQYW = 28;  // output, Quat
+  localparam int FieldQZW = 28;  // output, Quat
+  localparam int FieldHXW = 28;  // output, Heading
+  localparam int FieldHYW = 28;  // output, Heading
+  localparam int FieldHZW = 28;  // output, Heading
   localparam int FieldDMxW = 32;  // output, Dmx
-  localparam int FieldDistW = 48;  // output, Dist
-  localparam int FieldPXW = 48;  // output, Pos
-  localparam int FieldPYW = 48;  // output, Pos
-  localparam int FieldPZW = 48;  // output, Pos
+  localparam int FieldDistW = 36;  // output, Dist
+  localparam int FieldPXW = 38;  // output, Pos
+  localparam int FieldPYW = 38;  // output, Pos
+  localparam int FieldPZW = 38;  // output, Pos
   localparam int FieldAlphaW = 32;  // output, Alpha
   localparam int FieldStatusW = 8;  // output, Select
   localparam int FieldFlagsW = 8;  // output, Select
@@ -687,7 +687,7 @@ package wf_formats_pkg;
   // A field sits big-endian in Field<Name>Bytes bytes from byte Field<Name>Byte of its record,
   // sign-extended when Field<Name>Signed, else zero-extended.
   localparam int InRecordBytes = 55;
-  localparam int OutRecordBytes = 62;
+  localparam int OutRecordBytes = 58;
   localparam int FieldAccelXByte = 0;
   localparam int FieldAccelXBytes = 2;
   localparam bit FieldAccelXSigned = 1'b1;
@@ -797,24 +797,24 @@ package wf_formats_pkg;
   localparam int FieldDMxBytes = 4;
   localparam bit FieldDMxSigned = 1'b1;
   localparam int FieldDistByte = 32;
-  localparam int FieldDistBytes = 6;
+  localparam int FieldDistBytes = 5;
   localparam bit FieldDistSigned = 1'b1;
-  localparam int FieldPXByte = 38;
-  localparam int FieldPXBytes = 6;
+  localparam int FieldPXByte = 37;
+  localparam int FieldPXBytes = 5;
   localparam bit FieldPXSigned = 1'b1;
-  localparam int FieldPYByte = 44;
-  localparam int FieldPYBytes = 6;
+  localparam int FieldPYByte = 42;
+  localparam int FieldPYBytes = 5;
   localparam bit FieldPYSigned = 1'b1;
-  localparam int FieldPZByte = 50;
-  localparam int FieldPZBytes = 6;
+  localparam int FieldPZByte = 47;
+  localparam int FieldPZBytes = 5;
   localparam bit FieldPZSigned = 1'b1;
-  localparam int FieldAlphaByte = 56;
+  localparam int FieldAlphaByte = 52;
   localparam int FieldAlphaBytes = 4;
   localparam bit FieldAlphaSigned = 1'b1;
-  localparam int FieldStatusByte = 60;
+  localparam int FieldStatusByte = 56;
   localparam int FieldStatusBytes = 1;
   localparam bit FieldStatusSigned = 1'b0;
-  localparam int FieldFlagsByte = 61;
+  localparam int FieldFlagsByte = 57;
   localparam int FieldFlagsBytes = 1;
   localparam bit FieldFlagsSigned = 1'b0;
   // SPI command codes and chip-status byte bits (model/formats/chip_pins.def)

@@ -2,6 +2,7 @@
 // full-scale gyro) and the quaternion norm bound.
 #include "model/datapath/ahrs.hpp"
 #include "model/datapath/datapath.hpp"
+#include "model/datapath/normalize.hpp"
 #include "model/formats/cast.hpp"
 
 #include <gtest/gtest.h>
@@ -13,12 +14,13 @@ namespace wf::model {
 namespace {
 
 using V3 = std::array<std::int64_t, 3>;
-/// Documented bound on | |q|^2 - 1 | after every normalization (docs/model.md).
-constexpr double kQuatNormBound = 4.2e-8;
+/// Documented bound on | |q|^2 - 1 | after every normalization (docs/model.md): twice the normalization's
+/// magnitude bound plus the Quat roundings (4.2e-8 with 3 Newton steps and Unit F 30; the set's own here).
+constexpr double kQuatNormBound = 2 * kNormalizeMagnitudeBound + 2.0e-9 * kUnitLsbScale;
 
 double norm2(const std::array<std::int64_t, 4>& q) {
   double s = 0;
-  for (const auto c : q) s += std::ldexp(double(c), -30) * std::ldexp(double(c), -30);
+  for (const auto c : q) s += std::ldexp(double(c), -fmts::Quat::F) * std::ldexp(double(c), -fmts::Quat::F);
   return s;
 }
 
@@ -38,7 +40,7 @@ struct Rig {
 TEST(ModelAhrs, LevelAndNorthStaysIdentity) {
   Rig r;
   for (int k = 0; k < 500; ++k) r.step({0, 0, 0}, cal(0, 0, 16384, 8), cal(200, 0, -300, 14));
-  EXPECT_NEAR(std::ldexp(double(r.a.quat()[0]), -30), 1.0, 1e-8);
+  EXPECT_NEAR(std::ldexp(double(r.a.quat()[0]), -fmts::Quat::F), 1.0, kNormalizeMagnitudeBound);
   EXPECT_EQ(r.st, 0u);
   EXPECT_EQ(r.a.flags() & (live::AccIgnored | live::MagIgnored | live::Initialising), 0u);
 }
@@ -49,7 +51,8 @@ TEST(ModelAhrs, ConvergesFromATiltedStart) {
   for (int k = 0; k < 1500; ++k) r.step({0, 0, 0}, cal(0, 16384, 0, 8), cal(300, 0, 0, 14));
   // half gravity of q must equal (0, 0.5, 0)
   const auto& q = r.a.quat();
-  const double w = q[0] / 1073741824.0, x = q[1] / 1073741824.0, y = q[2] / 1073741824.0, z = q[3] / 1073741824.0;
+  const double one = std::ldexp(1.0, fmts::Quat::F);
+  const double w = q[0] / one, x = q[1] / one, y = q[2] / one, z = q[3] / one;
   EXPECT_NEAR(y * z + w * x, 0.5, 1e-4);
   EXPECT_NEAR(x * z - w * y, 0.0, 1e-4);
 }
@@ -70,7 +73,7 @@ TEST(ModelAhrs, GyroIntegrationMatchesFloat) {
     fw = nw / n;
     fz = nz / n;
   }
-  EXPECT_NEAR(std::ldexp(double(r.a.quat()[3]), -30), fz, 5e-8);
+  EXPECT_NEAR(std::ldexp(double(r.a.quat()[3]), -fmts::Quat::F), fz, 5e-8 * kUnitLsbScale + kNormalizeMagnitudeBound);
   EXPECT_NEAR(2 * std::atan2(fz, fw) * 180 / M_PI, 10.0, 1e-3);
 }
 
@@ -90,7 +93,8 @@ TEST(ModelAhrs, ZeroAccelerometerAndZeroMagnetometerAreIgnored) {
   Rig r;
   r.step({0, 0, 0}, {0, 0, 0}, {0, 0, 0});
   EXPECT_EQ(r.a.flags() & (live::AccIgnored | live::MagIgnored), live::AccIgnored | live::MagIgnored);
-  EXPECT_EQ(r.a.quat()[0], std::int64_t{1} << 30);
+  // q is renormalized: 1 within the normalization's bound (exactly 1 only with 3 or more Newton steps)
+  EXPECT_NEAR(std::ldexp(double(r.a.quat()[0]), -fmts::Quat::F), 1.0, kNormalizeMagnitudeBound);
   EXPECT_EQ(r.st, 0u);
   // magnetometer parallel to gravity: no west direction -> ignored, ZeroNorm
   r.step({0, 0, 0}, cal(0, 0, 16384, 8), cal(0, 0, -300, 14));
@@ -140,8 +144,8 @@ TEST(ModelAhrs, QuaternionNormStaysWithinBoundOnRandomInputs) {
     const ChipOutput o = dp.step(in);
     worst = std::max(worst, std::fabs(norm2(o.quat) - 1));
     double h = 0;
-    for (const auto c : o.heading) h += std::ldexp(double(c), -30) * std::ldexp(double(c), -30);
-    ASSERT_NEAR(h, 1.0, 2 * kQuatNormBound + 1e-8);  // |h| = |q|^2 (homogeneous heading)
+    for (const auto c : o.heading) h += std::ldexp(double(c), -fmts::Heading::F) * std::ldexp(double(c), -fmts::Heading::F);
+    ASSERT_NEAR(h, 1.0, 2 * kQuatNormBound + 1e-8 * kUnitLsbScale);  // |h| = |q|^2 (homogeneous heading)
   }
   std::printf("worst | |q|^2 - 1 | = %.3e (bound %.1e)\n", worst, kQuatNormBound);
   EXPECT_LE(worst, kQuatNormBound);

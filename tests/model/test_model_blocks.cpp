@@ -58,14 +58,16 @@ TEST(ModelFlow, CameraMaskAndQualityThreshold) {
   EXPECT_EQ(f.step(c, s, st).d_mx, 0);
 }
 
-TEST(ModelFlow, FullScaleCountsEverySampleForAWholeExamDoNotOverflow) {
-  // +127 on all cameras for 8 h at 50 Hz: 6.4 km of distance fits Dist (+-8192 m) with no flag.
+TEST(ModelFlow, AnExamsDistanceAtFullScaleCountsDoesNotOverflow) {
+  // A real exam travels less than 20 m (docs/model.md, "Formats": Dist): 20 m of +-127 counts on every
+  // camera (4.4 mm per sample, the fastest the cameras report) fits Dist with no flag.
+  constexpr double kExamDistanceM = 20.0;
   RegisterFile rf;
   const FlowSettings s = FlowSettings::from(rf);
   FlowAccum f;
   std::uint32_t st = 0;
   FlowOut o;
-  const int n = 8 * 3600 * 50;
+  const int n = static_cast<int>(kExamDistanceM / (127 * 3.5e-5));
   for (int k = 0; k < n; ++k) o = f.step(cams(k % 2 ? 127 : -127), s, st);
   EXPECT_EQ(st, 0u);
   EXPECT_NEAR(real(o.dist, fmts::Dist::info), n * 127 * 3.5e-5, 1e-3);
@@ -92,12 +94,14 @@ TEST(ModelFlow, DistanceSaturatesAndFlagsExactlyWhenFull) {
   std::int64_t prev = 0;
   for (int k = 0; k < 400000; ++k) {
     const FlowOut o = f.step(cams(-128), s, st);
-    const i128 exact = half_up(i128{prev} * 4 - o.d_mx, 2);
+    constexpr int shift = fmts::Dmx::F - fmts::Dist::F;  // |D_mx| is added on Dmx's finer LSB
+    const i128 exact = half_up(i128{prev} * (i128{1} << shift) - o.d_mx, shift);
     const bool clips = exact > fmts::Dist::info.max_raw();
     ASSERT_EQ(st != 0, clips) << k;
     if (clips) {
       EXPECT_EQ(o.dist, fmts::Dist::info.max_raw());
-      EXPECT_GT(k, 260000);
+      // after the samples that fill Dist's range at 30.7 mm each, not before
+      EXPECT_NEAR(k, real(fmts::Dist::info.max_raw(), fmts::Dist::info) / (128 * 2.4e-4), 2.0);
       return;
     }
     prev = o.dist;
@@ -146,15 +150,16 @@ TEST(ModelHeading, EqualsRotationMatrixColumn) {
     double q[4] = {n(rng), n(rng), n(rng), n(rng)};
     const double len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
     std::array<std::int64_t, 4> qr{};
-    for (int i = 0; i < 4; ++i) qr[i] = std::llround(std::ldexp(q[i] / len, 30));
-    const double w = qr[0] / 1073741824.0, x = qr[1] / 1073741824.0, y = qr[2] / 1073741824.0,
-                 z = qr[3] / 1073741824.0;
+    for (int i = 0; i < 4; ++i) qr[i] = std::llround(std::ldexp(q[i] / len, fmts::Quat::F));
+    const double one = std::ldexp(1.0, fmts::Quat::F);
+    const double w = qr[0] / one, x = qr[1] / one, y = qr[2] / one, z = qr[3] / one;
     const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
                             {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
                             {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
     for (int axis = 0; axis < 3; ++axis) {
       const auto h = HeadingBlock::step(qr, axis);
-      for (int i = 0; i < 3; ++i) ASSERT_NEAR(real(h[i], fmts::Heading::info), r[i][axis], 2e-9);
+      const double tol = 3 * std::ldexp(1.0, -fmts::Heading::F);  // the roundings of q and of h, and 1 - |q|^2
+      for (int i = 0; i < 3; ++i) ASSERT_NEAR(real(h[i], fmts::Heading::info), r[i][axis], tol);
     }
   }
 }
@@ -190,7 +195,7 @@ TEST_F(ModelFusion, PureOdometryWithoutFix) {
   start();
   ChipInput in;
   const std::int64_t d = std::int64_t{1} << 30;  // 2^-6 m
-  const std::array<std::int64_t, 3> h = {0, 1 << 30, 0};
+  const std::array<std::int64_t, 3> h = {0, std::int64_t{1} << fmts::Heading::F, 0};
   FusionOut o;
   for (int k = 0; k < 10; ++k) o = step(d, h, in);
   EXPECT_DOUBLE_EQ(real(o.pos[1], fmts::Pos::info), 10.0 / 64);
@@ -230,7 +235,7 @@ TEST_F(ModelFusion, InnovationClipsAndFlagsOnlyThen) {
   fix.fix_moment = {1 << 30, 0, 0};
   step(0, {}, fix);  // first fix at the origin
   const ChipInput none;
-  const std::array<std::int64_t, 3> hx = {1 << 30, 0, 0};
+  const std::array<std::int64_t, 3> hx = {std::int64_t{1} << fmts::Heading::F, 0, 0};
   FusionOut o;
   for (int k = 0; k < 300; ++k) o = step(fmts::Dmx::info.max_raw(), hx, none);  // 9.4 m of odometry
   EXPECT_EQ(st, 0u);

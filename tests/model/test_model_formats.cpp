@@ -22,15 +22,18 @@ namespace {
 /// Independent reference of RND (half up) on a right shift by s > 0: floor((v + 2^(s-1)) / 2^s).
 i128 half_up(i128 v, int s) { return (v + (i128{1} << (s - 1))) >> s; }
 
+/// Unit's fraction bits: the casts below take sources relative to them, so they hold for any formats set.
+constexpr int kUnitF = fmts::Unit::F;
+
 TEST(ModelFormats, CastRoundsWithTheTargetsMode) {
   // Unit is RND: -2.5, -1.5, 1.5, 2.5 LSB (F31 sources) round half up; widening is exact.
   std::uint32_t st = 0;
-  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{-5}, st, 1u)), -2);
-  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{-3}, st, 1u)), -1);
-  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{3}, st, 1u)), 2);
-  EXPECT_EQ((cast<fmts::Unit, 31>(std::int64_t{5}, st, 1u)), 3);
-  EXPECT_EQ((cast<fmts::Unit, 32>(std::int64_t{-7}, st, 1u)), -2);  // -1.75
-  EXPECT_EQ((cast<fmts::Unit, 28>(std::int64_t{3}, st, 1u)), 12);
+  EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{-5}, st, 1u)), -2);
+  EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{-3}, st, 1u)), -1);
+  EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{3}, st, 1u)), 2);
+  EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{5}, st, 1u)), 3);
+  EXPECT_EQ((cast<fmts::Unit, kUnitF + 2>(std::int64_t{-7}, st, 1u)), -2);  // -1.75
+  EXPECT_EQ((cast<fmts::Unit, kUnitF - 2>(std::int64_t{3}, st, 1u)), 12);
   // CountSum is TRN: floor.
   EXPECT_EQ((cast<fmts::CountSum, 1>(std::int64_t{-5}, st, 1u)), -3);
   EXPECT_EQ((cast<fmts::CountSum, 1>(std::int64_t{5}, st, 1u)), 2);
@@ -39,11 +42,12 @@ TEST(ModelFormats, CastRoundsWithTheTargetsMode) {
 
 TEST(ModelFormats, SaturationFlagExactlyWhenClipping) {
   std::mt19937_64 rng(7);
-  std::uniform_int_distribution<std::int64_t> d(-(std::int64_t{1} << 40), std::int64_t{1} << 40);
+  const std::int64_t span = std::int64_t{1} << (kUnitF + 10);
+  std::uniform_int_distribution<std::int64_t> d(-span, span);
   for (int k = 0; k < 200000; ++k) {
-    const i128 v = d(rng);  // F38 value, cast to Unit (F30, +-2)
+    const i128 v = d(rng);  // 8 fraction bits finer than Unit (+-2), cast to Unit
     std::uint32_t st = 0;
-    const std::int64_t r = cast<fmts::Unit, 38>(v, st, 1u);
+    const std::int64_t r = cast<fmts::Unit, kUnitF + 8>(v, st, 1u);
     const i128 rounded = half_up(v, 8);
     const bool clips = !fits(rounded, fmts::Unit::info);
     ASSERT_EQ(st != 0, clips) << static_cast<long long>(v);
@@ -54,9 +58,9 @@ TEST(ModelFormats, SaturationFlagExactlyWhenClipping) {
 
 TEST(ModelFormats, StatusIsStickyAcrossCasts) {
   std::uint32_t st = 4u;
-  EXPECT_EQ((cast<fmts::Unit, 30>(std::int64_t{1} << 40, st, 1u)), fmts::Unit::info.max_raw());
+  EXPECT_EQ((cast<fmts::Unit, kUnitF>(std::int64_t{1} << 40, st, 1u)), fmts::Unit::info.max_raw());
   EXPECT_EQ(st, 5u);
-  EXPECT_EQ((cast<fmts::Unit, 30>(std::int64_t{1}, st, 2u)), 1);  // no clip: the bit stays clear
+  EXPECT_EQ((cast<fmts::Unit, kUnitF>(std::int64_t{1}, st, 2u)), 1);  // no clip: the bit stays clear
   EXPECT_EQ(st, 5u);
 }
 

@@ -50,14 +50,14 @@ TEST(SweepFormatsPoint, NoOverridesWritesTheChipsFormatsBack) {
 }
 
 TEST(SweepFormatsPoint, OverridesChangeOnlyTheirFormats) {
-  const auto set = formats_with_overrides(overrides_of("[formats.Pos]\nw = 44\n[formats.Dist]\nw = 44\n"
+  const auto set = formats_with_overrides(overrides_of("[formats.Pos]\nw = 44\n[formats.Dist]\nw = 40\n"
                                                        "[formats.Innov]\nquant = \"RND_CONV\"\n"),
                                           "point.toml");
   const std::string text = formats_def_text(chip_formats_def(), set, chip_knobs());
-  EXPECT_NE(text.find("WF_FORMAT(Pos,         44, 14, 1, RND, SAT,"), std::string::npos) << text;
-  EXPECT_NE(text.find("WF_FORMAT(Dist,        44, 14, 1, RND, SAT,"), std::string::npos);
-  EXPECT_NE(text.find("WF_FORMAT(Innov,       32,  4, 1, RND_CONV, SAT,"), std::string::npos);
-  EXPECT_NE(text.find("WF_FORMAT(Quat,        32,  2, 1, RND, SAT,"), std::string::npos);
+  EXPECT_NE(text.find("WF_FORMAT(Pos,         44,  8, 1, RND, SAT,"), std::string::npos) << text;
+  EXPECT_NE(text.find("WF_FORMAT(Dist,        40,  6, 1, RND, SAT,"), std::string::npos);
+  EXPECT_NE(text.find("WF_FORMAT(Innov,       28,  4, 1, RND_CONV, SAT,"), std::string::npos);
+  EXPECT_NE(text.find("WF_FORMAT(Quat,        28,  2, 1, RND, SAT,"), std::string::npos);
 }
 
 TEST(SweepFormatsPoint, ABrokenRuleIsRefusedNamingTheRule) {
@@ -65,7 +65,7 @@ TEST(SweepFormatsPoint, ABrokenRuleIsRefusedNamingTheRule) {
   const std::string msg =
       error_of([] { formats_with_overrides(overrides_of("[formats.Quat]\ni = 3\n"), "point.toml"); });
   EXPECT_NE(msg.find("point.toml: the formats break a rule"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("Quat.F (29) must equal Unit.F (30)"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("Quat.F (25) must equal Unit.F (26)"), std::string::npos) << msg;
 }
 
 TEST(SweepFormatsPoint, BadOverridesNameTheLineAndKey) {
@@ -86,12 +86,12 @@ TEST(SweepFormatsPoint, AWidthTheRtlCannotHoldIsRefusedNamingTheRule) {
 }
 
 TEST(SweepFormatsPoint, KnobsAreReadWrittenAndRangeChecked) {
-  const auto knobs = knobs_with_overrides(knob_overrides_of("[formats]\nisqrt_newton_steps = 2\n"), "point.toml");
+  const auto knobs = knobs_with_overrides(knob_overrides_of("[formats]\nisqrt_newton_steps = 3\n"), "point.toml");
   const std::string text = formats_def_text(chip_formats_def(), formats_with_overrides({}, "point.toml"), knobs);
-  EXPECT_NE(text.find("WF_KNOB(IsqrtNewtonSteps, 2, 1, 4,"), std::string::npos) << text;
-  EXPECT_NE(text.find("WF_KNOB(MulSpareBits,     1, 0, 4,"), std::string::npos) << text;
+  EXPECT_NE(text.find("WF_KNOB(IsqrtNewtonSteps, 3, 1, 4,"), std::string::npos) << text;
+  EXPECT_NE(text.find("WF_KNOB(MulSpareBits,     0, 0, 4,"), std::string::npos) << text;
   // A knob and format overrides in one table.
-  EXPECT_EQ(knob_overrides_of("[formats]\nmul_spare_bits = 0\n[formats.Pos]\nw = 44\n").at(0).name, "MulSpareBits");
+  EXPECT_EQ(knob_overrides_of("[formats]\nmul_spare_bits = 1\n[formats.Pos]\nw = 44\n").at(0).name, "MulSpareBits");
   const std::string range = error_of([] { knob_overrides_of("[formats]\nisqrt_newton_steps = 7\n"); });
   EXPECT_NE(range.find("point.toml:2"), std::string::npos) << range;
   EXPECT_NE(range.find("isqrt_newton_steps"), std::string::npos) << range;

@@ -29,8 +29,8 @@ const std::string kAxes = "[sweep]\nscenarios = [\"speed_70mm_s\", \"line_150mm\
 
 TEST(SweepManifest, CrossProductOfTheAxes) {
   const std::string f = manifest("axes", kAxes + "seeds = [3, 4]\n"
-                                                 "formats = [\"chip\", \"pos44\"]\n"
-                                                 "[formats.pos44.Pos]\nw = 44\n[formats.pos44.Dist]\nw = 44\n");
+                                                 "formats = [\"chip\", \"pos37\"]\n"
+                                                 "[formats.pos37.Pos]\nw = 37\n");
   const SweepManifest m = read_manifest(f);
   ASSERT_EQ(m.formats_sets.size(), 2u);
   EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);
@@ -82,13 +82,13 @@ TEST(SweepManifest, RefusesBadManifestsAtTheirLine) {
 }
 
 TEST(SweepManifest, AKnobIsPartOfTheSetAndItsHash) {
-  const SweepManifest m = read_manifest(manifest("knob", kAxes + "formats = [\"chip\", \"newton2\"]\n"
-                                                                 "[formats.newton2]\nisqrt_newton_steps = 2\n"));
+  const SweepManifest m = read_manifest(manifest("knob", kAxes + "formats = [\"chip\", \"newton3\"]\n"
+                                                                 "[formats.newton3]\nisqrt_newton_steps = 3\n"));
   ASSERT_EQ(m.formats_sets.size(), 2u);
   EXPECT_NE(m.formats_sets[0].sha256, m.formats_sets[1].sha256);  // the same formats, another knob
   EXPECT_FALSE(is_compiled_set(m.formats_sets[1]));
   ASSERT_EQ(m.formats_sets[1].knobs.at(0).name, std::string("IsqrtNewtonSteps"));
-  EXPECT_EQ(m.formats_sets[1].knobs.at(0).value, 2);
+  EXPECT_EQ(m.formats_sets[1].knobs.at(0).value, 3);
   const std::string bad = manifest("bad_knob", kAxes + "formats = [\"n\"]\n[formats.n]\nisqrt_newton_steps = 9\n");
   const std::string e = error_of(bad);
   EXPECT_NE(e.find(bad + ":6"), std::string::npos) << e;
@@ -96,13 +96,13 @@ TEST(SweepManifest, AKnobIsPartOfTheSetAndItsHash) {
 }
 
 TEST(SweepManifest, SetsNarrowTheAxisWithoutChangingIds) {
-  const std::string f = manifest("sets", kAxes + "formats = [\"chip\", \"pos44\", \"newton2\"]\n"
-                                                 "[formats.pos44.Pos]\nw = 44\n[formats.pos44.Dist]\nw = 44\n"
-                                                 "[formats.newton2]\nisqrt_newton_steps = 2\n");
+  const std::string f = manifest("sets", kAxes + "formats = [\"chip\", \"pos37\", \"newton3\"]\n"
+                                                 "[formats.pos37.Pos]\nw = 37\n"
+                                                 "[formats.newton3]\nisqrt_newton_steps = 3\n");
   const SweepManifest whole = read_manifest(f);
-  const SweepManifest two = with_sets(whole, {"newton2", "chip"});
+  const SweepManifest two = with_sets(whole, {"newton3", "chip"});
   ASSERT_EQ(two.formats_sets.size(), 2u);
-  EXPECT_EQ(two.formats_sets[0].name, "newton2");  // the order given, not the manifest's
+  EXPECT_EQ(two.formats_sets[0].name, "newton3");  // the order given, not the manifest's
   EXPECT_EQ(two.formats_sets[1].name, "chip");
   // A set's points and sign-off keep their ids: what a narrowed sweep leaves is the whole manifest's.
   std::set<std::string> ids;
@@ -117,7 +117,7 @@ TEST(SweepManifest, SetsNarrowTheAxisWithoutChangingIds) {
     }
     return std::string();
   };
-  EXPECT_NE(error({"pos4"}).find("'pos4' is not on the manifest's formats axis (chip, pos44, newton2)"), std::string::npos)
+  EXPECT_NE(error({"pos4"}).find("'pos4' is not on the manifest's formats axis (chip, pos37, newton3)"), std::string::npos)
       << error({"pos4"});
   EXPECT_NE(error({"chip", "chip"}).find("lists 'chip' twice"), std::string::npos) << error({"chip", "chip"});
   EXPECT_NE(error({}).find(f), std::string::npos) << error({});
@@ -125,9 +125,9 @@ TEST(SweepManifest, SetsNarrowTheAxisWithoutChangingIds) {
 
 TEST(SweepManifest, AFormatsSetMayBeAFile) {
   const fs::path dir = fs::temp_directory_path();
-  const fs::path set = dir / ("wf_sweep_" + std::to_string(::getpid()) + "_pos44.toml");
-  std::ofstream(set) << "[formats.Pos]\nw = 44\n[formats.Dist]\nw = 44\n";
-  const std::string inline_set = manifest("inline", kAxes + "formats = [\"p\"]\n[formats.p.Pos]\nw = 44\n[formats.p.Dist]\nw = 44\n");
+  const fs::path set = dir / ("wf_sweep_" + std::to_string(::getpid()) + "_pos37.toml");
+  std::ofstream(set) << "[formats.Pos]\nw = 37\n";
+  const std::string inline_set = manifest("inline", kAxes + "formats = [\"p\"]\n[formats.p.Pos]\nw = 37\n");
   const std::string file_set = manifest("file", kAxes + "formats = [\"p\"]\n[formats]\np = \"" + set.filename().string() + "\"\n");
   EXPECT_EQ(read_manifest(inline_set).formats_sets[0].sha256, read_manifest(file_set).formats_sets[0].sha256);
 }
@@ -136,14 +136,14 @@ TEST(SweepManifest, AFormatsSetMayBeAFile) {
 // when the compiled chip's formats change; a set's override of what the base sets wins.
 TEST(SweepManifest, ABaseIsWhereEverySetStarts) {
   const fs::path base = fs::temp_directory_path() / ("wf_sweep_" + std::to_string(::getpid()) + "_base.toml");
-  std::ofstream(base) << "[formats]\nisqrt_newton_steps = 2\n[formats.Pos]\nw = 44\n[formats.Dist]\nw = 44\n";
+  std::ofstream(base) << "[formats]\nisqrt_newton_steps = 3\n[formats.Pos]\nw = 37\n";
   const SweepManifest based = read_manifest(manifest("based", kAxes + "base = \"" + base.filename().string() +
                                                                   "\"\nformats = [\"chip\", \"n1\"]\n"
                                                                   "[formats.n1]\nisqrt_newton_steps = 1\n"));
   const SweepManifest spelled = read_manifest(
       manifest("spelled", kAxes + "formats = [\"b\", \"n1\"]\n"
-                                  "[formats.b]\nisqrt_newton_steps = 2\n[formats.b.Pos]\nw = 44\n[formats.b.Dist]\nw = 44\n"
-                                  "[formats.n1]\nisqrt_newton_steps = 1\n[formats.n1.Pos]\nw = 44\n[formats.n1.Dist]\nw = 44\n"));
+                                  "[formats.b]\nisqrt_newton_steps = 3\n[formats.b.Pos]\nw = 37\n"
+                                  "[formats.n1]\nisqrt_newton_steps = 1\n[formats.n1.Pos]\nw = 37\n"));
   ASSERT_EQ(based.formats_sets.size(), 2u);
   EXPECT_EQ(based.formats_sets[0].sha256, spelled.formats_sets[0].sha256);  // "chip" is the base
   EXPECT_EQ(based.formats_sets[1].sha256, spelled.formats_sets[1].sha256);

@@ -8,6 +8,7 @@
 #include "host/vectors/pin_vectors.hpp"
 #include "host/vectors/vector_files.hpp"
 #include "model/datapath/registers.hpp"
+#include "model/formats/chip_pins.hpp"
 
 #include <gtest/gtest.h>
 
@@ -37,7 +38,8 @@ TEST(VectorGenerator, CyclesOfAThreeSampleSet) {
   EXPECT_EQ(v.counts.samples, 3u);
   EXPECT_EQ(v.cycles.size(), v.counts.cycles);
   // Reset (4) and CS gap (2 SCK phases); a write of 6 bytes and a read-back of 6 bytes per register; per sample
-  // WriteIn (1 + 55 bytes), the wait, ReadOut (1 + 62 bytes); every transaction ends with one SCK phase
+  // WriteIn (1 + 55 bytes), the wait, ReadOut (1 + 58 bytes; the records' sizes follow the formats: record_bytes);
+  // every transaction ends with one SCK phase
   // of SCK low and the CS gap. An SCK phase is model::kClkPerSckHalf cycles.
   const auto half = static_cast<std::size_t>(wf::model::kClkPerSckHalf);
   const std::size_t per_byte = 8 * 2 * half;
@@ -45,7 +47,10 @@ TEST(VectorGenerator, CyclesOfAThreeSampleSet) {
   const auto regs = static_cast<std::size_t>(wf::model::kRegCount);
   const std::size_t program = 4 + 2 * half + 2 * regs * (6 * per_byte + tail);
   EXPECT_EQ(v.counts.program_cycles, program);
-  EXPECT_EQ(v.counts.cycles, program + 3 * ((56 + 63) * per_byte + 2 * tail + 400));
+  const auto in_bytes = static_cast<std::size_t>(wf::model::record_bytes(false));
+  const auto out_bytes = static_cast<std::size_t>(wf::model::record_bytes(true));
+  EXPECT_EQ(in_bytes, 55u);  // the input record's formats are the sensors' and the host's, not the datapath's
+  EXPECT_EQ(v.counts.cycles, program + 3 * ((1 + in_bytes + 1 + out_bytes) * per_byte + 2 * tail + 400));
   EXPECT_EQ(v.counts.transactions, 2u * regs + 2u * 3u);
 }
 
