@@ -159,15 +159,15 @@ done
 sim_netlist
 # The netlist's options are scripts/syn/netlist_sim_flags.sh's (why each: there); only the netlist's nets
 # are traced (depth 2: bench, DUT), not the pins inside each cell model. The options are inputs of the
-# build: they are kept in gl_flags.txt, rewritten only when they change, and the simulator must be newer
-# than that file (a simulator built with other options is not reused; an edit of a comment is no change).
+# build: they are kept in gl_flags.txt (keep_build_flags: rewritten only when they change), and the
+# simulator must be newer than that file (a simulator built with other options is not reused; an edit of
+# a comment is no change).
 source scripts/syn/netlist_sim_flags.sh
 gl_flags=(--binary --timing --trace --trace-depth 2 -Wno-fatal -Wno-lint -Wno-style "${netlist_verilator_opts[@]}" -j 2
   --top-module wf_top_vectors_tb -o gl_tb)
-if [ "$(cat "$out/gl_flags.txt" 2>/dev/null)" != "${gl_flags[*]}" ]; then
-  printf '%s' "${gl_flags[*]}" > "$out/gl_flags.txt"
-fi
-if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg" "$out/gl_flags.txt"; then
+keep_build_flags "$out/gl_flags.txt" "${gl_flags[@]}"
+if [ "${WF_SIGNOFF_FRESH:-0}" = 1 ] && build_is_current "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" \
+  tb/gate/wf_top_vectors_tb.sv "$pkg" "$out/gl_flags.txt"; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
 else

@@ -1,5 +1,5 @@
 # tb/vectors: the pin-level vector flow (docs/chip-pins.md, "Vector files"): `wcefuse vectors` on the
-# first 3 records of golden/traces/corners.csv (41 566 clk cycles: reset, 39 register writes and
+# first 3 records of golden/traces/corners.csv (42 178 clk cycles: reset, 41 register writes and
 # read-backs, 3 samples), the self-checking bench on Verilator (0 mismatches), one flipped expected bit
 # and one flipped input bit (both must fail naming cycle and pin), a truncated file (refused by the
 # manifest). Cost: one Verilator build of wf_chip + bench (about 1 min on the shared machine) and three

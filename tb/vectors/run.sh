@@ -2,7 +2,8 @@
 # tb/vectors/run.sh DIR icarus|verilator [NETLIST_DIR]: checks DIR's files against manifest.json, then runs
 # the self-checking bench wf_chip_vectors_tb on them (docs/chip-pins.md, "Vector files"). Exit 0 only on
 # "N vectors, 0 mismatches". WF_VEC_BUILD (optional): directory where Verilator builds are kept and
-# reused (one per vectors.hex word count), so repeated runs of the same length compile once.
+# reused (one per vectors.hex word count), so repeated runs of the same length compile once; a kept build
+# older than the RTL (or netlist) it was built from, or built with other options, is rebuilt.
 # NETLIST_DIR: run the mapped gate-level netlist of wf_chip instead of the RTL: the directory of
 # `scripts/syn/signoff.sh OUT wf_chip` after `scripts/syn/chip_netlist.sh OUT` (wf_chip_sim.v and the
 # cell models cells_fn.v). Verilator builds it with the options signoff.sh gives the wf_top netlist
@@ -52,16 +53,20 @@ case "$sim" in
     ;;
   verilator)
     build=${WF_VEC_BUILD:-$dir/obj_verilator}/${tag}depth_$words
-    if [ ! -x "$build/Vwf_chip_vectors_tb" ]; then
-      mkdir -p "$build"
-      if [ -n "$netlist" ]; then
-        source "$root/scripts/syn/netlist_sim_flags.sh"
-        opts=("${netlist_verilator_opts[@]}")
-      else
-        opts=(-O2)
-      fi
-      nice verilator --binary --timing -Wno-fatal -Wno-lint -Wno-style "${opts[@]}" "${defs[@]}" \
-        --Mdir "$build" -j 2 --top-module wf_chip_vectors_tb -GDepth="$words" "${dut[@]}" "$tb" \
+    source "$root/scripts/syn/netlist_sim_flags.sh"
+    if [ -n "$netlist" ]; then
+      opts=("${netlist_verilator_opts[@]}")
+    else
+      opts=(-O2)
+    fi
+    vopts=(--binary --timing -Wno-fatal -Wno-lint -Wno-style "${opts[@]}" "${defs[@]}" -j 2
+      --top-module wf_chip_vectors_tb -GDepth="$words")
+    mkdir -p "$build"
+    # A kept build is reused only if it is newer than its sources and than its options (build.flags):
+    # the rule of scripts/syn/netlist_sim_flags.sh, which signoff.sh applies to its netlist simulator.
+    keep_build_flags "$build/build.flags" "${vopts[@]}"
+    if ! build_is_current "$build/Vwf_chip_vectors_tb" "$build/build.flags" "${dut[@]}" "$tb"; then
+      nice verilator "${vopts[@]}" --Mdir "$build" "${dut[@]}" "$tb" \
         > "$build/build.log" 2>&1 || { cat "$build/build.log"; exit 1; }
     fi
     "$build/Vwf_chip_vectors_tb" +dir="$dir" +words="$words" | tee "$log" || true
