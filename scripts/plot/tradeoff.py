@@ -29,7 +29,6 @@ import numpy as np  # noqa: E402
 REPO = pathlib.Path(__file__).resolve().parents[2]
 SIGNOFF_SETTINGS = REPO / "scripts" / "syn" / "signoff.toml"
 LONG_RUN = "exam_8h"   # the scenario the overflow condition is judged on (the error model needs a long run)
-CHIP = "chip"          # the compiled formats set's name on the formats axis (host/sweep/manifest.hpp)
 DPI = 110              # resolution of the PNGs
 
 
