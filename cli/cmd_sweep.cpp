@@ -1,7 +1,7 @@
-// `wcefuse sweep MANIFEST.toml -o DIR [--runner local|slurm] [--jobs N] [--sets A,B] [--build-only]`: runs
-// every point of a sweep manifest that has no result yet as an independent job of this same program, then
-// merges the points' results into DIR/sweep.csv and DIR/sweep.json (docs/sweep.md). Thin: the logic lives in
-// host/sweep.
+// `wcefuse sweep MANIFEST.toml -o DIR [--runner local|slurm] [--jobs N] [--sets A,B] [--build-only | --merge-only]`:
+// runs every point of a sweep manifest that has no result yet as an independent job of this same program,
+// then merges the points' results into DIR/sweep.csv and DIR/sweep.json (docs/sweep.md). Thin: the logic
+// lives in host/sweep.
 #include "cli/command.hpp"
 #include "golden/common/io/atomic_file.hpp"
 #include "golden/testbed/scenario_error.hpp"
@@ -31,9 +31,40 @@ struct SweepArgs {
   int jobs = 0;
   std::vector<std::string> sets;  // narrow the formats axis to these sets, in this order (empty: the manifest's)
   bool build_only = false;        // build the programs the pending jobs need, run nothing
+  bool merge_only = false;        // merge the sets whose results are all there, build and run nothing
   std::string point;  // internal: run this one point (what every runner's job does)
   bool quiet = false;
 };
+
+/// --merge-only: the table of the sets whose every point and sign-off has a result (the others named, with
+/// what they lack); nothing is built or run, so a page can be regenerated while a study is under way.
+void merge_complete_sets(const SweepArgs& a, const wf::host::SweepManifest& manifest,
+                         const std::vector<wf::host::SweepPoint>& points, const std::vector<wf::host::SweepPoint>& pending,
+                         const std::vector<wf::host::SignoffPoint>& pending_so, const fs::path& dir) {
+  std::vector<std::string> complete;
+  std::string incomplete;
+  for (const wf::host::SetProgress& p : wf::host::set_progress(manifest, points, pending, pending_so)) {
+    if (p.complete()) {
+      complete.push_back(p.name);
+      continue;
+    }
+    incomplete += fmt::format("\n  {}: {} of {} points{}", p.name, p.done, p.points,
+                              p.signoff_missing ? ", no sign-off" : "");
+  }
+  if (complete.empty()) {
+    throw wf::cli::UserError(fmt::format("--merge-only: no formats set of {} is complete in {}:{}", a.manifest,
+                                         dir.string(), incomplete));
+  }
+  const wf::host::SweepManifest done = wf::host::with_sets(manifest, complete);
+  wf::host::merge_points(wf::host::sweep_points(done), dir, wf::host::signoff_points(done));
+  if (!a.quiet) {
+    std::string names;
+    for (const std::string& n : complete) names += (names.empty() ? "" : ",") + n;
+    fmt::print("merged {} of {} formats sets ({}) into {} and {}\n", complete.size(), manifest.formats_sets.size(), names,
+               (dir / "sweep.csv").string(), (dir / "sweep.json").string());
+    if (!incomplete.empty()) fmt::print("not merged (incomplete):{}\n", incomplete);
+  }
+}
 
 void run_sweep(const SweepArgs& a) {
   const wf::host::SweepManifest manifest = a.sets.empty() ? wf::host::read_manifest(a.manifest)
@@ -72,6 +103,10 @@ void run_sweep(const SweepArgs& a) {
 
   const std::vector<wf::host::SweepPoint> pending = wf::host::pending_points(points, dir);
   const std::vector<wf::host::SignoffPoint> pending_so = wf::host::pending_signoffs(signoffs, dir);
+  if (a.merge_only) {
+    merge_complete_sets(a, manifest, points, pending, pending_so, dir);
+    return;
+  }
   if (!a.quiet) {
     fmt::print("{} points, {} to run ({} runner), results in {}\n", points.size(), pending.size(), a.runner,
                dir.string());
@@ -119,8 +154,12 @@ void setup_sweep(CLI::App& app) {
                   "Only these formats sets of the manifest, in this order (comma-separated); their results are "
                   "the whole manifest's, and the table lists only them")
       ->delimiter(',');
-  sub->add_flag("--build-only", args->build_only,
-                "Build the programs of the formats sets with pending jobs, then stop (no job runs, no table)");
+  auto* build_only = sub->add_flag("--build-only", args->build_only,
+                                   "Build the programs of the formats sets with pending jobs, then stop (no job runs, no table)");
+  sub->add_flag("--merge-only", args->merge_only,
+                "Merge the table of the formats sets whose results are all there and name the others; build and run "
+                "nothing")
+      ->excludes(build_only);
   // Internal: the job every runner starts for one point; hidden from --help.
   sub->add_option("--point", args->point, "Run only the point with this id")->group("");
   wf::cli::add_quiet_flag(*sub, args->quiet);

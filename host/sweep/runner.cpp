@@ -136,6 +136,22 @@ std::vector<SignoffPoint> pending_signoffs(const std::vector<SignoffPoint>& sign
   return out;
 }
 
+std::vector<SetProgress> set_progress(const SweepManifest& manifest, const std::vector<SweepPoint>& points,
+                                      const std::vector<SweepPoint>& pending, const std::vector<SignoffPoint>& pending_signoffs) {
+  std::vector<SetProgress> out;
+  for (const FormatsSet& set : manifest.formats_sets) {
+    SetProgress p;
+    p.name = set.name;
+    const auto of_set = [&](const SweepPoint& q) { return q.formats == set.name; };
+    p.points = static_cast<std::size_t>(std::count_if(points.begin(), points.end(), of_set));
+    p.done = p.points - static_cast<std::size_t>(std::count_if(pending.begin(), pending.end(), of_set));
+    p.signoff_missing = std::any_of(pending_signoffs.begin(), pending_signoffs.end(),
+                                    [&](const SignoffPoint& q) { return q.formats == set.name; });
+    out.push_back(p);
+  }
+  return out;
+}
+
 std::vector<SweepPoint> pending_points(const std::vector<SweepPoint>& points, const fs::path& dir) {
   std::vector<SweepPoint> out;
   for (const SweepPoint& p : points) {

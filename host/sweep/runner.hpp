@@ -49,6 +49,21 @@ std::vector<SweepPoint> pending_points(const std::vector<SweepPoint>& points, co
 /// The sign-off jobs whose result file is absent or incomplete (read_signoff), in manifest order.
 std::vector<SignoffPoint> pending_signoffs(const std::vector<SignoffPoint>& signoffs, const std::filesystem::path& dir);
 
+/// How far one formats set of a sweep is: its points and sign-off, and how many of them have results.
+struct SetProgress {
+  std::string name;           ///< the formats set
+  std::size_t points = 0;     ///< its points in the manifest
+  std::size_t done = 0;       ///< of them, with a complete result file
+  bool signoff_missing = false;  ///< the manifest measures a sign-off and the set's has no result yet
+  /// True when every point and the sign-off (if measured) have results: the set's rows are final.
+  [[nodiscard]] bool complete() const { return done == points && !signoff_missing; }
+};
+
+/// Each formats set's progress, in manifest order, from the pending points and sign-offs
+/// (`wcefuse sweep --merge-only` merges the complete sets and names the others).
+std::vector<SetProgress> set_progress(const SweepManifest& manifest, const std::vector<SweepPoint>& points,
+                                      const std::vector<SweepPoint>& pending, const std::vector<SignoffPoint>& pending_signoffs);
+
 /// The jobs of `pending`. A point whose formats set is not the one this program was compiled with runs
 /// from a build of that set, DIR/builds/<hash>/ (configured and built here, target wcefuse only, once per
 /// distinct set and kept for the next run; cmake -DWF_FORMATS_DEF, docs/model.md "Alternative formats").

@@ -65,5 +65,35 @@ TEST(SweepLocal, BuildOnlyRunsNothingAndSetsAreChecked) {
   fs::remove_all(dir);
 }
 
+// --merge-only: the table of the complete sets only, nothing built or run, the incomplete sets named; the
+// table is the one a sweep of those sets alone writes, byte for byte.
+TEST(SweepLocal, MergeOnlyMergesTheCompleteSetsAndRunsNothing) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0) GTEST_SKIP() << "GNU parallel is not installed";
+  const fs::path dir = fresh_dir("sweep_merge_only");
+  const fs::path out = dir / "out";
+  const fs::path manifest = fs::absolute(dir / "two_sets.toml");
+  std::ofstream(manifest) << "[sweep]\nformats = [\"chip\", \"pos37\"]\n"
+                             "scenarios = [\"speed_70mm_s\"]\nmethods = [\"odometry-imu\"]\nmax_samples = 100\n"
+                             "[formats.pos37.Pos]\nw = 37\n";
+  const std::string run = manifest.string() + " -o " + out.string();
+  // Nothing complete yet: refused, naming every set and what it lacks.
+  EXPECT_NE(wcefuse("sweep " + run + " --merge-only", dir / "0.log"), 0);
+  EXPECT_NE(slurp(dir / "0.log").find("pos37: 0 of 1 points"), std::string::npos) << slurp(dir / "0.log");
+  ASSERT_EQ(wcefuse("sweep " + run + " --sets chip", dir / "1.log"), 0) << slurp(dir / "1.log");
+  const std::string csv = slurp(out / "sweep.csv");
+  const std::string json = slurp(out / "sweep.json");
+  fs::remove(out / "sweep.csv");
+  const auto times = point_times(out);
+  ASSERT_EQ(wcefuse("sweep " + run + " --merge-only", dir / "2.log"), 0) << slurp(dir / "2.log");
+  EXPECT_NE(slurp(dir / "2.log").find("merged 1 of 2 formats sets (chip)"), std::string::npos) << slurp(dir / "2.log");
+  EXPECT_NE(slurp(dir / "2.log").find("pos37: 0 of 1 points"), std::string::npos) << slurp(dir / "2.log");
+  EXPECT_EQ(slurp(out / "sweep.csv"), csv);
+  EXPECT_EQ(slurp(out / "sweep.json"), json);
+  EXPECT_EQ(point_times(out), times);  // nothing ran
+  EXPECT_FALSE(fs::exists(out / "builds"));  // nothing was built for pos37
+  EXPECT_NE(wcefuse("sweep " + run + " --merge-only --build-only", dir / "3.log"), 0);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace wf::host::sweep_test
