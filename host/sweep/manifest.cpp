@@ -15,6 +15,7 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 namespace wf::host {
@@ -112,7 +113,10 @@ bool is_compiled_set(const FormatsSet& set) {
   return formats_set_sha256(set.formats, set.knobs) == formats_set_sha256(chip, chip_knobs);
 }
 
-SweepManifest read_manifest(const std::string& file, const std::string& scenarios_dir) {
+namespace {
+
+/// read_manifest; `may_take_sets` is false for the manifest a `sets_from` names (one level: no cycles).
+SweepManifest read_manifest_file(const std::string& file, const std::string& scenarios_dir, bool may_take_sets) {
   const std::string text = read_text_file(file);
   const toml::table doc = golden::parse_toml(text, file);
   const auto file_ptr = std::make_shared<const std::string>(file);
@@ -125,6 +129,18 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
 
   // The base every set starts from: the compiled chip's formats, or a file of overrides to them (a study
   // that must stay what it measured after the chip's formats change names the formats it started from).
+  // sets_from: the sets (and so the base) are another manifest's, by name, instead of copies of them.
+  std::optional<SweepManifest> from;
+  if (sweep.has("sets_from")) {
+    const std::string name = sweep.string("sets_from", "");
+    const fs::path p = dir / name;
+    if (!may_take_sets) sweep.fail("sets_from", "a manifest that sets_from names takes no sets from another");
+    if (sweep.has("base")) sweep.fail("base", "with sets_from the base is that manifest's: leave it out");
+    if (!fs::is_regular_file(p)) sweep.fail("sets_from", fmt::format("'{}': no manifest {}", name, p.string()));
+    from = read_manifest_file(p.string(), scenarios_dir, false);
+    m.base_file = from->base_file;
+    m.sets_file = fs::weakly_canonical(fs::absolute(p)).string();
+  }
   SetOverrides base;
   if (sweep.has("base")) {
     const std::string name = sweep.string("base", "");
@@ -139,6 +155,14 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
   for (const std::string& name : sweep.strings("formats", {kChipFormats})) {
     if (std::any_of(m.formats_sets.begin(), m.formats_sets.end(), [&](const FormatsSet& s) { return s.name == name; }))
       sweep.fail("formats", fmt::format("'{}' is listed twice", name));
+    if (from) {
+      const auto set = std::find_if(from->formats_sets.begin(), from->formats_sets.end(),
+                                    [&](const FormatsSet& s) { return s.name == name; });
+      if (set == from->formats_sets.end())
+        sweep.fail("formats", fmt::format("'{}' is not a formats set of {} (sets_from)", name, from->file));
+      m.formats_sets.push_back(*set);
+      continue;
+    }
     if (name == kChipFormats) {
       m.formats_sets.push_back(formats_set(name, base, {}, m.base_file.empty() ? file : m.base_file));
       continue;
@@ -148,6 +172,7 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
     m.formats_sets.push_back(read_set(formats, name, base, dir, file));
   }
   for (const std::string& key : formats.keys()) {  // a set the axis does not list is probably a typo
+    if (from) formats.fail(key, "with sets_from every set is that manifest's: define none here");
     if (std::none_of(m.formats_sets.begin(), m.formats_sets.end(), [&](const FormatsSet& s) { return s.name == key; }))
       formats.fail(key, "a formats set that [sweep] formats does not list");
   }
@@ -203,6 +228,12 @@ SweepManifest read_manifest(const std::string& file, const std::string& scenario
   sweep.finish();
   root.finish();
   return m;
+}
+
+}  // namespace
+
+SweepManifest read_manifest(const std::string& file, const std::string& scenarios_dir) {
+  return read_manifest_file(file, scenarios_dir, true);
 }
 
 SweepManifest with_sets(SweepManifest manifest, const std::vector<std::string>& names) {

@@ -32,6 +32,7 @@ struct FormatsSet {
 struct SweepManifest {
   std::string file;                          ///< the manifest's path, as given
   std::string base_file;                     ///< [sweep] base, absolute; empty: the sets start from the chip's
+  std::string sets_file;                     ///< [sweep] sets_from, absolute: the manifest the sets are from
   std::vector<FormatsSet> formats_sets;      ///< [sweep] formats, default {"chip"}
   std::vector<std::string> scenario_files;   ///< [sweep] scenarios, as absolute paths
   std::vector<std::uint64_t> seeds;          ///< [sweep] seeds; empty: each scenario's own seed

@@ -156,5 +156,29 @@ TEST(SweepManifest, ABaseIsWhereEverySetStarts) {
   EXPECT_NE(e.find("nowhere.toml"), std::string::npos) << e;
 }
 
+// [sweep] sets_from: the sets of another manifest by name (with its base), none defined here; one level.
+TEST(SweepManifest, SetsFromAnotherManifestAreItsSets) {
+  const std::string study = manifest("study", kAxes + "formats = [\"chip\", \"pos37\", \"newton3\"]\n"
+                                                      "[formats.pos37.Pos]\nw = 37\n[formats.newton3]\nisqrt_newton_steps = 3\n");
+  const std::string study_name = fs::path(study).filename().string();
+  const std::string axes = "[sweep]\nscenarios = [\"line_150mm\"]\nsets_from = \"" + study_name + "\"\n";
+  const SweepManifest seeds = read_manifest(manifest("seeds", axes + "formats = [\"newton3\", \"chip\"]\n"));
+  const SweepManifest whole = read_manifest(study);
+  ASSERT_EQ(seeds.formats_sets.size(), 2u);
+  EXPECT_EQ(seeds.formats_sets[0].sha256, whole.formats_sets[2].sha256);
+  EXPECT_EQ(seeds.formats_sets[1].sha256, whole.formats_sets[0].sha256);
+  EXPECT_EQ(seeds.sets_file, fs::weakly_canonical(study).string());
+  const auto refused = [&](const std::string& name, const std::string& text, const std::string& why) {
+    const std::string e = error_of(manifest(name, text));
+    EXPECT_NE(e.find(why), std::string::npos) << e;
+  };
+  refused("unknown", axes + "formats = [\"lean\"]\n", "'lean' is not a formats set of");
+  refused("own_set", axes + "formats = [\"chip\"]\n[formats.p.Pos]\nw = 37\n", "define none here");
+  refused("and_base", axes + "base = \"x.toml\"\nformats = [\"chip\"]\n", "the base is that manifest's");
+  const std::string seeds_name = fs::path(manifest("seeds", axes + "formats = [\"chip\"]\n")).filename().string();
+  refused("chained", "[sweep]\nscenarios = [\"line_150mm\"]\nsets_from = \"" + seeds_name + "\"\n",
+          "takes no sets from another");
+}
+
 }  // namespace
 }  // namespace wf::host

@@ -163,11 +163,13 @@ TEST(SweepStudy, PrecisionManifestIsLegalAndComplete) {
   EXPECT_EQ(signoff_points(m).size(), m.formats_sets.size());
 }
 
-// study/exam_8h_seeds.toml copies some of the study's sets: each copy must be the study's set (the same
-// hash), or its results would be of another set under the same name.
+// study/exam_8h_seeds.toml takes some of the study's sets by name (sets_from): each is the study's set
+// (the same hash), so its results are of the same set under the same name.
 TEST(SweepStudy, TheSeedStudysSetsAreTheStudys) {
   const SweepManifest study = read_manifest("study/precision.toml");
   const SweepManifest seeds = read_manifest("study/exam_8h_seeds.toml");
+  EXPECT_EQ(seeds.sets_file, fs::weakly_canonical("study/precision.toml").string());
+  EXPECT_EQ(seeds.base_file, study.base_file);
   ASSERT_GE(seeds.formats_sets.size(), 2u);
   for (const FormatsSet& s : seeds.formats_sets) {
     const auto same = std::find_if(study.formats_sets.begin(), study.formats_sets.end(),
