@@ -130,15 +130,15 @@ def markdown(r, cfg, crit):
     # Per block: what was done to cut it (docs/rtl.md, "Flops without reset"), then what is left.
     cut = {
         "ahrs": "done: the operand file, accumulator, gain and rejection counters without reset; operand "
-                "entries 32 bits (were 34: every value is a 32-bit format); names never live together share "
+                "entries 32 bits (were 34: every value is a format of at most 32 bits); names never live together share "
                 "an entry (22 entries, were 32). Left: narrower state formats; fewer operand-mux inputs",
         "fusion": "done: position, prediction, direction and alpha without reset. Left: narrower position "
                   "and moment formats; sharing the normalizer with the AHRS",
         "registers": "done: the registered write address and data without reset (one clamp shared by all "
                      "settings mapped larger, 16.6 against 13.4 kGE: one clamp per setting, each against constants). "
                      "Left: the settings keep their reset (read back over the bus); stored widths of the "
-                     "clamped range (CamMask 4, HeadingAxis 2 bits ...), narrower formats (the trade-off study)",
-        "mul": "left: an iterative radix-4 multiplier (17 cycles per product) instead of the 34 x 34 array "
+                     "clamped range (CamMask 4, HeadingAxis 2 bits ...), narrower formats buy little (docs/tradeoff.md)",
+        "mul": "left: an iterative radix-4 multiplier (17 cycles per product) instead of the MulW x MulW array "
                "would fit the needed clock but raise the cycles per sample (and lower the co-simulation "
                "rate) by an order of magnitude; not done",
         "calib": "done: the calibrated accelerometer and gyroscope are combinational (no latched copies), "
