@@ -198,9 +198,16 @@ def main():
     ap.add_argument("--out", type=pathlib.Path, default=REPO / "docs" / "tradeoff.md")
     ap.add_argument("--png-dir", type=pathlib.Path, default=None, help="default: OUT's folder / tradeoff")
     ap.add_argument("--title", default="Power / precision trade-off")
-    ap.add_argument("--note", default="", help="a paragraph under the title (e.g. what run this is)")
+    note = ap.add_mutually_exclusive_group()
+    note.add_argument("--note", default="", help="a paragraph under the title (e.g. what run this is)")
+    note.add_argument("--note-file", type=pathlib.Path, default=None,
+                      help="the text under the title from a Markdown file (a study's committed findings)")
     ap.add_argument("--command", default="", help="the command that made the sweep, shown on the page")
     args = ap.parse_args()
+    if args.note_file is not None:
+        if not args.note_file.is_file():
+            sys.exit(f"tradeoff: --note-file {args.note_file}: no such file")
+        args.note = args.note_file.read_text().strip()
     png_dir = args.png_dir or args.out.parent / args.out.stem
     if not (args.sweep_dir / "sweep.json").exists():
         sys.exit(f"tradeoff: {args.sweep_dir / 'sweep.json'}: no such file (run `wcefuse sweep` first)")

@@ -28,6 +28,12 @@ if(EXISTS /usr/bin/python3)
     COMMAND /usr/bin/python3 tests/sweep/test_tradeoff.py ${CMAKE_CURRENT_BINARY_DIR}/tradeoff
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(test_tradeoff_page PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "test_tradeoff: ok")
+  # The study's page (docs/tradeoff.md) is what scripts/plot/tradeoff_study.sh writes from the committed
+  # results (study/results/precision) and findings (study/precision_findings.md).
+  add_test(NAME test_study_page
+    COMMAND bash tests/sweep/test_study_page.sh ${CMAKE_CURRENT_BINARY_DIR}/study_page
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(test_study_page PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "test_study_page: ok")
   # The study's set-by-set driver (scripts/study_by_set.py, docs/sweep.md) against a stand-in wcefuse that
   # logs its calls: the order of builds and jobs, the failure of one set, the final merge.
   add_test(NAME test_study_by_set
