@@ -93,26 +93,50 @@ def pareto(xs, ys):
     return front
 
 
+# Label offsets (points) tried in turn for neighbouring sets in the zoomed panel, so that sets of nearly
+# the same cost and error do not write their names over each other.
+LABEL_OFFSETS = [(4, 3), (4, -9), (-4, 3), (-4, -9)]
+
+
+def draw_sets(ax, pts, xs, ys, ok, labelled):
+    """The sets as points (green: every goal met, red: a goal missed), the names of those in `labelled`."""
+    ax.scatter(xs[ok], ys[ok], c="tab:green", label="meets every goal", zorder=3)
+    ax.scatter(xs[~ok], ys[~ok], c="tab:red", marker="x", label="misses a goal", zorder=3)
+    order = sorted((k for k in range(len(pts)) if labelled[k]), key=lambda k: (xs[k], ys[k]))
+    for n, k in enumerate(order):
+        dx, dy = LABEL_OFFSETS[n % len(LABEL_OFFSETS)]
+        ax.annotate(pts[k]["name"], (xs[k], ys[k]), textcoords="offset points", xytext=(dx, dy), fontsize=6,
+                    ha="left" if dx > 0 else "right")
+
+
 def plot_front(sets, key, xlabel, x_goal, x_goal_label, goal_mm, path, scale=1.0):
-    """Worst max added error vs a cost (GE or nJ/sample) per set, the Pareto front and the goals, as a PNG."""
+    """Worst max added error vs a cost (GE or nJ/sample) per set, the Pareto front and the goals, as a PNG:
+    the whole range with the goal (left), and the sets' own range with every name (right)."""
     pts = [s for s in sets if s[key] is not None]
-    fig, ax = plt.subplots(figsize=(7.5, 4.8))
+    fig, (ax, zoom) = plt.subplots(1, 2, figsize=(11, 4.8), gridspec_kw={"width_ratios": [1, 1.4]})
     if pts:
         xs = np.array([s[key] * scale for s in pts])
         ys = np.array([max(s["max"], 1e-9) for s in pts])  # log axis: an exact zero drawn at 1e-9 mm
         ok = np.array([qualifies(s) for s in pts])
-        ax.scatter(xs[ok], ys[ok], c="tab:green", label="meets every goal", zorder=3)
-        ax.scatter(xs[~ok], ys[~ok], c="tab:red", marker="x", label="misses a goal", zorder=3)
-        for s, x, y in zip(pts, xs, ys):
-            ax.annotate(s["name"], (x, y), textcoords="offset points", xytext=(4, 3), fontsize=7)
         front = pareto(list(xs), list(ys))
-        ax.step(xs[front], ys[front], where="post", c="tab:blue", lw=1, label="Pareto front")
+        on_front = np.zeros(len(pts), dtype=bool)
+        on_front[front] = True
+        draw_sets(ax, pts, xs, ys, ok, on_front | ~ok)
+        draw_sets(zoom, pts, xs, ys, ok, np.ones(len(pts), dtype=bool))
+        for a in (ax, zoom):
+            a.step(xs[front], ys[front], where="post", c="tab:blue", lw=1, label="Pareto front")
+        pad = 0.02 * (xs.max() - xs.min() or xs.max())
+        zoom.set_xlim(xs.min() - 3 * pad, xs.max() + 3 * pad)
+        zoom.set_title("the sets' range, every set named", fontsize=8)
     ax.axhline(goal_mm, c="grey", ls="--", lw=0.8, label=f"max added error goal {goal_mm} mm")
+    zoom.axhline(goal_mm, c="grey", ls="--", lw=0.8)
     ax.axvline(x_goal, c="grey", ls=":", lw=0.8, label=x_goal_label)
-    ax.set_yscale("log")
-    ax.set_xlabel(xlabel)
+    ax.set_title("with the goal (names: the front and the misses)", fontsize=8)
+    for a in (ax, zoom):
+        a.set_yscale("log")
+        a.set_xlabel(xlabel)
+        a.grid(True, which="both", lw=0.3)
     ax.set_ylabel("worst max added position error (mm)")
-    ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7, loc="best")
     fig.tight_layout()
     fig.savefig(path, dpi=DPI, metadata={"Software": None})
