@@ -153,12 +153,14 @@ TEST(ModelHeading, EqualsRotationMatrixColumn) {
     for (int i = 0; i < 4; ++i) qr[i] = std::llround(std::ldexp(q[i] / len, fmts::Quat::F));
     const double one = std::ldexp(1.0, fmts::Quat::F);
     const double w = qr[0] / one, x = qr[1] / one, y = qr[2] / one, z = qr[3] / one;
-    const double r[3][3] = {{1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)},
-                            {2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)},
-                            {2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)}};
+    // The homogeneous form (eq 3.4 with |q|^2 in place of 1), exact in double for the quantized q: what is
+    // left is the heading's own rounding, half an LSB.
+    const double r[3][3] = {{w * w + x * x - y * y - z * z, 2 * (x * y - w * z), 2 * (x * z + w * y)},
+                            {2 * (x * y + w * z), w * w - x * x + y * y - z * z, 2 * (y * z - w * x)},
+                            {2 * (x * z - w * y), 2 * (y * z + w * x), w * w - x * x - y * y + z * z}};
     for (int axis = 0; axis < 3; ++axis) {
       const auto h = HeadingBlock::step(qr, axis);
-      const double tol = 3 * std::ldexp(1.0, -fmts::Heading::F);  // the roundings of q and of h, and 1 - |q|^2
+      const double tol = 0.5 * std::ldexp(1.0, -fmts::Heading::F) + 1e-15;
       for (int i = 0; i < 3; ++i) ASSERT_NEAR(real(h[i], fmts::Heading::info), r[i][axis], tol);
     }
   }
