@@ -51,12 +51,12 @@ grep -qx "$pkg" <(printf '%s\n' "${files[@]}") || { echo "signoff: rtl/wf_rtl.f 
 # A step whose outputs are newer than its inputs is not re-run (WF_SIGNOFF_FRESH=1 re-runs every step):
 # mapping and the gate-level simulator build are deterministic and take most of the flow's time.
 reused=()   # steps not re-run (their outputs were newer than their inputs), named in the report
-fresh() {  # output input...: true when output exists and is newer than every input
+# The netlist simulator's options and the freshness rule of a kept build (build_is_current, shared with
+# tb/vectors/run.sh).
+source scripts/syn/netlist_sim_flags.sh
+fresh() {  # output input...: true when output exists and is newer than every input, unless WF_SIGNOFF_FRESH=1
   [ "${WF_SIGNOFF_FRESH:-0}" != 1 ] || return 1
-  [ -e "$1" ] || return 1
-  local o=$1; shift
-  for i in "$@"; do [ "$i" -nt "$o" ] && return 1; done
-  return 0
+  build_is_current "$@"
 }
 if fresh "$out/$top.v" "${files[@]}" scripts/syn/signoff.ys.in; then
   stamp "netlist $out/$top.v is newer than the RTL: mapping not re-run"
@@ -162,12 +162,10 @@ sim_netlist
 # build: they are kept in gl_flags.txt (keep_build_flags: rewritten only when they change), and the
 # simulator must be newer than that file (a simulator built with other options is not reused; an edit of
 # a comment is no change).
-source scripts/syn/netlist_sim_flags.sh
 gl_flags=(--binary --timing --trace --trace-depth 2 -Wno-fatal -Wno-lint -Wno-style "${netlist_verilator_opts[@]}" -j 2
   --top-module wf_top_vectors_tb -o gl_tb)
 keep_build_flags "$out/gl_flags.txt" "${gl_flags[@]}"
-if [ "${WF_SIGNOFF_FRESH:-0}" = 1 ] && build_is_current "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" \
-  tb/gate/wf_top_vectors_tb.sv "$pkg" "$out/gl_flags.txt"; then
+if fresh "$out/gl_obj/gl_tb" "$out/${top}_sim.v" "$out/cells_fn.v" tb/gate/wf_top_vectors_tb.sv "$pkg" "$out/gl_flags.txt"; then
   stamp "gate-level simulator is newer than the netlist: not rebuilt"
   reused+=(simulator-build)
 else

@@ -26,7 +26,7 @@ i128 half_up(i128 v, int s) { return (v + (i128{1} << (s - 1))) >> s; }
 constexpr int kUnitF = fmts::Unit::F;
 
 TEST(ModelFormats, CastRoundsWithTheTargetsMode) {
-  // Unit is RND: -2.5, -1.5, 1.5, 2.5 LSB (F31 sources) round half up; widening is exact.
+  // Unit is RND: -2.5, -1.5, 1.5, 2.5 LSB (sources one fraction bit finer) round half up; widening is exact.
   std::uint32_t st = 0;
   EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{-5}, st, 1u)), -2);
   EXPECT_EQ((cast<fmts::Unit, kUnitF + 1>(std::int64_t{-3}, st, 1u)), -1);

@@ -181,8 +181,8 @@ TEST(SweepStudy, TheSeedStudysSetsAreTheStudys) {
 }
 
 
-// A committed study's results are its manifest's points: every point file and sign-off file is named by an
-// id (a hash) the manifest gives today. A change of the chip's formats that a study's base does not undo
+// A committed study's results are its manifest's points, all of them: every point file and sign-off file is
+// named by an id (a hash) the manifest gives today, and every point and sign-off has its file. A change of the chip's formats that a study's base does not undo
 // would change its sets, so their ids, and the results would be of other sets than the manifest's.
 void expect_results_are_the_manifests(const std::string& manifest_file, const fs::path& results) {
   SCOPED_TRACE(manifest_file);
@@ -195,14 +195,19 @@ void expect_results_are_the_manifests(const std::string& manifest_file, const fs
     EXPECT_NE(std::find(ids.begin(), ids.end(), e.path().filename().string()), ids.end())
         << e.path().string() << " is not a point of " << manifest_file;
   }
-  EXPECT_GT(points, 0u);
-  if (!fs::exists(results / "signoff")) return;
+  EXPECT_EQ(points, ids.size()) << manifest_file << ": the committed study is whole, every point has its result";
   std::vector<std::string> hashes;
   for (const SignoffPoint& s : signoff_points(m)) hashes.push_back(s.hash + ".json");
-  for (const auto& e : fs::directory_iterator(results / "signoff")) {
-    EXPECT_NE(std::find(hashes.begin(), hashes.end(), e.path().filename().string()), hashes.end())
-        << e.path().string() << " is not a sign-off of " << manifest_file;
+  std::size_t signoffs = 0;
+  if (fs::exists(results / "signoff")) {
+    for (const auto& e : fs::directory_iterator(results / "signoff")) {
+      if (e.path().extension() != ".json") continue;
+      ++signoffs;
+      EXPECT_NE(std::find(hashes.begin(), hashes.end(), e.path().filename().string()), hashes.end())
+          << e.path().string() << " is not a sign-off of " << manifest_file;
+    }
   }
+  EXPECT_EQ(signoffs, hashes.size()) << manifest_file << ": every set's sign-off is committed";
 }
 
 TEST(SweepStudy, TheCommittedResultsAreTheManifestsPoints) {
